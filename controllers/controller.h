@@ -68,7 +68,8 @@ class Controller {
 
   // One control step. Never throws for numerical trouble: when the Riccati equation has
   // no stabilising solution, u = −K_prev e with the last good gain (u = 0 if there is
-  // none yet), `fallback` is set and memory->failures is incremented.
+  // none yet), `fallback` is set and memory->failures is incremented. A non-finite
+  // measurement gives u = 0, status kInvalidInput, and is counted the same way.
   ControlOutput Compute(const Observation& obs, ControllerMemory* memory) const;
 
  private:

@@ -1,0 +1,163 @@
+// `testbed`: the command-line front end. `run` simulates one scene and writes its
+// outputs; `check` runs scenes against their `expect:` blocks. Exit codes: 0 success,
+// 1 a run failed or an expectation did not hold, 2 bad input (scene or command line).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/expectations.h"
+#include "engine/run_outputs.h"
+#include "engine/scene_loader.h"
+#include "engine/simulation.h"
+
+namespace {
+
+using testbed::engine::RunMetrics;
+using testbed::engine::Scene;
+
+constexpr int kExitFailed = 1;
+constexpr int kExitBadInput = 2;
+
+std::string Seconds(const std::optional<double>& t) {
+  if (!t) return "never";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", *t);
+  return buf;
+}
+
+void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
+  std::printf("scene %s (%s plant, %s", scene.name.c_str(),
+              std::string(ToString(scene.plant)).c_str(),
+              std::string(ToString(scene.controller.type)).c_str());
+  if (scene.controller.type == testbed::controllers::ControllerType::kSdre) {
+    std::printf(" cost %s", std::string(ToString(scene.controller.cost)).c_str());
+  }
+  std::printf(")\n");
+  if (m.collisions.empty()) {
+    std::printf("  collision       no\n");
+  } else {
+    std::printf("  collision       YES: '%s' at t=%.3f s\n", m.collisions.front().name.c_str(),
+                m.collisions.front().time);
+  }
+  std::printf("  min clearance   %.4f m at t=%.3f s\n", m.min_clearance, m.min_clearance_time);
+  std::printf("  reach time      %s   settle time %s\n", Seconds(m.reach_time).c_str(),
+              Seconds(m.settle_time).c_str());
+  std::printf("  path length     %.4f m   final error %.4f m\n", m.path_length, m.final_error);
+  std::printf("  max |a|, |w|    %.4f m/s^2, %.4f rad/s   admissible %s\n", m.max_abs_a,
+              m.max_abs_omega, m.admissible ? "yes" : "no");
+  std::printf("  riccati         %ld failures of %ld control steps\n", m.riccati_failures,
+              m.control_steps);
+  if (m.numerical_failure) std::printf("  NUMERICAL FAILURE: %s\n", m.numerical_failure->c_str());
+  std::printf("  wall time       %.1f ms (%.0fx real time)\n", wall_s * 1e3,
+              wall_s > 0 ? m.simulated_time / wall_s : 0.0);
+}
+
+struct Timed {
+  testbed::engine::RunResult result;
+  double wall_s;
+};
+
+Timed RunTimed(const Scene& scene) {
+  const auto t0 = std::chrono::steady_clock::now();
+  testbed::engine::RunResult result = testbed::engine::RunScene(scene);
+  const auto t1 = std::chrono::steady_clock::now();
+  return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
+}
+
+std::optional<testbed::engine::PlantType> ParsePlant(const std::string& name) {
+  if (name == "kinematic") return testbed::engine::PlantType::kKinematic;
+  if (name == "dynamic") return testbed::engine::PlantType::kDynamic;
+  return std::nullopt;
+}
+
+int RunCommand(const std::string& scene_path, const std::string& out_dir,
+               const std::string& plant, bool quiet) {
+  Scene scene = testbed::engine::LoadScene(scene_path);
+  if (!plant.empty()) scene.plant = *ParsePlant(plant);
+  const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
+                                                    : std::filesystem::path(out_dir);
+  const Timed run = RunTimed(scene);
+  testbed::engine::WriteRunOutputs(scene, run.result, out);
+  if (!quiet) {
+    PrintSummary(scene, run.result.metrics, run.wall_s);
+    std::printf("  outputs         %s/{metrics.json%s}\n", out.string().c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "");
+  }
+  return run.result.metrics.numerical_failure ? kExitFailed : 0;
+}
+
+int CheckCommand(const std::vector<std::string>& scenes, const std::string& out_dir) {
+  int failed = 0;
+  for (const std::string& path : scenes) {
+    const Scene scene = testbed::engine::LoadScene(path);
+    if (scene.expect.empty()) {
+      std::printf("SKIP %s: no expect: block\n", path.c_str());
+      continue;
+    }
+    const Timed run = RunTimed(scene);
+    if (!out_dir.empty()) {
+      testbed::engine::WriteRunOutputs(scene, run.result, std::filesystem::path(out_dir) / scene.name);
+    }
+    const std::vector<std::string> failures =
+        testbed::engine::CheckExpectations(scene.expect, run.result.metrics);
+    if (failures.empty()) {
+      std::printf("PASS %s\n", path.c_str());
+      continue;
+    }
+    ++failed;
+    for (const std::string& f : failures) std::printf("FAIL %s: %s\n", path.c_str(), f.c_str());
+  }
+  std::printf("%zu scene(s), %d failed\n", scenes.size(), failed);
+  return failed == 0 ? 0 : kExitFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"SDRE-APF obstacle-avoidance testbed for car-like robots.\n"
+               "Exit codes: 0 success, 1 run failed or expectation not met, 2 bad input."};
+  app.set_version_flag("--version", "testbed 0.1.0");
+  app.require_subcommand(1);
+
+  std::string scene_path, out_dir, plant;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "Run one scene; write metrics.json and trajectory.csv");
+  run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md)")
+      ->required()->check(CLI::ExistingFile);
+  run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
+  run->add_option("--plant", plant, "Override the scene's plant")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  run->add_flag("--quiet,-q", quiet, "Print nothing on success");
+
+  std::vector<std::string> check_scenes;
+  std::string check_out;
+  CLI::App* check = app.add_subcommand("check", "Run scenes and compare with their expect: blocks");
+  check->add_option("scenes", check_scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--out,-o", check_out, "Also write each run's outputs to DIR/<scene name>");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run) return RunCommand(scene_path, out_dir, plant, quiet);
+    return CheckCommand(check_scenes, check_out);
+  } catch (const testbed::engine::SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitFailed;
+  }
+}

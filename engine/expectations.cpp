@@ -1,0 +1,64 @@
+#include "engine/expectations.h"
+
+#include <sstream>
+
+namespace testbed::engine {
+namespace {
+
+std::string Describe(const RunMetrics& m) {
+  if (m.collisions.empty()) return "no collision";
+  std::ostringstream s;
+  s << "collided with '" << m.collisions.front().name << "' at t=" << m.collisions.front().time
+    << " s";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetrics& m) {
+  std::vector<std::string> failures;
+  auto fail = [&failures](const std::ostringstream& s) { failures.push_back(s.str()); };
+  if (e.collision && *e.collision != m.collision) {
+    std::ostringstream s;
+    s << "expected collision: " << (*e.collision ? "true" : "false") << ", got " << Describe(m);
+    fail(s);
+  }
+  if (e.reach_within && (!m.reach_time || *m.reach_time > *e.reach_within)) {
+    std::ostringstream s;
+    s << "expected reach_within: " << *e.reach_within << " s, got ";
+    if (m.reach_time) s << "reach_time " << *m.reach_time << " s";
+    else s << "goal never reached (final_error " << m.final_error << " m)";
+    fail(s);
+  }
+  if (e.min_clearance_above && !(m.min_clearance >= *e.min_clearance_above)) {
+    std::ostringstream s;
+    s << "expected min_clearance_above: " << *e.min_clearance_above << " m, got "
+      << m.min_clearance << " m at t=" << m.min_clearance_time << " s";
+    fail(s);
+  }
+  if (e.final_error_below && !(m.final_error <= *e.final_error_below)) {
+    std::ostringstream s;
+    s << "expected final_error_below: " << *e.final_error_below << " m, got " << m.final_error
+      << " m";
+    fail(s);
+  }
+  if (e.max_riccati_failures && m.riccati_failures > *e.max_riccati_failures) {
+    std::ostringstream s;
+    s << "expected max_riccati_failures: " << *e.max_riccati_failures << ", got "
+      << m.riccati_failures;
+    fail(s);
+  }
+  if (e.admissible && *e.admissible != m.admissible) {
+    std::ostringstream s;
+    s << "expected admissible: " << (*e.admissible ? "true" : "false") << ", got "
+      << (m.admissible ? "true" : "false") << " (" << m.inadmissible_steps
+      << " steps outside the limits)";
+    fail(s);
+  }
+  if (m.numerical_failure) {
+    fail(std::ostringstream("run stopped: " + *m.numerical_failure));
+  }
+  return failures;
+}
+
+}  // namespace testbed::engine

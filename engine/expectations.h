@@ -1,0 +1,15 @@
+// The `expect:` block of a scene checked against a run's metrics: one readable line per
+// failed expectation, empty when all hold.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/metrics.h"
+#include "engine/scene.h"
+
+namespace testbed::engine {
+
+std::vector<std::string> CheckExpectations(const ExpectConfig& expect, const RunMetrics& metrics);
+
+}  // namespace testbed::engine

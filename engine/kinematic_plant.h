@@ -1,0 +1,42 @@
+// Ideal kinematic plant (spec "Plant"): the bicycle model integrated with classic RK4
+// at dt, with the steering angle a physical joint limited to |φ| ≤ φ_max.
+#pragma once
+
+#include "controllers/bicycle_model.h"
+#include "engine/plant.h"
+
+namespace testbed::engine {
+
+struct KinematicPlantModel {
+  double wheelbase = 0.5;  // L (m)
+  double max_steer = 0.6;  // φ_max (rad)
+  double dt = 0.001;       // physics step (s)
+};
+
+struct KinematicPlantState {
+  long step = 0;                                               // physics steps taken
+  controllers::StateVector s = controllers::StateVector::Zero();  // (x, y, θ, v, φ)
+};
+
+// Throws std::invalid_argument naming the offending value.
+void ValidateKinematicModel(const KinematicPlantModel& model);
+
+// One RK4 step of dt. ω is not integrated past the steering limit (φ' = 0 there) and φ
+// is clamped to [−φ_max, φ_max] afterwards.
+void StepKinematic(const KinematicPlantModel& model, const controllers::InputVector& u,
+                   KinematicPlantState* state);
+
+class KinematicPlant final : public Plant {
+ public:
+  KinematicPlant(const KinematicPlantModel& model, const controllers::StateVector& s0);
+  void Step(const controllers::InputVector& u) override { StepKinematic(model_, u, &state_); }
+  controllers::StateVector Measured() const override { return state_.s; }
+  double time() const override { return static_cast<double>(state_.step) * model_.dt; }
+  const KinematicPlantState& state() const { return state_; }
+
+ private:
+  KinematicPlantModel model_;
+  KinematicPlantState state_;
+};
+
+}  // namespace testbed::engine

@@ -1,0 +1,75 @@
+#include "engine/run_outputs.h"
+
+#include <cmath>
+#include <system_error>
+
+#include "engine/atomic_file.h"
+#include "engine/trajectory_writer.h"
+
+namespace testbed::engine {
+namespace {
+
+nlohmann::ordered_json Optional(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+// JSON has no infinity: a run without obstacles has no clearance to report.
+nlohmann::ordered_json Finite(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
+  nlohmann::ordered_json j;
+  j["scene"] = scene.name;
+  j["scene_hash"] = scene.source_hash;
+  j["plant"] = ToString(scene.plant);
+  j["controller"] = ToString(scene.controller.type);
+  j["cost"] = scene.controller.type == controllers::ControllerType::kSdre
+                  ? nlohmann::ordered_json(ToString(scene.controller.cost))
+                  : nlohmann::ordered_json(nullptr);
+  j["collision"] = m.collision;
+  nlohmann::ordered_json hits = nlohmann::ordered_json::array();
+  for (const CollisionEvent& c : m.collisions) {
+    hits.push_back({{"time", c.time}, {"obstacle", c.name}});
+  }
+  j["collisions"] = hits;
+  j["min_clearance"] = Finite(m.min_clearance);
+  j["min_clearance_time"] = std::isfinite(m.min_clearance) ? nlohmann::ordered_json(m.min_clearance_time)
+                                                           : nlohmann::ordered_json(nullptr);
+  j["reach_time"] = Optional(m.reach_time);
+  j["settle_time"] = Optional(m.settle_time);
+  j["reach_tolerance"] = scene.goal.tolerance;
+  j["path_length"] = m.path_length;
+  j["final_error"] = m.final_error;
+  j["max_abs_input"] = {{"a", m.max_abs_a},
+                        {"omega", m.max_abs_omega},
+                        {"max", std::max(m.max_abs_a, m.max_abs_omega)}};
+  j["input_total_variation"] = {{"a", m.total_variation_a}, {"omega", m.total_variation_omega}};
+  j["admissible"] = m.admissible;
+  j["inadmissible_steps"] = m.inadmissible_steps;
+  j["riccati_failures"] = m.riccati_failures;
+  j["control_steps"] = m.control_steps;
+  j["warm_solves"] = m.warm_solves;
+  j["saturation"] = {{"enabled", scene.robot.saturate_inputs},
+                     {"saturated_steps", m.saturated_steps}};
+  j["numerical_failure"] = m.numerical_failure ? nlohmann::ordered_json(*m.numerical_failure)
+                                               : nlohmann::ordered_json(nullptr);
+  j["simulated_time"] = m.simulated_time;
+  j["stopped_early"] = m.stopped_early;
+  return j;
+}
+
+void WriteRunOutputs(const Scene& scene, const RunResult& result,
+                     const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("cannot create output directory '" + out_dir.string() + "'");
+  if (scene.output.trajectory) {
+    WriteFileAtomically(out_dir / "trajectory.csv", TrajectoryCsv(scene, result.trajectory));
+  }
+  WriteFileAtomically(out_dir / "metrics.json", MetricsJson(scene, result.metrics).dump(2) + "\n");
+}
+
+}  // namespace testbed::engine

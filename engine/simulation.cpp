@@ -1,0 +1,157 @@
+#include "engine/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/collision_world.h"
+#include "engine/kinematic_plant.h"
+#include "engine/obstacle_motion.h"
+
+namespace testbed::engine {
+namespace {
+
+using controllers::InputVector;
+using controllers::StateVector;
+
+long StepsPerControl(const Scene& scene) {
+  const double ratio = scene.control_period / scene.dt;
+  const long n = std::lround(ratio);
+  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+    std::ostringstream msg;
+    msg << "RunScene: control_period (" << scene.control_period
+        << " s) must be a positive multiple of dt (" << scene.dt << " s)";
+    throw std::invalid_argument(msg.str());
+  }
+  return n;
+}
+
+void ObstaclePositions(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
+  out->resize(scene.obstacles.size());
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    (*out)[i] = ObstaclePosition(scene.obstacles[i].motion, t);
+  }
+}
+
+// Clamps u to the robot's input limits; returns whether anything was clipped.
+bool Saturate(const RobotConfig& robot, InputVector* u) {
+  const InputVector before = *u;
+  (*u)[0] = std::clamp((*u)[0], -robot.max_accel, robot.max_accel);
+  (*u)[1] = std::clamp((*u)[1], -robot.max_steer_rate, robot.max_steer_rate);
+  return *u != before;
+}
+
+controllers::ControllerConfig ControllerFor(const Scene& scene) {
+  controllers::ControllerConfig config = scene.controller;
+  config.sdc.wheelbase = scene.robot.wheelbase;  // one wheelbase for plant and model
+  return config;
+}
+
+// Everything that changes during a run, kept together so the loop stays small.
+struct RunState {
+  std::unique_ptr<Plant> plant;
+  controllers::ControllerMemory memory;
+  CollisionWorld world;
+  MetricsAccumulator metrics;
+  std::vector<Eigen::Vector2d> obstacles;
+  InputVector applied = InputVector::Zero();
+  RunResult result;
+  double min_clearance;
+
+  RunState(const Scene& scene)
+      : plant(MakePlant(scene)),
+        world(scene.robot, scene.obstacles),
+        metrics(scene),
+        min_clearance(std::numeric_limits<double>::infinity()) {}
+};
+
+// Collision detection and clearance at the current poses; returns true on any contact.
+bool SenseContacts(const Scene& scene, double t, RunState* rs) {
+  ObstaclePositions(scene, t, &rs->obstacles);
+  const StateVector s = rs->plant->Measured();
+  rs->world.SetPoses(Eigen::Vector3d(s[0], s[1], s[2]), rs->obstacles);
+  const std::vector<int> contacts = rs->world.Contacts();
+  for (int i : contacts) rs->metrics.OnContact(t, i);
+  const double clearance = rs->world.MinClearance(rs->min_clearance);
+  if (clearance < rs->min_clearance) {
+    rs->min_clearance = clearance;
+    rs->metrics.OnClearance(t, clearance);
+  }
+  return !contacts.empty();
+}
+
+void ControlStep(const Scene& scene, const controllers::Controller& controller, double t,
+                 RunState* rs, RunObserver* observer) {
+  ControlSample sample;
+  sample.time = t;
+  sample.state = rs->plant->Measured();
+  sample.obstacles = rs->obstacles;
+  const controllers::ControlOutput out =
+      controller.Compute({sample.state, scene.goal.position, rs->obstacles}, &rs->memory);
+  sample.commanded = out.u;
+  sample.applied = out.u;
+  const bool saturated = scene.robot.saturate_inputs && Saturate(scene.robot, &sample.applied);
+  sample.q_diag = out.q_diag;
+  sample.status = out.status;
+  sample.relative_residual = out.relative_residual;
+  sample.fallback = out.fallback;
+  rs->metrics.OnControl(sample.commanded, saturated, out.fallback);
+  rs->applied = sample.applied;
+  if (observer) observer->OnControlStep(sample);
+  rs->result.trajectory.push_back(std::move(sample));
+}
+
+}  // namespace
+
+std::unique_ptr<Plant> MakePlant(const Scene& scene) {
+  switch (scene.plant) {
+    case PlantType::kKinematic:
+      return std::make_unique<KinematicPlant>(
+          KinematicPlantModel{scene.robot.wheelbase, scene.robot.max_steer, scene.dt},
+          scene.start);
+    case PlantType::kDynamic:
+      break;
+  }
+  throw std::invalid_argument("MakePlant: plant '" + std::string(ToString(scene.plant)) +
+                              "' is not available in this build");
+}
+
+RunResult RunScene(const Scene& scene, RunObserver* observer) {
+  if (!(scene.duration > 0) || !(scene.dt > 0)) {
+    std::ostringstream msg;
+    msg << "RunScene: duration and dt must be > 0 (got duration=" << scene.duration
+        << ", dt=" << scene.dt << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  const long per_control = StepsPerControl(scene);
+  const long total_steps = std::lround(scene.duration / scene.dt);
+  const controllers::Controller controller(ControllerFor(scene));
+  RunState rs(scene);
+  rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
+
+  bool hit = SenseContacts(scene, 0.0, &rs);
+  rs.metrics.OnState(0.0, rs.plant->Measured(), rs.applied);
+  for (long k = 0; k < total_steps; ++k) {
+    if (hit && scene.stop_on_collision) {
+      rs.metrics.OnCollisionStop();
+      break;
+    }
+    const double t = static_cast<double>(k) * scene.dt;
+    if (k % per_control == 0) ControlStep(scene, controller, t, &rs, observer);
+    rs.plant->Step(rs.applied);
+    const double t_next = static_cast<double>(k + 1) * scene.dt;
+    const StateVector s = rs.plant->Measured();
+    if (!s.allFinite()) {
+      rs.metrics.OnNumericalFailure(t_next, "non-finite plant state");
+      break;
+    }
+    hit = SenseContacts(scene, t_next, &rs);
+    rs.metrics.OnState(t_next, s, rs.applied);
+    if (observer) observer->OnPhysicsStep(t_next, s, rs.obstacles);
+  }
+  rs.result.metrics = rs.metrics.Finish(rs.memory.warm_solves);
+  return std::move(rs.result);
+}
+
+}  // namespace testbed::engine

@@ -1,0 +1,16 @@
+// trajectory.csv: one row per control step with time, state, commanded and applied
+// inputs, obstacle centres, the Q diagonal used and the Riccati status.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/scene.h"
+#include "engine/simulation.h"
+
+namespace testbed::engine {
+
+// The CSV text (header + rows). Numbers use a fixed %.10g format: same run, same bytes.
+std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& trajectory);
+
+}  // namespace testbed::engine

@@ -1,0 +1,126 @@
+// The `testbed` command line end to end: help, exit codes, error messages naming the
+// file, line and key, expectations, and byte-identical outputs for the same scene.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Result Run(const std::string& args) {
+  const std::string cmd = std::string(TESTBED_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("testbed_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path WriteScene(const fs::path& dir, const std::string& text) {
+  const fs::path p = dir / "scene.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml";
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const std::string args : {"--help", "run --help", "check --help"}) {
+    const Result r = Run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  EXPECT_NE(Run("--help").out.find("check"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(Run("").code, 2);
+  EXPECT_EQ(Run("frobnicate").code, 2);
+  EXPECT_EQ(Run("run /nonexistent/scene.yaml").code, 2);
+  EXPECT_EQ(Run("run " + kScene + " --plant quantum").code, 2);
+}
+
+TEST(Cli, RunWritesOutputsAndSummary) {
+  const fs::path out = TempDir("run");
+  const Result r = Run("run " + kScene + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("scene constant-velocity-ppf"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("min clearance"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
+  EXPECT_FALSE(fs::exists(out / "metrics.json.partial"));
+  const std::string metrics = Slurp(out / "metrics.json");
+  EXPECT_NE(metrics.find("\"scene\": \"constant-velocity-ppf\""), std::string::npos);
+  EXPECT_NE(metrics.find("\"scene_hash\": \""), std::string::npos);
+  EXPECT_NE(metrics.find("\"riccati_failures\""), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(Cli, SameSceneSameBytes) {
+  const fs::path a = TempDir("det_a"), b = TempDir("det_b");
+  ASSERT_EQ(Run("run -q " + kScene + " --out " + a.string()).code, 0);
+  ASSERT_EQ(Run("run -q " + kScene + " --out " + b.string()).code, 0);
+  for (const char* f : {"metrics.json", "trajectory.csv"}) {
+    const std::string x = Slurp(a / f), y = Slurp(b / f);
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_TRUE(x == y) << f << " differs between two runs of the same scene";
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Cli, BadSceneNamesFileLineAndKeyAndExitsTwo) {
+  const fs::path dir = TempDir("bad");
+  const fs::path scene = WriteScene(dir, "name: bad\nduraton: 5\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n");
+  const Result r = Run("run " + scene.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(scene.string() + ":2:1: duraton:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("did you mean 'duration'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));  // nothing half-written
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CheckReportsEachFailedExpectation) {
+  const fs::path dir = TempDir("check");
+  const fs::path scene = WriteScene(dir,
+      "name: must-fail\nduration: 3\nstart: {x: 0, y: 0}\ngoal: {x: 6, y: 0}\n"
+      "obstacles:\n  - name: parked\n    motion: {type: fixed, start: [1.2, 0]}\n"
+      "controller: {type: sdre, cost: none}\n"
+      "expect:\n  collision: false\n  reach_within: 2.0\n");
+  const Result r = Run("check " + scene.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("FAIL " + scene.string() + ": expected collision: false, got collided with 'parked'"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expected reach_within: 2 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 scene(s), 1 failed"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,94 @@
+// The kinematic plant against closed-form motions: constant acceleration on a line, a
+// circle of radius L / tan φ, RK4's fourth-order accuracy, and the steering end stop.
+#include "engine/kinematic_plant.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace testbed::engine {
+namespace {
+
+using controllers::InputVector;
+using controllers::StateVector;
+
+StateVector Simulate(const KinematicPlantModel& m, StateVector s0, const InputVector& u, double T) {
+  KinematicPlantState st;
+  st.s = s0;
+  const long n = std::lround(T / m.dt);
+  for (long i = 0; i < n; ++i) StepKinematic(m, u, &st);
+  return st.s;
+}
+
+TEST(KinematicPlant, ConstantAccelerationOnALine) {
+  const KinematicPlantModel m;
+  const StateVector s = Simulate(m, StateVector(1, 2, 0, 0, 0), InputVector(0.8, 0), 3.0);
+  EXPECT_NEAR(s[0], 1 + 0.5 * 0.8 * 9.0, 1e-12);
+  EXPECT_NEAR(s[1], 2, 1e-12);
+  EXPECT_NEAR(s[3], 2.4, 1e-12);
+}
+
+TEST(KinematicPlant, ConstantSteeringDrivesACircleOfRadiusLOverTanPhi) {
+  const KinematicPlantModel m;
+  const double phi = 0.3, v = 1.0;
+  const double radius = m.wheelbase / std::tan(phi);
+  const double period = 2 * std::numbers::pi * radius / v;
+  const StateVector s = Simulate(m, StateVector(0, 0, 0, v, phi), InputVector::Zero(), period / 4);
+  // A quarter turn to the left from the origin heading +x: (R, R), heading π/2.
+  EXPECT_NEAR(s[0], radius, 1e-6);
+  EXPECT_NEAR(s[1], radius, 1e-6);
+  EXPECT_NEAR(s[2], std::numbers::pi / 2, 1e-6);
+}
+
+TEST(KinematicPlant, Rk4IsFourthOrder) {
+  const StateVector s0(0, 0, 0.3, 1.2, 0.1);
+  const InputVector u(0.5, 0.2);
+  KinematicPlantModel fine;
+  fine.dt = 1e-4;
+  const StateVector ref = Simulate(fine, s0, u, 1.0);
+  KinematicPlantModel a, b;
+  a.dt = 0.04;
+  b.dt = 0.02;
+  const double err_a = (Simulate(a, s0, u, 1.0) - ref).norm();
+  const double err_b = (Simulate(b, s0, u, 1.0) - ref).norm();
+  EXPECT_GT(err_a / err_b, 12.0);  // 16 in the limit
+}
+
+TEST(KinematicPlant, SteeringStopsAtTheLimitAndCanLeaveIt) {
+  const KinematicPlantModel m;
+  KinematicPlantState st;
+  for (int i = 0; i < 2000; ++i) StepKinematic(m, InputVector(0, 1.0), &st);
+  EXPECT_EQ(st.s[4], m.max_steer);
+  for (int i = 0; i < 100; ++i) StepKinematic(m, InputVector(0, -1.0), &st);
+  EXPECT_NEAR(st.s[4], m.max_steer - 0.1, 1e-9);
+}
+
+TEST(KinematicPlant, BadModelIsRejectedWithTheValue) {
+  KinematicPlantModel m;
+  m.dt = -0.001;
+  try {
+    KinematicPlant plant(m, StateVector::Zero());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("KinematicPlant: dt must be > 0 (got -0.001)"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(KinematicPlant, StateCanBeCopiedAndReplayed) {
+  const KinematicPlantModel m;
+  KinematicPlantState a;
+  a.s = StateVector(0, 0, 0.2, 1.0, 0.1);
+  for (int i = 0; i < 100; ++i) StepKinematic(m, InputVector(0.3, 0.1), &a);
+  KinematicPlantState b = a;
+  for (int i = 0; i < 100; ++i) {
+    StepKinematic(m, InputVector(0.3, -0.1), &a);
+    StepKinematic(m, InputVector(0.3, -0.1), &b);
+  }
+  EXPECT_EQ(a.s, b.s);
+  EXPECT_EQ(a.step, 200);
+}
+
+}  // namespace
+}  // namespace testbed::engine

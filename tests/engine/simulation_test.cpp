@@ -1,0 +1,145 @@
+// Whole runs on the kinematic plant: closed-loop convergence, zero-order hold at the
+// control period, collision outcomes, metrics definitions, determinism.
+#include "engine/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/expectations.h"
+#include "engine/run_outputs.h"
+#include "engine/trajectory_writer.h"
+
+namespace testbed::engine {
+namespace {
+
+Scene StraightRun(double obstacle_y, controllers::CostVariant cost) {
+  Scene scene;
+  scene.name = "straight";
+  scene.duration = 12.0;
+  scene.goal.position = {6, 0};
+  ObstacleConfig ob;
+  ob.name = "ob";
+  ob.motion.start = {3, obstacle_y};
+  scene.obstacles.push_back(ob);
+  scene.controller.cost = cost;
+  return scene;
+}
+
+TEST(Simulation, PlainSdreReachesTheGoalStably) {
+  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  scene.goal.position = {3, 1};
+  scene.start = controllers::StateVector(-3, 3, 0, 0, 0);
+  const RunResult r = RunScene(scene);
+  EXPECT_LT(r.metrics.final_error, 0.05);
+  ASSERT_TRUE(r.metrics.settle_time.has_value());
+  EXPECT_GE(*r.metrics.settle_time, *r.metrics.reach_time);
+  EXPECT_EQ(r.metrics.riccati_failures, 0);
+  EXPECT_FALSE(r.metrics.numerical_failure.has_value());
+  EXPECT_EQ(r.metrics.control_steps, 1200);
+  EXPECT_EQ(r.trajectory.size(), 1200u);
+}
+
+TEST(Simulation, ObstacleOnTheLineCollidesAndOffTheLineDoesNot) {
+  const RunResult on = RunScene(StraightRun(0.0, controllers::CostVariant::kNone));
+  ASSERT_TRUE(on.metrics.collision);
+  EXPECT_EQ(on.metrics.collisions.front().name, "ob");
+  EXPECT_LE(on.metrics.min_clearance, 0.0);
+  // Body front reaches the cylinder when the rear axle is at 3 − 0.25 − 0.6.
+  const RunResult off = RunScene(StraightRun(1.5, controllers::CostVariant::kNone));
+  EXPECT_FALSE(off.metrics.collision);
+  EXPECT_NEAR(off.metrics.min_clearance, 1.5 - 0.25 - 0.225, 0.02);
+}
+
+TEST(Simulation, StopOnCollisionEndsTheRun) {
+  Scene scene = StraightRun(0.0, controllers::CostVariant::kNone);
+  scene.stop_on_collision = true;
+  const RunResult r = RunScene(scene);
+  ASSERT_TRUE(r.metrics.collision);
+  EXPECT_TRUE(r.metrics.stopped_early);
+  EXPECT_NEAR(r.metrics.simulated_time, r.metrics.collisions.front().time, 1.5e-3);
+}
+
+TEST(Simulation, InputIsHeldBetweenControlSteps) {
+  Scene scene = StraightRun(5.0, controllers::CostVariant::kPpf);
+  scene.duration = 1.0;
+  scene.control_period = 0.05;
+  struct Recorder : RunObserver {
+    std::vector<double> control_times;
+    long physics_steps = 0;
+    void OnControlStep(const ControlSample& s) override { control_times.push_back(s.time); }
+    void OnPhysicsStep(double, const controllers::StateVector&,
+                       const std::vector<Eigen::Vector2d>&) override { ++physics_steps; }
+  } rec;
+  RunScene(scene, &rec);
+  ASSERT_EQ(rec.control_times.size(), 20u);
+  EXPECT_NEAR(rec.control_times[1], 0.05, 1e-12);
+  EXPECT_EQ(rec.physics_steps, 1000);
+}
+
+TEST(Simulation, PathLengthOfAStraightRunIsTheDistance) {
+  const RunResult r = RunScene(StraightRun(5.0, controllers::CostVariant::kNone));
+  EXPECT_NEAR(r.metrics.path_length, 6.0, 0.1);  // straight, small overshoot allowed
+  EXPECT_GE(r.metrics.path_length, 6.0 - r.metrics.final_error);
+}
+
+TEST(Simulation, SaturationClipsAndIsCounted) {
+  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  scene.robot.saturate_inputs = true;
+  scene.robot.max_accel = 0.2;
+  const RunResult r = RunScene(scene);
+  EXPECT_GT(r.metrics.saturated_steps, 0);
+  for (const ControlSample& s : r.trajectory) EXPECT_LE(std::abs(s.applied[0]), 0.2);
+  EXPECT_TRUE(r.metrics.admissible);
+}
+
+TEST(Simulation, InadmissibleInputsAreReported) {
+  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  scene.robot.max_accel = 0.01;  // far below what the controller commands
+  const RunResult r = RunScene(scene);
+  EXPECT_FALSE(r.metrics.admissible);
+  EXPECT_GT(r.metrics.inadmissible_steps, 0);
+  const auto failures = CheckExpectations(ExpectConfig{.admissible = true}, r.metrics);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].find("expected admissible: true, got false"), std::string::npos);
+}
+
+TEST(Simulation, SameSceneGivesIdenticalOutputs) {
+  const Scene scene = StraightRun(0.8, controllers::CostVariant::kPpf);
+  const RunResult a = RunScene(scene), b = RunScene(scene);
+  EXPECT_EQ(TrajectoryCsv(scene, a.trajectory), TrajectoryCsv(scene, b.trajectory));
+  EXPECT_EQ(MetricsJson(scene, a.metrics).dump(), MetricsJson(scene, b.metrics).dump());
+}
+
+TEST(Simulation, BadTimingIsRejectedWithTheValues) {
+  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  scene.control_period = 0.0105;
+  try {
+    RunScene(scene);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("RunScene: control_period (0.0105 s)"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Expectations, EachFailureIsOneReadableLine) {
+  RunMetrics m;
+  m.collision = true;
+  m.collisions.push_back({2.5, 0, "parked"});
+  m.final_error = 1.25;
+  m.min_clearance = -0.1;
+  ExpectConfig e;
+  e.collision = false;
+  e.reach_within = 6.0;
+  e.min_clearance_above = 0.2;
+  const auto failures = CheckExpectations(e, m);
+  ASSERT_EQ(failures.size(), 3u);
+  EXPECT_EQ(failures[0], "expected collision: false, got collided with 'parked' at t=2.5 s");
+  EXPECT_EQ(failures[1], "expected reach_within: 6 s, got goal never reached (final_error 1.25 m)");
+  EXPECT_NE(failures[2].find("expected min_clearance_above: 0.2 m, got -0.1 m"), std::string::npos);
+  EXPECT_TRUE(CheckExpectations(ExpectConfig{}, RunMetrics{}).empty());
+}
+
+}  // namespace
+}  // namespace testbed::engine
