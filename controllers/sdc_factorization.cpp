@@ -30,7 +30,9 @@ double CosMinusOneOverX(double x) {
     const double x2 = x * x;  // −x/2 + x³/24 − x⁵/720
     return x * (-0.5 + x2 * (1.0 / 24.0 - x2 / 720.0));
   }
-  return (std::cos(x) - 1.0) / x;
+  // cos x − 1 = −2 sin²(x/2): no cancellation, unlike the textbook form.
+  const double h = std::sin(0.5 * x);
+  return -2.0 * h * h / x;
 }
 
 double SinOverX(double x) {

@@ -31,7 +31,7 @@ TEST(Controller, SdreLawIsMinusRInverseBTransposePE) {
                                                Eigen::MatrixXd(q.asDiagonal()),
                                                Eigen::MatrixXd(c.r_diag.asDiagonal()));
   ASSERT_EQ(ref.status, math::CareStatus::kOk);
-  const Eigen::Vector2d expected = -c.r_diag.cwiseInverse().asDiagonal() * SdcB().transpose() * ref.P * e;
+  const Eigen::Vector2d expected = -(c.r_diag.cwiseInverse().asDiagonal() * SdcB().transpose() * ref.P * e);
   EXPECT_TRUE(out.u.isApprox(expected, 1e-8)) << out.u.transpose() << " vs " << expected.transpose();
   EXPECT_EQ(out.q_diag, q);
   EXPECT_FALSE(out.fallback);

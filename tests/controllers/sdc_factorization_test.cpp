@@ -15,9 +15,12 @@ TEST(SdcRatios, SeriesMatchDirectFormulaAcrossThreshold) {
   for (double x : {1e-12, 1e-8, 1e-5, 5e-4, 9.99e-4, 1.001e-3, 1e-2}) {
     for (double sx : {x, -x}) {
       const long double lx = sx;
-      EXPECT_NEAR(CosMinusOneOverX(sx), static_cast<double>((std::cos(lx) - 1.0L) / lx), 1e-15);
-      EXPECT_NEAR(SinOverX(sx), static_cast<double>(std::sin(lx) / lx), 1e-15);
-      EXPECT_NEAR(TanOverX(sx), static_cast<double>(std::tan(lx) / lx), 1e-15);
+      // References in long double, cos − 1 without cancellation; relative tolerance.
+      const long double h = std::sin(lx / 2);
+      const double cos_ref = static_cast<double>(-2.0L * h * h / lx);
+      EXPECT_NEAR(CosMinusOneOverX(sx), cos_ref, 4e-16 * std::abs(cos_ref)) << sx;
+      EXPECT_NEAR(SinOverX(sx), static_cast<double>(std::sin(lx) / lx), 4e-16) << sx;
+      EXPECT_NEAR(TanOverX(sx), static_cast<double>(std::tan(lx) / lx), 4e-16) << sx;
     }
   }
   EXPECT_EQ(CosMinusOneOverX(0.0), 0.0);

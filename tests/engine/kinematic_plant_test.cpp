@@ -30,10 +30,11 @@ TEST(KinematicPlant, ConstantAccelerationOnALine) {
 }
 
 TEST(KinematicPlant, ConstantSteeringDrivesACircleOfRadiusLOverTanPhi) {
-  const KinematicPlantModel m;
+  KinematicPlantModel m;
   const double phi = 0.3, v = 1.0;
   const double radius = m.wheelbase / std::tan(phi);
   const double period = 2 * std::numbers::pi * radius / v;
+  m.dt = period / 4 / 2500;  // a whole number of steps to the quarter turn
   const StateVector s = Simulate(m, StateVector(0, 0, 0, v, phi), InputVector::Zero(), period / 4);
   // A quarter turn to the left from the origin heading +x: (R, R), heading π/2.
   EXPECT_NEAR(s[0], radius, 1e-6);

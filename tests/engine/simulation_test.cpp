@@ -31,7 +31,7 @@ TEST(Simulation, PlainSdreReachesTheGoalStably) {
   scene.goal.position = {3, 1};
   scene.start = controllers::StateVector(-3, 3, 0, 0, 0);
   const RunResult r = RunScene(scene);
-  EXPECT_LT(r.metrics.final_error, 0.05);
+  EXPECT_LT(r.metrics.final_error, scene.goal.tolerance);
   ASSERT_TRUE(r.metrics.settle_time.has_value());
   EXPECT_GE(*r.metrics.settle_time, *r.metrics.reach_time);
   EXPECT_EQ(r.metrics.riccati_failures, 0);
@@ -77,10 +77,17 @@ TEST(Simulation, InputIsHeldBetweenControlSteps) {
   EXPECT_EQ(rec.physics_steps, 1000);
 }
 
-TEST(Simulation, PathLengthOfAStraightRunIsTheDistance) {
+TEST(Simulation, PathLengthOfAStraightRunIsTheTotalVariationOfX) {
   const RunResult r = RunScene(StraightRun(5.0, controllers::CostVariant::kNone));
-  EXPECT_NEAR(r.metrics.path_length, 6.0, 0.1);  // straight, small overshoot allowed
-  EXPECT_GE(r.metrics.path_length, 6.0 - r.metrics.final_error);
+  double max_abs_y = 0.0, variation = 0.0;
+  for (size_t k = 1; k < r.trajectory.size(); ++k) {
+    variation += std::abs(r.trajectory[k].state[0] - r.trajectory[k - 1].state[0]);
+    max_abs_y = std::max(max_abs_y, std::abs(r.trajectory[k].state[1]));
+  }
+  EXPECT_LT(max_abs_y, 1e-9);  // the x and y chains decouple at θ = 0
+  // Along a line the path length is Σ|Δx|; the 10 ms samples miss at most the last step.
+  EXPECT_NEAR(r.metrics.path_length, variation, 2e-3);
+  EXPECT_GT(r.metrics.path_length, 6.0 - r.metrics.final_error);
 }
 
 TEST(Simulation, SaturationClipsAndIsCounted) {
@@ -99,7 +106,9 @@ TEST(Simulation, InadmissibleInputsAreReported) {
   const RunResult r = RunScene(scene);
   EXPECT_FALSE(r.metrics.admissible);
   EXPECT_GT(r.metrics.inadmissible_steps, 0);
-  const auto failures = CheckExpectations(ExpectConfig{.admissible = true}, r.metrics);
+  ExpectConfig expect;
+  expect.admissible = true;
+  const auto failures = CheckExpectations(expect, r.metrics);
   ASSERT_EQ(failures.size(), 1u);
   EXPECT_NE(failures[0].find("expected admissible: true, got false"), std::string::npos);
 }

@@ -18,7 +18,7 @@ struct Result {
   std::string out;  // stdout and stderr
 };
 
-Result Run(const std::string& args) {
+Result RunCli(const std::string& args) {
   const std::string cmd = std::string(TESTBED_CLI) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -53,23 +53,23 @@ const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/cons
 
 TEST(Cli, HelpOnEveryCommand) {
   for (const std::string args : {"--help", "run --help", "check --help"}) {
-    const Result r = Run(args);
+    const Result r = RunCli(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
   }
-  EXPECT_NE(Run("--help").out.find("check"), std::string::npos);
+  EXPECT_NE(RunCli("--help").out.find("check"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
-  EXPECT_EQ(Run("").code, 2);
-  EXPECT_EQ(Run("frobnicate").code, 2);
-  EXPECT_EQ(Run("run /nonexistent/scene.yaml").code, 2);
-  EXPECT_EQ(Run("run " + kScene + " --plant quantum").code, 2);
+  EXPECT_EQ(RunCli("").code, 2);
+  EXPECT_EQ(RunCli("frobnicate").code, 2);
+  EXPECT_EQ(RunCli("run /nonexistent/scene.yaml").code, 2);
+  EXPECT_EQ(RunCli("run " + kScene + " --plant quantum").code, 2);
 }
 
 TEST(Cli, RunWritesOutputsAndSummary) {
   const fs::path out = TempDir("run");
-  const Result r = Run("run " + kScene + " --out " + out.string());
+  const Result r = RunCli("run " + kScene + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("scene constant-velocity-ppf"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("min clearance"), std::string::npos);
@@ -85,8 +85,8 @@ TEST(Cli, RunWritesOutputsAndSummary) {
 
 TEST(Cli, SameSceneSameBytes) {
   const fs::path a = TempDir("det_a"), b = TempDir("det_b");
-  ASSERT_EQ(Run("run -q " + kScene + " --out " + a.string()).code, 0);
-  ASSERT_EQ(Run("run -q " + kScene + " --out " + b.string()).code, 0);
+  ASSERT_EQ(RunCli("run -q " + kScene + " --out " + a.string()).code, 0);
+  ASSERT_EQ(RunCli("run -q " + kScene + " --out " + b.string()).code, 0);
   for (const char* f : {"metrics.json", "trajectory.csv"}) {
     const std::string x = Slurp(a / f), y = Slurp(b / f);
     EXPECT_FALSE(x.empty()) << f;
@@ -99,7 +99,7 @@ TEST(Cli, SameSceneSameBytes) {
 TEST(Cli, BadSceneNamesFileLineAndKeyAndExitsTwo) {
   const fs::path dir = TempDir("bad");
   const fs::path scene = WriteScene(dir, "name: bad\nduraton: 5\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n");
-  const Result r = Run("run " + scene.string() + " --out " + (dir / "out").string());
+  const Result r = RunCli("run " + scene.string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find(scene.string() + ":2:1: duraton:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("did you mean 'duration'"), std::string::npos) << r.out;
@@ -113,12 +113,12 @@ TEST(Cli, CheckReportsEachFailedExpectation) {
       "name: must-fail\nduration: 3\nstart: {x: 0, y: 0}\ngoal: {x: 6, y: 0}\n"
       "obstacles:\n  - name: parked\n    motion: {type: fixed, start: [1.2, 0]}\n"
       "controller: {type: sdre, cost: none}\n"
-      "expect:\n  collision: false\n  reach_within: 2.0\n");
-  const Result r = Run("check " + scene.string());
+      "expect:\n  collision: false\n  reach_within: 0.2\n");
+  const Result r = RunCli("check " + scene.string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("FAIL " + scene.string() + ": expected collision: false, got collided with 'parked'"),
             std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("expected reach_within: 2 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expected reach_within: 0.2 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 scene(s), 1 failed"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
