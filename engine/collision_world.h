@@ -1,6 +1,23 @@
-// Bullet collision world holding the robot's body box and the obstacles' shapes. Poses
-// are set from a plant every physics step; Bullet's contacts give collisions and its
-// GJK/EPA distance queries give surface-to-surface clearance.
+// Collision world of one run: the robot's body box and the obstacles' shapes. A plant
+// sets the poses every physics step; Bullet (btCollisionWorld, box-box / GJK-EPA
+// narrowphase) decides contacts, and clearances come from exact closed-form distances
+// between the upright body box and the upright obstacle shapes.
+//
+// Why clearances are not Bullet's: Bullet is single precision here and its GJK
+// (btGjkPairDetector) stops early on the near-degenerate simplices of two vertical
+// extrusions, reading up to ~1.5 mm too far near the body's vertical edges, and costs
+// 0.4–2.4 µs a call, more than the whole per-step budget while an obstacle is being
+// approached. BulletDistance() keeps Bullet's query for cross-checks.
+//
+// Margins: Bullet's boxes and cylinders get a 0.1 mm margin, which lies inside their
+// extents, so Bullet's shapes are the nominal ones with edges rounded by 0.1 mm (the
+// default 0.04 m would round the body's corners by 4 cm and miss corner contacts by up
+// to 1.7 cm). Contacts() then agrees with the sign of Distance() except within a thin
+// band that is Bullet's float accuracy, measured over 2·10⁵ near-touching poses each:
+// box obstacles exact (box-box algorithm, < 1e-7 m); spheres miss overlaps < 0.05 mm;
+// cylinders miss overlaps < 1.2 mm (0.3% of those samples) and can touch 0.1 mm early.
+//
+// Not thread-safe (Contacts() runs Bullet; BulletDistance() uses scratch solvers).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,24 +32,44 @@ class CollisionWorld {
  public:
   // Robot body: a box body_length × body_width × body_height whose rear face lies
   // body_rear_overhang behind the rear axle, bottom at wheel_radius above the ground.
-  // Obstacles: their shapes standing on the ground (z = 0), yaw from the shape.
+  // Obstacles: their shapes standing on the ground (z = 0), yaw from the shape (boxes).
+  // Until SetPoses, the robot is at (0, 0, 0) and obstacle i at its motion.start.
+  // Throws std::invalid_argument on non-positive dimensions.
   CollisionWorld(const RobotConfig& robot, const std::vector<ObstacleConfig>& obstacles);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-  // Robot rear-axle pose (x (m), y (m), θ (rad)) and obstacle centres (m), one per obstacle.
+  // Robot rear-axle pose (x (m), y (m), θ (rad)) and obstacle centres (m), one per
+  // obstacle (std::invalid_argument otherwise). Moves Bullet's objects; their AABBs are
+  // updated by the next Contacts() that runs Bullet.
   void SetPoses(const Eigen::Vector3d& robot_pose, const std::vector<Eigen::Vector2d>& obstacle_xy);
 
-  // Runs Bullet's collision detection on the current poses; returns the indices of the
-  // obstacles whose contact manifolds with the robot hold a point at distance ≤ 0.
+  // Indices (ascending) of the obstacles whose contact manifolds with the robot hold a
+  // point at distance ≤ 0 after Bullet's collision detection on the current poses.
+  // Manifolds are emptied before each detection, so no point from an earlier pose can
+  // survive. Bullet is skipped when every obstacle is farther than the contact breaking
+  // threshold (≥ 0.02 m, by the bound or by Distance()): every point would come from
+  // this step's narrowphase, which cannot put shapes that far apart at distance ≤ 0
+  // (Bullet's distances measured at most 0.15 mm low, 1.6 mm high), so the answer is
+  // the same, empty.
   std::vector<int> Contacts();
 
-  // Surface-to-surface distance robot–obstacle i (m); ≤ 0 when touching/penetrating.
+  // Exact signed surface-to-surface distance robot–obstacle i (m), double precision:
+  // the gap when apart; minus the minimum translation distance when overlapping.
+  // Throws std::out_of_range for a bad index.
   double Distance(int obstacle) const;
 
-  // min(current_min, min_i Distance(i)); obstacles whose bounding-circle lower bound
-  // is already ≥ current_min are skipped (the result is the same, only cheaper).
+  // Bullet's own answer for Distance(i) (m): btGjkPairDetector with a Voronoi simplex
+  // solver and GJK-EPA depth, margins accounted for. Single precision, up to ~1.5 mm
+  // high near vertical edges, 0.4–2.4 µs; for cross-checks, not for per-step use.
+  double BulletDistance(int obstacle) const;
+
+  // min(current_min, min_i Distance(i)). An obstacle whose cheap lower bound (planar
+  // distance from the body's footprint to its centre minus its footprint's bounding
+  // radius, itself ≥ centre distance minus both bounding-circle radii) is positive and
+  // ≥ current_min + 1e-9 m is skipped: its Distance is at least that bound, so the
+  // result equals the unskipped minimum exactly.
   double MinClearance(double current_min) const;
 
   int obstacle_count() const;
