@@ -1,0 +1,27 @@
+// Names of the scene enums, as they are spelled in scene files and in run outputs
+// (docs/scene-format.md). The loader parses with the same tables, so the spellings
+// cannot drift apart.
+#include "engine/scene.h"
+
+namespace testbed::engine {
+
+std::string_view ToString(PlantType type) {
+  switch (type) {
+    case PlantType::kKinematic: return "kinematic";
+    case PlantType::kDynamic: return "dynamic";
+  }
+  return "?";
+}
+
+std::string_view ToString(MotionType type) {
+  switch (type) {
+    case MotionType::kFixed: return "fixed";
+    case MotionType::kConstantVelocity: return "constant_velocity";
+    case MotionType::kConstantAcceleration: return "constant_acceleration";
+    case MotionType::kCircular: return "circular";
+    case MotionType::kWaypoints: return "waypoints";
+  }
+  return "?";
+}
+
+}  // namespace testbed::engine

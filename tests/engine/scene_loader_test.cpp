@@ -1,0 +1,550 @@
+// Tests of the YAML scene loader: a full scene lands field by field in the struct,
+// omitted keys take the documented defaults, every bad input is reported at its exact
+// line, column and key, and every scene file shipped under scenes/ loads.
+#include "engine/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace testbed::engine {
+namespace {
+
+using controllers::ControllerType;
+using controllers::CostVariant;
+
+// The smallest valid scene; bad-input cases append to it, so their lines start at 4.
+constexpr const char* kHead =
+    "name: t\n"
+    "start: {x: 0, y: 0}\n"
+    "goal: {x: 1, y: 1}\n";
+
+constexpr const char* kFullScene = R"(name: full_scene-1.0
+description: "every key set"
+duration: 12.5
+dt: 0.002
+control_period: 0.02
+stop_on_collision: true
+plant: dynamic
+robot:
+  wheelbase: 0.6
+  track: 0.45
+  wheel_radius: 0.09
+  wheel_width: 0.06
+  mass: 25
+  max_steer: 0.5
+  max_speed: 2.5
+  max_accel: 4
+  max_steer_rate: 3
+  saturate_inputs: true
+  body: {length: 0.8, width: 0.5, height: 0.25, rear_overhang: 0.15}
+start: {x: -3, y: 3, theta: 0.2, v: 0.1, phi: -0.4}
+goal: {x: 3, y: 1, tolerance: 0.05}
+obstacles:
+  - name: still
+    shape: {type: box, size: [0.4, 0.6, 0.8], yaw: 0.3}
+    motion: {type: fixed, start: [4.5, 5]}
+  - shape: {type: sphere, radius: 0.3}
+    motion: {type: constant_velocity, start: [0, 2], velocity: [-0.2, -0.2]}
+  - shape: {type: cylinder, radius: 0.2, height: 1.5}
+    motion:
+      type: constant_acceleration
+      start: [-1, 1]
+      velocity: [0.1, 0.1]
+      acceleration: [0.3, -0.2]
+  - name: spinner
+    motion: {type: circular, start: [-3, 2], centre: [-3, 1], angular_rate: 2,
+             angular_acceleration: 0.1}
+  - name: patrol
+    motion:
+      type: waypoints
+      start: [0, 0]
+      waypoints: [[1, 0], [1, 1]]
+      speed: 0.5
+      loop: true
+controller:
+  type: lqr
+  cost: mohammadi2016
+  Q: [40, 41, 2, 3, 20]
+  R: [10, 6]
+  alpha: [0.2, 0.8, 0.4]
+  epsilon: 0.002
+  v_floor: 0.02
+  apf: {w: 500, s: 2, r_ob: 0.4, m: 6, z: 3, offset: 0.2}
+  working_point: {theta: 0.6, v: 1.2, phi: 0.3}
+  riccati: {residual_tolerance: 1e-8, stability_margin: 1e-7, max_newton_iterations: 20,
+            max_sign_iterations: 80}
+output:
+  trajectory: false
+expect:
+  collision: false
+  reach_within: 6.0
+  min_clearance_above: -0.05
+  final_error_below: 0.2
+  max_riccati_failures: 3
+  admissible: true
+)";
+
+TEST(SceneLoader, FullSceneLandsInEveryField) {
+  const Scene s = LoadSceneFromString(kFullScene, "full.yaml");
+  EXPECT_EQ(s.name, "full_scene-1.0");
+  EXPECT_EQ(s.description, "every key set");
+  EXPECT_EQ(s.source_path, "full.yaml");
+  EXPECT_DOUBLE_EQ(s.duration, 12.5);
+  EXPECT_DOUBLE_EQ(s.dt, 0.002);
+  EXPECT_DOUBLE_EQ(s.control_period, 0.02);
+  EXPECT_TRUE(s.stop_on_collision);
+  EXPECT_EQ(s.plant, PlantType::kDynamic);
+
+  const RobotConfig& r = s.robot;
+  EXPECT_DOUBLE_EQ(r.wheelbase, 0.6);
+  EXPECT_DOUBLE_EQ(r.track, 0.45);
+  EXPECT_DOUBLE_EQ(r.wheel_radius, 0.09);
+  EXPECT_DOUBLE_EQ(r.wheel_width, 0.06);
+  EXPECT_DOUBLE_EQ(r.mass, 25);
+  EXPECT_DOUBLE_EQ(r.max_steer, 0.5);
+  EXPECT_DOUBLE_EQ(r.max_speed, 2.5);
+  EXPECT_DOUBLE_EQ(r.max_accel, 4);
+  EXPECT_DOUBLE_EQ(r.max_steer_rate, 3);
+  EXPECT_TRUE(r.saturate_inputs);
+  EXPECT_DOUBLE_EQ(r.body_length, 0.8);
+  EXPECT_DOUBLE_EQ(r.body_width, 0.5);
+  EXPECT_DOUBLE_EQ(r.body_height, 0.25);
+  EXPECT_DOUBLE_EQ(r.body_rear_overhang, 0.15);
+
+  controllers::StateVector start;
+  start << -3, 3, 0.2, 0.1, -0.4;
+  EXPECT_EQ(s.start, start);
+  EXPECT_EQ(s.goal.position, Eigen::Vector2d(3, 1));
+  EXPECT_DOUBLE_EQ(s.goal.tolerance, 0.05);
+
+  ASSERT_EQ(s.obstacles.size(), 5u);
+  const ObstacleConfig& still = s.obstacles[0];
+  EXPECT_EQ(still.name, "still");
+  EXPECT_EQ(still.shape.type, ShapeType::kBox);
+  EXPECT_EQ(still.shape.size, Eigen::Vector3d(0.4, 0.6, 0.8));
+  EXPECT_DOUBLE_EQ(still.shape.yaw, 0.3);
+  EXPECT_EQ(still.motion.type, MotionType::kFixed);
+  EXPECT_EQ(still.motion.start, Eigen::Vector2d(4.5, 5));
+
+  const ObstacleConfig& sphere = s.obstacles[1];
+  EXPECT_EQ(sphere.name, "obstacle2");  // default names count from 1 by position
+  EXPECT_EQ(sphere.shape.type, ShapeType::kSphere);
+  EXPECT_DOUBLE_EQ(sphere.shape.radius, 0.3);
+  EXPECT_EQ(sphere.motion.type, MotionType::kConstantVelocity);
+  EXPECT_EQ(sphere.motion.start, Eigen::Vector2d(0, 2));
+  EXPECT_EQ(sphere.motion.velocity, Eigen::Vector2d(-0.2, -0.2));
+
+  const ObstacleConfig& accel = s.obstacles[2];
+  EXPECT_EQ(accel.name, "obstacle3");
+  EXPECT_EQ(accel.shape.type, ShapeType::kCylinder);
+  EXPECT_DOUBLE_EQ(accel.shape.radius, 0.2);
+  EXPECT_DOUBLE_EQ(accel.shape.height, 1.5);
+  EXPECT_EQ(accel.motion.type, MotionType::kConstantAcceleration);
+  EXPECT_EQ(accel.motion.start, Eigen::Vector2d(-1, 1));
+  EXPECT_EQ(accel.motion.velocity, Eigen::Vector2d(0.1, 0.1));
+  EXPECT_EQ(accel.motion.acceleration, Eigen::Vector2d(0.3, -0.2));
+
+  const ObstacleConfig& spinner = s.obstacles[3];
+  EXPECT_EQ(spinner.name, "spinner");
+  EXPECT_EQ(spinner.motion.type, MotionType::kCircular);
+  EXPECT_EQ(spinner.motion.start, Eigen::Vector2d(-3, 2));
+  EXPECT_EQ(spinner.motion.centre, Eigen::Vector2d(-3, 1));
+  EXPECT_DOUBLE_EQ(spinner.motion.angular_rate, 2);
+  EXPECT_DOUBLE_EQ(spinner.motion.angular_acceleration, 0.1);
+
+  const ObstacleConfig& patrol = s.obstacles[4];
+  EXPECT_EQ(patrol.motion.type, MotionType::kWaypoints);
+  ASSERT_EQ(patrol.motion.waypoints.size(), 2u);
+  EXPECT_EQ(patrol.motion.waypoints[0], Eigen::Vector2d(1, 0));
+  EXPECT_EQ(patrol.motion.waypoints[1], Eigen::Vector2d(1, 1));
+  EXPECT_DOUBLE_EQ(patrol.motion.speed, 0.5);
+  EXPECT_TRUE(patrol.motion.loop);
+
+  const controllers::ControllerConfig& c = s.controller;
+  EXPECT_EQ(c.type, ControllerType::kLqr);
+  EXPECT_EQ(c.cost, CostVariant::kMohammadi2016);
+  EXPECT_EQ(c.cost_params.q_base, (Eigen::Matrix<double, 5, 1>() << 40, 41, 2, 3, 20).finished());
+  EXPECT_EQ(c.r_diag, Eigen::Vector2d(10, 6));
+  EXPECT_EQ(c.sdc.alpha, Eigen::Vector3d(0.2, 0.8, 0.4));
+  EXPECT_DOUBLE_EQ(c.sdc.wheelbase, 0.6);  // copied from robot.wheelbase
+  EXPECT_DOUBLE_EQ(c.sdc.v_floor, 0.02);
+  EXPECT_DOUBLE_EQ(c.cost_params.epsilon, 0.002);
+  EXPECT_DOUBLE_EQ(c.cost_params.w, 500);
+  EXPECT_DOUBLE_EQ(c.cost_params.s, 2);
+  EXPECT_DOUBLE_EQ(c.cost_params.r_ob, 0.4);
+  EXPECT_DOUBLE_EQ(c.cost_params.m, 6);
+  EXPECT_DOUBLE_EQ(c.cost_params.z, 3);
+  EXPECT_DOUBLE_EQ(c.cost_params.rostami_offset, 0.2);
+  EXPECT_DOUBLE_EQ(c.working_point.theta, 0.6);
+  EXPECT_DOUBLE_EQ(c.working_point.v, 1.2);
+  EXPECT_DOUBLE_EQ(c.working_point.phi, 0.3);
+  EXPECT_DOUBLE_EQ(c.care.residual_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(c.care.stability_margin, 1e-7);
+  EXPECT_EQ(c.care.max_newton_iterations, 20);
+  EXPECT_EQ(c.care.max_sign_iterations, 80);
+
+  EXPECT_FALSE(s.output.trajectory);
+  EXPECT_EQ(s.expect.collision, false);
+  EXPECT_EQ(s.expect.reach_within, 6.0);
+  EXPECT_EQ(s.expect.min_clearance_above, -0.05);
+  EXPECT_EQ(s.expect.final_error_below, 0.2);
+  EXPECT_EQ(s.expect.max_riccati_failures, 3);
+  EXPECT_EQ(s.expect.admissible, true);
+}
+
+TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
+  const Scene s = LoadSceneFromString(kHead, "min.yaml");
+  const Scene d;
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.description, "");
+  EXPECT_EQ(s.duration, d.duration);
+  EXPECT_EQ(s.dt, d.dt);
+  EXPECT_EQ(s.control_period, d.control_period);
+  EXPECT_EQ(s.stop_on_collision, d.stop_on_collision);
+  EXPECT_EQ(s.plant, PlantType::kKinematic);
+
+  const RobotConfig r;
+  EXPECT_EQ(s.robot.wheelbase, r.wheelbase);
+  EXPECT_EQ(s.robot.track, r.track);
+  EXPECT_EQ(s.robot.wheel_radius, r.wheel_radius);
+  EXPECT_EQ(s.robot.wheel_width, r.wheel_width);
+  EXPECT_EQ(s.robot.body_length, r.body_length);
+  EXPECT_EQ(s.robot.body_width, r.body_width);
+  EXPECT_EQ(s.robot.body_height, r.body_height);
+  EXPECT_EQ(s.robot.body_rear_overhang, r.body_rear_overhang);
+  EXPECT_EQ(s.robot.mass, r.mass);
+  EXPECT_EQ(s.robot.max_steer, r.max_steer);
+  EXPECT_EQ(s.robot.max_speed, r.max_speed);
+  EXPECT_EQ(s.robot.max_accel, r.max_accel);
+  EXPECT_EQ(s.robot.max_steer_rate, r.max_steer_rate);
+  EXPECT_EQ(s.robot.saturate_inputs, r.saturate_inputs);
+
+  EXPECT_EQ(s.start, controllers::StateVector::Zero());
+  EXPECT_EQ(s.goal.position, Eigen::Vector2d(1, 1));
+  EXPECT_EQ(s.goal.tolerance, 0.1);
+  EXPECT_TRUE(s.obstacles.empty());
+
+  const controllers::ControllerConfig c;
+  EXPECT_EQ(s.controller.type, ControllerType::kSdre);
+  EXPECT_EQ(s.controller.cost, CostVariant::kPpf);
+  EXPECT_EQ(s.controller.cost_params.q_base, c.cost_params.q_base);
+  EXPECT_EQ(s.controller.cost_params.w, 1.0);
+  EXPECT_EQ(s.controller.cost_params.epsilon, c.cost_params.epsilon);
+  EXPECT_EQ(s.controller.r_diag, c.r_diag);
+  EXPECT_EQ(s.controller.sdc.alpha, c.sdc.alpha);
+  EXPECT_EQ(s.controller.sdc.v_floor, c.sdc.v_floor);
+  EXPECT_EQ(s.controller.sdc.wheelbase, r.wheelbase);
+  EXPECT_EQ(s.controller.working_point.theta, c.working_point.theta);
+  EXPECT_EQ(s.controller.working_point.v, c.working_point.v);
+  EXPECT_EQ(s.controller.working_point.phi, c.working_point.phi);
+  EXPECT_EQ(s.controller.care.residual_tolerance, c.care.residual_tolerance);
+  EXPECT_EQ(s.controller.care.max_sign_iterations, c.care.max_sign_iterations);
+
+  EXPECT_TRUE(s.output.trajectory);
+  EXPECT_TRUE(s.expect.empty());
+}
+
+TEST(SceneLoader, DefaultObstacleShapeIsTheSpecCylinder) {
+  const Scene s = LoadSceneFromString(
+      std::string(kHead) + "obstacles:\n  - motion: {type: fixed, start: [2, 0]}\n", "o.yaml");
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.obstacles[0].name, "obstacle1");
+  EXPECT_EQ(s.obstacles[0].shape.type, ShapeType::kCylinder);
+  EXPECT_EQ(s.obstacles[0].shape.radius, 0.25);
+  EXPECT_EQ(s.obstacles[0].shape.height, 1.0);
+  EXPECT_EQ(s.obstacles[0].motion.velocity, Eigen::Vector2d::Zero());
+}
+
+TEST(SceneLoader, CostVariantDefaultsApplyBeforeOverrides) {
+  const Scene quoted = LoadSceneFromString(
+      std::string(kHead) + "controller: {cost: mohammadi2016}\n", "m.yaml");
+  EXPECT_EQ(quoted.controller.cost_params.w, 1000.0);  // the paper's quoted w
+  // Key order in the file does not matter: apf before cost still overrides.
+  const Scene overridden = LoadSceneFromString(
+      std::string(kHead) + "controller: {apf: {w: 7}, cost: mohammadi2016}\n", "m.yaml");
+  EXPECT_EQ(overridden.controller.cost_params.w, 7.0);
+}
+
+TEST(SceneLoader, EmptyOptionalSectionsAreEmpty) {
+  const Scene s = LoadSceneFromString(std::string(kHead) + "obstacles:\nexpect:\nrobot:\n", "e");
+  EXPECT_TRUE(s.obstacles.empty());
+  EXPECT_TRUE(s.expect.empty());
+  EXPECT_EQ(s.robot.wheelbase, RobotConfig().wheelbase);
+}
+
+TEST(SceneLoader, SourceHashIsFnv1a64OfTheBytes) {
+  // FNV-1a 64 of kHead, computed independently (Python reference implementation).
+  const Scene s = LoadSceneFromString(kHead, "h.yaml");
+  EXPECT_EQ(s.source_hash, "5270315552f6984d");
+  const Scene other = LoadSceneFromString(std::string(kHead) + "\n", "h.yaml");
+  EXPECT_NE(other.source_hash, s.source_hash);
+}
+
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& text)
+      : path_(std::filesystem::temp_directory_path() /
+              ("scene_loader_test_" + std::to_string(::testing::UnitTest::GetInstance()
+                                                         ->random_seed()) +
+               "_" + name)) {
+    std::ofstream(path_, std::ios::binary) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(SceneLoader, LoadsFromFileWithPathAndHash) {
+  const TempFile file("ok.yaml", kHead);
+  const Scene s = LoadScene(file.path());
+  EXPECT_EQ(s.source_path, file.path());
+  EXPECT_EQ(s.source_hash, LoadSceneFromString(kHead, "x").source_hash);
+}
+
+TEST(SceneLoader, ErrorsCarryFileLineColumnAndKeyInWhat) {
+  const TempFile file("bad.yaml", std::string(kHead) + "duraton: 5\n");
+  try {
+    LoadScene(file.path());
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), file.path());
+    EXPECT_EQ(std::string(e.what()),
+              file.path() + ":4:1: duraton: unknown key 'duraton' (did you mean 'duration'?)");
+  }
+}
+
+TEST(SceneLoader, MissingFileIsASceneError) {
+  try {
+    LoadScene("/nonexistent/dir/scene.yaml");
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.column(), 1);
+    EXPECT_EQ(e.key(), "<file>");
+    EXPECT_NE(e.message().find("no such file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneLoader, DirectoryIsASceneError) {
+  try {
+    LoadScene(std::filesystem::temp_directory_path().string());
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), "<file>");
+    EXPECT_NE(e.message().find("directory"), std::string::npos) << e.what();
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Bad inputs: each must fail at an exact place with a recognisable message.
+
+struct BadCase {
+  const char* id;
+  std::string yaml;
+  int line;
+  int column;
+  const char* key;
+  const char* message;  // substring of SceneError::message()
+};
+
+// Names the case in failure output instead of dumping its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.id; }
+
+std::string H(const std::string& tail) { return std::string(kHead) + tail; }
+
+std::vector<BadCase> BadCases() {
+  return {
+      {"SyntaxError", H("controller: {R: [1, 2}\n"), 4, 22, "<yaml>",
+       "YAML syntax error: illegal flow end"},
+      {"TopLevelSequence", "- a\n- b\n", 1, 1, "<root>", "must be a map of keys"},
+      {"EmptyFile", "", 1, 1, "<root>", "the scene is empty"},
+      {"TwoDocuments", H("---\nname: u\n"), 4, 1, "<root>", "found a second YAML document"},
+      // yaml-cpp's LoadAll would loop forever on this one (see ScanDocuments).
+      {"StrayTopLevelComma", "# scene\n  ,name: t\n", 2, 3, "<yaml>",
+       "YAML syntax error: unexpected ','"},
+      {"UnknownKeyWithSuggestion", H("duraton: 5\n"), 4, 1, "duraton",
+       "unknown key 'duraton' (did you mean 'duration'?)"},
+      {"UnknownNestedKey", H("robot:\n  wheelbse: 0.4\n"), 5, 3, "robot.wheelbse",
+       "unknown key 'wheelbse' (did you mean 'wheelbase'?)"},
+      {"UnknownKeyListsAllowed", H("colour: red\n"), 4, 1, "colour",
+       "unknown key 'colour'; allowed here: name, description, duration"},
+      {"DuplicateKey", H("dt: 0.001\ndt: 0.002\n"), 5, 1, "dt",
+       "duplicate key 'dt' (first given at line 4)"},
+      {"WordForNumber", H("duration: abc\n"), 4, 11, "duration",
+       "expected a number (s), found 'abc'"},
+      {"QuotedNumber", H("dt: \"0.001\"\n"), 4, 5, "dt",
+       "found the quoted string \"0.001\"; remove the quotes"},
+      {"SequenceForNumber", H("duration: [1, 2]\n"), 4, 11, "duration",
+       "expected a number (s), found a sequence of 2 elements"},
+      {"EmptyValueForNumber", H("duration:\n"), 4, 1, "duration",
+       "expected a number (s), found an empty value"},
+      {"NaN", H("duration: .nan\n"), 4, 11, "duration",
+       "expected a finite number (s), found '.nan'"},
+      {"InfInVector", H("controller:\n  Q: [1, 1, .inf, 1, 1]\n"), 5, 13, "controller.Q[2]",
+       "expected a finite number, found '.inf'"},
+      {"NegativeDt", H("dt: -0.001\n"), 4, 5, "dt", "must be > 0 s, found -0.001 s"},
+      {"ZeroDuration", H("duration: 0\n"), 4, 11, "duration", "must be > 0 s, found 0 s"},
+      {"ControlPeriodNotMultiple", H("dt: 0.001\ncontrol_period: 0.0105\n"), 5, 17,
+       "control_period", "is not a whole multiple of dt = 0.001 s"},
+      {"ControlPeriodBelowDt", H("dt: 0.01\ncontrol_period: 0.005\n"), 5, 17,
+       "control_period", "is shorter than dt = 0.01 s"},
+      {"DefaultControlPeriodVsDt", H("dt: 0.003\n"), 4, 5, "dt",
+       "control_period = 0.01 s (default) is not a whole multiple of dt = 0.003 s"},
+      {"YesIsNotABool", H("stop_on_collision: yes\n"), 4, 20, "stop_on_collision",
+       "expected a boolean (true or false), found 'yes'"},
+      {"UnknownPlant", H("plant: dynamc\n"), 4, 8, "plant",
+       "unknown plant 'dynamc'; expected one of: kinematic, dynamic (did you mean 'dynamic'?)"},
+      {"MissingStart", "name: t\ngoal: {x: 1, y: 1}\n", 1, 1, "start",
+       "missing required key 'start' in the scene"},
+      {"MissingStartY", "name: t\nstart: {x: 0}\ngoal: {x: 1, y: 1}\n", 2, 8, "start.y",
+       "missing required key 'y' in 'start'"},
+      {"MissingName", "start: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 1, 1, "name",
+       "missing required key 'name'"},
+      {"NameWithSpace", "name: my scene\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 1, 7,
+       "name", "use only letters, digits"},
+      {"StartPhiBeyondSteerLimit",
+       "name: t\nstart: {x: 0, y: 0, phi: 0.7}\ngoal: {x: 1, y: 1}\n", 2, 26, "start.phi",
+       "|phi| = 0.7 rad exceeds the steering limit robot.max_steer = 0.6 rad"},
+      {"MaxSteerAtRightAngle", H("robot: {max_steer: 1.6}\n"), 4, 20, "robot.max_steer",
+       "must be < pi/2 rad"},
+      {"RearOverhangTooLong", H("robot:\n  body: {length: 0.5, rear_overhang: 0.5}\n"), 5, 38,
+       "robot.body.rear_overhang", "must be shorter than the body length 0.5 m"},
+      {"NegativeGoalTolerance",
+       "name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1, tolerance: -0.1}\n", 3, 31,
+       "goal.tolerance", "must be > 0 m, found -0.1 m"},
+      {"RNotPositiveDefinite", H("controller:\n  R: [5, 0]\n"), 5, 10, "controller.R[1]",
+       "R must be positive definite"},
+      {"RWrongLength", H("controller:\n  R: [5]\n"), 5, 6, "controller.R",
+       "expected a sequence of 2 numbers [Ra, Romega], found a sequence of 1 element"},
+      {"QNegative", H("controller:\n  Q: [1, 1, 1, -1, 1]\n"), 5, 16, "controller.Q[3]",
+       "must be >= 0, found -1"},
+      {"AlphaEqual", H("controller:\n  alpha: [0.5, 0.5, 0.5]\n"), 5, 10, "controller.alpha",
+       "uncontrollable; choose alpha1 != alpha2"},
+      {"AlphaThreeZero", H("controller:\n  alpha: [0.3, 0.7, 0]\n"), 5, 21,
+       "controller.alpha[2]", "alpha3 = 0 makes the SDC pair (A, B) uncontrollable"},
+      {"UnknownCost", H("controller:\n  cost: ppff\n"), 5, 9, "controller.cost",
+       "unknown cost variant 'ppff'; expected one of: ppf, mohammadi2016, rostami2018, none "
+       "(did you mean 'ppf'?)"},
+      {"ZeroRobForMohammadi", H("controller: {cost: mohammadi2016, apf: {r_ob: 0}}\n"), 4, 47,
+       "controller.apf.r_ob", "must be > 0 m for cost mohammadi2016"},
+      {"WorkingPointPhi", H("controller:\n  working_point: {phi: 1.6}\n"), 5, 24,
+       "controller.working_point.phi", "must be < pi/2 rad"},
+      {"ZeroNewtonIterations", H("controller:\n  riccati: {max_newton_iterations: 0}\n"), 5,
+       36, "controller.riccati.max_newton_iterations", "must be a positive integer, found 0"},
+      {"ObstaclesNotASequence", H("obstacles: {a: 1}\n"), 4, 12, "obstacles",
+       "expected a sequence of obstacles, found a map"},
+      {"MotionKeyForOtherType",
+       H("obstacles:\n  - motion: {type: fixed, start: [0, 0], acceleration: [1, 0]}\n"), 5, 42,
+       "obstacles[0].motion.acceleration",
+       "'acceleration' is not used by motion type 'fixed' (it uses: start)"},
+      {"MissingMotion", H("obstacles:\n  - name: a\n"), 5, 5, "obstacles[0].motion",
+       "missing required key 'motion' in 'obstacles[0]'"},
+      {"MissingMotionType", H("obstacles:\n  - motion: {start: [0, 0]}\n"), 5, 13,
+       "obstacles[0].motion.type", "missing required key 'type'"},
+      {"UnknownMotionType", H("obstacles:\n  - motion: {type: orbit, start: [0, 0]}\n"), 5, 20,
+       "obstacles[0].motion.type",
+       "unknown motion type 'orbit'; expected one of: fixed, constant_velocity"},
+      {"VelocityWrongLength",
+       H("obstacles:\n  - motion: {type: constant_velocity, start: [0, 0], velocity: [1]}\n"), 5,
+       64, "obstacles[0].motion.velocity",
+       "expected a sequence of 2 numbers [vx, vy] (m/s), found a sequence of 1 element"},
+      {"MissingVelocity", H("obstacles:\n  - motion: {type: constant_velocity, start: [0, 0]}\n"),
+       5, 13, "obstacles[0].motion.velocity", "missing required key 'velocity'"},
+      {"CircleOfRadiusZero",
+       H("obstacles:\n  - motion: {type: circular, start: [1, 1], centre: [1, 1], "
+         "angular_rate: 2}\n"),
+       5, 53, "obstacles[0].motion.centre", "radius 0"},
+      {"WaypointsSpeedZero",
+       H("obstacles:\n  - motion: {type: waypoints, start: [0, 0], waypoints: [[1, 0]], "
+         "speed: 0}\n"),
+       5, 74, "obstacles[0].motion.speed", "must be > 0 m/s, found 0 m/s"},
+      {"WaypointsEmpty",
+       H("obstacles:\n  - motion: {type: waypoints, start: [0, 0], waypoints: [], speed: 1}\n"),
+       5, 57, "obstacles[0].motion.waypoints", "at least one [x, y] point"},
+      {"WaypointBadPoint",
+       H("obstacles:\n  - motion: {type: waypoints, start: [0, 0], waypoints: [[1, 0], [2]], "
+         "speed: 1}\n"),
+       5, 66, "obstacles[0].motion.waypoints[1]", "expected a sequence of 2 numbers [x, y]"},
+      {"UnknownShapeType",
+       H("obstacles:\n  - shape: {type: cone}\n    motion: {type: fixed, start: [0, 0]}\n"), 5,
+       19, "obstacles[0].shape.type",
+       "unknown shape type 'cone'; expected one of: cylinder, box, sphere"},
+      {"ShapeKeyForOtherType",
+       H("obstacles:\n  - shape: {type: sphere, size: [1, 1, 1]}\n"
+         "    motion: {type: fixed, start: [0, 0]}\n"),
+       5, 27, "obstacles[0].shape.size", "'size' is not used by shape type 'sphere'"},
+      {"DuplicateObstacleNames",
+       H("obstacles:\n  - {name: a, motion: {type: fixed, start: [0, 0]}}\n"
+         "  - {name: a, motion: {type: fixed, start: [1, 1]}}\n"),
+       6, 12, "obstacles[1].name", "duplicate obstacle name 'a' (already used by obstacles[0])"},
+      {"DefaultNameCollides",
+       H("obstacles:\n  - {name: obstacle2, motion: {type: fixed, start: [0, 0]}}\n"
+         "  - {motion: {type: fixed, start: [1, 1]}}\n"),
+       6, 5, "obstacles[1]",
+       "its default name 'obstacle2' is already used by obstacles[0]"},
+      {"FractionalRiccatiFailures", H("expect:\n  max_riccati_failures: 1.5\n"), 5, 25,
+       "expect.max_riccati_failures", "expected an integer, found '1.5'"},
+      {"NegativeReachWithin", H("expect: {reach_within: -1}\n"), 4, 24, "expect.reach_within",
+       "must be > 0 s, found -1 s"},
+      {"UnknownExpectKey", H("expect: {colision: false}\n"), 4, 10, "expect.colision",
+       "did you mean 'collision'?"},
+      {"RobotNotAMap", H("robot: 0.5\n"), 4, 8, "robot", "expected a map of keys"},
+      {"HugeNumber", H("duration: 1e999\n"), 4, 11, "duration", "outside the range"},
+  };
+}
+
+class BadSceneTest : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadSceneTest, ReportsPlaceKeyAndMessage) {
+  const BadCase& c = GetParam();
+  try {
+    LoadSceneFromString(c.yaml, "bad.yaml");
+    FAIL() << "expected a SceneError for:\n" << c.yaml;
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.column(), c.column) << e.what();
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(e.message().find(c.message), std::string::npos)
+        << "message: " << e.message() << "\nwanted:  " << c.message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneLoader, BadSceneTest, ::testing::ValuesIn(BadCases()),
+                         [](const ::testing::TestParamInfo<BadCase>& info) {
+                           return std::string(info.param.id);
+                         });
+
+// ---------------------------------------------------------------------------------------
+// The scene files in the repository.
+
+TEST(SceneLoader, EveryRepositorySceneLoads) {
+  const std::filesystem::path root = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes";
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::is_directory(root)) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+        files.push_back(entry.path());
+      }
+    }
+  }
+  if (files.empty()) GTEST_SKIP() << "no scene files under " << root << " yet";
+  for (const auto& file : files) {
+    try {
+      const Scene s = LoadScene(file.string());
+      EXPECT_EQ(s.source_hash.size(), 16u) << file;
+    } catch (const SceneError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace testbed::engine
