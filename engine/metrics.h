@@ -52,6 +52,8 @@ class MetricsAccumulator {
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
   void OnContact(double t, int obstacle);
+  // True once every obstacle has had its first contact: later contacts change nothing.
+  bool AllObstaclesHit() const { return m_.collisions.size() == hit_.size(); }
   void OnClearance(double t, double clearance);
   void OnNumericalFailure(double t, const std::string& what);
   void OnCollisionStop() { m_.stopped_early = true; }

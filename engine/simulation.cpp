@@ -71,7 +71,10 @@ bool SenseContacts(const Scene& scene, double t, RunState* rs) {
   ObstaclePositions(scene, t, &rs->obstacles);
   const StateVector s = rs->plant->Measured();
   rs->world.SetPoses(Eigen::Vector3d(s[0], s[1], s[2]), rs->obstacles);
-  const std::vector<int> contacts = rs->world.Contacts();
+  // Only first contacts are recorded, so once every obstacle has been hit, Bullet's
+  // narrow phase (costly while shapes overlap) has nothing left to tell.
+  const std::vector<int> contacts =
+      rs->metrics.AllObstaclesHit() ? std::vector<int>{} : rs->world.Contacts();
   for (int i : contacts) rs->metrics.OnContact(t, i);
   const double clearance = rs->world.MinClearance(rs->min_clearance);
   if (clearance < rs->min_clearance) {
