@@ -82,13 +82,13 @@ ControlOutput Controller::ComputeSdre(const Observation& obs, ControllerMemory* 
   out.q_diag = ShapedQDiagonal(config_.cost, config_.cost_params, e, xy,
                                NearestObstacle(xy, obs.obstacles));
 
-  const Eigen::MatrixXd A = SdcA(obs.state, config_.sdc);
-  const Eigen::MatrixXd B = SdcB();
-  const Eigen::MatrixXd Q = out.q_diag.asDiagonal();
-  const Eigen::MatrixXd R = config_.r_diag.asDiagonal();
-  const math::CareResult result =
-      memory->last_p ? math::SolveCareWarm(A, B, Q, R, *memory->last_p, config_.care)
-                     : math::SolveCare(A, B, Q, R, config_.care);
+  // Fixed-size solver: no heap allocation on the per-step hot path.
+  const Eigen::Matrix<double, 5, 5> Q = out.q_diag.asDiagonal();
+  const Eigen::Matrix2d R = config_.r_diag.asDiagonal();
+  const SdcMatrixA A = SdcA(obs.state, config_.sdc);
+  const math::CareResult5x2 result =
+      memory->last_p ? math::SolveCareWarm5x2(A, SdcB(), Q, R, *memory->last_p, config_.care)
+                     : math::SolveCare5x2(A, SdcB(), Q, R, config_.care);
   out.status = result.status;
   out.relative_residual = result.relative_residual;
 

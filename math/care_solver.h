@@ -11,7 +11,8 @@ namespace testbed::math {
 
 enum class CareStatus {
   kOk,                // P is symmetric, residual within tolerance, A − B K Hurwitz.
-  kInvalidInput,      // Wrong sizes, non-finite entries, R not positive definite, Q not PSD.
+  kInvalidInput,      // Wrong sizes, non-finite entries, R not positive definite, Q not PSD
+                      // (Q, R symmetric to 1e-12 relative; Q ⪰ −1e-12·‖Q‖_F·I), bad options.
   kNotStabilising,    // No stabilising solution (imaginary-axis Hamiltonian eigenvalues,
                       // or the closed loop is not Hurwitz with the required margin).
   kResidualTooLarge,  // An iterate was found but fails the relative-residual check.
@@ -28,8 +29,14 @@ struct CareOptions {
   double stability_margin = 1e-8;
   int max_newton_iterations = 30;  // warm path (Newton–Kleinman) iteration budget
   int max_sign_iterations = 100;   // cold path (matrix sign function) iteration budget
+  // false: the closed loop may be certified by a Lyapunov argument (cheap, rigorous; see
+  // CareResult::closed_loop_real_is_bound), falling back to eigenvalues when that is
+  // inconclusive. true: always compute the eigenvalues of A − B K (slower).
+  bool compute_closed_loop_eigenvalues = false;
 };
 
+// When status is not kOk, P and K are filled with NaN (sized n×n and m×n when the input
+// sizes were consistent, empty otherwise) so that a rejected answer cannot be used by mistake.
 struct CareResult {
   Eigen::MatrixXd P;            // n×n stabilising solution (valid only when status is kOk)
   Eigen::MatrixXd K;            // m×n gain R⁻¹ Bᵀ P (valid only when status is kOk)
@@ -38,6 +45,10 @@ struct CareResult {
   double max_closed_loop_real = 0;  // max Re λ(A − B K) (1/s)
   int iterations = 0;           // iterations spent (sign + Newton)
   bool used_warm_start = false; // true when the warm path produced the answer
+  // true: max_closed_loop_real is a certified upper bound on max Re λ(A − B K) from the
+  // Lyapunov certificate (P ≻ 0 and (A−BK+μI)ᵀP + P(A−BK+μI) ≺ 0, with rounding
+  // accounted for), not the eigenvalue itself; false: it was computed from eigenvalues.
+  bool closed_loop_real_is_bound = false;
 };
 
 // Cold path: matrix sign function of the Hamiltonian, then Newton refinement. Robust
@@ -47,14 +58,45 @@ CareResult SolveCare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                      const CareOptions& options = {});
 
 // Warm path: Newton–Kleinman started from P0 (e.g. the previous control step's P).
-// Falls back to the cold path when P0 does not stabilise or Newton fails.
+// Falls back to the cold path when P0 does not stabilise or Newton fails. P0 of the wrong
+// size is kInvalidInput; a non-finite P0 is not a usable start and goes to the cold path.
 CareResult SolveCareWarm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                          const Eigen::MatrixXd& P0, const CareOptions& options = {});
 
-// Relative residual of a candidate P, as defined in CareOptions.
+// Relative residual of a candidate P, as defined in CareOptions (P need not be symmetric).
+// NaN when the sizes are inconsistent or R is not positive definite.
 double CareRelativeResidual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                             const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                             const Eigen::MatrixXd& P);
+
+// ---- Fixed-size fast path for the SDRE controller's n = 5, m = 2 problem ----
+// Same algorithms, checks, options and statuses as SolveCare / SolveCareWarm, but on
+// fixed-size Eigen types: no heap allocation at all. (SolveCare/SolveCareWarm dispatch to
+// the same code for n = 5, m = 2; only their MatrixXd result allocates.) The names differ
+// so that calls mixing fixed and dynamic arguments stay unambiguous.
+struct CareResult5x2 {
+  Eigen::Matrix<double, 5, 5> P = Eigen::Matrix<double, 5, 5>::Zero();  // as CareResult::P
+  Eigen::Matrix<double, 2, 5> K = Eigen::Matrix<double, 2, 5>::Zero();  // as CareResult::K
+  CareStatus status = CareStatus::kNoConvergence;
+  double relative_residual = 0;     // dimensionless
+  double max_closed_loop_real = 0;  // 1/s, see CareResult
+  int iterations = 0;
+  bool used_warm_start = false;
+  bool closed_loop_real_is_bound = false;
+};
+
+CareResult5x2 SolveCare5x2(const Eigen::Matrix<double, 5, 5>& A,
+                           const Eigen::Matrix<double, 5, 2>& B,
+                           const Eigen::Matrix<double, 5, 5>& Q,
+                           const Eigen::Matrix<double, 2, 2>& R,
+                           const CareOptions& options = {});
+
+CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
+                               const Eigen::Matrix<double, 5, 2>& B,
+                               const Eigen::Matrix<double, 5, 5>& Q,
+                               const Eigen::Matrix<double, 2, 2>& R,
+                               const Eigen::Matrix<double, 5, 5>& P0,
+                               const CareOptions& options = {});
 
 }  // namespace testbed::math
