@@ -594,14 +594,26 @@ struct ReadObstacleResult {
   std::optional<Field> name_field;
 };
 
+std::string ReadName(const Field& f) {
+  const std::string name = ReadString(f);
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+  });
+  if (!ok) {
+    f.Fail("name '" + name + "' must be non-empty and use only letters, digits, '_', '.' "
+           "and '-' (it becomes part of output file and column names)");
+  }
+  return name;
+}
+
 ReadObstacleResult ReadObstacle(const Field& field, size_t index) {
   const MapView m(field, {"name", "shape", "motion"});
   ReadObstacleResult out;
   out.config.name = "obstacle" + std::to_string(index + 1);
   if (const Field f = m.Get("name"); f.present) {
-    out.config.name = ReadString(f);
+    out.config.name = ReadName(f);  // it names trajectory.csv columns
     out.name_field = f;
-    if (out.config.name.empty()) f.Fail("obstacle names must not be empty");
   }
   out.config.shape = ReadShape(m.Get("shape"));
   out.config.motion =
@@ -768,19 +780,6 @@ ExpectConfig ReadExpect(const Field& field) {
   }
   if (const Field f = m.Get("admissible"); f.present) e.admissible = ReadBool(f);
   return e;
-}
-
-std::string ReadName(const Field& f) {
-  const std::string name = ReadString(f);
-  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-    const auto c = static_cast<unsigned char>(ch);
-    return std::isalnum(c) || c == '_' || c == '.' || c == '-';
-  });
-  if (!ok) {
-    f.Fail("name '" + name + "' must be non-empty and use only letters, digits, '_', '.' "
-           "and '-' (it becomes part of output file names)");
-  }
-  return name;
 }
 
 // control_period must be a whole number of physics steps (relative tolerance 1e-9).

@@ -484,6 +484,9 @@ std::vector<BadCase> BadCases() {
        H("obstacles:\n  - {name: a, motion: {type: fixed, start: [0, 0]}}\n"
          "  - {name: a, motion: {type: fixed, start: [1, 1]}}\n"),
        6, 12, "obstacles[1].name", "duplicate obstacle name 'a' (already used by obstacles[0])"},
+      {"ObstacleNameWithComma",
+       H("obstacles:\n  - {name: 'a,b', motion: {type: fixed, start: [0, 0]}}\n"),
+       5, 12, "obstacles[0].name", "name 'a,b' must be non-empty and use only letters"},
       {"DefaultNameCollides",
        H("obstacles:\n  - {name: obstacle2, motion: {type: fixed, start: [0, 0]}}\n"
          "  - {motion: {type: fixed, start: [1, 1]}}\n"),
