@@ -17,7 +17,7 @@ std::string Describe(const RunMetrics& m) {
 
 std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetrics& m) {
   std::vector<std::string> failures;
-  auto fail = [&failures](const std::ostringstream& s) { failures.push_back(s.str()); };
+  auto fail = [&failures](const std::ostringstream& line) { failures.push_back(line.str()); };
   if (e.collision && *e.collision != m.collision) {
     std::ostringstream s;
     s << "expected collision: " << (*e.collision ? "true" : "false") << ", got " << Describe(m);
@@ -55,9 +55,7 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
       << " steps outside the limits)";
     fail(s);
   }
-  if (m.numerical_failure) {
-    fail(std::ostringstream("run stopped: " + *m.numerical_failure));
-  }
+  if (m.numerical_failure) failures.push_back("run stopped: " + *m.numerical_failure);
   return failures;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,7 +60,7 @@ struct RunState {
   RunResult result;
   double min_clearance;
 
-  RunState(const Scene& scene)
+  explicit RunState(const Scene& scene)
       : plant(MakePlant(scene)),
         world(scene.robot, scene.obstacles),
         metrics(scene),
