@@ -29,11 +29,6 @@ constexpr double kSignScalingOff = 1e-2;
 // Newton stops early at this fraction of the acceptance tolerance; when rounding stalls
 // it above that, any residual within the tolerance is accepted.
 constexpr double kNewtonTargetFraction = 1e-2;
-// After a Newton step smaller than this (relative, Frobenius), the next step reuses the
-// factored Lyapunov operator (a chord step); it is kept only if it shrinks the residual
-// by at least kChordContraction, else the operator is refactored.
-constexpr double kChordStep = 1e-2;
-constexpr double kChordContraction = 1e-2;
 
 constexpr int Twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
 constexpr int Vech(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : n * (n + 1) / 2; }
@@ -46,8 +41,6 @@ struct Types {
   using MatM = Eigen::Matrix<double, M, M>;
   using Mat2N = Eigen::Matrix<double, Twice(N), Twice(N)>;
   using Mat2NxN = Eigen::Matrix<double, Twice(N), N>;
-  using MatV = Eigen::Matrix<double, Vech(N), Vech(N)>;
-  using VecV = Eigen::Matrix<double, Vech(N), 1>;
 };
 
 // Validated problem data, with the derived quantities every stage needs.
@@ -135,6 +128,30 @@ double InverseSquaredNorm(const Mat& L) {
   return total;
 }
 
+// Y ← L⁻¹Y and Y ← L⁻ᵀY for the Cholesky factor L of R (m×m, m tiny): plain loops,
+// since Eigen's triangular solve dispatches to a general blocked kernel.
+template <class MatM, class MatMN>
+void SolveLower(const MatM& L, MatMN* Y) {
+  const int m = static_cast<int>(L.rows());
+  for (int j = 0; j < Y->cols(); ++j)
+    for (int i = 0; i < m; ++i) {
+      double t = (*Y)(i, j);
+      for (int k = 0; k < i; ++k) t -= L(i, k) * (*Y)(k, j);
+      (*Y)(i, j) = t / L(i, i);
+    }
+}
+
+template <class MatM, class MatMN>
+void SolveLowerTransposed(const MatM& L, MatMN* Y) {
+  const int m = static_cast<int>(L.rows());
+  for (int j = 0; j < Y->cols(); ++j)
+    for (int i = m - 1; i >= 0; --i) {
+      double t = (*Y)(i, j);
+      for (int k = i + 1; k < m; ++k) t -= L(k, i) * (*Y)(k, j);
+      (*Y)(i, j) = t / L(i, i);
+    }
+}
+
 // Q ⪰ 0 up to kPsdTol: exact for diagonal Q, a shifted Cholesky otherwise. Also tells
 // whether Q ≻ 0 (diagonal: all entries positive; else an unshifted Cholesky succeeds).
 template <class MatN>
@@ -169,8 +186,10 @@ bool BuildProblem(const DA& A, const DB& B, const DQ& Q, const DR& R,
   if (!PositiveSemidefinite(p->Q, &p->q_positive_definite)) return false;
   typename Types<N, M>::MatM L(p->R.rows(), p->R.cols());
   if (!Cholesky(p->R, &L)) return false;
-  p->l_inv_bt = L.template triangularView<Eigen::Lower>().solve(p->B.transpose());
-  p->r_inv_bt = L.transpose().template triangularView<Eigen::Upper>().solve(p->l_inv_bt);
+  p->l_inv_bt = p->B.transpose();
+  SolveLower(L, &p->l_inv_bt);
+  p->r_inv_bt = p->l_inv_bt;
+  SolveLowerTransposed(L, &p->r_inv_bt);
   // G = Yᵀ Y with Y = L⁻¹ Bᵀ: symmetric PSD by construction.
   const typename Types<N, M>::MatMN& Y = p->l_inv_bt;
   p->G.noalias() = Y.transpose() * Y;
@@ -227,12 +246,16 @@ struct Pair {
   double operator[](int i) const { return v[i]; }
   Pair& operator-=(const Pair& o) { v[0] -= o.v[0]; v[1] -= o.v[1]; return *this; }
 };
-inline Pair operator*(const Pair& a, const Pair& b) { return Pair{{a.v[0] * b.v[0], a.v[1] * b.v[1]}}; }
+inline Pair operator*(const Pair& a, const Pair& b) {
+  return Pair{{a.v[0] * b.v[0], a.v[1] * b.v[1]}};
+}
 inline Pair Splat(double x) { return Pair{{x, x}}; }
 #endif
 
+// Per-row scratch of the elimination: a std::array for fixed sizes, a vector otherwise.
 template <int VS, class T>
-using RowArray = std::conditional_t<VS == Eigen::Dynamic, std::vector<T>, std::array<T, (VS == Eigen::Dynamic ? 1 : VS)>>;
+using RowArray = std::conditional_t<VS == Eigen::Dynamic, std::vector<T>,
+                                    std::array<T, (VS == Eigen::Dynamic ? 1 : VS)>>;
 
 // Index of the unknown X(i, j) = X(j, i) in the packed upper triangle (row by row).
 constexpr int VechIndex(int i, int j, int n) {
@@ -240,73 +263,44 @@ constexpr int VechIndex(int i, int j, int n) {
   return i * n - i * (i - 1) / 2 + (j - i);
 }
 
-// LU factors, with partial pivoting, of the n(n+1)/2 × n(n+1)/2 matrix of the Lyapunov
-// operator X ↦ MᵀX + XM on symmetric X (symmetric Kronecker form). For n ≤ 12 this is
-// cheaper than Bartels–Stewart (no Schur decomposition): for n = 5 it is one 15×15
-// elimination. The factors are kept so that the same operator can be applied to further
-// right-hand sides (the chord steps of Newton).
+// Solver for the Lyapunov equation MᵀX + XM = C on symmetric X, as the n(n+1)/2 linear
+// system of its symmetric Kronecker form. For n ≤ 12 this is cheaper than Bartels–Stewart
+// (no Schur decomposition): for n = 5 it is one 15×15 elimination. Fixed n: all storage
+// on the stack.
 template <int N>
-class LyapunovLu {
+class LyapunovSolver {
  public:
   static constexpr int kV = Vech(N);
   using MatN = Eigen::Matrix<double, N, N>;
 
-  explicit LyapunovLu(int n)
-      : n_(n), v_(n * (n + 1) / 2), pairs_((v_ + 1) / 2), index_(n, n) {
+  explicit LyapunovSolver(int n)
+      : n_(n), v_(n * (n + 1) / 2), pairs_((v_ + 2) / 2), index_(n, n) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) index_(i, j) = VechIndex(i, j, n);
     if constexpr (kV == Eigen::Dynamic) {
       data_.resize(static_cast<size_t>(v_) * pairs_);
       rows_.resize(v_);
-      inverse_pivot_.resize(v_);
     }
   }
 
-  // Assembles the operator of M and factors it. False when it is singular to working
-  // precision (M has eigenvalues λᵢ + λⱼ ≈ 0) or not finite.
-  bool Factor(const MatN& Mcl) {
-    Assemble(Mcl);
+  // False when the operator is singular to working precision (M has eigenvalues with
+  // λᵢ + λⱼ ≈ 0) or the data are not finite.
+  bool Solve(const MatN& Mcl, const MatN& C, MatN* X) {
+    Assemble(Mcl, C);
+    Eigen::Matrix<double, kV, 1> x(v_);
     // Every coefficient is a sum of at most two entries of M.
-    return Eliminate(2.0 * Mcl.cwiseAbs().maxCoeff());
-  }
-
-  // Solves MᵀX + XM = C (C symmetric) with the factors of the last successful Factor().
-  bool Solve(const MatN& C, MatN* X) const {
-    Eigen::Matrix<double, kV, 1> y(v_);
-    const Pair* base = data_.data();
-    for (int i = 0; i < v_; ++i) {  // y = P·vech(C): row i of the factors is row orig(i)
-      const int orig = static_cast<int>((rows_[i] - base) / pairs_);
-      const auto [k, l] = Unpack(orig);
-      y(i) = C(k, l);
-    }
-    for (int i = 1; i < v_; ++i) {  // y ← L⁻¹y, L unit lower
-      double s = y(i);
-      for (int c = 0; c < i; ++c) s -= Get(i, c) * y(c);
-      y(i) = s;
-    }
-    for (int c = v_ - 1; c >= 0; --c) {  // y ← U⁻¹y
-      double s = y(c);
-      for (int j = c + 1; j < v_; ++j) s -= Get(c, j) * y(j);
-      y(c) = s * inverse_pivot_[c];
-    }
-    if (!y.allFinite()) return false;
+    if (!Eliminate(2.0 * Mcl.cwiseAbs().maxCoeff(), x.data())) return false;
     for (int i = 0; i < n_; ++i)
-      for (int j = i; j < n_; ++j) (*X)(i, j) = (*X)(j, i) = y(index_(i, j));
+      for (int j = i; j < n_; ++j) (*X)(i, j) = (*X)(j, i) = x(index_(i, j));
     return true;
   }
 
  private:
   double Get(int r, int c) const { return rows_[r][c >> 1][c & 1]; }
 
-  // (k, l), k ≤ l, of packed index i (inverse of VechIndex).
-  std::pair<int, int> Unpack(int i) const {
-    int k = 0;
-    while (i >= n_ - k) { i -= n_ - k; ++k; }
-    return {k, k + i};
-  }
-
-  // Row (k, l) holds the coefficients of (MᵀX + XM)(k, l) = Σ_q M(q,k) X(q,l) + Σ_q X(k,q) M(q,l).
-  void Assemble(const MatN& Mcl) {
+  // Row (k, l): (MᵀX + XM)(k, l) = Σ_q M(q,k) X(q,l) + Σ_q X(k,q) M(q,l) = C(k, l); the
+  // right-hand side is column v.
+  void Assemble(const MatN& Mcl, const MatN& C) {
     std::fill(data_.begin(), data_.end(), Splat(0.0));
     for (int r = 0; r < v_; ++r) rows_[r] = data_.data() + static_cast<size_t>(r) * pairs_;
     const auto add = [this](int r, int c, double value) { rows_[r][c >> 1][c & 1] += value; };
@@ -317,17 +311,22 @@ class LyapunovLu {
           add(row, index_(q, l), Mcl(q, k));
           add(row, index_(k, q), Mcl(q, l));
         }
+        add(row, v_, C(k, l));
       }
     }
   }
 
-  // In-place LU. Rows are swapped through pointers (with their stored multipliers, as in
-  // LAPACK's getrf), the next column's pivot is searched while that column is updated, and
-  // zero multipliers are skipped (the Kronecker matrix starts sparse).
-  bool Eliminate(double scale) {
+  // Gaussian elimination with partial pivoting on the augmented rows, then back
+  // substitution into x. Rows are swapped through pointers, the next column's pivot is
+  // searched while that column is updated, zero multipliers are skipped (the Kronecker
+  // matrix starts sparse), and back substitution runs column-wise so that its updates are
+  // independent (a row-wise dot product would be one long chain of dependent subtractions).
+  bool Eliminate(double scale, double* x) {
     const int v = v_, w = pairs_;
     if (!(scale > 0) || !std::isfinite(scale)) return false;
     const double tiny = v * kEps * scale;
+    RowArray<kV, double> inverse_pivot{};
+    if constexpr (kV == Eigen::Dynamic) inverse_pivot.resize(v);
     int piv = 0;
     double best = -1;
     for (int r = 0; r < v; ++r) {
@@ -339,36 +338,39 @@ class LyapunovLu {
       std::swap(rows_[c], rows_[piv]);
       const Pair* pivot_row = rows_[c];
       const double inv = 1.0 / Get(c, c);
-      inverse_pivot_[c] = inv;
-      const int j0 = c >> 1, half = c & 1;
-      // The pair holding column c: for even c its other half (column c + 1) is updated
-      // with the rest; for odd c it holds the multiplier of column c − 1 and is skipped.
-      const int start = half ? j0 + 1 : j0;
+      inverse_pivot[c] = inv;
+      const int j0 = c >> 1;  // pair holding column c; updating its other half is harmless
       const int next = c + 1 < v ? c + 1 : c;
       piv = c + 1;
       best = -1;
       for (int r = c + 1; r < v; ++r) {
         Pair* row = rows_[r];
-        const double f = row[j0][half] * inv;
+        const double f = row[j0][c & 1] * inv;
         if (f != 0.0) {
           const Pair fp = Splat(f);
-          for (int j = start; j < w; ++j) row[j] -= fp * pivot_row[j];
+          for (int j = j0; j < w; ++j) row[j] -= fp * pivot_row[j];
         }
-        row[j0][half] = f;  // multiplier, below the diagonal of U
         const double m = std::abs(row[next >> 1][next & 1]);
         if (m > best) { best = m; piv = r; }
       }
     }
+    for (int r = 0; r < v; ++r) x[r] = Get(r, v);
+    for (int c = v - 1; c >= 0; --c) {
+      x[c] *= inverse_pivot[c];
+      const double xc = x[c];
+      for (int r = 0; r < c; ++r) x[r] -= Get(r, c) * xc;
+    }
+    for (int r = 0; r < v; ++r)
+      if (!std::isfinite(x[r])) return false;
     return true;
   }
 
   int n_, v_, pairs_;
   Eigen::Matrix<int, N, N> index_;
   std::conditional_t<kV == Eigen::Dynamic, std::vector<Pair>,
-                     std::array<Pair, (kV == Eigen::Dynamic ? 1 : kV * ((kV + 1) / 2))>>
+                     std::array<Pair, (kV == Eigen::Dynamic ? 1 : kV * ((kV + 2) / 2))>>
       data_{};
   RowArray<kV, Pair*> rows_{};
-  RowArray<kV, double> inverse_pivot_{};
 };
 
 // Rigorous sufficient test that A − BK is Hurwitz with max Re λ ≤ −μ: P ≻ 0 and
@@ -376,7 +378,8 @@ class LyapunovLu {
 // both matrices by bounds on (a) the error of the computed Acl, (b) the error of the
 // computed products, (c) the backward error of Cholesky (|ΔW| ≤ γ_{n+1}|Rᵀ||R|, whose
 // norm is at most γ_{n+1}·trace W). On success *bound receives a certified upper bound
-// −μ − σ_min(R_W)²/(2 λ_max(P)) ≤ −μ, with λ_max(P) ≤ trace P and σ_min(R_W) ≥ 1/‖R_W⁻¹‖_F.
+// −μ − σ_min(R_W)²/(2 λ_max(P)) ≤ −μ, with λ_max(P) ≤ trace P and σ_min(R_W) ≥ 1/‖R_W⁻¹‖_F
+// (the bound's own value is computed in floating point; its ≤ −μ part is rigorous).
 // Inconclusive (false) does not mean unstable: the caller then computes eigenvalues.
 template <int N, int M>
 bool LyapunovCertificate(const Problem<N, M>& p, const typename Types<N, M>::MatN& P,
@@ -494,9 +497,9 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
 // correction, which keeps the accuracy set by the residual. t = 1 (plain Newton) unless
 // the full step fails to halve the residual; then t comes from an exact line search on
 // F(P + tΔ) = F + tL(Δ) − t²ΔGΔ (Benner–Byers), which keeps the residual decreasing in
-// the slow phase of ill-conditioned problems. Once the steps are small (quadratic phase)
-// the factored operator of the previous step is reused (chord steps, one triangular
-// solve instead of a factorisation) while that still shrinks the residual fast enough.
+// the slow phase of ill-conditioned problems. (Chord steps, reusing the factored operator
+// once the steps are small, were tried and dropped: on the SDRE problems they contract
+// only ~100× per step, no cheaper than Newton per digit gained.)
 // *x must be evaluated on entry; it is the best iterate on exit.
 // kleinman_gate (needs Q ≻ 0): stop unless the first full step P₁ = P₀ + Δ₀ is positive
 // definite. P₁ solves (A−BK₀)ᵀP₁ + P₁(A−BK₀) = −(Q + K₀ᵀRK₀), so by Lyapunov's theorem
@@ -514,8 +517,7 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
   Iterate<N, M> other = *x;
   Iterate<N, M>* cur = x;
   Iterate<N, M>* trial = &other;
-  LyapunovLu<N> lu(n);
-  bool chord = false;  // next step reuses the factors of an earlier Acl
+  LyapunovSolver<N> lyapunov(n);
   NewtonReport rep;
   for (int it = 0;; ++it) {
     rep.iterations = it;
@@ -526,30 +528,19 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
       break;
     }
     if (it >= options.max_newton_iterations) break;
-    if (!chord && !lu.Factor(cur->Acl)) break;
-    if (!lu.Solve(-cur->F, &D)) break;
+    if (!lyapunov.Solve(cur->Acl, -cur->F, &D)) break;
     trial->P = cur->P + D;  // exactly symmetric: both terms are
     if (kleinman_gate && it == 0 && !PositiveDefinite(trial->P)) {
       rep.gate_failed = true;
       break;
     }
     Evaluate(p, trial);
-    if (chord) {
-      // A chord step must contract fast, else refactor at the current iterate.
-      if (!(trial->residual <= kChordContraction * cur->residual)) {
-        chord = false;
-        continue;
-      }
-    } else if (!(trial->residual <= 0.5 * cur->residual)) {
+    if (!(trial->residual <= 0.5 * cur->residual)) {
       const double t = LineSearchStep(p, *cur, D);
       if (t == 0.0) break;  // no decrease along Δ: stalled at rounding level
       trial->P = cur->P + t * D;
       Evaluate(p, trial);
       if (!(trial->residual < cur->residual)) break;
-    } else {
-      // Quadratic phase: once a Newton step is small, the operator barely changes and
-      // the next step can reuse its factors.
-      chord = D.squaredNorm() <= kChordStep * kChordStep * trial->P.squaredNorm();
     }
     std::swap(cur, trial);
   }
@@ -713,7 +704,6 @@ Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
   const NewtonReport newton = Newton(p, options, &x);
   Outcome<N, M> out;
   Accept(p, options, x, &out);
-  if (out.status == CareStatus::kOk && !newton.converged) out.status = CareStatus::kNoConvergence;
   out.iterations = sign_iterations + newton.iterations;
   PoisonUnlessOk(&out);
   return out;
