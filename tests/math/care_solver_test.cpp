@@ -1,14 +1,17 @@
 // The CARE solver's defining properties: closed-form cases, residual and Hurwitz closed
 // loop on many random stabilisable systems, the SDC pair's singular states reported as
-// such (never a huge-norm P with status kOk), warm and cold paths agreeing, bad input.
+// such (never a huge-norm P with status kOk), warm and cold paths agreeing, warm falling
+// back to cold, non-stabilisable pairs, honest closed-loop reporting, bad input.
 #include "math/care_solver.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "controllers/cost_shaping.h"
 #include "controllers/sdc_factorization.h"
@@ -42,6 +45,41 @@ TEST(CareSolver, ScalarClosedForm) {
   }
 }
 
+// A well-posed problem whose closed loop is slower than the acceptance margin: ẋ = b u
+// with b = 1e-9 has P = 1/b exactly and the closed-loop pole −b = −1e-9, inside the
+// default margin 1e-8·(1 + ‖A‖ + ‖G‖) = 1e-8. Rejected, although P is accurate; accepted
+// when the margin is switched off.
+TEST(CareSolver, ClosedLoopSlowerThanTheMarginIsRejected) {
+  const MatrixXd A{{0.0}}, B{{1e-9}}, Q{{1.0}}, R{{1.0}};
+  const CareResult r = SolveCare(A, B, Q, R);
+  EXPECT_EQ(r.status, CareStatus::kNotStabilising);
+  EXPECT_FALSE(r.P.allFinite());
+  EXPECT_FALSE(r.K.allFinite());
+  EXPECT_NE(SolveCareWarm(A, B, Q, R, MatrixXd{{1e9}}).status, CareStatus::kOk);
+  CareOptions no_margin;
+  no_margin.stability_margin = 0;
+  const CareResult ok = SolveCare(A, B, Q, R, no_margin);
+  ASSERT_EQ(ok.status, CareStatus::kOk);
+  EXPECT_NEAR(ok.P(0, 0), 1e9, 1e9 * 1e-10);
+  // The same structure with b = 1e-6 (pole −1e-6) passes the default margin.
+  EXPECT_EQ(SolveCare(A, MatrixXd{{1e-6}}, Q, R).status, CareStatus::kOk);
+}
+
+// A residual tolerance no floating-point answer can meet is reported, not waved through.
+TEST(CareSolver, UnattainableResidualToleranceIsReported) {
+  const MatrixXd A{{0, 1}, {2, -1}}, B{{0}, {1}};
+  const MatrixXd Q = MatrixXd::Identity(2, 2), R{{1.0}};
+  CareOptions strict;
+  strict.residual_tolerance = 1e-30;
+  const CareResult cold = SolveCare(A, B, Q, R, strict);
+  EXPECT_EQ(cold.status, CareStatus::kResidualTooLarge);
+  EXPECT_GT(cold.relative_residual, 1e-30);
+  EXPECT_FALSE(cold.P.allFinite());
+  const CareResult good = SolveCare(A, B, Q, R);
+  ASSERT_EQ(good.status, CareStatus::kOk);
+  EXPECT_NE(SolveCareWarm(A, B, Q, R, good.P, strict).status, CareStatus::kOk);
+}
+
 TEST(CareSolver, DoubleIntegratorClosedForm) {
   // ẍ = u, Q = diag(q1, q2), R = r: P = [√(q1)·√(q2 + 2√(q1 r)), √(q1 r); √(q1 r), √(r(q2 + 2√(q1 r)))].
   const double q1 = 4.0, q2 = 1.0, r = 0.5;
@@ -55,34 +93,84 @@ TEST(CareSolver, DoubleIntegratorClosedForm) {
   EXPECT_TRUE(res.P.isApprox(expected, 1e-12)) << res.P;
 }
 
-// Random systems with stabilisability guaranteed: (A, B) random with B of full column
-// rank is controllable with probability one; Q = CᵀC + δI keeps detectability.
+// The acceptance margin the solver promises for kOk (CareOptions::stability_margin).
+double Margin(const MatrixXd& A, const MatrixXd& B, const MatrixXd& R,
+              const CareOptions& o = {}) {
+  const MatrixXd G = B * R.llt().solve(B.transpose());
+  return o.stability_margin * (1.0 + A.norm() + G.norm());
+}
+
+// Random systems, stabilisable and detectable with probability one: (A, B) Gaussian is
+// controllable, and Q = CᵀC with Gaussian C (p×n) makes (C, A) observable. Half the
+// trials have a rank-deficient Q (p < n: PSD, not PD), half Q = CᵀC + 0.1 I (PD).
 TEST(CareSolver, ThousandRandomStabilisableSystems) {
   std::mt19937_64 rng(12345);
-  std::uniform_int_distribution<int> nd(1, 12);
+  std::uniform_int_distribution<int> nd(1, 12), md(1, 6);
   std::normal_distribution<double> g(0.0, 1.0);
-  int solved = 0;
+  int solved = 0, semidefinite = 0;
   double worst = 0.0;
   for (int trial = 0; trial < 1200; ++trial) {
     const int n = nd(rng);
-    const int m = std::uniform_int_distribution<int>(1, std::min(n, 6))(rng);
-    MatrixXd A(n, n), B(n, m), C(n, n), S(m, m);
+    const int m = md(rng);
+    const bool definite = trial % 2 == 0 || n == 1;
+    const int p = definite ? n : std::uniform_int_distribution<int>(1, n - 1)(rng);
+    MatrixXd A(n, n), B(n, m), C(p, n), S(m, m);
     for (auto* X : {&A, &B, &C, &S}) {
       for (Eigen::Index i = 0; i < X->size(); ++i) X->data()[i] = g(rng);
     }
-    const bool definite = trial % 2 == 0;
     const MatrixXd Q = C.transpose() * C + (definite ? 0.1 : 0.0) * MatrixXd::Identity(n, n);
     const MatrixXd R = S * S.transpose() + 0.5 * MatrixXd::Identity(m, m);
+    semidefinite += definite ? 0 : 1;
     const CareResult res = SolveCare(A, B, Q, R);
     ASSERT_EQ(res.status, CareStatus::kOk) << "trial " << trial << " n=" << n << " m=" << m;
     const double rr = CareRelativeResidual(A, B, Q, R, res.P);
     worst = std::max(worst, rr);
     ASSERT_LE(rr, 1e-9) << "trial " << trial;
-    ASSERT_LT(MaxRealClosedLoop(A, B, res.K), 0.0) << "trial " << trial;
+    ASSERT_LE(MaxRealClosedLoop(A, B, res.K), -0.5 * Margin(A, B, R)) << "trial " << trial;
+    ASSERT_TRUE(res.P.isApprox(res.P.transpose(), 1e-12)) << "trial " << trial;
+    ASSERT_TRUE(res.K.isApprox(R.llt().solve(B.transpose() * res.P), 1e-8)) << "trial " << trial;
+    // The stabilising solution of a CARE with Q ⪰ 0 is positive semidefinite.
+    const double min_eig = Eigen::SelfAdjointEigenSolver<MatrixXd>(res.P).eigenvalues()(0);
+    ASSERT_GE(min_eig, -1e-9 * res.P.norm()) << "trial " << trial;
     ++solved;
   }
   EXPECT_EQ(solved, 1200);
+  EXPECT_GT(semidefinite, 500);
   RecordProperty("worst_relative_residual", std::to_string(worst));
+}
+
+// The warm path on the same kind of systems, started from a perturbed solution: the
+// same answer, and the warm start is kept exactly when it stabilises (A − G·P0 Hurwitz;
+// for ill-conditioned draws a 1e-3 perturbation is enough to destabilise).
+TEST(CareSolver, WarmPathOnRandomSystemsFromPerturbedSolution) {
+  std::mt19937_64 rng(777);
+  std::uniform_int_distribution<int> nd(1, 12), md(1, 6);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int stabilising_starts = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = nd(rng), m = md(rng);
+    MatrixXd A(n, n), B(n, m), C(n, n), S(m, m), E(n, n);
+    for (auto* X : {&A, &B, &C, &S, &E}) {
+      for (Eigen::Index i = 0; i < X->size(); ++i) X->data()[i] = g(rng);
+    }
+    const MatrixXd Q = C.transpose() * C + 0.1 * MatrixXd::Identity(n, n);
+    const MatrixXd R = S * S.transpose() + 0.5 * MatrixXd::Identity(m, m);
+    const CareResult cold = SolveCare(A, B, Q, R);
+    ASSERT_EQ(cold.status, CareStatus::kOk) << trial;
+    const MatrixXd P0 = cold.P + 1e-3 * cold.P.norm() / n * (E + E.transpose());
+    const CareResult r = SolveCareWarm(A, B, Q, R, P0);
+    ASSERT_EQ(r.status, CareStatus::kOk) << trial;
+    EXPECT_LE(CareRelativeResidual(A, B, Q, R, r.P), 1e-9) << trial;
+    EXPECT_LE(MaxRealClosedLoop(A, B, r.K), -0.5 * Margin(A, B, R)) << trial;
+    const double start = MaxRealClosedLoop(A, B, R.llt().solve(B.transpose() * P0));
+    if (start < -1e-6) {
+      ++stabilising_starts;
+      EXPECT_TRUE(r.used_warm_start) << trial << ": stabilising start not used";
+    } else if (start > 1e-6) {
+      EXPECT_FALSE(r.used_warm_start) << trial << ": non-stabilising start used";
+    }
+  }
+  EXPECT_GE(stabilising_starts, 200);
 }
 
 struct SdreProblem {
@@ -101,40 +189,66 @@ SdreProblem AtState(double theta, double v, double phi, bool floored = true) {
 }
 
 TEST(CareSolver, SingularStatesOfTheSdcPairAreReported) {
-  const double theta_star = std::acos(-0.75);
+  const double theta_star = std::acos(-0.75);  // α2 + (α2 − α1)(cos θ − 1) = 0
   const struct {
     const char* what;
     SdreProblem p;
   } cases[] = {
-      {"v = 0 (no floor)", AtState(0.4, 0.0, 0.1, false)},
+      {"v = 0, phi = 0 (no floor): theta row zero", AtState(0.4, 0.0, 0.0, false)},
+      {"v = 0, phi = 0.1 (no floor)", AtState(0.4, 0.0, 0.1, false)},
       {"theta = pi", AtState(std::numbers::pi, 1.0, 0.1)},
       {"theta = -pi", AtState(-std::numbers::pi, 0.5, -0.2)},
       {"theta = 2.4189", AtState(theta_star, 1.0, 0.1)},
       {"theta = -2.4189", AtState(-theta_star, 0.3, 0.0)},
   };
+  const MatrixXd P0 = SolveCare(AtState(0.3, 1.0, 0.1).A, AtState(0.3, 1.0, 0.1).B,
+                                AtState(0.3, 1.0, 0.1).Q, AtState(0.3, 1.0, 0.1).R)
+                          .P;
+  ASSERT_TRUE(P0.allFinite());
   for (const auto& c : cases) {
+    // The setup really is singular (numerically uncontrollable to 1e-9).
+    ASSERT_LT(controllers::ControllabilityRank(c.p.A, c.p.B), 5) << c.what;
     const CareResult cold = SolveCare(c.p.A, c.p.B, c.p.Q, c.p.R);
     EXPECT_NE(cold.status, CareStatus::kOk) << c.what << " |P|=" << cold.P.norm();
     EXPECT_FALSE(cold.P.allFinite()) << c.what << ": a rejected P must not look usable";
-    const MatrixXd P0 = SolveCare(AtState(0.3, 1.0, 0.1).A, c.p.B, c.p.Q, c.p.R).P;
-    EXPECT_NE(SolveCareWarm(c.p.A, c.p.B, c.p.Q, c.p.R, P0).status, CareStatus::kOk) << c.what;
+    EXPECT_FALSE(cold.K.allFinite()) << c.what;
+    const CareResult warm = SolveCareWarm(c.p.A, c.p.B, c.p.Q, c.p.R, P0);
+    EXPECT_NE(warm.status, CareStatus::kOk) << c.what;
+    EXPECT_FALSE(warm.P.allFinite()) << c.what;
+    const CareResult5x2 fixed = SolveCareWarm5x2(c.p.A, c.p.B, c.p.Q, c.p.R, P0);
+    EXPECT_NE(fixed.status, CareStatus::kOk) << c.what;
+    EXPECT_FALSE(fixed.P.allFinite()) << c.what;
   }
 }
 
 TEST(CareSolver, NearSingularStatesNeverGiveGarbageWithOk) {
-  // Either a verified answer, or a refusal: never kOk with a large residual.
-  for (double delta : {1e-3, 1e-6, 1e-9, 1e-12}) {
-    for (double theta : {std::numbers::pi - delta, std::acos(-0.75) + delta}) {
+  // Either a verified answer, or a refusal: never kOk with a large residual or a closed
+  // loop slower than the margin. A distance δ from a singular heading leaves one mode
+  // controllable only at O(δ), so its closed-loop pole is O(δ) (about −0.5δ at θ = π,
+  // −1.2δ at 2.4189 for this state): below δ ≈ 1e-8 no solution meets the margin
+  // (≈ 2.5e-8 here) and the solver must refuse.
+  const double theta_star = std::acos(-0.75);
+  for (double delta : {1e-3, 1e-5, 1e-6, 1e-7, 1e-9, 1e-12}) {
+    for (double theta : {std::numbers::pi - delta, -std::numbers::pi + delta,
+                         theta_star + delta, theta_star - delta, -theta_star + delta}) {
       const SdreProblem p = AtState(theta, 1.0, 0.1);
-      const CareResult r = SolveCare(p.A, p.B, p.Q, p.R);
-      if (r.status == CareStatus::kOk) {
-        EXPECT_LE(CareRelativeResidual(p.A, p.B, p.Q, p.R, r.P), 1e-9) << theta;
-        EXPECT_LT(MaxRealClosedLoop(p.A, p.B, r.K), 0.0) << theta;
-      } else {
-        EXPECT_FALSE(r.P.allFinite()) << theta;
+      for (const CareResult& r : {SolveCare(p.A, p.B, p.Q, p.R),
+                                  SolveCareWarm(p.A, p.B, p.Q, p.R, MatrixXd::Zero(5, 5))}) {
+        if (delta <= 1e-9) {
+          EXPECT_NE(r.status, CareStatus::kOk) << theta;
+        }
+        if (r.status == CareStatus::kOk) {
+          EXPECT_LE(CareRelativeResidual(p.A, p.B, p.Q, p.R, r.P), 1e-9) << theta;
+          EXPECT_LE(MaxRealClosedLoop(p.A, p.B, r.K), -0.5 * Margin(p.A, p.B, p.R)) << theta;
+        } else {
+          EXPECT_FALSE(r.P.allFinite()) << theta;
+        }
       }
     }
   }
+  // Far enough from the singular heading the answer is a regular one.
+  const SdreProblem p = AtState(std::numbers::pi - 1e-3, 1.0, 0.1);
+  EXPECT_EQ(SolveCare(p.A, p.B, p.Q, p.R).status, CareStatus::kOk);
 }
 
 TEST(CareSolver, WarmAndColdAgreeOnSdreProblems) {
@@ -170,10 +284,61 @@ TEST(CareSolver, FixedSizePathMatchesDynamicApi) {
 
 TEST(CareSolver, WarmFallsBackToColdWhenP0DoesNotStabilise) {
   const SdreProblem p = AtState(0.5, 1.0, 0.2);
-  const MatrixXd zero = MatrixXd::Zero(5, 5);  // K = 0: A is nilpotent, not Hurwitz
-  const CareResult r = SolveCareWarm(p.A, p.B, p.Q, p.R, zero);
-  ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
-  EXPECT_FALSE(r.used_warm_start);
+  const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
+  ASSERT_EQ(cold.status, CareStatus::kOk);
+  const MatrixXd nan = MatrixXd::Constant(5, 5, NAN);
+  const MatrixXd bad_starts[] = {
+      MatrixXd::Zero(5, 5),       // K = 0: A is nilpotent, not Hurwitz
+      -MatrixXd::Identity(5, 5),  // K pushes the wrong way
+      -cold.P,                    // the anti-stabilising direction
+      nan,                        // not a usable start at all
+  };
+  for (const MatrixXd& P0 : bad_starts) {
+    const CareResult r = SolveCareWarm(p.A, p.B, p.Q, p.R, P0);
+    ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
+    EXPECT_FALSE(r.used_warm_start) << P0;
+    EXPECT_TRUE(r.P.isApprox(cold.P, 1e-10));
+  }
+  // And a good start is used (so the checks above can fail).
+  EXPECT_TRUE(SolveCareWarm(p.A, p.B, p.Q, p.R, cold.P).used_warm_start);
+}
+
+// With Q only semidefinite the warm start is checked up front (certificate or
+// eigenvalues) instead of through the first Newton step: same behaviour.
+TEST(CareSolver, WarmFallbackWithSemidefiniteQ) {
+  const MatrixXd A{{1.0, 2.0, 0.0}, {0.0, -1.0, 1.0}, {0.5, 0.0, 0.3}};  // unstable
+  const MatrixXd B{{0.0}, {1.0}, {1.0}};
+  const MatrixXd C{{1.0, 0.0, 1.0}};
+  const MatrixXd Q = C.transpose() * C;  // rank 1
+  const MatrixXd R{{2.0}};
+  const CareResult cold = SolveCare(A, B, Q, R);
+  ExpectValidSolution(cold, A, B, Q, R);
+  const CareResult from_zero = SolveCareWarm(A, B, Q, R, MatrixXd::Zero(3, 3));
+  ExpectValidSolution(from_zero, A, B, Q, R);
+  EXPECT_FALSE(from_zero.used_warm_start);
+  const CareResult from_good = SolveCareWarm(A, B, Q, R, cold.P * 1.01);
+  ExpectValidSolution(from_good, A, B, Q, R);
+  EXPECT_TRUE(from_good.used_warm_start);
+  EXPECT_TRUE(from_good.P.isApprox(cold.P, 1e-9));
+}
+
+// The SDRE case where the previous P really does not stabilise: the v floor keeps the
+// sign of v, so A(2, 4) flips sign when v crosses zero near the goal.
+TEST(CareSolver, WarmFallbackAcrossSpeedSignFlip) {
+  SdreProblem before = AtState(0.05, 0.004, 0.02);
+  SdreProblem after = AtState(0.05, -0.004, 0.02);
+  before.Q.diagonal() << 1e7, 6e6, 1, 1, 30;
+  after.Q = before.Q;
+  const CareResult prev = SolveCare(before.A, before.B, before.Q, before.R);
+  ASSERT_EQ(prev.status, CareStatus::kOk);
+  // The premise: the previous gain does not stabilise the new pair.
+  ASSERT_GT(MaxRealClosedLoop(after.A, after.B, prev.K), 0.0);
+  const CareResult cold = SolveCare(after.A, after.B, after.Q, after.R);
+  const CareResult warm = SolveCareWarm(after.A, after.B, after.Q, after.R, prev.P);
+  ExpectValidSolution(cold, after.A, after.B, after.Q, after.R);
+  ExpectValidSolution(warm, after.A, after.B, after.Q, after.R);
+  EXPECT_FALSE(warm.used_warm_start);
+  EXPECT_LE((warm.P - cold.P).norm(), 1e-8 * cold.P.norm());
 }
 
 TEST(CareSolver, LargeDynamicRangeOfQ) {
@@ -185,21 +350,109 @@ TEST(CareSolver, LargeDynamicRangeOfQ) {
 
 TEST(CareSolver, InvalidInputIsReported) {
   const SdreProblem p = AtState(0.5, 1.0, 0.2);
-  MatrixXd nan_a = p.A;
-  nan_a(0, 2) = NAN;
-  MatrixXd bad_r = p.R;
-  bad_r(1, 1) = -1;
-  MatrixXd bad_q = p.Q;
-  bad_q(0, 0) = -5;
-  MatrixXd asym_q = p.Q;
-  asym_q(0, 1) = 1.0;
-  EXPECT_EQ(SolveCare(nan_a, p.B, p.Q, p.R).status, CareStatus::kInvalidInput);
-  EXPECT_EQ(SolveCare(p.A, p.B, p.Q, bad_r).status, CareStatus::kInvalidInput);
-  EXPECT_EQ(SolveCare(p.A, p.B, bad_q, p.R).status, CareStatus::kInvalidInput);
-  EXPECT_EQ(SolveCare(p.A, p.B, asym_q, p.R).status, CareStatus::kInvalidInput);
-  EXPECT_EQ(SolveCare(p.A, MatrixXd::Zero(4, 2), p.Q, p.R).status, CareStatus::kInvalidInput);
-  EXPECT_EQ(SolveCareWarm(p.A, p.B, p.Q, p.R, MatrixXd::Zero(3, 3)).status, CareStatus::kInvalidInput);
+  const auto with = [](MatrixXd X, int i, int j, double value) {
+    X(i, j) = value;
+    return X;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const struct {
+    const char* what;
+    MatrixXd A, B, Q, R;
+  } cases[] = {
+      {"NaN in A", with(p.A, 0, 2, NAN), p.B, p.Q, p.R},
+      {"Inf in B", p.A, with(p.B, 3, 0, inf), p.Q, p.R},
+      {"NaN in Q", p.A, p.B, with(p.Q, 4, 4, NAN), p.R},
+      {"Inf in R", p.A, p.B, p.Q, with(p.R, 0, 0, inf)},
+      {"R indefinite", p.A, p.B, p.Q, with(p.R, 1, 1, -1)},
+      {"R singular", p.A, p.B, p.Q, MatrixXd::Zero(2, 2)},
+      {"R not symmetric", p.A, p.B, p.Q, with(p.R, 0, 1, 1.0)},
+      {"Q not PSD", p.A, p.B, with(p.Q, 0, 0, -5), p.R},
+      {"Q not PSD (off-diagonal)", p.A, p.B, with(with(p.Q, 2, 3, 3.0), 3, 2, 3.0), p.R},
+      {"Q not symmetric", p.A, p.B, with(p.Q, 0, 1, 1.0), p.R},
+      {"A not square", MatrixXd::Zero(5, 4), p.B, p.Q, p.R},
+      {"B rows", p.A, MatrixXd::Zero(4, 2), p.Q, p.R},
+      {"Q size", p.A, p.B, MatrixXd::Identity(4, 4), p.R},
+      {"R size", p.A, p.B, p.Q, MatrixXd::Identity(3, 3)},
+      {"empty", MatrixXd(), MatrixXd(), MatrixXd(), MatrixXd()},
+  };
+  for (const auto& c : cases) {
+    const CareResult cold = SolveCare(c.A, c.B, c.Q, c.R);
+    EXPECT_EQ(cold.status, CareStatus::kInvalidInput) << c.what;
+    EXPECT_FALSE(cold.P.allFinite() && cold.P.size() > 0) << c.what;
+    EXPECT_EQ(SolveCareWarm(c.A, c.B, c.Q, c.R, MatrixXd::Identity(5, 5)).status,
+              CareStatus::kInvalidInput)
+        << c.what;
+    if (c.A.rows() == 5 && c.A.cols() == 5 && c.B.rows() == 5 && c.Q.rows() == 5 &&
+        c.Q.cols() == 5 && c.R.rows() == 2 && c.R.cols() == 2) {
+      const CareResult5x2 fixed = SolveCare5x2(c.A, c.B, c.Q, c.R);
+      EXPECT_EQ(fixed.status, CareStatus::kInvalidInput) << c.what;
+      EXPECT_FALSE(fixed.P.allFinite()) << c.what;
+    }
+  }
+  EXPECT_EQ(SolveCareWarm(p.A, p.B, p.Q, p.R, MatrixXd::Zero(3, 3)).status,
+            CareStatus::kInvalidInput);
+  CareOptions bad;
+  bad.residual_tolerance = 0;
+  EXPECT_EQ(SolveCare(p.A, p.B, p.Q, p.R, bad).status, CareStatus::kInvalidInput);
+  bad = {};
+  bad.stability_margin = NAN;
+  EXPECT_EQ(SolveCare(p.A, p.B, p.Q, p.R, bad).status, CareStatus::kInvalidInput);
+  EXPECT_TRUE(std::isnan(CareRelativeResidual(p.A, p.B, p.Q, MatrixXd::Zero(2, 2), p.A)));
+}
+
+TEST(CareSolver, StatusNames) {
+  EXPECT_EQ(ToString(CareStatus::kOk), "ok");
+  EXPECT_EQ(ToString(CareStatus::kInvalidInput), "invalid_input");
   EXPECT_EQ(ToString(CareStatus::kNotStabilising), "not_stabilising");
+  EXPECT_EQ(ToString(CareStatus::kResidualTooLarge), "residual_too_large");
+  EXPECT_EQ(ToString(CareStatus::kNoConvergence), "no_convergence");
+}
+
+// Pairs without a stabilising solution, away from the SDC model: an uncontrollable
+// unstable mode, and an uncontrollable undamped oscillator (Hamiltonian eigenvalues ±i).
+TEST(CareSolver, NonStabilisablePairsAreReported) {
+  const MatrixXd A1{{1.0, 0.0}, {0.0, -1.0}}, B1{{0.0}, {1.0}};
+  const MatrixXd A2{{0.0, 1.0, 0.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}};
+  const MatrixXd B2{{0.0}, {0.0}, {1.0}};
+  for (const auto& [A, B] : {std::pair{A1, B1}, std::pair{A2, B2}}) {
+    const MatrixXd Q = MatrixXd::Identity(A.rows(), A.rows());
+    const MatrixXd R = MatrixXd::Identity(1, 1);
+    const CareResult r = SolveCare(A, B, Q, R);
+    EXPECT_NE(r.status, CareStatus::kOk) << A;
+    EXPECT_NE(r.status, CareStatus::kInvalidInput) << A;
+    EXPECT_FALSE(r.P.allFinite());
+    EXPECT_NE(SolveCareWarm(A, B, Q, R, Q).status, CareStatus::kOk) << A;
+  }
+}
+
+// max_closed_loop_real is what it says: the exact value when computed from eigenvalues,
+// a true upper bound (never below the eigenvalues) when it comes from the certificate.
+TEST(CareSolver, ReportedClosedLoopValueIsHonest) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> th(-2.0, 2.0), vel(0.1, 2.0), st(-0.6, 0.6);
+  int bounds = 0;
+  for (int i = 0; i < 100; ++i) {
+    const SdreProblem p = AtState(th(rng), vel(rng), st(rng));
+    const CareResult r = SolveCare(p.A, p.B, p.Q, p.R);
+    ASSERT_EQ(r.status, CareStatus::kOk);
+    const double exact = MaxRealClosedLoop(p.A, p.B, r.K);
+    if (r.closed_loop_real_is_bound) {
+      ++bounds;
+      EXPECT_GE(r.max_closed_loop_real, exact - 1e-12 * std::abs(exact)) << i;
+      EXPECT_LE(r.max_closed_loop_real, -Margin(p.A, p.B, p.R)) << i;
+    } else {
+      EXPECT_NEAR(r.max_closed_loop_real, exact, 1e-9 * (1 + std::abs(exact))) << i;
+    }
+    CareOptions o;
+    o.compute_closed_loop_eigenvalues = true;
+    const CareResult e = SolveCare(p.A, p.B, p.Q, p.R, o);
+    ASSERT_EQ(e.status, CareStatus::kOk);
+    EXPECT_FALSE(e.closed_loop_real_is_bound);
+    EXPECT_NEAR(e.max_closed_loop_real, MaxRealClosedLoop(p.A, p.B, e.K),
+                1e-9 * (1 + std::abs(exact)))
+        << i;
+  }
+  EXPECT_GT(bounds, 50);  // the cheap certificate is what normally decides
 }
 
 }  // namespace
