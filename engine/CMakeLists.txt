@@ -18,3 +18,5 @@ target_link_libraries(testbed_engine PUBLIC testbed_controllers yaml-cpp nlohman
 
 add_executable(testbed cli/main.cpp)
 target_link_libraries(testbed PRIVATE testbed_engine CLI11::CLI11)
+# The README's commands call ./build/testbed.
+set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
