@@ -77,6 +77,13 @@ bool ValidOptions(const CareOptions& o) {
          o.max_newton_iterations >= 0 && o.max_sign_iterations >= 0;
 }
 
+// All entries finite: x·0 is 0 for finite x and NaN for ±Inf and NaN, and a sum of exact
+// zeros is exactly 0 (one pass; Eigen's allFinite makes two).
+template <class Derived>
+bool Finite(const Eigen::MatrixBase<Derived>& X) {
+  return (X.array() * 0.0).sum() == 0.0;
+}
+
 template <class Derived>
 bool NearlySymmetric(const Eigen::MatrixBase<Derived>& X) {
   const double scale = X.cwiseAbs().maxCoeff();
@@ -115,13 +122,14 @@ bool PositiveDefinite(const Mat& S) {
 template <class Mat>
 double InverseSquaredNorm(const Mat& L) {
   const int n = static_cast<int>(L.rows());
+  const Eigen::Matrix<double, Mat::RowsAtCompileTime, 1> inv = L.diagonal().cwiseInverse();
   double total = 0;
   for (int c = 0; c < n; ++c) {  // column c of L⁻¹, entries c..n−1
     Eigen::Matrix<double, Mat::RowsAtCompileTime, 1> y(n);
     for (int i = c; i < n; ++i) {
       double t = i == c ? 1.0 : 0.0;
       for (int k = c; k < i; ++k) t -= L(i, k) * y(k);
-      y(i) = t / L(i, i);
+      y(i) = t * inv(i);
       total += y(i) * y(i);
     }
   }
@@ -133,22 +141,24 @@ double InverseSquaredNorm(const Mat& L) {
 template <class MatM, class MatMN>
 void SolveLower(const MatM& L, MatMN* Y) {
   const int m = static_cast<int>(L.rows());
+  const Eigen::Matrix<double, MatM::RowsAtCompileTime, 1> inv = L.diagonal().cwiseInverse();
   for (int j = 0; j < Y->cols(); ++j)
     for (int i = 0; i < m; ++i) {
       double t = (*Y)(i, j);
       for (int k = 0; k < i; ++k) t -= L(i, k) * (*Y)(k, j);
-      (*Y)(i, j) = t / L(i, i);
+      (*Y)(i, j) = t * inv(i);
     }
 }
 
 template <class MatM, class MatMN>
 void SolveLowerTransposed(const MatM& L, MatMN* Y) {
   const int m = static_cast<int>(L.rows());
+  const Eigen::Matrix<double, MatM::RowsAtCompileTime, 1> inv = L.diagonal().cwiseInverse();
   for (int j = 0; j < Y->cols(); ++j)
     for (int i = m - 1; i >= 0; --i) {
       double t = (*Y)(i, j);
       for (int k = i + 1; k < m; ++k) t -= L(k, i) * (*Y)(k, j);
-      (*Y)(i, j) = t / L(i, i);
+      (*Y)(i, j) = t * inv(i);
     }
 }
 
@@ -177,7 +187,7 @@ template <int N, int M, class DA, class DB, class DQ, class DR>
 bool BuildProblem(const DA& A, const DB& B, const DQ& Q, const DR& R,
                   const CareOptions& options, Problem<N, M>* p) {
   if (!ValidOptions(options)) return false;
-  if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite()) return false;
+  if (!Finite(A) || !Finite(B) || !Finite(Q) || !Finite(R)) return false;
   if (!NearlySymmetric(Q) || !NearlySymmetric(R)) return false;
   p->A = A;
   p->B = B;
@@ -194,7 +204,7 @@ bool BuildProblem(const DA& A, const DB& B, const DQ& Q, const DR& R,
   const typename Types<N, M>::MatMN& Y = p->l_inv_bt;
   p->G.noalias() = Y.transpose() * Y;
   p->G = 0.5 * (p->G + p->G.transpose()).eval();
-  if (!p->G.allFinite() || !p->r_inv_bt.allFinite()) return false;  // R numerically singular
+  if (!Finite(p->G) || !Finite(p->r_inv_bt)) return false;  // R numerically singular
   p->norm_a = p->A.norm();
   p->norm_b = p->B.norm();
   p->norm_g = p->G.norm();
@@ -413,7 +423,7 @@ bool LyapunovCertificate(const Problem<N, M>& p, const typename Types<N, M>::Mat
 
 template <class MatN>
 double MaxRealEigenvalue(const MatN& Acl) {
-  if (!Acl.allFinite()) return kNaN;
+  if (!Finite(Acl)) return kNaN;
   const Eigen::EigenSolver<MatN> es(Acl, /*computeEigenvectors=*/false);
   if (es.info() != Eigen::Success) return kNaN;
   return es.eigenvalues().real().maxCoeff();
@@ -558,7 +568,7 @@ void Accept(const Problem<N, M>& p, const CareOptions& options, const Iterate<N,
   out->relative_residual = x.residual;
   out->P = x.P;
   out->K = x.K;
-  if (!x.P.allFinite() || !x.K.allFinite() || !std::isfinite(x.residual)) {
+  if (!Finite(x.P) || !Finite(x.K) || !std::isfinite(x.residual)) {
     out->status = CareStatus::kNoConvergence;
   } else if (!ClosedLoopStable(p, options, x.P, x.K, x.Acl, p.margin,
                                &out->max_closed_loop_real, &out->closed_loop_real_is_bound)) {
@@ -715,7 +725,7 @@ Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
 template <int N, int M, class DP>
 Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions& options) {
   int spent = 0;
-  if (P0.allFinite()) {
+  if (Finite(P0)) {
     Iterate<N, M> x = MakeIterate(p);
     x.P = 0.5 * (P0 + P0.transpose());
     Evaluate(p, &x);

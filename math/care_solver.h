@@ -42,8 +42,8 @@ struct CareResult {
   Eigen::MatrixXd K;            // m×n gain R⁻¹ Bᵀ P (valid only when status is kOk)
   CareStatus status = CareStatus::kNoConvergence;
   double relative_residual = 0; // as defined in CareOptions (dimensionless)
-  double max_closed_loop_real = 0;  // max Re λ(A − B K) (1/s)
-  int iterations = 0;           // iterations spent (sign + Newton)
+  double max_closed_loop_real = 0;  // max Re λ(A − B K) (1/s), or a bound: see below
+  int iterations = 0;           // iterations spent (sign + Newton, incl. a failed warm try)
   bool used_warm_start = false; // true when the warm path produced the answer
   // true: max_closed_loop_real is a certified upper bound on max Re λ(A − B K) from the
   // Lyapunov certificate (P ≻ 0 and (A−BK+μI)ᵀP + P(A−BK+μI) ≺ 0, with rounding
@@ -58,8 +58,11 @@ CareResult SolveCare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                      const CareOptions& options = {});
 
 // Warm path: Newton–Kleinman started from P0 (e.g. the previous control step's P).
-// Falls back to the cold path when P0 does not stabilise or Newton fails. P0 of the wrong
-// size is kInvalidInput; a non-finite P0 is not a usable start and goes to the cold path.
+// Falls back to the cold path when P0 does not stabilise or Newton fails. Whether A − BK₀
+// is Hurwitz is checked before iterating on: with Q ≻ 0 by the first Newton iterate being
+// positive definite (Kleinman/Lyapunov), otherwise by a Lyapunov certificate or the
+// eigenvalues. P0 of the wrong size is kInvalidInput; a non-finite P0 is not a usable
+// start and goes to the cold path.
 CareResult SolveCareWarm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                          const Eigen::MatrixXd& P0, const CareOptions& options = {});
