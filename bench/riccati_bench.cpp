@@ -229,13 +229,17 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
     if (++i == cases.size()) i = 0;
   }
   double worst = 0, iterations = 0;
-  int failures = 0, cold = 0;
+  int failures = 0, cold = 0, steps_le2 = 0, steps3 = 0, steps_ge4 = 0;
   for (const Case& c : cases) {
     const tmath::CareResult5x2 r = tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0);
     if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
     worst = std::max(worst, Residual(c.A, c.Q, r.P));
     iterations += r.iterations;
-    cold += r.used_warm_start ? 0 : 1;
+    if (!r.used_warm_start) {
+      ++cold;
+    } else {
+      (r.iterations <= 2 ? steps_le2 : r.iterations == 3 ? steps3 : steps_ge4) += 1;
+    }
   }
   SetCounters(state, worst, failures, static_cast<int>(cases.size()));
   PerProblemTimes(state, cases.size(), [&](size_t k) {
@@ -243,6 +247,10 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
     benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0));
   });
   state.counters["fell_back_to_cold"] = cold;
+  // Newton steps of the solves the warm path kept (each one 15×15 Lyapunov solve).
+  state.counters["warm_newton_le2"] = steps_le2;
+  state.counters["warm_newton_3"] = steps3;
+  state.counters["warm_newton_ge4"] = steps_ge4;
   state.counters["mean_iterations"] = iterations / std::max<size_t>(1, cases.size() - failures);
 }
 BENCHMARK(BM_OursWarm_Trajectory);
