@@ -794,6 +794,18 @@ CareResult Dispatch(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, Solve5 s
   return ToResult<CareResult>(solvex());
 }
 
+// Builds the N×M problem and hands it to `solve`; invalid input never reaches a solver.
+template <int N, int M, class DA, class DB, class DQ, class DR, class Solve>
+Outcome<N, M> BuildAndSolve(const DA& A, const DB& B, const DQ& Q, const DR& R,
+                            const CareOptions& options, Solve solve) {
+  Problem<N, M> p;
+  if (!BuildProblem(A, B, Q, R, options, &p)) {
+    return FailedOutcome<N, M>(static_cast<int>(B.rows()), static_cast<int>(B.cols()),
+                               CareStatus::kInvalidInput);
+  }
+  return solve(p);
+}
+
 }  // namespace
 
 std::string_view ToString(CareStatus status) {
@@ -809,41 +821,25 @@ std::string_view ToString(CareStatus status) {
 
 CareResult5x2 SolveCare5x2(const Mat5& A, const Mat52& B, const Mat5& Q, const Mat2& R,
                            const CareOptions& options) {
-  Problem<5, 2> p;
-  if (!BuildProblem(A, B, Q, R, options, &p))
-    return ToResult<CareResult5x2>(FailedOutcome<5, 2>(5, 2, CareStatus::kInvalidInput));
-  return ToResult<CareResult5x2>(ColdSolve(p, options));
+  return ToResult<CareResult5x2>(BuildAndSolve<5, 2>(
+      A, B, Q, R, options, [&](const auto& p) { return ColdSolve(p, options); }));
 }
 
 CareResult5x2 SolveCareWarm5x2(const Mat5& A, const Mat52& B, const Mat5& Q, const Mat2& R,
                                const Mat5& P0, const CareOptions& options) {
-  Problem<5, 2> p;
-  if (!BuildProblem(A, B, Q, R, options, &p))
-    return ToResult<CareResult5x2>(FailedOutcome<5, 2>(5, 2, CareStatus::kInvalidInput));
-  return ToResult<CareResult5x2>(WarmSolve(p, P0, options));
+  return ToResult<CareResult5x2>(BuildAndSolve<5, 2>(
+      A, B, Q, R, options, [&](const auto& p) { return WarmSolve(p, P0, options); }));
 }
 
 CareResult SolveCare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                      const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                      const CareOptions& options) {
   if (!ConsistentSizes(A, B, Q, R)) return InvalidDynamic(0, 0, false);
-  const Eigen::Index n = A.rows(), m = B.cols();
+  constexpr int X = Eigen::Dynamic;
+  const auto cold = [&](const auto& p) { return ColdSolve(p, options); };
   return Dispatch(
-      A, B,
-      [&] {
-        Problem<5, 2> p;
-        if (!BuildProblem(A, B, Q, R, options, &p))
-          return FailedOutcome<5, 2>(5, 2, CareStatus::kInvalidInput);
-        return ColdSolve(p, options);
-      },
-      [&] {
-        using D = Problem<Eigen::Dynamic, Eigen::Dynamic>;
-        D p;
-        if (!BuildProblem(A, B, Q, R, options, &p))
-          return FailedOutcome<Eigen::Dynamic, Eigen::Dynamic>(
-              static_cast<int>(n), static_cast<int>(m), CareStatus::kInvalidInput);
-        return ColdSolve(p, options);
-      });
+      A, B, [&] { return BuildAndSolve<5, 2>(A, B, Q, R, options, cold); },
+      [&] { return BuildAndSolve<X, X>(A, B, Q, R, options, cold); });
 }
 
 CareResult SolveCareWarm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
@@ -852,21 +848,16 @@ CareResult SolveCareWarm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   if (!ConsistentSizes(A, B, Q, R)) return InvalidDynamic(0, 0, false);
   const Eigen::Index n = A.rows(), m = B.cols();
   if (P0.rows() != n || P0.cols() != n) return InvalidDynamic(n, m, true);
+  constexpr int X = Eigen::Dynamic;
   return Dispatch(
       A, B,
       [&] {
-        Problem<5, 2> p;
-        if (!BuildProblem(A, B, Q, R, options, &p))
-          return FailedOutcome<5, 2>(5, 2, CareStatus::kInvalidInput);
-        return WarmSolve(p, Mat5(P0), options);
+        return BuildAndSolve<5, 2>(A, B, Q, R, options,
+                                   [&](const auto& p) { return WarmSolve(p, Mat5(P0), options); });
       },
       [&] {
-        using D = Problem<Eigen::Dynamic, Eigen::Dynamic>;
-        D p;
-        if (!BuildProblem(A, B, Q, R, options, &p))
-          return FailedOutcome<Eigen::Dynamic, Eigen::Dynamic>(
-              static_cast<int>(n), static_cast<int>(m), CareStatus::kInvalidInput);
-        return WarmSolve(p, P0, options);
+        return BuildAndSolve<X, X>(A, B, Q, R, options,
+                                   [&](const auto& p) { return WarmSolve(p, P0, options); });
       });
 }
 
