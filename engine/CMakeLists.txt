@@ -4,7 +4,9 @@ add_library(testbed_engine
   scene_loader.cpp
   obstacle_motion.cpp
   kinematic_plant.cpp
+  bullet_shapes.cpp
   collision_world.cpp
+  dynamic_plant.cpp
   metrics.cpp
   simulation.cpp
   trajectory_writer.cpp

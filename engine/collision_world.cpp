@@ -1,6 +1,8 @@
 // Bullet collision world (contacts) plus closed-form clearances. See collision_world.h.
 #include "engine/collision_world.h"
 
+#include "engine/bullet_shapes.h"
+
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -16,13 +18,6 @@
 
 namespace testbed::engine {
 namespace {
-
-// Collision margin of Bullet's boxes and cylinders (m). btBoxShape/btCylinderShape keep
-// their extents and shrink the core by the margin, so faces are exact and only edges and
-// corners are rounded with this radius (a contact there needs ≤ (√3 − 1)·1e-4 m more
-// overlap). Bullet's default 0.04 m would round the body's corners by 4 cm and miss
-// corner contacts by up to 1.7 cm.
-constexpr double kShapeMargin = 1e-4;
 
 // MinClearance skips an obstacle only when its lower bound exceeds the running minimum
 // by this much (m): more than the rounding of the two double-precision formulas, so a
@@ -95,47 +90,7 @@ double PrismSignedDistance(double planar, double vertical_gap, double vertical_d
   return -std::min(-planar, vertical_depth);
 }
 
-// --- Bullet shapes ----------------------------------------------------------------------
-
-btScalar MarginFor(const btVector3& half_extents) {
-  // Keep the core non-degenerate for tiny shapes.
-  const double smallest = std::min({half_extents.x(), half_extents.y(), half_extents.z()});
-  return static_cast<btScalar>(std::min(kShapeMargin, 0.1 * smallest));
-}
-
-std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape) {
-  switch (shape.type) {
-    case ShapeType::kCylinder: {
-      const btVector3 half(shape.radius, shape.radius, shape.height / 2);
-      auto cylinder = std::make_unique<btCylinderShapeZ>(half);
-      cylinder->setMargin(MarginFor(half));
-      return cylinder;
-    }
-    case ShapeType::kBox: {
-      const btVector3 half(shape.size.x() / 2, shape.size.y() / 2, shape.size.z() / 2);
-      auto box = std::make_unique<btBoxShape>(half);
-      box->setMargin(MarginFor(half));
-      return box;
-    }
-    case ShapeType::kSphere:
-      // A point core with margin = radius: exact, nothing to tune.
-      return std::make_unique<btSphereShape>(static_cast<btScalar>(shape.radius));
-  }
-  throw std::invalid_argument("CollisionWorld: unknown obstacle shape type");
-}
-
-// Height of the obstacle's top above the ground (m): every shape stands on z = 0.
-double TopHeight(const ShapeConfig& shape) {
-  switch (shape.type) {
-    case ShapeType::kCylinder:
-      return shape.height;
-    case ShapeType::kBox:
-      return shape.size.z();
-    case ShapeType::kSphere:
-      return 2 * shape.radius;
-  }
-  return 0.0;
-}
+// --- Obstacle footprints -------------------------------------------------------------
 
 // Radius of the bounding circle of the obstacle's footprint about its centre (m).
 double FootprintRadius(const ShapeConfig& shape) {

@@ -58,7 +58,13 @@ void MetricsAccumulator::OnContact(double t, int obstacle) {
   if (hit_[obstacle]) return;
   hit_[obstacle] = true;
   m_.collision = true;
-  m_.collisions.push_back({t, obstacle, scene_.obstacles[obstacle].name});
+  m_.collisions.push_back({t, obstacle, scene_.obstacles[obstacle].name, std::nullopt});
+}
+
+void MetricsAccumulator::OnContact(double t, const PlantContact& contact) {
+  if (hit_[contact.obstacle]) return;
+  OnContact(t, contact.obstacle);
+  m_.collisions.back().contact = contact;
 }
 
 void MetricsAccumulator::OnClearance(double t, double clearance) {

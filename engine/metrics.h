@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "engine/plant.h"
 #include "engine/scene.h"
 
 namespace testbed::engine {
@@ -17,6 +18,8 @@ struct CollisionEvent {
   double time = 0.0;        // first contact with this obstacle (s)
   int obstacle = 0;         // index into Scene::obstacles
   std::string name;         // obstacle name
+  // From plants that detect contacts themselves (the dynamic plant); empty otherwise.
+  std::optional<PlantContact> contact;  // robot part, point (m), normal impulse (N·s)
 };
 
 struct RunMetrics {
@@ -52,6 +55,7 @@ class MetricsAccumulator {
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
   void OnContact(double t, int obstacle);
+  void OnContact(double t, const PlantContact& contact);
   // True once every obstacle has had its first contact: later contacts change nothing.
   bool AllObstaclesHit() const { return m_.collisions.size() == hit_.size(); }
   void OnClearance(double t, double clearance);

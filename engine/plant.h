@@ -1,15 +1,30 @@
 // The plant interface: what turns the controller's (a, ω) into motion, one physics step
-// at a time, and what the controller measures back. The kinematic plant implements it
-// now; the Bullet dynamic plant slots in behind the same interface.
+// at a time, and what the controller measures back. Implemented by the ideal kinematic
+// plant and by the Bullet dynamic plant.
 #pragma once
+
+#include <Eigen/Core>
+#include <vector>
 
 #include "controllers/bicycle_model.h"
 
 namespace testbed::engine {
 
+// A robot–obstacle contact a plant found during one physics step.
+struct PlantContact {
+  int obstacle = 0;                                    // index into Scene::obstacles
+  int robot_part = -1;                                 // -1 chassis, 0..3 wheel (FL, FR, RL, RR)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();     // on the obstacle, world frame (m)
+  double impulse = 0.0;                                // normal impulse of the step (N·s)
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
+  // Obstacle centres (m) and velocities (m/s) during the next Step, one per obstacle.
+  // Plants without obstacle bodies ignore them.
+  virtual void SetObstacles(const std::vector<Eigen::Vector2d>& /*centres*/,
+                            const std::vector<Eigen::Vector2d>& /*velocities*/) {}
   // Advances one physics step dt with the input held constant.
   virtual void Step(const controllers::InputVector& u) = 0;
   // The state the controller sees: (x, y) of the rear-axle midpoint (m), yaw (rad),
@@ -17,6 +32,15 @@ class Plant {
   virtual controllers::StateVector Measured() const = 0;
   // Simulated time since the start (s).
   virtual double time() const = 0;
+  // True when the plant detects robot–obstacle contacts itself (StepContacts); otherwise
+  // the runner's collision world does, at the measured pose.
+  virtual bool DetectsContacts() const { return false; }
+  // Contacts found during the last Step (poses at the step's start), at most one per
+  // obstacle: the point with the largest impulse.
+  virtual const std::vector<PlantContact>& StepContacts() const {
+    static const std::vector<PlantContact> kNone;
+    return kNone;
+  }
 };
 
 }  // namespace testbed::engine

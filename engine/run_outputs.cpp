@@ -18,6 +18,12 @@ nlohmann::ordered_json Finite(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
+const char* RobotPartName(int part) {
+  static constexpr const char* kWheels[] = {"wheel_front_left", "wheel_front_right",
+                                            "wheel_rear_left", "wheel_rear_right"};
+  return part >= 0 && part < 4 ? kWheels[part] : "chassis";
+}
+
 }  // namespace
 
 nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
@@ -32,7 +38,13 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["collision"] = m.collision;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const CollisionEvent& c : m.collisions) {
-    hits.push_back({{"time", c.time}, {"obstacle", c.name}});
+    nlohmann::ordered_json hit = {{"time", c.time}, {"obstacle", c.name}};
+    if (c.contact) {
+      hit["robot_part"] = RobotPartName(c.contact->robot_part);
+      hit["point"] = {c.contact->point.x(), c.contact->point.y(), c.contact->point.z()};
+      hit["impulse"] = c.contact->impulse;
+    }
+    hits.push_back(hit);
   }
   j["collisions"] = hits;
   j["min_clearance"] = Finite(m.min_clearance);

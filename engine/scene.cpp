@@ -13,6 +13,15 @@ std::string_view ToString(PlantType type) {
   return "?";
 }
 
+std::string_view ToString(DriveType type) {
+  switch (type) {
+    case DriveType::kRear: return "rear";
+    case DriveType::kFront: return "front";
+    case DriveType::kAll: return "all";
+  }
+  return "?";
+}
+
 std::string_view ToString(MotionType type) {
   switch (type) {
     case MotionType::kFixed: return "fixed";

@@ -34,6 +34,25 @@ struct RobotConfig {
   bool saturate_inputs = false;  // clamp (a, ω) to the limits above before the plant
 };
 
+// Which wheels the dynamic plant drives.
+enum class DriveType { kRear, kFront, kAll };
+std::string_view ToString(DriveType type);
+
+// Physics of the dynamic plant (plant: dynamic; ignored by the kinematic plant). The robot
+// is RobotConfig's chassis box plus four wheel bodies; see engine/dynamic_plant.h.
+struct DynamicsConfig {
+  double gravity = 9.81;           // downward acceleration (m/s²)
+  double wheel_mass = 0.5;         // each wheel (kg); the chassis gets mass − 4·wheel_mass
+  double ground_friction = 1.0;    // Coulomb coefficient of the ground (dimensionless)
+  double wheel_friction = 1.0;     // of the tyres; a contact uses the product of the two
+  DriveType drive = DriveType::kRear;
+  double max_wheel_torque = 5.0;   // drive torque limit per driven wheel (N·m)
+  double speed_gain = 10.0;        // k_v: wheel force per speed error, per unit mass (1/s)
+  double steer_rate = 10.0;        // steering servo speed limit (rad/s)
+  double steer_torque = 20.0;      // steering servo torque limit (N·m)
+  int solver_iterations = 10;      // Bullet's constraint solver iterations per step
+};
+
 struct GoalConfig {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // (x_d, y_d) (m)
   double tolerance = 0.1;                              // reach_tolerance (m)
@@ -100,6 +119,7 @@ struct Scene {
   bool stop_on_collision = false;   // end the run at the first contact
   PlantType plant = PlantType::kKinematic;
   RobotConfig robot;
+  DynamicsConfig dynamics;          // used by plant: dynamic
   controllers::StateVector start = controllers::StateVector::Zero();  // s at t = 0
   GoalConfig goal;
   std::vector<ObstacleConfig> obstacles;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/collision_world.h"
+#include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
 
@@ -35,6 +36,13 @@ void ObstaclePositions(const Scene& scene, double t, std::vector<Eigen::Vector2d
   }
 }
 
+void ObstacleVelocities(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
+  out->resize(scene.obstacles.size());
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    (*out)[i] = ObstacleVelocity(scene.obstacles[i].motion, t);
+  }
+}
+
 // Clamps u to the robot's input limits; returns whether anything was clipped.
 bool Saturate(const RobotConfig& robot, InputVector* u) {
   const InputVector before = *u;
@@ -56,6 +64,7 @@ struct RunState {
   CollisionWorld world;
   MetricsAccumulator metrics;
   std::vector<Eigen::Vector2d> obstacles;
+  std::vector<Eigen::Vector2d> obstacle_velocities;
   InputVector applied = InputVector::Zero();
   RunResult result;
   double min_clearance;
@@ -67,22 +76,31 @@ struct RunState {
         min_clearance(std::numeric_limits<double>::infinity()) {}
 };
 
-// Collision detection and clearance at the current poses; returns true on any contact.
-bool SenseContacts(const Scene& scene, double t, RunState* rs) {
+// Collision detection and clearance at the current poses (time t); returns true on any
+// contact. A plant that detects contacts itself reports those of its last step instead
+// (poses at that step's start, t_contacts); clearance is always the collision world's.
+bool SenseContacts(const Scene& scene, double t, double t_contacts, RunState* rs) {
   ObstaclePositions(scene, t, &rs->obstacles);
   const StateVector s = rs->plant->Measured();
   rs->world.SetPoses(Eigen::Vector3d(s[0], s[1], s[2]), rs->obstacles);
-  // Only first contacts are recorded, so once every obstacle has been hit, Bullet's
-  // narrow phase (costly while shapes overlap) has nothing left to tell.
-  const std::vector<int> contacts =
-      rs->metrics.AllObstaclesHit() ? std::vector<int>{} : rs->world.Contacts();
-  for (int i : contacts) rs->metrics.OnContact(t, i);
+  bool hit = false;
+  if (rs->plant->DetectsContacts()) {
+    for (const PlantContact& c : rs->plant->StepContacts()) rs->metrics.OnContact(t_contacts, c);
+    hit = !rs->plant->StepContacts().empty();
+  } else {
+    // Only first contacts are recorded, so once every obstacle has been hit, Bullet's
+    // narrow phase (costly while shapes overlap) has nothing left to tell.
+    const std::vector<int> contacts =
+        rs->metrics.AllObstaclesHit() ? std::vector<int>{} : rs->world.Contacts();
+    for (int i : contacts) rs->metrics.OnContact(t, i);
+    hit = !contacts.empty();
+  }
   const double clearance = rs->world.MinClearance(rs->min_clearance);
   if (clearance < rs->min_clearance) {
     rs->min_clearance = clearance;
     rs->metrics.OnClearance(t, clearance);
   }
-  return !contacts.empty();
+  return hit;
 }
 
 void ControlStep(const Scene& scene, const controllers::Controller& controller, double t,
@@ -115,10 +133,11 @@ std::unique_ptr<Plant> MakePlant(const Scene& scene) {
           KinematicPlantModel{scene.robot.wheelbase, scene.robot.max_steer, scene.dt},
           scene.start);
     case PlantType::kDynamic:
-      break;
+      return std::make_unique<DynamicPlant>(
+          DynamicPlantModel{scene.robot, scene.dynamics, scene.obstacles, scene.dt}, scene.start);
   }
-  throw std::invalid_argument("MakePlant: plant '" + std::string(ToString(scene.plant)) +
-                              "' is not available in this build");
+  throw std::invalid_argument("MakePlant: unknown plant type " +
+                              std::to_string(static_cast<int>(scene.plant)));
 }
 
 RunResult RunScene(const Scene& scene, RunObserver* observer) {
@@ -134,7 +153,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
   RunState rs(scene);
   rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
 
-  bool hit = SenseContacts(scene, 0.0, &rs);
+  bool hit = SenseContacts(scene, 0.0, 0.0, &rs);
   rs.metrics.OnState(0.0, rs.plant->Measured(), rs.applied);
   for (long k = 0; k < total_steps; ++k) {
     if (hit && scene.stop_on_collision) {
@@ -143,6 +162,8 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
     }
     const double t = static_cast<double>(k) * scene.dt;
     if (k % per_control == 0) ControlStep(scene, controller, t, &rs, observer);
+    ObstacleVelocities(scene, t, &rs.obstacle_velocities);
+    rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
     rs.plant->Step(rs.applied);
     const double t_next = static_cast<double>(k + 1) * scene.dt;
     const StateVector s = rs.plant->Measured();
@@ -150,7 +171,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
       rs.metrics.OnNumericalFailure(t_next, "non-finite plant state");
       break;
     }
-    hit = SenseContacts(scene, t_next, &rs);
+    hit = SenseContacts(scene, t_next, t, &rs);
     rs.metrics.OnState(t_next, s, rs.applied);
     if (observer) observer->OnPhysicsStep(t_next, s, rs.obstacles);
   }

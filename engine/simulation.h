@@ -41,7 +41,8 @@ struct RunResult {
   std::vector<ControlSample> trajectory;
 };
 
-// Builds the scene's plant. Throws std::invalid_argument for a plant not available.
+// Builds the scene's plant (kinematic or Bullet dynamic). Throws std::invalid_argument
+// for an invalid robot or dynamics configuration.
 std::unique_ptr<Plant> MakePlant(const Scene& scene);
 
 // Runs the scene to its end (or first collision when stop_on_collision). Throws

@@ -135,7 +135,7 @@ TEST(Simulation, BadTimingIsRejectedWithTheValues) {
 TEST(Expectations, EachFailureIsOneReadableLine) {
   RunMetrics m;
   m.collision = true;
-  m.collisions.push_back({2.5, 0, "parked"});
+  m.collisions.push_back({2.5, 0, "parked", std::nullopt});
   m.final_error = 1.25;
   m.min_clearance = -0.1;
   ExpectConfig e;

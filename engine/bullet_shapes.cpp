@@ -1,0 +1,46 @@
+#include "engine/bullet_shapes.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace testbed::engine {
+
+btScalar MarginFor(const btVector3& half_extents) {
+  const double smallest = std::min({half_extents.x(), half_extents.y(), half_extents.z()});
+  return static_cast<btScalar>(std::min(kShapeMargin, 0.1 * smallest));
+}
+
+std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape) {
+  switch (shape.type) {
+    case ShapeType::kCylinder: {
+      const btVector3 half(shape.radius, shape.radius, shape.height / 2);
+      auto cylinder = std::make_unique<btCylinderShapeZ>(half);
+      cylinder->setMargin(MarginFor(half));
+      return cylinder;
+    }
+    case ShapeType::kBox: {
+      const btVector3 half(shape.size.x() / 2, shape.size.y() / 2, shape.size.z() / 2);
+      auto box = std::make_unique<btBoxShape>(half);
+      box->setMargin(MarginFor(half));
+      return box;
+    }
+    case ShapeType::kSphere:
+      // A point core with margin = radius: exact, nothing to tune.
+      return std::make_unique<btSphereShape>(static_cast<btScalar>(shape.radius));
+  }
+  throw std::invalid_argument("MakeObstacleShape: unknown obstacle shape type");
+}
+
+double TopHeight(const ShapeConfig& shape) {
+  switch (shape.type) {
+    case ShapeType::kCylinder:
+      return shape.height;
+    case ShapeType::kBox:
+      return shape.size.z();
+    case ShapeType::kSphere:
+      return 2 * shape.radius;
+  }
+  return 0.0;
+}
+
+}  // namespace testbed::engine

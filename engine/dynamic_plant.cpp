@@ -1,0 +1,480 @@
+// Bullet dynamic plant. See dynamic_plant.h.
+#include "engine/dynamic_plant.h"
+
+#include <BulletDynamics/ConstraintSolver/btHinge2Constraint.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "engine/bullet_shapes.h"
+
+namespace testbed::engine {
+namespace {
+
+using controllers::InputVector;
+using controllers::StateVector;
+
+// Broadphase groups: the ground meets the robot; obstacles meet only the robot.
+constexpr int kGroundGroup = 1;
+constexpr int kRobotGroup = 2;
+constexpr int kObstacleGroup = 4;
+
+// Collision objects carry what they are in their user indices.
+enum ObjectKind { kGround = 0, kRobotPart = 1, kObstacle = 2 };
+constexpr int kChassisPart = -1;
+
+// Wheel collision margin (m): inside the cylinder's extents (btCylinderShape keeps them),
+// so the rolling radius is exact; larger than the obstacles' for a robust tyre contact.
+constexpr double kWheelMargin = 1e-3;
+
+// Hinge2 angular axes of btGeneric6DofSpring2Constraint: 3 = wheel spin (frame x, the
+// axle), 5 = steering (frame z, up). Bullet's angle about that axis is positive for a
+// clockwise turn of the wheel seen from above; ours (φ, left turn) is counter-clockwise,
+// so joint angles, limits and servo targets are negated at this boundary.
+constexpr int kSteerAxis = 5;
+btScalar ToJoint(double steer) { return static_cast<btScalar>(-steer); }
+
+btVector3 Bt(const Eigen::Vector3d& v) {
+  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+                   static_cast<btScalar>(v.z()));
+}
+Eigen::Vector3d Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+void Require(bool ok, const std::string& what, double value) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "DynamicPlant: " << what << " (got " << value << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+int DrivenWheelMask(DriveType drive) {
+  switch (drive) {
+    case DriveType::kRear: return 0b1100;
+    case DriveType::kFront: return 0b0011;
+    case DriveType::kAll: return 0b1111;
+  }
+  return 0b1100;
+}
+
+}  // namespace
+
+void ValidateDynamicModel(const DynamicPlantModel& m) {
+  const RobotConfig& r = m.robot;
+  const DynamicsConfig& d = m.dynamics;
+  Require(std::isfinite(m.dt) && m.dt > 0, "dt must be > 0 s", m.dt);
+  for (double x : {r.wheelbase, r.track, r.wheel_radius, r.wheel_width, r.body_length,
+                   r.body_width, r.body_height, r.mass}) {
+    Require(std::isfinite(x) && x > 0, "robot dimensions and mass must be > 0", x);
+  }
+  Require(r.max_steer > 0 && r.max_steer < std::numbers::pi / 2,
+          "robot.max_steer must lie in (0, pi/2) rad", r.max_steer);
+  Require(2 * r.wheel_radius < r.wheelbase,
+          "wheel diameter must be shorter than the wheelbase (front and rear wheels overlap)",
+          r.wheel_radius);
+  Require(r.wheel_width < r.track, "wheel_width must be narrower than the track",
+          r.wheel_width);
+  Require(std::isfinite(d.wheel_mass) && d.wheel_mass > 0, "dynamics.wheel_mass must be > 0 kg",
+          d.wheel_mass);
+  Require(4 * d.wheel_mass < r.mass, "four wheels must weigh less than robot.mass",
+          4 * d.wheel_mass);
+  Require(std::isfinite(d.gravity) && d.gravity > 0, "dynamics.gravity must be > 0 m/s^2",
+          d.gravity);
+  Require(std::isfinite(d.ground_friction) && d.ground_friction >= 0,
+          "dynamics.ground_friction must be >= 0", d.ground_friction);
+  Require(std::isfinite(d.wheel_friction) && d.wheel_friction >= 0,
+          "dynamics.wheel_friction must be >= 0", d.wheel_friction);
+  Require(std::isfinite(d.max_wheel_torque) && d.max_wheel_torque > 0,
+          "dynamics.max_wheel_torque must be > 0 N*m", d.max_wheel_torque);
+  Require(std::isfinite(d.speed_gain) && d.speed_gain >= 0,
+          "dynamics.speed_gain must be >= 0 1/s", d.speed_gain);
+  Require(std::isfinite(d.steer_rate) && d.steer_rate > 0, "dynamics.steer_rate must be > 0 rad/s",
+          d.steer_rate);
+  Require(std::isfinite(d.steer_torque) && d.steer_torque > 0,
+          "dynamics.steer_torque must be > 0 N*m", d.steer_torque);
+  Require(d.solver_iterations >= 1, "dynamics.solver_iterations must be >= 1",
+          d.solver_iterations);
+}
+
+Eigen::Vector2d AckermannAngles(double phi, double wheelbase, double track) {
+  const double s = std::sin(phi), c = std::cos(phi), h = 0.5 * track;
+  return {std::atan2(wheelbase * s, wheelbase * c - h * s),
+          std::atan2(wheelbase * s, wheelbase * c + h * s)};
+}
+
+double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, double track) {
+  const double h = 0.5 * track;
+  const double sl = std::sin(wheel_angles[0]), cl = std::cos(wheel_angles[0]);
+  const double sr = std::sin(wheel_angles[1]), cr = std::cos(wheel_angles[1]);
+  const double from_left = std::atan2(wheelbase * sl, wheelbase * cl + h * sl);
+  const double from_right = std::atan2(wheelbase * sr, wheelbase * cr - h * sr);
+  return 0.5 * (from_left + from_right);
+}
+
+struct DynamicPlant::Impl {
+  DynamicPlantModel model;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+
+  btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
+  btRigidBody ground{btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &ground_shape)};
+  std::unique_ptr<btBoxShape> chassis_shape;
+  std::unique_ptr<btRigidBody> chassis;
+  std::unique_ptr<btCylinderShape> wheel_shape;
+  std::array<std::unique_ptr<btRigidBody>, kWheelCount> wheels;
+  std::array<std::unique_ptr<btHinge2Constraint>, kWheelCount> joints;
+  std::vector<std::unique_ptr<btConvexShape>> obstacle_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> obstacles;
+  std::vector<double> obstacle_z;             // centre height above the ground (m)
+  std::vector<btVector3> obstacle_velocity;   // set before each solve (m/s)
+
+  Eigen::Vector3d axle_in_chassis;  // rear-axle midpoint in the chassis frame (m)
+  double effective_mass = 0;        // kg, see Step
+  int driven_mask = 0;
+  int driven_count = 0;
+  DriveState drive;
+  std::array<double, kWheelCount> torque{};
+  std::vector<PlantContact> contacts;
+  long step = 0;
+
+  explicit Impl(const DynamicPlantModel& m) : model(m) {}
+  ~Impl();
+  void Build(const StateVector& s0);
+  std::unique_ptr<btRigidBody> MakeBody(double mass, btCollisionShape* shape,
+                                        const btTransform& pose, int group, int mask);
+  void CollectContacts();
+  Eigen::Vector3d Heading() const;
+  double LongitudinalSpeed() const;
+};
+
+DynamicPlant::Impl::~Impl() {
+  for (auto& j : joints)
+    if (j) world.removeConstraint(j.get());
+  for (auto& o : obstacles) world.removeRigidBody(o.get());
+  for (auto& w : wheels)
+    if (w) world.removeRigidBody(w.get());
+  if (chassis) world.removeRigidBody(chassis.get());
+  world.removeRigidBody(&ground);
+}
+
+std::unique_ptr<btRigidBody> DynamicPlant::Impl::MakeBody(double mass, btCollisionShape* shape,
+                                                          const btTransform& pose, int group,
+                                                          int mask) {
+  btVector3 inertia(0, 0, 0);
+  if (mass > 0) shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass), nullptr, shape,
+                                                inertia);
+  info.m_startWorldTransform = pose;
+  auto body = std::make_unique<btRigidBody>(info);
+  // Every body stays awake: sleeping would make the run depend on Bullet's thresholds.
+  body->setActivationState(DISABLE_DEACTIVATION);
+  world.addRigidBody(body.get(), group, mask);
+  return body;
+}
+
+// Robot frame: origin at the rear-axle midpoint at axle height, x forward, z up.
+void DynamicPlant::Impl::Build(const StateVector& s0) {
+  const RobotConfig& r = model.robot;
+  const DynamicsConfig& d = model.dynamics;
+  world.setGravity(btVector3(0, 0, static_cast<btScalar>(-d.gravity)));
+  world.getSolverInfo().m_numIterations = d.solver_iterations;
+
+  ground.setFriction(static_cast<btScalar>(d.ground_friction));
+  ground.setUserIndex(kGround);
+  world.addRigidBody(&ground, kGroundGroup, kRobotGroup);
+
+  const double yaw = s0[controllers::kTheta];
+  const btQuaternion heading(btVector3(0, 0, 1), static_cast<btScalar>(yaw));
+  const btTransform robot_frame(
+      heading, btVector3(static_cast<btScalar>(s0[controllers::kX]),
+                         static_cast<btScalar>(s0[controllers::kY]),
+                         static_cast<btScalar>(r.wheel_radius)));
+  const btVector3 forward = btMatrix3x3(heading) * btVector3(1, 0, 0);
+  const btVector3 left = btMatrix3x3(heading) * btVector3(0, 1, 0);
+  const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
+
+  // Chassis: the body box, bottom at axle height.
+  const Eigen::Vector3d chassis_centre(0.5 * r.body_length - r.body_rear_overhang, 0,
+                                       0.5 * r.body_height);
+  axle_in_chassis = -chassis_centre;
+  const btVector3 half(static_cast<btScalar>(r.body_length / 2),
+                       static_cast<btScalar>(r.body_width / 2),
+                       static_cast<btScalar>(r.body_height / 2));
+  chassis_shape = std::make_unique<btBoxShape>(half);
+  chassis_shape->setMargin(MarginFor(half));
+  const double chassis_mass = r.mass - kWheelCount * d.wheel_mass;
+  chassis = MakeBody(chassis_mass, chassis_shape.get(),
+                     robot_frame * btTransform(btQuaternion::getIdentity(), Bt(chassis_centre)),
+                     kRobotGroup, kGroundGroup | kObstacleGroup);
+  chassis->setUserIndex(kRobotPart);
+  chassis->setUserIndex2(kChassisPart);
+  chassis->setFriction(static_cast<btScalar>(d.wheel_friction));
+  chassis->setLinearVelocity(velocity);
+
+  // Wheels: cylinders along their local y (the axle), centres on the axles.
+  wheel_shape = std::make_unique<btCylinderShape>(
+      btVector3(static_cast<btScalar>(r.wheel_radius), static_cast<btScalar>(r.wheel_width / 2),
+                static_cast<btScalar>(r.wheel_radius)));
+  wheel_shape->setMargin(static_cast<btScalar>(std::min(kWheelMargin, 0.1 * r.wheel_width)));
+  const double h = 0.5 * r.track;
+  const std::array<Eigen::Vector3d, kWheelCount> centres = {
+      Eigen::Vector3d(r.wheelbase, h, 0), Eigen::Vector3d(r.wheelbase, -h, 0),
+      Eigen::Vector3d(0, h, 0), Eigen::Vector3d(0, -h, 0)};
+  const Eigen::Vector2d lo = AckermannAngles(-r.max_steer, r.wheelbase, r.track);
+  const Eigen::Vector2d hi = AckermannAngles(r.max_steer, r.wheelbase, r.track);
+  const Eigen::Vector2d start_angles =
+      AckermannAngles(s0[controllers::kPhi], r.wheelbase, r.track);
+  const btVector3 spin = left * static_cast<btScalar>(s0[controllers::kV] / r.wheel_radius);
+  for (int i = 0; i < kWheelCount; ++i) {
+    const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[i]));
+    wheels[i] = MakeBody(d.wheel_mass, wheel_shape.get(), pose, kRobotGroup,
+                         kGroundGroup | kObstacleGroup);
+    wheels[i]->setUserIndex(kRobotPart);
+    wheels[i]->setUserIndex2(i);
+    wheels[i]->setFriction(static_cast<btScalar>(d.wheel_friction));
+    wheels[i]->setLinearVelocity(velocity);
+    wheels[i]->setAngularVelocity(spin);
+
+    btVector3 anchor = pose.getOrigin(), up(0, 0, 1), axle = left;
+    joints[i] = std::make_unique<btHinge2Constraint>(*chassis, *wheels[i], anchor, up, axle);
+    btHinge2Constraint& j = *joints[i];
+    j.setLinearLowerLimit(btVector3(0, 0, 0));  // suspension travel locked
+    j.setLinearUpperLimit(btVector3(0, 0, 0));
+    j.enableSpring(2, false);
+    const bool front = i < 2;
+    j.setLowerLimit(front ? ToJoint(hi[i]) : 0);
+    j.setUpperLimit(front ? ToJoint(lo[i]) : 0);
+    if (front) {
+      j.enableMotor(kSteerAxis, true);
+      j.setServo(kSteerAxis, true);
+      j.setTargetVelocity(kSteerAxis, static_cast<btScalar>(d.steer_rate));
+      j.setMaxMotorForce(kSteerAxis, static_cast<btScalar>(d.steer_torque));
+      j.setServoTarget(kSteerAxis, ToJoint(start_angles[i]));
+    }
+    world.addConstraint(&j, /*disableCollisionsBetweenLinkedBodies=*/true);
+  }
+  // Start steered: the joint frames were fixed at zero steering, so turning the front
+  // wheel bodies about the vertical now sets the joints' angles.
+  for (int i = 0; i < 2; ++i) {
+    btTransform pose = wheels[i]->getWorldTransform();
+    pose.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(start_angles[i])) *
+                     pose.getRotation());
+    wheels[i]->setWorldTransform(pose);
+    const btVector3 axle_now = btMatrix3x3(pose.getRotation()) * btVector3(0, 1, 0);
+    wheels[i]->setAngularVelocity(axle_now * static_cast<btScalar>(s0[controllers::kV] /
+                                                                   r.wheel_radius));
+  }
+
+  // Effective mass for the drive feedforward: translation of every body plus the spin of
+  // the four wheels (I_axle / r² each).
+  const btVector3 wheel_inertia = wheels[0]->getLocalInertia();
+  effective_mass = r.mass + kWheelCount * wheel_inertia.y() / (r.wheel_radius * r.wheel_radius);
+  driven_mask = DrivenWheelMask(d.drive);
+  for (int i = 0; i < kWheelCount; ++i) driven_count += (driven_mask >> i) & 1;
+  drive.speed_ref = s0[controllers::kV];
+  drive.steer_ref = s0[controllers::kPhi];
+
+  // Obstacles: kinematic bodies; their poses are set by SetObstacles, their velocities
+  // just before every solve (see the pre-tick callback).
+  for (size_t i = 0; i < model.obstacles.size(); ++i) {
+    const ShapeConfig& shape = model.obstacles[i].shape;
+    obstacle_shapes.push_back(MakeObstacleShape(shape));
+    const double yaw_o = shape.type == ShapeType::kBox ? shape.yaw : 0.0;
+    obstacle_z.push_back(0.5 * TopHeight(shape));
+    const Eigen::Vector2d& p = model.obstacles[i].motion.start;
+    const btTransform pose(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw_o)),
+                           Bt(Eigen::Vector3d(p.x(), p.y(), obstacle_z.back())));
+    auto body = MakeBody(0, obstacle_shapes.back().get(), pose, kObstacleGroup, kRobotGroup);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setUserIndex(kObstacle);
+    body->setUserIndex2(static_cast<int>(i));
+    obstacles.push_back(std::move(body));
+    obstacle_velocity.emplace_back(0, 0, 0);
+  }
+
+  world.setInternalTickCallback(
+      [](btDynamicsWorld* w, btScalar) {
+        auto* self = static_cast<Impl*>(w->getWorldUserInfo());
+        for (size_t i = 0; i < self->obstacles.size(); ++i) {
+          self->obstacles[i]->setLinearVelocity(self->obstacle_velocity[i]);
+          self->obstacles[i]->setAngularVelocity(btVector3(0, 0, 0));
+        }
+      },
+      this, /*isPreTick=*/true);
+  world.setInternalTickCallback(
+      [](btDynamicsWorld* w, btScalar) { static_cast<Impl*>(w->getWorldUserInfo())->CollectContacts(); },
+      this, /*isPreTick=*/false);
+}
+
+// After the solve: every robot–obstacle manifold point at distance ≤ 0; per obstacle the
+// point with the largest normal impulse.
+void DynamicPlant::Impl::CollectContacts() {
+  contacts.clear();
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int k = 0; k < manifolds; ++k) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(k);
+    const btCollisionObject* a = m->getBody0();
+    const btCollisionObject* b = m->getBody1();
+    if (a->getUserIndex() == kObstacle) std::swap(a, b);
+    if (a->getUserIndex() != kRobotPart || b->getUserIndex() != kObstacle) continue;
+    const bool swapped = a != m->getBody0();
+    for (int p = 0; p < m->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = m->getContactPoint(p);
+      if (pt.getDistance() > 0) continue;
+      const int obstacle = b->getUserIndex2();
+      auto it = std::find_if(contacts.begin(), contacts.end(),
+                             [&](const PlantContact& c) { return c.obstacle == obstacle; });
+      if (it == contacts.end()) {
+        it = contacts.insert(contacts.end(), PlantContact{});
+        it->obstacle = obstacle;
+        it->impulse = -1;
+      }
+      if (pt.getAppliedImpulse() > it->impulse) {
+        it->robot_part = a->getUserIndex2();
+        it->point = Eig(swapped ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+        it->impulse = pt.getAppliedImpulse();
+      }
+    }
+  }
+  std::sort(contacts.begin(), contacts.end(),
+            [](const PlantContact& x, const PlantContact& y) { return x.obstacle < y.obstacle; });
+}
+
+Eigen::Vector3d DynamicPlant::Impl::Heading() const {
+  const btVector3 x = chassis->getWorldTransform().getBasis().getColumn(0);
+  Eigen::Vector3d h(x.x(), x.y(), 0);
+  const double n = h.norm();
+  return n > 0 ? Eigen::Vector3d(h / n) : Eigen::Vector3d::UnitX();
+}
+
+double DynamicPlant::Impl::LongitudinalSpeed() const {
+  const btTransform& t = chassis->getWorldTransform();
+  const btVector3 lever = t.getBasis() * Bt(axle_in_chassis);
+  const btVector3 v = chassis->getLinearVelocity() + chassis->getAngularVelocity().cross(lever);
+  return Heading().dot(Eig(v));
+}
+
+DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0)
+    : impl_(std::make_unique<Impl>(model)) {
+  ValidateDynamicModel(model);
+  Require(s0.allFinite(), "the start state must be finite", s0.norm());
+  Require(std::abs(s0[controllers::kPhi]) <= model.robot.max_steer,
+          "the start steering angle exceeds robot.max_steer", s0[controllers::kPhi]);
+  impl_->Build(s0);
+}
+
+DynamicPlant::~DynamicPlant() = default;
+
+void DynamicPlant::SetObstacles(const std::vector<Eigen::Vector2d>& centres,
+                                const std::vector<Eigen::Vector2d>& velocities) {
+  Impl& m = *impl_;
+  if (centres.size() != m.obstacles.size() || velocities.size() != m.obstacles.size()) {
+    throw std::invalid_argument("DynamicPlant::SetObstacles: expected " +
+                                std::to_string(m.obstacles.size()) + " obstacles, got " +
+                                std::to_string(centres.size()) + " centres and " +
+                                std::to_string(velocities.size()) + " velocities");
+  }
+  for (size_t i = 0; i < centres.size(); ++i) {
+    btTransform pose = m.obstacles[i]->getWorldTransform();
+    pose.setOrigin(Bt(Eigen::Vector3d(centres[i].x(), centres[i].y(), m.obstacle_z[i])));
+    m.obstacles[i]->setWorldTransform(pose);
+    m.obstacle_velocity[i] = Bt(Eigen::Vector3d(velocities[i].x(), velocities[i].y(), 0));
+  }
+}
+
+void DynamicPlant::Step(const InputVector& u) {
+  Impl& m = *impl_;
+  const RobotConfig& r = m.model.robot;
+  const DynamicsConfig& d = m.model.dynamics;
+  const double dt = m.model.dt;
+
+  m.drive.steer_ref = std::clamp(m.drive.steer_ref + u[1] * dt, -r.max_steer, r.max_steer);
+  const Eigen::Vector2d targets = AckermannAngles(m.drive.steer_ref, r.wheelbase, r.track);
+  for (int i = 0; i < 2; ++i) m.joints[i]->setServoTarget(kSteerAxis, ToJoint(targets[i]));
+
+  m.drive.speed_ref += u[0] * dt;
+  const double v = m.LongitudinalSpeed();
+  const double force = m.effective_mass * (u[0] + d.speed_gain * (m.drive.speed_ref - v));
+  const double wanted = force * r.wheel_radius / m.driven_count;
+  const double per_wheel = std::clamp(wanted, -d.max_wheel_torque, d.max_wheel_torque);
+  // Anti-windup (back-calculation): at the torque limit the reference is pulled back to
+  // the speed error the limited torque corresponds to, so it cannot run away from v.
+  if (per_wheel != wanted && d.speed_gain > 0) {
+    const double force_limited = per_wheel * m.driven_count / r.wheel_radius;
+    m.drive.speed_ref = v + (force_limited / m.effective_mass - u[0]) / d.speed_gain;
+  }
+  for (int i = 0; i < kWheelCount; ++i) {
+    const bool driven = (m.driven_mask >> i) & 1;
+    m.torque[i] = driven ? per_wheel : 0.0;
+    if (!driven) continue;
+    const btVector3 axle = m.wheels[i]->getWorldTransform().getBasis().getColumn(1);
+    const btVector3 tau = axle * static_cast<btScalar>(per_wheel);
+    m.wheels[i]->applyTorque(tau);
+    m.chassis->applyTorque(-tau);
+  }
+  // maxSubSteps = 0: exactly one internal step of dt, no interpolation, no dropped time.
+  m.world.stepSimulation(static_cast<btScalar>(dt), 0);
+  ++m.step;
+}
+
+StateVector DynamicPlant::Measured() const {
+  const Impl& m = *impl_;
+  const btTransform& t = m.chassis->getWorldTransform();
+  const btVector3 axle = t * Bt(m.axle_in_chassis);
+  const Eigen::Vector3d h = m.Heading();
+  StateVector s;
+  s << axle.x(), axle.y(), std::atan2(h.y(), h.x()), m.LongitudinalSpeed(),
+      BicycleAngle(steering_angles(), m.model.robot.wheelbase, m.model.robot.track);
+  return s;
+}
+
+double DynamicPlant::time() const { return static_cast<double>(impl_->step) * impl_->model.dt; }
+
+const std::vector<PlantContact>& DynamicPlant::StepContacts() const { return impl_->contacts; }
+
+const DriveState& DynamicPlant::drive() const { return impl_->drive; }
+
+double DynamicPlant::wheel_torque(int wheel) const {
+  if (wheel < 0 || wheel >= kWheelCount)
+    throw std::out_of_range("DynamicPlant::wheel_torque: wheel " + std::to_string(wheel));
+  return impl_->torque[static_cast<size_t>(wheel)];
+}
+
+namespace {
+BodyPose PoseOf(const btRigidBody& body) {
+  const btTransform& t = body.getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  BodyPose pose;
+  pose.position = Eig(t.getOrigin());
+  pose.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  return pose;
+}
+}  // namespace
+
+BodyPose DynamicPlant::chassis_pose() const { return PoseOf(*impl_->chassis); }
+
+BodyPose DynamicPlant::wheel_pose(int wheel) const {
+  if (wheel < 0 || wheel >= kWheelCount)
+    throw std::out_of_range("DynamicPlant::wheel_pose: wheel " + std::to_string(wheel));
+  return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
+}
+
+Eigen::Vector2d DynamicPlant::steering_angles() const {
+  Eigen::Vector2d angles;
+  for (int i = 0; i < 2; ++i) {
+    btHinge2Constraint& j = *impl_->joints[static_cast<size_t>(i)];
+    j.calculateTransforms();
+    angles[i] = -j.getAngle1();
+  }
+  return angles;
+}
+
+}  // namespace testbed::engine

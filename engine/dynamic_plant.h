@@ -1,0 +1,100 @@
+// Dynamic plant: a Bullet rigid-body world with a ground plane, a four-wheeled robot and
+// kinematic obstacle bodies. The robot is a chassis box and four cylinder wheel bodies,
+// each on a btHinge2Constraint (wheel spin free, suspension travel locked; the front pair
+// steered by servo motors to Ackermann angles, the rear pair's steering locked), driven by
+// torques on the driven wheels. Nothing of the kinematic model is integrated here: the
+// state is Bullet's, and Measured() reads it back from the bodies and joints.
+//
+// Why btHinge2Constraint (maximal coordinates) rather than btMultiBody: it is Bullet's own
+// joint for steered, spinning wheels (limits and a rate- and torque-limited servo on the
+// steering axis, in one constraint), the wheels stay ordinary btRigidBody objects whose
+// contacts with ground and obstacles go through the same manifolds as the chassis, and at
+// a 1 ms step its joint drift is far below the millimetres that matter here.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "controllers/bicycle_model.h"
+#include "engine/plant.h"
+#include "engine/scene.h"
+
+namespace testbed::engine {
+
+// Everything constant about one dynamic run.
+struct DynamicPlantModel {
+  RobotConfig robot;
+  DynamicsConfig dynamics;
+  std::vector<ObstacleConfig> obstacles;
+  double dt = 0.001;  // physics step (s)
+};
+
+// Throws std::invalid_argument naming the offending field and value (impossible geometry,
+// non-positive masses, negative friction, ...). The scene loader reports the same problems
+// with file and line; this guards callers that build models in code.
+void ValidateDynamicModel(const DynamicPlantModel& model);
+
+// Steering angles (rad) of the left and right front wheels for the bicycle angle φ (rad):
+// both wheel axes pass through the turning centre on the rear-axle line (Ackermann).
+Eigen::Vector2d AckermannAngles(double phi, double wheelbase, double track);
+
+// The bicycle-equivalent angle (rad) of measured wheel angles (left, right): the mean of
+// the angle each wheel implies by inverting AckermannAngles.
+double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, double track);
+
+// What the drive electronics integrate from the controller's (a, ω) (see Step).
+struct DriveState {
+  double speed_ref = 0.0;  // integrated a (m/s)
+  double steer_ref = 0.0;  // integrated ω, clamped to ±φ_max (rad)
+};
+
+// Pose of one body: centre of mass (m) and orientation, world frame.
+struct BodyPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+// Wheel order everywhere: front left, front right, rear left, rear right.
+inline constexpr int kWheelCount = 4;
+
+class DynamicPlant final : public Plant {
+ public:
+  // The robot starts with its rear-axle midpoint at (x, y), heading θ, all bodies moving
+  // at v along the heading (wheels rolling), front wheels at the Ackermann angles of φ,
+  // wheels touching the ground. Obstacles start at their motions' start positions.
+  // Throws std::invalid_argument for an invalid model or a start beyond the steering limit.
+  DynamicPlant(const DynamicPlantModel& model, const controllers::StateVector& s0);
+  ~DynamicPlant() override;
+  DynamicPlant(const DynamicPlant&) = delete;
+  DynamicPlant& operator=(const DynamicPlant&) = delete;
+
+  void SetObstacles(const std::vector<Eigen::Vector2d>& centres,
+                    const std::vector<Eigen::Vector2d>& velocities) override;
+  // One physics step of dt. Drive mapping, at the physics rate:
+  //   steer_ref ← clamp(steer_ref + ω·dt, ±φ_max); the front servos' targets are its
+  //   Ackermann angles;
+  //   speed_ref ← speed_ref + a·dt; total wheel force F = m_eff·(a + k_v·(speed_ref − v)),
+  //   m_eff = total mass + Σ wheel inertia / r²; each of the n driven wheels gets torque
+  //   F·r/n, clamped to ±max_wheel_torque, with the reaction on the chassis.
+  void Step(const controllers::InputVector& u) override;
+  controllers::StateVector Measured() const override;
+  double time() const override;
+  bool DetectsContacts() const override { return true; }
+  const std::vector<PlantContact>& StepContacts() const override;
+
+  const DriveState& drive() const;
+  // Drive torque applied to wheel i during the last step (N·m, + drives forward).
+  double wheel_torque(int wheel) const;
+  BodyPose chassis_pose() const;
+  BodyPose wheel_pose(int wheel) const;  // std::out_of_range for a bad index
+  // Current steering joint angles of the front wheels (left, right) (rad).
+  Eigen::Vector2d steering_angles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace testbed::engine
