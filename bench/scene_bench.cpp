@@ -1,11 +1,13 @@
-// Wall time of whole paper scenes on the kinematic plant (10 s simulated, 1 ms physics
-// step, 10 ms control), reported as a real-time factor. The plant-only run of the same
-// scene (controller and collision queries replaced by nothing) is the reference in the
-// same process, so the ratio tells what control + collision detection cost.
+// Wall time of whole paper scenes on the kinematic and on the Bullet dynamic plant (10 s
+// simulated, 1 ms physics step, 10 ms control), reported as a real-time factor. The
+// plant-only runs of the same scene (controller and collision queries replaced by a fixed
+// input) are the references in the same process, so the ratios tell what control and
+// collision detection cost on top of each plant.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
@@ -18,8 +20,10 @@ Scene Load(const std::string& id) {
   return testbed::engine::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/" + id + ".yaml");
 }
 
-void BM_PaperScene(benchmark::State& state, const std::string& id) {
-  const Scene scene = Load(id);
+void BM_PaperScene(benchmark::State& state, const std::string& id,
+                   testbed::engine::PlantType plant) {
+  Scene scene = Load(id);
+  scene.plant = plant;
   double simulated = 0;
   for (auto _ : state) {
     const auto result = testbed::engine::RunScene(scene);
@@ -43,15 +47,41 @@ void BM_PlantOnly(benchmark::State& state) {
       benchmark::Counter(scene.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(BM_PaperScene, constant_velocity_ppf, std::string("constant-velocity-ppf"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperScene, constant_acceleration_ppf, std::string("constant-acceleration-ppf"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperScene, circular_ppf, std::string("circular-ppf"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperScene, constant_velocity_lqr, std::string("constant-velocity-lqr"))
-    ->Unit(benchmark::kMillisecond);
+// The dynamic robot alone, driven by a fixed gentle input (a = 0.1 m/s², ω = 0.01 rad/s)
+// with the scene's obstacles parked at their starts.
+void BM_DynamicPlantOnly(benchmark::State& state) {
+  const Scene scene = Load("constant-velocity-ppf");
+  const long steps = std::lround(scene.duration / scene.dt);
+  std::vector<Eigen::Vector2d> centres, velocities;
+  for (const auto& o : scene.obstacles) {
+    centres.push_back(o.motion.start);
+    velocities.push_back(Eigen::Vector2d::Zero());
+  }
+  for (auto _ : state) {
+    testbed::engine::DynamicPlant plant(
+        {scene.robot, scene.dynamics, scene.obstacles, scene.dt}, scene.start);
+    for (long k = 0; k < steps; ++k) {
+      plant.SetObstacles(centres, velocities);
+      plant.Step({0.1, 0.01});
+    }
+    benchmark::DoNotOptimize(plant.Measured());
+  }
+  state.counters["x_real_time"] =
+      benchmark::Counter(scene.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+using testbed::engine::PlantType;
+#define PAPER_SCENE(name, id)                                                              \
+  BENCHMARK_CAPTURE(BM_PaperScene, name##_kinematic, std::string(id), PlantType::kKinematic) \
+      ->Unit(benchmark::kMillisecond);                                                     \
+  BENCHMARK_CAPTURE(BM_PaperScene, name##_dynamic, std::string(id), PlantType::kDynamic)   \
+      ->Unit(benchmark::kMillisecond)
+PAPER_SCENE(constant_velocity_ppf, "constant-velocity-ppf");
+PAPER_SCENE(constant_acceleration_ppf, "constant-acceleration-ppf");
+PAPER_SCENE(circular_ppf, "circular-ppf");
+PAPER_SCENE(constant_velocity_lqr, "constant-velocity-lqr");
 BENCHMARK(BM_PlantOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DynamicPlantOnly)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
