@@ -29,9 +29,41 @@ constexpr int kObstacleGroup = 4;
 enum ObjectKind { kGround = 0, kRobotPart = 1, kObstacle = 2 };
 constexpr int kChassisPart = -1;
 
-// Wheel collision margin (m): inside the cylinder's extents (btCylinderShape keeps them),
-// so the rolling radius is exact; larger than the obstacles' for a robust tyre contact.
-constexpr double kWheelMargin = 1e-3;
+// A wheel as Bullet sees it: the Minkowski sum of a disc of radius r − w/2 in the wheel's
+// x-z plane and a sphere of radius w/2 (the shape's margin): radius r, width w, a round
+// tyre profile, axle along local y. On flat ground it touches in one point under the hub,
+// as a tyre does. (A btCylinderShape touches along a line whose end points Bullet picks
+// asymmetrically: the robot crept ~1 mm/s at rest and drifted in heading on straights.)
+class WheelShape final : public btConvexInternalShape {
+ public:
+  WheelShape(double radius, double width) : disc_(static_cast<btScalar>(radius - width / 2)) {
+    m_shapeType = CUSTOM_CONVEX_SHAPE_TYPE;
+    m_collisionMargin = static_cast<btScalar>(width / 2);
+    m_implicitShapeDimensions = btVector3(disc_, 0, disc_);
+    radius_ = static_cast<btScalar>(radius);
+    width_ = static_cast<btScalar>(width);
+  }
+  btVector3 localGetSupportingVertexWithoutMargin(const btVector3& d) const override {
+    const btScalar n = btSqrt(d.x() * d.x() + d.z() * d.z());
+    if (n < SIMD_EPSILON) return btVector3(0, 0, 0);  // along the axle: the whole disc
+    return btVector3(d.x() * disc_ / n, 0, d.z() * disc_ / n);
+  }
+  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* d, btVector3* out,
+                                                         int count) const override {
+    for (int i = 0; i < count; ++i) out[i] = localGetSupportingVertexWithoutMargin(d[i]);
+  }
+  // A solid cylinder of the wheel's radius and width.
+  void calculateLocalInertia(btScalar mass, btVector3& inertia) const override {
+    const btScalar axial = mass * radius_ * radius_ / 2;
+    const btScalar diametral = mass * (3 * radius_ * radius_ + width_ * width_) / 12;
+    inertia.setValue(diametral, axial, diametral);
+  }
+  void setMargin(btScalar) override {}  // the margin is the tyre's half width
+  const char* getName() const override { return "Wheel"; }
+
+ private:
+  btScalar disc_, radius_ = 0, width_ = 0;
+};
 
 // Hinge2 angular axes of btGeneric6DofSpring2Constraint: 3 = wheel spin (frame x, the
 // axle), 5 = steering (frame z, up). Bullet's angle about that axis is positive for a
@@ -79,6 +111,8 @@ void ValidateDynamicModel(const DynamicPlantModel& m) {
           r.wheel_radius);
   Require(r.wheel_width < r.track, "wheel_width must be narrower than the track",
           r.wheel_width);
+  Require(r.wheel_width < 2 * r.wheel_radius,
+          "wheel_width must be less than the wheel diameter (round tyre profile)", r.wheel_width);
   Require(std::isfinite(d.wheel_mass) && d.wheel_mass > 0, "dynamics.wheel_mass must be > 0 kg",
           d.wheel_mass);
   Require(4 * d.wheel_mass < r.mass, "four wheels must weigh less than robot.mass",
@@ -128,7 +162,7 @@ struct DynamicPlant::Impl {
   btRigidBody ground{btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &ground_shape)};
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btRigidBody> chassis;
-  std::unique_ptr<btCylinderShape> wheel_shape;
+  std::unique_ptr<WheelShape> wheel_shape;
   std::array<std::unique_ptr<btRigidBody>, kWheelCount> wheels;
   std::array<std::unique_ptr<btHinge2Constraint>, kWheelCount> joints;
   std::vector<std::unique_ptr<btConvexShape>> obstacle_shapes;
@@ -219,11 +253,8 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   chassis->setFriction(static_cast<btScalar>(d.wheel_friction));
   chassis->setLinearVelocity(velocity);
 
-  // Wheels: cylinders along their local y (the axle), centres on the axles.
-  wheel_shape = std::make_unique<btCylinderShape>(
-      btVector3(static_cast<btScalar>(r.wheel_radius), static_cast<btScalar>(r.wheel_width / 2),
-                static_cast<btScalar>(r.wheel_radius)));
-  wheel_shape->setMargin(static_cast<btScalar>(std::min(kWheelMargin, 0.1 * r.wheel_width)));
+  // Wheels: axle along their local y, centres on the axles.
+  wheel_shape = std::make_unique<WheelShape>(r.wheel_radius, r.wheel_width);
   const double h = 0.5 * r.track;
   const std::array<Eigen::Vector3d, kWheelCount> centres = {
       Eigen::Vector3d(r.wheelbase, h, 0), Eigen::Vector3d(r.wheelbase, -h, 0),

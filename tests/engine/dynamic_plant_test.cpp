@@ -1,0 +1,265 @@
+// The Bullet dynamic plant against physical properties (not golden numbers): speed under
+// a constant acceleration command, the turning radius at constant steering, rest without
+// creep, Ackermann geometry, the measured start state, contacts, determinism, and the
+// validation of impossible models.
+#include "engine/dynamic_plant.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace testbed::engine {
+namespace {
+
+using controllers::InputVector;
+using controllers::StateVector;
+
+DynamicPlantModel DefaultModel() {
+  DynamicPlantModel m;
+  m.dt = 0.001;
+  return m;
+}
+
+// Steps the plant n times under u with no obstacles.
+void StepFor(DynamicPlant* plant, const InputVector& u, long n) {
+  for (long i = 0; i < n; ++i) plant->Step(u);
+}
+
+TEST(Ackermann, RoundTripsAndTurnsTheInnerWheelMore) {
+  const double L = 0.5, W = 0.4;
+  for (double phi : {-0.6, -0.3, -1e-4, 0.0, 1e-4, 0.2, 0.6}) {
+    const Eigen::Vector2d lr = AckermannAngles(phi, L, W);
+    EXPECT_NEAR(BicycleAngle(lr, L, W), phi, 1e-14) << phi;
+    // The inner wheel (left in a left turn, right in a right turn) turns more.
+    if (phi > 0) {
+      EXPECT_GT(std::abs(lr[0]), std::abs(lr[1]));
+    } else if (phi < 0) {
+      EXPECT_LT(std::abs(lr[0]), std::abs(lr[1]));
+    }
+  }
+}
+
+TEST(Ackermann, WheelAxesMeetOnTheRearAxleAtTheBicycleTurningCentre) {
+  const double L = 0.5, W = 0.4, phi = 0.35;
+  const Eigen::Vector2d lr = AckermannAngles(phi, L, W);
+  const double R = L / std::tan(phi);  // centre (0, R) in the rear-axle frame
+  // A front wheel at (L, ±W/2) steered by δ points at the centre when tan δ = L / (R ∓ W/2).
+  EXPECT_NEAR(std::tan(lr[0]), L / (R - W / 2), 1e-12);
+  EXPECT_NEAR(std::tan(lr[1]), L / (R + W / 2), 1e-12);
+}
+
+TEST(DynamicPlant, MeasuresTheStartState) {
+  StateVector s0;
+  s0 << 1.0, -2.0, 0.7, 0.4, 0.25;
+  const DynamicPlant plant(DefaultModel(), s0);
+  const StateVector s = plant.Measured();
+  EXPECT_NEAR(s[0], 1.0, 1e-6);
+  EXPECT_NEAR(s[1], -2.0, 1e-6);
+  EXPECT_NEAR(s[2], 0.7, 1e-6);
+  EXPECT_NEAR(s[3], 0.4, 1e-6);
+  EXPECT_NEAR(s[4], 0.25, 1e-6);
+}
+
+// Stated bound: over 10 s at rest the rear-axle point moves < 1 mm, the heading < 1 mrad,
+// and |v| stays < 1 mm/s at every step.
+TEST(DynamicPlant, RobotAtRestStaysAtRestForTenSeconds) {
+  DynamicPlant plant(DefaultModel(), StateVector::Zero());
+  StepFor(&plant, InputVector::Zero(), 100);  // let the contacts settle
+  const StateVector s0 = plant.Measured();
+  double max_speed = 0;
+  for (int i = 0; i < 10000; ++i) {
+    plant.Step(InputVector::Zero());
+    max_speed = std::max(max_speed, std::abs(plant.Measured()[3]));
+  }
+  const StateVector s = plant.Measured();
+  EXPECT_LT((s.head<2>() - s0.head<2>()).norm(), 1e-3);
+  EXPECT_LT(std::abs(s[2] - s0[2]), 1e-3);
+  EXPECT_LT(max_speed, 1e-3);
+  EXPECT_LT(std::abs(s[4]), 1e-3);
+}
+
+// Below the torque limit the speed follows a·t: within 0.03 m/s + 3% over 3 s.
+TEST(DynamicPlant, SpeedFollowsConstantAccelerationCommand) {
+  for (double a : {0.5, 2.0}) {
+    DynamicPlant plant(DefaultModel(), StateVector::Zero());
+    for (int i = 1; i <= 3000; ++i) {
+      plant.Step(InputVector(a, 0));
+      if (i % 250 == 0) {
+        const double t = i * 1e-3, v = plant.Measured()[3];
+        EXPECT_NEAR(v, a * t, 0.03 + 0.03 * a * t) << "a=" << a << " t=" << t;
+      }
+    }
+    for (int w = 2; w < 4; ++w) EXPECT_LT(std::abs(plant.wheel_torque(w)), 5.0) << a;
+    const StateVector s = plant.Measured();
+    EXPECT_NEAR(s[1], 0.0, 0.01);  // straight
+    EXPECT_NEAR(s[2], 0.0, 0.01);
+  }
+}
+
+// Beyond the torque limit the drive saturates: the torque sits at the limit and the
+// speed stays below a·t (and below what the limit allows without losses).
+TEST(DynamicPlant, TorqueLimitCapsTheAcceleration) {
+  const DynamicPlantModel model = DefaultModel();
+  DynamicPlant plant(model, StateVector::Zero());
+  const double a = 20.0;
+  StepFor(&plant, InputVector(a, 0), 500);
+  const double v = plant.Measured()[3];
+  EXPECT_DOUBLE_EQ(plant.wheel_torque(2), model.dynamics.max_wheel_torque);
+  EXPECT_DOUBLE_EQ(plant.wheel_torque(3), model.dynamics.max_wheel_torque);
+  EXPECT_DOUBLE_EQ(plant.wheel_torque(0), 0.0);  // rear drive by default
+  const double limit_accel =
+      2 * model.dynamics.max_wheel_torque / model.robot.wheel_radius / model.robot.mass;
+  EXPECT_LT(v, limit_accel * 0.5 * 1.01);
+  EXPECT_GT(v, 0.5);
+  // The reference is held near the speed (anti-windup), not at a·t = 10 m/s.
+  EXPECT_LT(plant.drive().speed_ref, v + 2.0);
+}
+
+// Algebraic (Kåsa) circle fit: radius of the least-squares circle through the points.
+double FitRadius(const std::vector<Eigen::Vector2d>& pts) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(pts.size()));
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    A(r, 0) = pts[i].x();
+    A(r, 1) = pts[i].y();
+    A(r, 2) = 1.0;
+    b(r) = pts[i].squaredNorm();
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+  return std::sqrt(c(2) + 0.25 * (c(0) * c(0) + c(1) * c(1)));
+}
+
+// At 0.3 m/s and φ = 0.3 rad the rear-axle point drives a circle of radius L / tan φ
+// (1.62 m) within 5%, counter-clockwise.
+TEST(DynamicPlant, ConstantSteeringAtLowSpeedTurnsWithRadiusLOverTanPhi) {
+  const DynamicPlantModel model = DefaultModel();
+  const double phi = 0.3, v = 0.3;
+  StateVector s0 = StateVector::Zero();
+  s0[3] = v;
+  s0[4] = phi;
+  DynamicPlant plant(model, s0);
+  StepFor(&plant, InputVector::Zero(), 2000);  // settle
+  std::vector<Eigen::Vector2d> pts;
+  const double radius = model.robot.wheelbase / std::tan(phi);
+  const long lap = std::lround(2 * std::numbers::pi * radius / v / model.dt);
+  double heading_change = 0;
+  double last_heading = plant.Measured()[2];
+  for (long i = 0; i < lap; ++i) {
+    plant.Step(InputVector::Zero());
+    const StateVector s = plant.Measured();
+    if (i % 50 == 0) pts.emplace_back(s[0], s[1]);
+    heading_change += controllers::WrapAngle(s[2] - last_heading);
+    last_heading = s[2];
+  }
+  EXPECT_NEAR(FitRadius(pts), radius, 0.05 * radius);
+  EXPECT_GT(heading_change, 0.0);  // left turn
+  EXPECT_NEAR(plant.Measured()[4], phi, 0.01);
+  EXPECT_NEAR(plant.Measured()[3], v, 0.02);
+}
+
+TEST(DynamicPlant, SteeringFollowsIntegratedOmegaUpToTheJointLimit) {
+  const DynamicPlantModel model = DefaultModel();
+  DynamicPlant plant(model, StateVector::Zero());
+  StepFor(&plant, InputVector(0, 1.0), 300);  // steer_ref 0.3 rad
+  EXPECT_NEAR(plant.drive().steer_ref, 0.3, 1e-9);
+  StepFor(&plant, InputVector(0, 0), 300);
+  EXPECT_NEAR(plant.Measured()[4], 0.3, 0.01);
+  StepFor(&plant, InputVector(0, 5.0), 1000);  // far past the limit
+  EXPECT_DOUBLE_EQ(plant.drive().steer_ref, model.robot.max_steer);
+  EXPECT_LE(plant.Measured()[4], model.robot.max_steer + 0.01);
+  EXPECT_GT(plant.Measured()[4], model.robot.max_steer - 0.01);
+}
+
+DynamicPlantModel WithObstacleAt(const Eigen::Vector2d& centre) {
+  DynamicPlantModel m = DefaultModel();
+  ObstacleConfig o;
+  o.name = "post";
+  o.motion.start = centre;
+  m.obstacles.push_back(o);
+  return m;
+}
+
+// Drives straight along +x at ~1 m/s for 3 s; returns the contacts seen.
+std::vector<PlantContact> DriveInto(const DynamicPlantModel& model) {
+  StateVector s0 = StateVector::Zero();
+  s0[3] = 1.0;
+  DynamicPlant plant(model, s0);
+  std::vector<PlantContact> seen;
+  const std::vector<Eigen::Vector2d> centres = {model.obstacles[0].motion.start};
+  const std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d::Zero()};
+  for (int i = 0; i < 3000; ++i) {
+    plant.SetObstacles(centres, velocities);
+    plant.Step(InputVector::Zero());
+    for (const PlantContact& c : plant.StepContacts()) seen.push_back(c);
+  }
+  return seen;
+}
+
+TEST(DynamicPlant, ObstacleOnThePathIsHitByTheChassisWithAnImpulse) {
+  const std::vector<PlantContact> seen = DriveInto(WithObstacleAt({2.0, 0.0}));
+  ASSERT_FALSE(seen.empty());
+  const PlantContact& first = seen.front();
+  EXPECT_EQ(first.obstacle, 0);
+  EXPECT_EQ(first.robot_part, -1);  // the body's front face
+  EXPECT_GT(first.impulse, 0.0);
+  // On the cylinder's surface, facing the robot.
+  EXPECT_NEAR(std::hypot(first.point.x() - 2.0, first.point.y()), 0.25, 0.01);
+  EXPECT_LT(first.point.x(), 2.0);
+}
+
+TEST(DynamicPlant, ObstacleOneMetreOffThePathIsNotHit) {
+  EXPECT_TRUE(DriveInto(WithObstacleAt({2.0, 1.0})).empty());
+}
+
+TEST(DynamicPlant, SameInputsGiveIdenticalStates) {
+  StateVector s0;
+  s0 << 0, 0, 0.3, 0.5, 0.1;
+  DynamicPlant a(DefaultModel(), s0), b(DefaultModel(), s0);
+  for (int i = 0; i < 2000; ++i) {
+    const InputVector u(std::sin(i * 1e-2), std::cos(i * 3e-3));
+    a.Step(u);
+    b.Step(u);
+  }
+  const StateVector sa = a.Measured(), sb = b.Measured();
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(sa[k], sb[k]) << k;
+}
+
+void ExpectRejected(DynamicPlantModel m, const std::string& fragment) {
+  try {
+    DynamicPlant plant(m, StateVector::Zero());
+    ADD_FAILURE() << "accepted a model that should fail with: " << fragment;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
+  DynamicPlantModel m = DefaultModel();
+  m.dynamics.wheel_mass = 6.0;  // 4 × 6 kg > 20 kg
+  ExpectRejected(m, "four wheels must weigh less than robot.mass");
+  m = DefaultModel();
+  m.robot.wheel_radius = 0.3;  // 0.6 m > wheelbase 0.5 m
+  ExpectRejected(m, "wheel diameter must be shorter than the wheelbase");
+  m = DefaultModel();
+  m.dynamics.ground_friction = -0.1;
+  ExpectRejected(m, "dynamics.ground_friction must be >= 0 (got -0.1)");
+  m = DefaultModel();
+  m.robot.mass = 0.0;
+  ExpectRejected(m, "robot dimensions and mass must be > 0 (got 0)");
+  m = DefaultModel();
+  m.dynamics.max_wheel_torque = 0.0;
+  ExpectRejected(m, "dynamics.max_wheel_torque must be > 0");
+}
+
+TEST(DynamicPlant, SetObstaclesRejectsAWrongCount) {
+  DynamicPlant plant(WithObstacleAt({2, 0}), StateVector::Zero());
+  EXPECT_THROW(plant.SetObstacles({}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace testbed::engine
