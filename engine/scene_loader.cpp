@@ -349,6 +349,7 @@ std::string ReadString(const Field& f) {
 // Enumerations: the spellings come from the project's ToString functions.
 
 std::string_view Name(PlantType t) { return ToString(t); }
+std::string_view Name(DriveType t) { return ToString(t); }
 std::string_view Name(MotionType t) { return ToString(t); }
 std::string_view Name(ControllerType t) { return controllers::ToString(t); }
 std::string_view Name(CostVariant v) { return controllers::ToString(v); }
@@ -418,6 +419,14 @@ Eigen::Matrix<double, N, 1> ReadVector(const Field& f, std::string_view shape,
   return v;
 }
 
+int ReadPositiveInt(const Field& f) {
+  const long v = ReadInteger(f);
+  if (v <= 0 || v > std::numeric_limits<int>::max()) {
+    f.Fail("must be a positive integer, found " + std::to_string(v));
+  }
+  return static_cast<int>(v);
+}
+
 // ---------------------------------------------------------------------------------------
 // Sections of the scene, each a small reader of one map.
 
@@ -430,6 +439,36 @@ void ReadBody(const MapView& m, RobotConfig* robot) {
     const Field f = m.Get(m.Get("rear_overhang").present ? "rear_overhang" : "length");
     f.Fail("rear_overhang = " + WithUnit(robot->body_rear_overhang, "m") +
            " must be shorter than the body length " + WithUnit(robot->body_length, "m"));
+  }
+}
+
+// Wheels that cannot exist: front and rear wheels overlapping, left and right wheels
+// overlapping, a tyre wider than its diameter, wheels larger than the body.
+void CheckWheelGeometry(const MapView& m, const RobotConfig& r) {
+  const auto blame = [&m](std::string_view key, std::string_view fallback) {
+    return m.Get(key).present ? m.Get(key) : m.Get(fallback);
+  };
+  if (!(2 * r.wheel_radius < r.wheelbase)) {
+    blame("wheel_radius", "wheelbase")
+        .Fail("wheel diameter " + WithUnit(2 * r.wheel_radius, "m") +
+              " must be shorter than the wheelbase " + WithUnit(r.wheelbase, "m") +
+              " (front and rear wheels would overlap)");
+  }
+  if (!(r.wheel_width < r.track)) {
+    blame("wheel_width", "track")
+        .Fail("wheel_width = " + WithUnit(r.wheel_width, "m") + " must be narrower than the track " +
+              WithUnit(r.track, "m") + " (left and right wheels would overlap)");
+  }
+  if (!(r.wheel_width < 2 * r.wheel_radius)) {
+    blame("wheel_width", "wheel_radius")
+        .Fail("wheel_width = " + WithUnit(r.wheel_width, "m") +
+              " must be less than the wheel diameter " + WithUnit(2 * r.wheel_radius, "m"));
+  }
+  if (!(2 * r.wheel_radius < r.body_length)) {
+    blame("wheel_radius", "body")
+        .Fail("wheel_radius = " + WithUnit(r.wheel_radius, "m") +
+              " is larger than the body: the diameter must be shorter than body.length " +
+              WithUnit(r.body_length, "m"));
   }
 }
 
@@ -453,7 +492,35 @@ RobotConfig ReadRobot(const Field& field) {
   ReadOptional(m, "max_steer_rate", "rad/s", Bound::kPositive, &robot.max_steer_rate);
   if (const Field f = m.Get("saturate_inputs"); f.present) robot.saturate_inputs = ReadBool(f);
   ReadBody(MapView(m.Get("body"), {"length", "width", "height", "rear_overhang"}), &robot);
+  CheckWheelGeometry(m, robot);
   return robot;
+}
+
+DynamicsConfig ReadDynamics(const Field& field, const RobotConfig& robot) {
+  const MapView m(field, {"gravity", "wheel_mass", "ground_friction", "wheel_friction", "drive",
+                          "max_wheel_torque", "speed_gain", "steer_rate", "steer_torque",
+                          "solver_iterations"});
+  DynamicsConfig d;
+  ReadOptional(m, "gravity", "m/s^2", Bound::kPositive, &d.gravity);
+  ReadOptional(m, "wheel_mass", "kg", Bound::kPositive, &d.wheel_mass);
+  ReadOptional(m, "ground_friction", "", Bound::kNonNegative, &d.ground_friction);
+  ReadOptional(m, "wheel_friction", "", Bound::kNonNegative, &d.wheel_friction);
+  if (const Field f = m.Get("drive"); f.present) {
+    d.drive = ReadEnum(f, "drive", {DriveType::kRear, DriveType::kFront, DriveType::kAll});
+  }
+  ReadOptional(m, "max_wheel_torque", "N*m", Bound::kPositive, &d.max_wheel_torque);
+  ReadOptional(m, "speed_gain", "1/s", Bound::kNonNegative, &d.speed_gain);
+  ReadOptional(m, "steer_rate", "rad/s", Bound::kPositive, &d.steer_rate);
+  ReadOptional(m, "steer_torque", "N*m", Bound::kPositive, &d.steer_torque);
+  if (const Field f = m.Get("solver_iterations"); f.present) d.solver_iterations = ReadPositiveInt(f);
+  if (!(4 * d.wheel_mass < robot.mass)) {
+    const Field f = m.Get("wheel_mass");
+    (f.present ? f : field)
+        .Fail("four wheels of " + WithUnit(d.wheel_mass, "kg") + " weigh " +
+              WithUnit(4 * d.wheel_mass, "kg") + ", not less than robot.mass " +
+              WithUnit(robot.mass, "kg") + " (the chassis would have no mass)");
+  }
+  return d;
 }
 
 controllers::StateVector ReadStart(const Field& field, const RobotConfig& robot) {
@@ -686,14 +753,6 @@ controllers::WorkingPoint ReadWorkingPoint(const Field& field) {
   return wp;
 }
 
-int ReadPositiveInt(const Field& f) {
-  const long v = ReadInteger(f);
-  if (v <= 0 || v > std::numeric_limits<int>::max()) {
-    f.Fail("must be a positive integer, found " + std::to_string(v));
-  }
-  return static_cast<int>(v);
-}
-
 math::CareOptions ReadRiccati(const Field& field) {
   const MapView m(field, {"residual_tolerance", "stability_margin", "max_newton_iterations",
                           "max_sign_iterations"});
@@ -802,7 +861,7 @@ void CheckTiming(const MapView& m, const Scene& s) {
 Scene ReadScene(const Reporter& reporter, const YAML::Node& root) {
   const Field root_field{&reporter, "", root, root.Mark(), true};
   const MapView m(root_field, {"name", "description", "duration", "dt", "control_period",
-                               "stop_on_collision", "plant", "robot", "start", "goal",
+                               "stop_on_collision", "plant", "robot", "dynamics", "start", "goal",
                                "obstacles", "controller", "output", "expect"});
   Scene s;
   s.name = ReadName(m.Require("name", "a short identifier used in output names"));
@@ -816,6 +875,7 @@ Scene ReadScene(const Reporter& reporter, const YAML::Node& root) {
     s.plant = ReadEnum(f, "plant", {PlantType::kKinematic, PlantType::kDynamic});
   }
   s.robot = ReadRobot(m.Get("robot"));
+  s.dynamics = ReadDynamics(m.Get("dynamics"), s.robot);
   s.start = ReadStart(m.Require("start", "initial state {x, y, theta, v, phi}"), s.robot);
   s.goal = ReadGoal(m.Require("goal", "goal point {x, y, tolerance}"));
   s.obstacles = ReadObstacles(m.Get("obstacles"));

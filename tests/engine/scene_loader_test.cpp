@@ -249,6 +249,29 @@ TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
   EXPECT_TRUE(s.expect.empty());
 }
 
+TEST(SceneLoader, DynamicsBlockLandsInEveryField) {
+  const Scene s = LoadSceneFromString(std::string(kHead) +
+                                          "dynamics:\n  gravity: 9.0\n  wheel_mass: 0.7\n"
+                                          "  ground_friction: 0.8\n  wheel_friction: 0.9\n"
+                                          "  drive: all\n  max_wheel_torque: 3.5\n"
+                                          "  speed_gain: 4\n  steer_rate: 6\n"
+                                          "  steer_torque: 15\n  solver_iterations: 20\n",
+                                      "d.yaml");
+  EXPECT_DOUBLE_EQ(s.dynamics.gravity, 9.0);
+  EXPECT_DOUBLE_EQ(s.dynamics.wheel_mass, 0.7);
+  EXPECT_DOUBLE_EQ(s.dynamics.ground_friction, 0.8);
+  EXPECT_DOUBLE_EQ(s.dynamics.wheel_friction, 0.9);
+  EXPECT_EQ(s.dynamics.drive, DriveType::kAll);
+  EXPECT_DOUBLE_EQ(s.dynamics.max_wheel_torque, 3.5);
+  EXPECT_DOUBLE_EQ(s.dynamics.speed_gain, 4);
+  EXPECT_DOUBLE_EQ(s.dynamics.steer_rate, 6);
+  EXPECT_DOUBLE_EQ(s.dynamics.steer_torque, 15);
+  EXPECT_EQ(s.dynamics.solver_iterations, 20);
+  const Scene d = LoadSceneFromString(kHead, "min.yaml");
+  EXPECT_EQ(d.dynamics.drive, DriveType::kRear);
+  EXPECT_DOUBLE_EQ(d.dynamics.wheel_mass, DynamicsConfig{}.wheel_mass);
+}
+
 TEST(SceneLoader, DefaultObstacleShapeIsTheSpecCylinder) {
   const Scene s = LoadSceneFromString(
       std::string(kHead) + "obstacles:\n  - motion: {type: fixed, start: [2, 0]}\n", "o.yaml");
@@ -401,6 +424,25 @@ std::vector<BadCase> BadCases() {
        "expected a boolean (true or false), found 'yes'"},
       {"UnknownPlant", H("plant: dynamc\n"), 4, 8, "plant",
        "unknown plant 'dynamc'; expected one of: kinematic, dynamic (did you mean 'dynamic'?)"},
+      {"ZeroWheelMass", H("dynamics:\n  wheel_mass: 0\n"), 5, 15, "dynamics.wheel_mass",
+       "must be > 0 kg, found 0 kg"},
+      {"WheelsHeavierThanRobot", H("dynamics:\n  wheel_mass: 5\n"), 5, 15, "dynamics.wheel_mass",
+       "four wheels of 5 kg weigh 20 kg, not less than robot.mass 20 kg"},
+      {"NegativeFriction", H("dynamics:\n  ground_friction: -0.2\n"), 5, 20,
+       "dynamics.ground_friction", "must be >= 0, found -0.2"},
+      {"UnknownDrive", H("dynamics:\n  drive: rear-wheel\n"), 5, 10, "dynamics.drive",
+       "unknown drive 'rear-wheel'; expected one of: rear, front, all"},
+      {"UnknownDynamicsKey", H("dynamics:\n  max_torque: 3\n"), 5, 3, "dynamics.max_torque",
+       "unknown key"},
+      {"ZeroSolverIterations", H("dynamics:\n  solver_iterations: 0\n"), 5, 22,
+       "dynamics.solver_iterations", "must be a positive integer, found 0"},
+      {"WheelRadiusLargerThanBody",
+       H("robot:\n  wheelbase: 2\n  wheel_radius: 0.4\n"), 6, 17, "robot.wheel_radius",
+       "is larger than the body: the diameter must be shorter than body.length 0.7 m"},
+      {"WheelsOverlapAlongTheBody", H("robot:\n  wheel_radius: 0.3\n"), 5, 17,
+       "robot.wheel_radius", "wheel diameter 0.6 m must be shorter than the wheelbase 0.5 m"},
+      {"WheelWiderThanTrack", H("robot:\n  wheel_width: 0.5\n"), 5, 16, "robot.wheel_width",
+       "must be narrower than the track 0.4 m"},
       {"MissingStart", "name: t\ngoal: {x: 1, y: 1}\n", 1, 1, "start",
        "missing required key 'start' in the scene"},
       {"MissingStartY", "name: t\nstart: {x: 0}\ngoal: {x: 1, y: 1}\n", 2, 8, "start.y",

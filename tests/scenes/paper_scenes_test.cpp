@@ -1,5 +1,5 @@
 // Every paper scene exists for every method the paper compares there, loads, and runs
-// to its end on the kinematic plant without numerical failure. Outcomes are reported
+// to its end on the kinematic and on the dynamic plant without numerical failure. Outcomes are reported
 // (README, metrics.json), not asserted: the paper's parameters are partly unknown.
 #include <gtest/gtest.h>
 
@@ -30,10 +30,13 @@ TEST(PaperScenes, EveryScenarioHasEveryComparedMethod) {
   for (const std::string& name : expected) EXPECT_TRUE(found.count(name)) << name;
 }
 
-TEST(PaperScenes, EveryOneRunsToTheEndWithFiniteMetrics) {
+class PaperScenesOnPlant : public testing::TestWithParam<PlantType> {};
+
+TEST_P(PaperScenesOnPlant, EveryOneRunsToTheEndWithFiniteMetrics) {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(kPaperDir)) {
-    const Scene scene = LoadScene(entry.path().string());
+    Scene scene = LoadScene(entry.path().string());
+    scene.plant = GetParam();
     const RunResult r = RunScene(scene);
     const RunMetrics& m = r.metrics;
     EXPECT_FALSE(m.numerical_failure.has_value()) << scene.name << ": " << *m.numerical_failure;
@@ -48,6 +51,12 @@ TEST(PaperScenes, EveryOneRunsToTheEndWithFiniteMetrics) {
   }
   EXPECT_GE(count, 12);
 }
+
+INSTANTIATE_TEST_SUITE_P(PaperScenes, PaperScenesOnPlant,
+                         testing::Values(PlantType::kKinematic, PlantType::kDynamic),
+                         [](const testing::TestParamInfo<PlantType>& info) {
+                           return std::string(ToString(info.param));
+                         });
 
 }  // namespace
 }  // namespace testbed::engine
