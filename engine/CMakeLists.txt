@@ -12,7 +12,8 @@ add_library(testbed_engine
   trajectory_writer.cpp
   expectations.cpp
   atomic_file.cpp
-  run_outputs.cpp)
+  run_outputs.cpp
+  plant_comparison.cpp)
 target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
 target_link_libraries(testbed_engine PUBLIC testbed_controllers yaml-cpp nlohmann_json::nlohmann_json

@@ -1,5 +1,6 @@
 // `testbed`: the command-line front end. `run` simulates one scene and writes its
-// outputs; `check` runs scenes against their `expect:` blocks. Exit codes: 0 success,
+// outputs; `check` runs scenes against their `expect:` blocks; `compare` runs one scene
+// on both plants and writes both runs and their comparison. Exit codes: 0 success,
 // 1 a run failed or an expectation did not hold, 2 bad input (scene or command line).
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/atomic_file.h"
 #include "engine/expectations.h"
+#include "engine/plant_comparison.h"
 #include "engine/run_outputs.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
@@ -91,6 +94,51 @@ int RunCommand(const std::string& scene_path, const std::string& out_dir,
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
 }
 
+std::string OrNever(const std::optional<double>& t) { return Seconds(t); }
+
+void PrintComparison(const testbed::engine::PlantComparison& c) {
+  using testbed::engine::PlantSummary;
+  const PlantSummary& k = c.kinematic;
+  const PlantSummary& d = c.dynamic;
+  std::printf("                  %-14s %-14s\n", "kinematic", "dynamic");
+  std::printf("  collision       %-14s %-14s\n", k.collision ? "YES" : "no", d.collision ? "YES" : "no");
+  std::printf("  reach time      %-14s %-14s\n", OrNever(k.reach_time).c_str(), OrNever(d.reach_time).c_str());
+  std::printf("  path length     %-14.4f %-14.4f m\n", k.path_length, d.path_length);
+  std::printf("  final error     %-14.4f %-14.4f m\n", k.final_error, d.final_error);
+  std::printf("  max |a|         %-14.4f %-14.4f m/s^2\n", k.max_abs_a, d.max_abs_a);
+  std::printf("  max |w|         %-14.4f %-14.4f rad/s\n", k.max_abs_omega, d.max_abs_omega);
+  std::printf("  deviation       position max %.4f m (t=%.2f s), rms %.4f m; heading max %.4f rad, rms %.4f rad\n",
+              c.max_position_deviation, c.max_position_deviation_time, c.rms_position_deviation,
+              c.max_heading_deviation, c.rms_heading_deviation);
+}
+
+int CompareCommand(const std::string& scene_path, const std::string& out_dir, bool quiet) {
+  Scene scene = testbed::engine::LoadScene(scene_path);
+  const std::filesystem::path out = out_dir.empty()
+                                        ? std::filesystem::path("out") / (scene.name + "-compare")
+                                        : std::filesystem::path(out_dir);
+  Scene kin = scene, dyn = scene;
+  kin.plant = testbed::engine::PlantType::kKinematic;
+  dyn.plant = testbed::engine::PlantType::kDynamic;
+  if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
+  const Timed k = RunTimed(kin);
+  if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
+  const Timed d = RunTimed(dyn);
+  const testbed::engine::PlantComparison c = testbed::engine::ComparePlants(k.result, d.result);
+  testbed::engine::WriteRunOutputs(kin, k.result, out / "kinematic");
+  testbed::engine::WriteRunOutputs(dyn, d.result, out / "dynamic");
+  testbed::engine::WriteFileAtomically(out / "comparison.json",
+                                       testbed::engine::ComparisonJson(scene, c).dump(2) + "\n");
+  if (!quiet) {
+    std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
+                k.wall_s * 1e3, d.wall_s * 1e3);
+    PrintComparison(c);
+    std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n", out.string().c_str());
+  }
+  const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
+  return failed ? kExitFailed : 0;
+}
+
 int CheckCommand(const std::vector<std::string>& scenes, const std::string& out_dir) {
   int failed = 0;
   for (const std::string& path : scenes) {
@@ -140,6 +188,15 @@ int main(int argc, char** argv) {
   check->add_option("scenes", check_scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
   check->add_option("--out,-o", check_out, "Also write each run's outputs to DIR/<scene name>");
 
+  std::string compare_scene, compare_out;
+  bool compare_quiet = false;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run one scene on the kinematic and the dynamic plant; write both runs and comparison.json");
+  compare->add_option("scene", compare_scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  compare->add_option("--out,-o", compare_out,
+                      "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
+  compare->add_flag("--quiet,-q", compare_quiet, "Print nothing on success");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -149,6 +206,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return RunCommand(scene_path, out_dir, plant, quiet);
+    if (*compare) return CompareCommand(compare_scene, compare_out, compare_quiet);
     return CheckCommand(check_scenes, check_out);
   } catch (const testbed::engine::SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -52,7 +52,7 @@ fs::path WriteScene(const fs::path& dir, const std::string& text) {
 const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml";
 
 TEST(Cli, HelpOnEveryCommand) {
-  for (const std::string args : {"--help", "run --help", "check --help"}) {
+  for (const std::string args : {"--help", "run --help", "check --help", "compare --help"}) {
     const Result r = RunCli(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -83,17 +83,51 @@ TEST(Cli, RunWritesOutputsAndSummary) {
   fs::remove_all(out);
 }
 
-TEST(Cli, SameSceneSameBytes) {
-  const fs::path a = TempDir("det_a"), b = TempDir("det_b");
-  ASSERT_EQ(RunCli("run -q " + kScene + " --out " + a.string()).code, 0);
-  ASSERT_EQ(RunCli("run -q " + kScene + " --out " + b.string()).code, 0);
-  for (const char* f : {"metrics.json", "trajectory.csv"}) {
-    const std::string x = Slurp(a / f), y = Slurp(b / f);
-    EXPECT_FALSE(x.empty()) << f;
-    EXPECT_TRUE(x == y) << f << " differs between two runs of the same scene";
+TEST(Cli, SameSceneSameBytesOnBothPlants) {
+  for (const std::string plant : {"kinematic", "dynamic"}) {
+    const fs::path a = TempDir("det_a_" + plant), b = TempDir("det_b_" + plant);
+    ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + a.string()).code, 0);
+    ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + b.string()).code, 0);
+    for (const char* f : {"metrics.json", "trajectory.csv"}) {
+      const std::string x = Slurp(a / f), y = Slurp(b / f);
+      EXPECT_FALSE(x.empty()) << f;
+      EXPECT_TRUE(x == y) << plant << ": " << f << " differs between two runs of the same scene";
+    }
+    EXPECT_NE(Slurp(a / "metrics.json").find("\"plant\": \"" + plant + "\""), std::string::npos);
+    fs::remove_all(a);
+    fs::remove_all(b);
   }
-  fs::remove_all(a);
-  fs::remove_all(b);
+}
+
+TEST(Cli, DynamicCollisionReportsPartPointAndImpulse) {
+  const fs::path out = TempDir("dyn_hit");
+  const std::string scene =
+      std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/dynamic-parked-on-line-none.yaml";
+  ASSERT_EQ(RunCli("run -q " + scene + " --out " + out.string()).code, 0);
+  const std::string metrics = Slurp(out / "metrics.json");
+  EXPECT_NE(metrics.find("\"robot_part\": \"chassis\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"impulse\": "), std::string::npos);
+  EXPECT_NE(metrics.find("\"point\": ["), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(Cli, CompareWritesBothRunsAndTheComparison) {
+  const fs::path out = TempDir("compare");
+  const Result r = RunCli("compare " + kScene + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("deviation"), std::string::npos) << r.out;
+  for (const char* plant : {"kinematic", "dynamic"}) {
+    EXPECT_TRUE(fs::exists(out / plant / "metrics.json")) << plant;
+    EXPECT_TRUE(fs::exists(out / plant / "trajectory.csv")) << plant;
+  }
+  const std::string c = Slurp(out / "comparison.json");
+  for (const char* key : {"\"position_deviation\"", "\"heading_deviation\"", "\"rms\"",
+                          "\"reach_time_difference\"", "\"path_length_difference\"",
+                          "\"max_abs_input_difference\"", "\"collision_outcome\""}) {
+    EXPECT_NE(c.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(RunCli("compare /nonexistent.yaml").code, 2);
+  fs::remove_all(out);
 }
 
 TEST(Cli, BadSceneNamesFileLineAndKeyAndExitsTwo) {
