@@ -29,6 +29,13 @@ constexpr int kObstacleGroup = 4;
 enum ObjectKind { kGround = 0, kRobotPart = 1, kObstacle = 2 };
 constexpr int kChassisPart = -1;
 
+// Chassis collision margin (m), inside the box's extents: edges and corners are rounded
+// by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
+// GJK then resolves resting contact on the cores; with the collision world's 0.1 mm every
+// step of a robot pushed by an obstacle ran EPA (a paper scene slowed from 82x to 67x real
+// time).
+constexpr double kChassisMargin = 2e-3;
+
 // A wheel as Bullet sees it: the Minkowski sum of a disc of radius r − w/2 in the wheel's
 // x-z plane and a sphere of radius w/2 (the shape's margin): radius r, width w, a round
 // tyre profile, axle along local y. On flat ground it touches in one point under the hub,
@@ -57,6 +64,17 @@ class WheelShape final : public btConvexInternalShape {
     const btScalar axial = mass * radius_ * radius_ / 2;
     const btScalar diametral = mass * (3 * radius_ * radius_ + width_ * width_) / 12;
     inertia.setValue(diametral, axial, diametral);
+  }
+  // Exact box of the rotated disc plus the margin: along world axis i the disc reaches
+  // disc·√(1 − a_i²), a the axle direction (Bullet's default does six support queries).
+  void getAabb(const btTransform& t, btVector3& lo, btVector3& hi) const override {
+    const btVector3 axle = t.getBasis().getColumn(1);
+    btVector3 half;
+    for (int i = 0; i < 3; ++i) {
+      half[i] = disc_ * btSqrt(btMax(btScalar(0), 1 - axle[i] * axle[i])) + m_collisionMargin;
+    }
+    lo = t.getOrigin() - half;
+    hi = t.getOrigin() + half;
   }
   void setMargin(btScalar) override {}  // the margin is the tyre's half width
   const char* getName() const override { return "Wheel"; }
@@ -177,6 +195,7 @@ struct DynamicPlant::Impl {
   DriveState drive;
   std::array<double, kWheelCount> torque{};
   std::vector<PlantContact> contacts;
+  StateVector measured = StateVector::Zero();  // read back after every step
   long step = 0;
 
   explicit Impl(const DynamicPlantModel& m) : model(m) {}
@@ -187,6 +206,8 @@ struct DynamicPlant::Impl {
   void CollectContacts();
   Eigen::Vector3d Heading() const;
   double LongitudinalSpeed() const;
+  Eigen::Vector2d SteeringAngles() const;
+  StateVector Measure() const;
 };
 
 DynamicPlant::Impl::~Impl() {
@@ -243,7 +264,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
                        static_cast<btScalar>(r.body_width / 2),
                        static_cast<btScalar>(r.body_height / 2));
   chassis_shape = std::make_unique<btBoxShape>(half);
-  chassis_shape->setMargin(MarginFor(half));
+  chassis_shape->setMargin(static_cast<btScalar>(kChassisMargin));
   const double chassis_mass = r.mass - kWheelCount * d.wheel_mass;
   chassis = MakeBody(chassis_mass, chassis_shape.get(),
                      robot_frame * btTransform(btQuaternion::getIdentity(), Bt(chassis_centre)),
@@ -393,6 +414,27 @@ double DynamicPlant::Impl::LongitudinalSpeed() const {
   return Heading().dot(Eig(v));
 }
 
+// Reads the state the controller sees from the bodies and joints (see Plant::Measured).
+StateVector DynamicPlant::Impl::Measure() const {
+  const btTransform& t = chassis->getWorldTransform();
+  const btVector3 axle = t * Bt(axle_in_chassis);
+  const Eigen::Vector3d h = Heading();
+  StateVector s;
+  s << axle.x(), axle.y(), std::atan2(h.y(), h.x()), LongitudinalSpeed(),
+      BicycleAngle(SteeringAngles(), model.robot.wheelbase, model.robot.track);
+  return s;
+}
+
+Eigen::Vector2d DynamicPlant::Impl::SteeringAngles() const {
+  Eigen::Vector2d angles;
+  for (int i = 0; i < 2; ++i) {
+    btHinge2Constraint& j = *joints[static_cast<size_t>(i)];
+    j.calculateTransforms();
+    angles[i] = -j.getAngle1();
+  }
+  return angles;
+}
+
 DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0)
     : impl_(std::make_unique<Impl>(model)) {
   ValidateDynamicModel(model);
@@ -400,6 +442,7 @@ DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0
   Require(std::abs(s0[controllers::kPhi]) <= model.robot.max_steer,
           "the start steering angle exceeds robot.max_steer", s0[controllers::kPhi]);
   impl_->Build(s0);
+  impl_->measured = impl_->Measure();
 }
 
 DynamicPlant::~DynamicPlant() = default;
@@ -432,7 +475,7 @@ void DynamicPlant::Step(const InputVector& u) {
   for (int i = 0; i < 2; ++i) m.joints[i]->setServoTarget(kSteerAxis, ToJoint(targets[i]));
 
   m.drive.speed_ref += u[0] * dt;
-  const double v = m.LongitudinalSpeed();
+  const double v = m.measured[controllers::kV];
   const double force = m.effective_mass * (u[0] + d.speed_gain * (m.drive.speed_ref - v));
   const double wanted = force * r.wheel_radius / m.driven_count;
   const double per_wheel = std::clamp(wanted, -d.max_wheel_torque, d.max_wheel_torque);
@@ -454,18 +497,10 @@ void DynamicPlant::Step(const InputVector& u) {
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation, no dropped time.
   m.world.stepSimulation(static_cast<btScalar>(dt), 0);
   ++m.step;
+  m.measured = m.Measure();
 }
 
-StateVector DynamicPlant::Measured() const {
-  const Impl& m = *impl_;
-  const btTransform& t = m.chassis->getWorldTransform();
-  const btVector3 axle = t * Bt(m.axle_in_chassis);
-  const Eigen::Vector3d h = m.Heading();
-  StateVector s;
-  s << axle.x(), axle.y(), std::atan2(h.y(), h.x()), m.LongitudinalSpeed(),
-      BicycleAngle(steering_angles(), m.model.robot.wheelbase, m.model.robot.track);
-  return s;
-}
+StateVector DynamicPlant::Measured() const { return impl_->measured; }
 
 double DynamicPlant::time() const { return static_cast<double>(impl_->step) * impl_->model.dt; }
 
@@ -498,14 +533,6 @@ BodyPose DynamicPlant::wheel_pose(int wheel) const {
   return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
 }
 
-Eigen::Vector2d DynamicPlant::steering_angles() const {
-  Eigen::Vector2d angles;
-  for (int i = 0; i < 2; ++i) {
-    btHinge2Constraint& j = *impl_->joints[static_cast<size_t>(i)];
-    j.calculateTransforms();
-    angles[i] = -j.getAngle1();
-  }
-  return angles;
-}
+Eigen::Vector2d DynamicPlant::steering_angles() const { return impl_->SteeringAngles(); }
 
 }  // namespace testbed::engine
