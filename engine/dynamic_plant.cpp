@@ -182,7 +182,8 @@ struct DynamicPlant::Impl {
   std::unique_ptr<btRigidBody> chassis;
   std::unique_ptr<WheelShape> wheel_shape;
   std::array<std::unique_ptr<btRigidBody>, kWheelCount> wheels;
-  std::array<std::unique_ptr<btHinge2Constraint>, kWheelCount> joints;
+  std::array<std::unique_ptr<btHinge2Constraint>, 2> joints;        // front: steer + spin
+  std::array<std::unique_ptr<btHingeConstraint>, 2> rear_joints;    // rear: spin only
   std::vector<std::unique_ptr<btConvexShape>> obstacle_shapes;
   std::vector<std::unique_ptr<btRigidBody>> obstacles;
   std::vector<double> obstacle_z;             // centre height above the ground (m)
@@ -212,6 +213,8 @@ struct DynamicPlant::Impl {
 
 DynamicPlant::Impl::~Impl() {
   for (auto& j : joints)
+    if (j) world.removeConstraint(j.get());
+  for (auto& j : rear_joints)
     if (j) world.removeConstraint(j.get());
   for (auto& o : obstacles) world.removeRigidBody(o.get());
   for (auto& w : wheels)
@@ -296,21 +299,28 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     wheels[i]->setAngularVelocity(spin);
 
     btVector3 anchor = pose.getOrigin(), up(0, 0, 1), axle = left;
+    if (i >= 2) {
+      // Rear: a plain hinge about the axle (lighter for the solver than a Hinge2 with its
+      // steering locked).
+      const btTransform to_chassis = chassis->getCenterOfMassTransform().inverse();
+      rear_joints[i - 2] = std::make_unique<btHingeConstraint>(
+          *chassis, *wheels[i], to_chassis * anchor, btVector3(0, 0, 0),
+          to_chassis.getBasis() * axle, btVector3(0, 1, 0));
+      world.addConstraint(rear_joints[i - 2].get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+      continue;
+    }
     joints[i] = std::make_unique<btHinge2Constraint>(*chassis, *wheels[i], anchor, up, axle);
     btHinge2Constraint& j = *joints[i];
     j.setLinearLowerLimit(btVector3(0, 0, 0));  // suspension travel locked
     j.setLinearUpperLimit(btVector3(0, 0, 0));
     j.enableSpring(2, false);
-    const bool front = i < 2;
-    j.setLowerLimit(front ? ToJoint(hi[i]) : 0);
-    j.setUpperLimit(front ? ToJoint(lo[i]) : 0);
-    if (front) {
-      j.enableMotor(kSteerAxis, true);
-      j.setServo(kSteerAxis, true);
-      j.setTargetVelocity(kSteerAxis, static_cast<btScalar>(d.steer_rate));
-      j.setMaxMotorForce(kSteerAxis, static_cast<btScalar>(d.steer_torque));
-      j.setServoTarget(kSteerAxis, ToJoint(start_angles[i]));
-    }
+    j.setLowerLimit(ToJoint(hi[i]));
+    j.setUpperLimit(ToJoint(lo[i]));
+    j.enableMotor(kSteerAxis, true);
+    j.setServo(kSteerAxis, true);
+    j.setTargetVelocity(kSteerAxis, static_cast<btScalar>(d.steer_rate));
+    j.setMaxMotorForce(kSteerAxis, static_cast<btScalar>(d.steer_torque));
+    j.setServoTarget(kSteerAxis, ToJoint(start_angles[i]));
     world.addConstraint(&j, /*disableCollisionsBetweenLinkedBodies=*/true);
   }
   // Start steered: the joint frames were fixed at zero steering, so turning the front
