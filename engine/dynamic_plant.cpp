@@ -514,6 +514,11 @@ StateVector DynamicPlant::Measured() const { return impl_->measured; }
 
 double DynamicPlant::time() const { return static_cast<double>(impl_->step) * impl_->model.dt; }
 
+double DynamicPlant::tilt() const {
+  const btVector3 up = impl_->chassis->getWorldTransform().getBasis().getColumn(2);
+  return std::acos(std::clamp(static_cast<double>(up.z()), -1.0, 1.0));
+}
+
 const std::vector<PlantContact>& DynamicPlant::StepContacts() const { return impl_->contacts; }
 
 const DriveState& DynamicPlant::drive() const { return impl_->drive; }

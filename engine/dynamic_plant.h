@@ -81,6 +81,7 @@ class DynamicPlant final : public Plant {
   void Step(const controllers::InputVector& u) override;
   controllers::StateVector Measured() const override;
   double time() const override;
+  double tilt() const override;
   bool DetectsContacts() const override { return true; }
   const std::vector<PlantContact>& StepContacts() const override;
 

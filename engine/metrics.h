@@ -42,6 +42,8 @@ struct RunMetrics {
   long warm_solves = 0;                     // control steps solved by the warm path
   long saturated_steps = 0;                 // control steps where saturation clipped u
   std::optional<std::string> numerical_failure;  // e.g. "non-finite state at t=3.2 s"
+  double max_tilt = 0.0;                    // chassis tilt from vertical (rad); 0 kinematic
+  double max_tilt_time = 0.0;               // s
   double simulated_time = 0.0;              // s actually simulated
   bool stopped_early = false;               // collision stop or numerical failure
 };
@@ -61,6 +63,12 @@ class MetricsAccumulator {
   void OnClearance(double t, double clearance);
   void OnNumericalFailure(double t, const std::string& what);
   void OnCollisionStop() { m_.stopped_early = true; }
+  void OnTilt(double t, double tilt) {
+    if (tilt > m_.max_tilt) {
+      m_.max_tilt = tilt;
+      m_.max_tilt_time = t;
+    }
+  }
 
   RunMetrics Finish(long warm_solves);
 

@@ -32,6 +32,9 @@ class Plant {
   virtual controllers::StateVector Measured() const = 0;
   // Simulated time since the start (s).
   virtual double time() const = 0;
+  // Angle between the chassis' up axis and the vertical (rad): 0 on the kinematic plant;
+  // beyond π/2 the dynamic robot has rolled over.
+  virtual double tilt() const { return 0.0; }
   // True when the plant detects robot–obstacle contacts itself (StepContacts); otherwise
   // the runner's collision world does, at the measured pose.
   virtual bool DetectsContacts() const { return false; }

@@ -68,6 +68,8 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
                      {"saturated_steps", m.saturated_steps}};
   j["numerical_failure"] = m.numerical_failure ? nlohmann::ordered_json(*m.numerical_failure)
                                                : nlohmann::ordered_json(nullptr);
+  j["max_tilt"] = m.max_tilt;
+  j["max_tilt_time"] = m.max_tilt_time;
   j["simulated_time"] = m.simulated_time;
   j["stopped_early"] = m.stopped_early;
   return j;

@@ -55,6 +55,10 @@ void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
               m.max_abs_omega, m.admissible ? "yes" : "no");
   std::printf("  riccati         %ld failures of %ld control steps\n", m.riccati_failures,
               m.control_steps);
+  if (m.max_tilt > 0.1) {
+    std::printf("  max tilt        %.3f rad at t=%.3f s%s\n", m.max_tilt, m.max_tilt_time,
+                m.max_tilt > 1.5707963 ? " (ROLLED OVER)" : "");
+  }
   if (m.numerical_failure) std::printf("  NUMERICAL FAILURE: %s\n", m.numerical_failure->c_str());
   std::printf("  wall time       %.1f ms (%.0fx real time)\n", wall_s * 1e3,
               wall_s > 0 ? m.simulated_time / wall_s : 0.0);

@@ -162,6 +162,30 @@ TEST(DynamicPlant, ConstantSteeringAtLowSpeedTurnsWithRadiusLOverTanPhi) {
   EXPECT_NEAR(plant.Measured()[3], v, 0.02);
 }
 
+// Static stability: at full lock and 4 m/s the demanded lateral acceleration v²·tan φ / L
+// is 22 m/s². The robot tips over once friction can supply more than g·(track/2)/h_cg ≈
+// 9.81·0.2/0.18 ≈ 11 m/s²; with less it slides flat. At 1 m/s (2.7 m/s²) it stays flat.
+double MaxTilt(double v, double friction) {
+  DynamicPlantModel model = DefaultModel();
+  model.dynamics.wheel_friction = friction;  // contact friction = ground (1) × tyre
+  StateVector s0 = StateVector::Zero();
+  s0[3] = v;
+  s0[4] = model.robot.max_steer;
+  DynamicPlant plant(model, s0);
+  double max_tilt = 0;
+  for (int i = 0; i < 2000; ++i) {
+    plant.Step(InputVector::Zero());
+    max_tilt = std::max(max_tilt, plant.tilt());
+  }
+  return max_tilt;
+}
+
+TEST(DynamicPlant, RollsOverOnlyWhenFrictionExceedsTheTippingLimit) {
+  EXPECT_LT(MaxTilt(1.0, 1.0), 0.02);
+  EXPECT_LT(MaxTilt(4.0, 0.8), 0.05);                  // 7.8 m/s² of grip: slides
+  EXPECT_GT(MaxTilt(4.0, 2.0), std::numbers::pi / 2);  // 19.6 m/s² of grip: rolls over
+}
+
 TEST(DynamicPlant, SteeringFollowsIntegratedOmegaUpToTheJointLimit) {
   const DynamicPlantModel model = DefaultModel();
   DynamicPlant plant(model, StateVector::Zero());
