@@ -168,9 +168,20 @@ double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, doubl
   return 0.5 * (from_left + from_right);
 }
 
+// Bullet's default pools (4096 manifolds and algorithms) cost more to set up than a whole
+// second of simulation; size them for the pairs this world can have (the ground and every
+// obstacle against the five robot bodies). A full pool falls back to the heap.
+btDefaultCollisionConstructionInfo PoolsFor(std::size_t obstacle_count) {
+  btDefaultCollisionConstructionInfo info;
+  const int pairs = static_cast<int>(5 * (obstacle_count + 1)) + 8;
+  info.m_defaultMaxPersistentManifoldPoolSize = pairs;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 2 * pairs;
+  return info;
+}
+
 struct DynamicPlant::Impl {
   DynamicPlantModel model;
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{PoolsFor(model.obstacles.size())};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
