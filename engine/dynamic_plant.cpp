@@ -255,6 +255,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   const DynamicsConfig& d = model.dynamics;
   world.setGravity(btVector3(0, 0, static_cast<btScalar>(-d.gravity)));
   world.getSolverInfo().m_numIterations = d.solver_iterations;
+  world.setForceUpdateAllAabbs(false);  // the ground never moves; everything else is active
 
   ground.setFriction(static_cast<btScalar>(d.ground_friction));
   ground.setUserIndex(kGround);
@@ -456,12 +457,19 @@ Eigen::Vector2d DynamicPlant::Impl::SteeringAngles() const {
   return angles;
 }
 
-DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0)
-    : impl_(std::make_unique<Impl>(model)) {
+namespace {
+// Checked before Bullet sees anything, so a throw leaves nothing half-built.
+const DynamicPlantModel& Validated(const DynamicPlantModel& model, const StateVector& s0) {
   ValidateDynamicModel(model);
   Require(s0.allFinite(), "the start state must be finite", s0.norm());
   Require(std::abs(s0[controllers::kPhi]) <= model.robot.max_steer,
           "the start steering angle exceeds robot.max_steer", s0[controllers::kPhi]);
+  return model;
+}
+}  // namespace
+
+DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0)
+    : impl_(std::make_unique<Impl>(Validated(model, s0))) {
   impl_->Build(s0);
   impl_->measured = impl_->Measure();
 }
