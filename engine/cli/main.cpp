@@ -44,8 +44,13 @@ void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
   if (m.collisions.empty()) {
     std::printf("  collision       no\n");
   } else {
-    std::printf("  collision       YES: '%s' at t=%.3f s\n", m.collisions.front().name.c_str(),
-                m.collisions.front().time);
+    const testbed::engine::CollisionEvent& first = m.collisions.front();
+    std::printf("  collision       YES: '%s' at t=%.3f s", first.name.c_str(), first.time);
+    if (first.contact) {
+      std::printf(" (%s, impulse %.3g N*s)",
+                  first.contact->robot_part < 0 ? "chassis" : "wheel", first.contact->impulse);
+    }
+    std::printf("\n");
   }
   std::printf("  min clearance   %.4f m at t=%.3f s\n", m.min_clearance, m.min_clearance_time);
   std::printf("  reach time      %s   settle time %s\n", Seconds(m.reach_time).c_str(),
