@@ -13,7 +13,8 @@ add_library(testbed_engine
   expectations.cpp
   atomic_file.cpp
   run_outputs.cpp
-  plant_comparison.cpp)
+  plant_comparison.cpp
+  run_plots.cpp)
 target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
 target_link_libraries(testbed_engine PUBLIC testbed_controllers yaml-cpp nlohmann_json::nlohmann_json

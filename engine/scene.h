@@ -92,6 +92,7 @@ struct ObstacleConfig {
 
 struct OutputConfig {
   bool trajectory = true;  // write trajectory.csv
+  bool plots = true;       // `run` / `compare` draw plots/ with gnuplot
 };
 
 // Optional assertions checked by `check` (absent = not asserted).

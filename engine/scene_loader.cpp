@@ -812,9 +812,10 @@ controllers::ControllerConfig ReadController(const Field& field, const RobotConf
 }
 
 OutputConfig ReadOutput(const Field& field) {
-  const MapView m(field, {"trajectory"});
+  const MapView m(field, {"trajectory", "plots"});
   OutputConfig out;
   if (const Field f = m.Get("trajectory"); f.present) out.trajectory = ReadBool(f);
+  if (const Field f = m.Get("plots"); f.present) out.plots = ReadBool(f);
   return out;
 }
 

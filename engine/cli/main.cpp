@@ -14,6 +14,7 @@
 #include "engine/atomic_file.h"
 #include "engine/expectations.h"
 #include "engine/plant_comparison.h"
+#include "engine/run_plots.h"
 #include "engine/run_outputs.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
@@ -87,18 +88,29 @@ std::optional<testbed::engine::PlantType> ParsePlant(const std::string& name) {
   return std::nullopt;
 }
 
+// Draws the plots into out/plots when the scene asks for them and the user did not
+// switch them off; returns the line to print about them ("" when none were drawn).
+std::string MaybePlots(const Scene& scene, const std::vector<testbed::engine::PlotRun>& runs,
+                       const std::filesystem::path& out, bool no_plots) {
+  if (no_plots || !scene.output.plots) return "";
+  testbed::engine::WritePlots(scene, runs, out / "plots");
+  return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
+}
+
 int RunCommand(const std::string& scene_path, const std::string& out_dir,
-               const std::string& plant, bool quiet) {
+               const std::string& plant, bool quiet, bool no_plots) {
   Scene scene = testbed::engine::LoadScene(scene_path);
   if (!plant.empty()) scene.plant = *ParsePlant(plant);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
   const Timed run = RunTimed(scene);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
+  const std::string plots =
+      MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out, no_plots);
   if (!quiet) {
     PrintSummary(scene, run.result.metrics, run.wall_s);
-    std::printf("  outputs         %s/{metrics.json%s}\n", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "");
+    std::printf("  outputs         %s/{metrics.json%s}\n%s", out.string().c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "", plots.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
 }
@@ -121,7 +133,8 @@ void PrintComparison(const testbed::engine::PlantComparison& c) {
               c.max_heading_deviation, c.rms_heading_deviation);
 }
 
-int CompareCommand(const std::string& scene_path, const std::string& out_dir, bool quiet) {
+int CompareCommand(const std::string& scene_path, const std::string& out_dir, bool quiet,
+                   bool no_plots) {
   Scene scene = testbed::engine::LoadScene(scene_path);
   const std::filesystem::path out = out_dir.empty()
                                         ? std::filesystem::path("out") / (scene.name + "-compare")
@@ -138,11 +151,14 @@ int CompareCommand(const std::string& scene_path, const std::string& out_dir, bo
   testbed::engine::WriteRunOutputs(dyn, d.result, out / "dynamic");
   testbed::engine::WriteFileAtomically(out / "comparison.json",
                                        testbed::engine::ComparisonJson(scene, c).dump(2) + "\n");
+  const std::string plots =
+      MaybePlots(scene, {{"kinematic", &k.result}, {"dynamic", &d.result}}, out, no_plots);
   if (!quiet) {
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
                 k.wall_s * 1e3, d.wall_s * 1e3);
     PrintComparison(c);
-    std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n", out.string().c_str());
+    std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s", out.string().c_str(),
+                plots.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
@@ -190,6 +206,8 @@ int main(int argc, char** argv) {
   run->add_option("--plant", plant, "Override the scene's plant")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--quiet,-q", quiet, "Print nothing on success");
+  bool no_plots = false;
+  run->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
 
   std::vector<std::string> check_scenes;
   std::string check_out;
@@ -205,6 +223,7 @@ int main(int argc, char** argv) {
   compare->add_option("--out,-o", compare_out,
                       "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
   compare->add_flag("--quiet,-q", compare_quiet, "Print nothing on success");
+  compare->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
 
   try {
     app.parse(argc, argv);
@@ -214,8 +233,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return RunCommand(scene_path, out_dir, plant, quiet);
-    if (*compare) return CompareCommand(compare_scene, compare_out, compare_quiet);
+    if (*run) return RunCommand(scene_path, out_dir, plant, quiet, no_plots);
+    if (*compare) return CompareCommand(compare_scene, compare_out, compare_quiet, no_plots);
     return CheckCommand(check_scenes, check_out);
   } catch (const testbed::engine::SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

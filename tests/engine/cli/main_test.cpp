@@ -76,6 +76,9 @@ TEST(Cli, RunWritesOutputsAndSummary) {
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
   EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
   EXPECT_FALSE(fs::exists(out / "metrics.json.partial"));
+  EXPECT_TRUE(fs::exists(out / "plots" / "route.png"));
+  EXPECT_TRUE(fs::exists(out / "plots" / "input.svg"));
+  EXPECT_NE(r.out.find("plots "), std::string::npos) << r.out;
   const std::string metrics = Slurp(out / "metrics.json");
   EXPECT_NE(metrics.find("\"scene\": \"constant-velocity-ppf\""), std::string::npos);
   EXPECT_NE(metrics.find("\"scene_hash\": \""), std::string::npos);
@@ -88,7 +91,7 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
     const fs::path a = TempDir("det_a_" + plant), b = TempDir("det_b_" + plant);
     ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + a.string()).code, 0);
     ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + b.string()).code, 0);
-    for (const char* f : {"metrics.json", "trajectory.csv"}) {
+    for (const char* f : {"metrics.json", "trajectory.csv", "plots/route.png", "plots/state.svg"}) {
       const std::string x = Slurp(a / f), y = Slurp(b / f);
       EXPECT_FALSE(x.empty()) << f;
       EXPECT_TRUE(x == y) << plant << ": " << f << " differs between two runs of the same scene";
@@ -97,6 +100,14 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
     fs::remove_all(a);
     fs::remove_all(b);
   }
+}
+
+TEST(Cli, NoPlotsFlagSkipsThem) {
+  const fs::path out = TempDir("noplots");
+  ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --out " + out.string()).code, 0);
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_FALSE(fs::exists(out / "plots"));
+  fs::remove_all(out);
 }
 
 TEST(Cli, DynamicCollisionReportsPartPointAndImpulse) {
@@ -126,6 +137,7 @@ TEST(Cli, CompareWritesBothRunsAndTheComparison) {
                           "\"max_abs_input_difference\"", "\"collision_outcome\""}) {
     EXPECT_NE(c.find(key), std::string::npos) << key;
   }
+  EXPECT_TRUE(fs::exists(out / "plots" / "route.png"));
   EXPECT_EQ(RunCli("compare /nonexistent.yaml").code, 2);
   fs::remove_all(out);
 }
