@@ -164,7 +164,8 @@ std::string RoutePlot(const Scene& scene, const std::vector<PlotRun>& runs) {
   const Eigen::Vector2d start = scene.start.head<2>();
   const Eigen::Vector2d goal = scene.goal.position;
   std::ostringstream p;
-  p << "  set size ratio -1\n  set xlabel 'x (m)'\n  set ylabel 'y (m)'\n"
+  // The key goes below the map so that it can never hide the goal or a collision.
+  p << "  set size ratio -1\n  set key below horizontal\n  set xlabel 'x (m)'\n  set ylabel 'y (m)'\n"
     << "  set title " << Quoted(Plain(scene.name) + ": route") << "\n"
     << "  set object 1 circle at " << Num(goal.x()) << "," << Num(goal.y()) << " size "
     << Num(scene.goal.tolerance) << " fs empty border lc rgb '#009E73'\n"
@@ -185,20 +186,21 @@ std::string RoutePlot(const Scene& scene, const std::vector<PlotRun>& runs) {
   if (AnyCollision(runs)) {
     p << ", 'collisions.dat' u 1:2 w p pt 2 ps 2.5 lw 2 lc rgb 'red' title 'collision'";
   }
-  p << "\n  unset object 1\n  unset title\n  set size noratio\n";
+  p << "\n  unset object 1\n  unset title\n  set size noratio\n  set key outside right top vertical\n";
   return p.str();
 }
 
 // A stack of time plots (column, y label, scale) sharing the time axis.
-std::string TimePlots(const std::string& title, const std::vector<PlotRun>& runs,
+std::string TimePlots(const std::string& title, double duration, const std::vector<PlotRun>& runs,
                       const std::vector<std::tuple<int, std::string, double>>& panels) {
   std::ostringstream p;
-  p << "  set multiplot layout " << panels.size() << ",1 title " << Quoted(title) << "\n";
+  p << "  set xrange [0:" << Num(duration) << "]\n"
+    << "  set multiplot layout " << panels.size() << ",1 title " << Quoted(title) << "\n";
   for (const auto& [column, label, scale] : panels) {
     p << "  set ylabel " << Quoted(label) << "\n  set xlabel 't (s)'\n  plot "
       << SeriesTerms(runs, column, scale) << "\n";
   }
-  p << "  unset multiplot\n";
+  p << "  unset multiplot\n  set autoscale x\n";
   return p.str();
 }
 
@@ -243,19 +245,19 @@ std::string PlotScript(const Scene& scene, const std::vector<PlotRun>& runs) {
   const std::string name = Plain(scene.name);
   std::ostringstream s;
   s << "# Figures of scene '" << scene.name << "' (written by testbed; data in *.dat)\n"
-    << "set encoding utf8\nset grid\nset key box opaque\n"
+    << "set encoding utf8\nset grid\nset key outside right top box\n"
     << "do for [fmt in 'png svg'] {\n"
     << "  if (fmt eq 'png') { set terminal pngcairo size 1000,800 font 'sans,10' }"
     << " else { set terminal svg size 1000,800 font 'sans,10' }\n"
     << "  set output 'route.'.fmt\n"
     << RoutePlot(scene, runs)
     << "  set output 'position.'.fmt\n"
-    << TimePlots(name + ": position", runs, {{2, "x (m)", 1.0}, {3, "y (m)", 1.0}})
+    << TimePlots(name + ": position", scene.duration, runs, {{2, "x (m)", 1.0}, {3, "y (m)", 1.0}})
     << "  set output 'state.'.fmt\n"
-    << TimePlots(name + ": heading, speed, steering", runs,
+    << TimePlots(name + ": heading, speed, steering", scene.duration, runs,
                  {{4, "θ (rad)", 1.0}, {5, "v (m/s)", 1.0}, {6, "φ (rad)", 1.0}})
     << "  set output 'input.'.fmt\n"
-    << TimePlots(name + ": inputs (commanded)", runs, {{7, "a (m/s²)", 1.0}, {8, "ω (rad/s)", 1.0}})
+    << TimePlots(name + ": inputs (commanded)", scene.duration, runs, {{7, "a (m/s²)", 1.0}, {8, "ω (rad/s)", 1.0}})
     << "  set output\n"
     << "}\n";
   return s.str();
