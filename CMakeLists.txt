@@ -25,6 +25,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(math)
 add_subdirectory(controllers)
 add_subdirectory(engine)
+add_subdirectory(render)
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,15 @@
+# Rendering: the only part of the project that includes GL. OSMesa alone (pkg-config osmesa):
+# linking libGL or libOpenGL as well silently gives blank buffers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(testbed_render
+  gl_context.cpp
+  mesh.cpp
+  image.cpp
+  world_snapshot.cpp
+  renderer.cpp)
+target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_render PUBLIC testbed_engine PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG)

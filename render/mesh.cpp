@@ -1,0 +1,43 @@
+#include "render/mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace testbed::render {
+
+Mesh LoadMesh(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error("mesh '" + path.string() + "': no such file");
+  }
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                         aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mNumMeshes == 0) {
+    throw std::runtime_error("mesh '" + path.string() + "': cannot read it (" +
+                             importer.GetErrorString() + ")");
+  }
+  Mesh out;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const auto base = static_cast<std::uint32_t>(out.vertices.size() / 6);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[v] : aiVector3D(0, 0, 1);
+      out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      for (unsigned k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
+    }
+  }
+  if (out.indices.empty()) throw std::runtime_error("mesh '" + path.string() + "': no triangles");
+  return out;
+}
+
+}  // namespace testbed::render

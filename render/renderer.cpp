@@ -1,0 +1,347 @@
+#include "render/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/mesh.h"
+
+namespace testbed::render {
+namespace {
+
+using Mat4 = Eigen::Matrix4f;
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 mvp;
+uniform mat3 normal_matrix;
+out vec3 world_normal;
+void main() {
+  gl_Position = mvp * vec4(position, 1.0);
+  world_normal = normal_matrix * normal;
+})";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 world_normal;
+uniform vec3 colour;
+uniform vec3 light_dir;  // towards the light, unit
+uniform int lit;
+out vec4 frag;
+void main() {
+  float d = lit == 1 ? max(dot(normalize(world_normal), light_dir), 0.0) : 1.0;
+  float shade = lit == 1 ? 0.35 + 0.65 * d : 1.0;
+  frag = vec4(colour * shade, 1.0);
+})";
+
+GLuint Compile(GLenum type, const char* source) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei count = 0;
+};
+
+GpuMesh Upload(const Mesh& m) {
+  GpuMesh g;
+  glGenVertexArrays(1, &g.vao);
+  glGenBuffers(1, &g.vbo);
+  glGenBuffers(1, &g.ebo);
+  glBindVertexArray(g.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(float)),
+               m.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  glBindVertexArray(0);
+  g.count = static_cast<GLsizei>(m.indices.size());
+  return g;
+}
+
+Mat4 Model(const BodyInstance& b, const Eigen::Vector3d& scale) {
+  Eigen::Affine3d t = Eigen::Translation3d(b.position) * b.orientation * Eigen::Scaling(scale);
+  return t.matrix().cast<float>();
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderConfig config;
+  engine::Scene scene;
+  GlContext* context = nullptr;
+  GLuint program = 0;
+  GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1;
+  GpuMesh chassis, wheel, person, box, goal;
+  GLuint lines_vao = 0, lines_vbo = 0;
+  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
+  Mat4 view_proj = Mat4::Identity();
+  std::vector<float> grid;  // line vertices (x, y, z, 0, 0, 1)
+
+  void MakeProgram();
+  void MakeFramebuffers();
+  void MakeCamera();
+  void MakeGrid();
+  void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour);
+  void DrawLines(const std::vector<float>& v, GLenum mode, const Eigen::Vector3f& colour);
+};
+
+void Renderer::Impl::MakeProgram() {
+  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("renderer: shader program does not link");
+  u_mvp = glGetUniformLocation(program, "mvp");
+  u_normal = glGetUniformLocation(program, "normal_matrix");
+  u_colour = glGetUniformLocation(program, "colour");
+  u_light = glGetUniformLocation(program, "light_dir");
+  u_lit = glGetUniformLocation(program, "lit");
+}
+
+void Renderer::Impl::MakeFramebuffers() {
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int samples = std::clamp(config.samples, 1, std::max(1, max_samples));
+  const int w = config.width, h = config.height;
+  glGenFramebuffers(1, &msaa_fbo);
+  glGenRenderbuffers(1, &msaa_colour);
+  glGenRenderbuffers(1, &msaa_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+  const bool msaa_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glGenFramebuffers(1, &resolve_fbo);
+  glGenRenderbuffers(1, &resolve_colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour);
+  const bool resolve_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!msaa_ok || !resolve_ok) {
+    throw std::runtime_error("renderer: cannot create a " + std::to_string(w) + "x" +
+                             std::to_string(h) + " framebuffer with " + std::to_string(samples) +
+                             " samples");
+  }
+}
+
+// Top-down orthographic: the bounds widened to the image's aspect, z in [-1, 20] m mapped
+// so that higher is nearer.
+void Renderer::Impl::MakeCamera() {
+  const Eigen::Vector4d& b = config.bounds;
+  double cx = 0.5 * (b[0] + b[2]), cy = 0.5 * (b[1] + b[3]);
+  double hw = 0.5 * (b[2] - b[0]), hh = 0.5 * (b[3] - b[1]);
+  const double aspect = static_cast<double>(config.width) / config.height;
+  if (hw / hh < aspect) hw = hh * aspect; else hh = hw / aspect;
+  constexpr double kZmin = -1, kZmax = 20;
+  Mat4 p = Mat4::Zero();
+  p(0, 0) = static_cast<float>(1 / hw);
+  p(0, 3) = static_cast<float>(-cx / hw);
+  p(1, 1) = static_cast<float>(1 / hh);
+  p(1, 3) = static_cast<float>(-cy / hh);
+  p(2, 2) = static_cast<float>(-2 / (kZmax - kZmin));
+  p(2, 3) = static_cast<float>(1 + 2 * kZmin / (kZmax - kZmin));
+  p(3, 3) = 1;
+  view_proj = p;
+}
+
+void Renderer::Impl::MakeGrid() {
+  const Eigen::Vector4d& b = config.bounds;
+  const double span = std::max(b[2] - b[0], b[3] - b[1]) * 2 + 4;
+  const double x0 = std::floor(0.5 * (b[0] + b[2]) - span), x1 = std::ceil(0.5 * (b[0] + b[2]) + span);
+  const double y0 = std::floor(0.5 * (b[1] + b[3]) - span), y1 = std::ceil(0.5 * (b[1] + b[3]) + span);
+  const auto add = [this](double x, double y) {
+    grid.insert(grid.end(), {static_cast<float>(x), static_cast<float>(y), 0.001f, 0, 0, 1});
+  };
+  for (double x = x0; x <= x1; x += 1) { add(x, y0); add(x, y1); }
+  for (double y = y0; y <= y1; y += 1) { add(x0, y); add(x1, y); }
+}
+
+void Renderer::Impl::Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour) {
+  const Mat4 mvp = view_proj * model;
+  const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
+  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, mvp.data());
+  glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
+  glUniform3fv(u_colour, 1, colour.data());
+  glUniform1i(u_lit, 1);
+  glBindVertexArray(m.vao);
+  glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
+                               const Eigen::Vector3f& colour) {
+  if (v.size() < 12) return;
+  glBindVertexArray(lines_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, lines_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
+               GL_STREAM_DRAW);
+  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, view_proj.data());
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
+  glUniformMatrix3fv(u_normal, 1, GL_FALSE, identity.data());
+  glUniform3fv(u_colour, 1, colour.data());
+  glUniform1i(u_lit, 0);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(v.size() / 6));
+}
+
+Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
+    : impl_(std::make_unique<Impl>()) {
+  if (config.width < 16 || config.height < 16 || config.width > 8192 || config.height > 8192) {
+    throw std::invalid_argument("Renderer: image size must be 16..8192 pixels per side (got " +
+                                std::to_string(config.width) + "x" + std::to_string(config.height) + ")");
+  }
+  if (!(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1])) {
+    throw std::invalid_argument("Renderer: bounds must have xmax > xmin and ymax > ymin");
+  }
+  Impl& m = *impl_;
+  m.config = config;
+  m.scene = scene;
+  m.context = context;
+  context->MakeCurrent();
+  m.MakeProgram();
+  m.MakeFramebuffers();
+  m.MakeCamera();
+  m.MakeGrid();
+  m.chassis = Upload(LoadMesh(config.assets / "chassis.obj"));
+  m.wheel = Upload(LoadMesh(config.assets / "wheel.obj"));
+  m.person = Upload(LoadMesh(config.assets / "person.obj"));
+  m.box = Upload(LoadMesh(config.assets / "box.obj"));
+  m.goal = Upload(LoadMesh(config.assets / "goal.obj"));
+  glGenVertexArrays(1, &m.lines_vao);
+  glGenBuffers(1, &m.lines_vbo);
+  glBindVertexArray(m.lines_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.lines_vbo);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  glBindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  Impl& m = *impl_;
+  m.context->MakeCurrent();
+  for (GpuMesh* g : {&m.chassis, &m.wheel, &m.person, &m.box, &m.goal}) {
+    glDeleteVertexArrays(1, &g->vao);
+    glDeleteBuffers(1, &g->vbo);
+    glDeleteBuffers(1, &g->ebo);
+  }
+  glDeleteVertexArrays(1, &m.lines_vao);
+  glDeleteBuffers(1, &m.lines_vbo);
+  glDeleteFramebuffers(1, &m.msaa_fbo);
+  glDeleteFramebuffers(1, &m.resolve_fbo);
+  glDeleteRenderbuffers(1, &m.msaa_colour);
+  glDeleteRenderbuffers(1, &m.msaa_depth);
+  glDeleteRenderbuffers(1, &m.resolve_colour);
+  glDeleteProgram(m.program);
+}
+
+Eigen::Vector2d Renderer::Project(const Eigen::Vector3d& world) const {
+  const Eigen::Vector4f ndc = impl_->view_proj * Eigen::Vector4f(
+      static_cast<float>(world.x()), static_cast<float>(world.y()), static_cast<float>(world.z()), 1);
+  return {(ndc.x() + 1) * 0.5 * impl_->config.width, (1 - ndc.y()) * 0.5 * impl_->config.height};
+}
+
+Image Renderer::Render(const WorldSnapshot& world) {
+  Impl& m = *impl_;
+  const engine::RobotConfig& r = m.scene.robot;
+  m.context->MakeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
+  glViewport(0, 0, m.config.width, m.config.height);
+  glEnable(GL_DEPTH_TEST);
+  glClearColor(0.93f, 0.93f, 0.90f, 1.0f);  // the ground
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(m.program);
+  const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
+  glUniform3fv(m.u_light, 1, light.data());
+
+  m.DrawLines(m.grid, GL_LINES, {0.78f, 0.78f, 0.76f});
+  const auto strip = [](const std::vector<Eigen::Vector2d>& pts, float z) {
+    std::vector<float> v;
+    for (const Eigen::Vector2d& p : pts)
+      v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), z, 0, 0, 1});
+    return v;
+  };
+  for (const auto& path : world.obstacle_trails) m.DrawLines(strip(path, 0.002f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
+  m.DrawLines(strip(world.trail, 0.003f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
+
+  BodyInstance goal;
+  goal.position = Eigen::Vector3d(m.scene.goal.position.x(), m.scene.goal.position.y(), 0);
+  const double ring = std::max(m.scene.goal.tolerance, 0.1);
+  m.Draw(m.goal, Model(goal, {ring, ring, 1}), {0.0f, 0.62f, 0.45f});
+
+  for (size_t i = 0; i < world.obstacles.size() && i < m.scene.obstacles.size(); ++i) {
+    const engine::ShapeConfig& s = m.scene.obstacles[i].shape;
+    BodyInstance b = world.obstacles[i];
+    const Eigen::Vector3f colour(0.84f, 0.37f, 0.0f);
+    if (s.type == engine::ShapeType::kBox) {
+      b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
+      m.Draw(m.box, Model(b, s.size), colour);
+    } else {
+      const double height = s.type == engine::ShapeType::kCylinder ? s.height : 2 * s.radius;
+      m.Draw(m.person, Model(b, {2 * s.radius, 2 * s.radius, height}), colour);
+    }
+  }
+  m.Draw(m.chassis, Model(world.chassis, {r.body_length, r.body_width, r.body_height}),
+         {0.0f, 0.45f, 0.70f});
+  for (const BodyInstance& w : world.wheels) {
+    m.Draw(m.wheel, Model(w, {2 * r.wheel_radius, r.wheel_width, 2 * r.wheel_radius}),
+           {0.15f, 0.15f, 0.15f});
+  }
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
+  glBlitFramebuffer(0, 0, m.config.width, m.config.height, 0, 0, m.config.width, m.config.height,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
+  Image img;
+  img.width = m.config.width;
+  img.height = m.config.height;
+  img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+  std::vector<std::uint8_t> bottom_up(img.rgb.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, img.width, img.height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const size_t row = static_cast<size_t>(img.width) * 3;
+  for (int y = 0; y < img.height; ++y) {
+    std::copy_n(&bottom_up[(img.height - 1 - y) * row], row, &img.rgb[y * row]);
+  }
+  return img;
+}
+
+}  // namespace testbed::render

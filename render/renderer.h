@@ -1,0 +1,48 @@
+// Draws a WorldSnapshot of a scene into an image: ground with a 1 m grid, the robot from
+// its meshes (chassis and four wheels), obstacles (person cylinders, boxes, spheres as
+// cylinders), the goal ring, the robot's trail and the obstacles' paths; directional
+// light with Lambert shading; 4x MSAA. Camera: top-down orthographic over given bounds.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+
+#include "engine/scene.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/world_snapshot.h"
+
+namespace testbed::render {
+
+struct RenderConfig {
+  int width = 1280;   // pixels
+  int height = 720;   // pixels
+  int samples = 4;    // MSAA samples (clamped to what the context offers)
+  // World rectangle that must be visible (m): xmin, ymin, xmax, ymax. It is widened to the
+  // image's aspect ratio, centred.
+  Eigen::Vector4d bounds = {-5, -5, 5, 5};
+  std::filesystem::path assets = "assets";  // chassis.obj, wheel.obj, person.obj, box.obj, goal.obj
+};
+
+class Renderer {
+ public:
+  // Creates GL objects in `context` (which must outlive the renderer) and loads the
+  // meshes. Throws std::invalid_argument for a bad size and std::runtime_error for a
+  // mesh that cannot be loaded or a framebuffer that cannot be made.
+  Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  Image Render(const WorldSnapshot& world);
+
+  // Pixel (column, row from the top) where the world point lands (m).
+  Eigen::Vector2d Project(const Eigen::Vector3d& world) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace testbed::render
