@@ -26,6 +26,7 @@ add_subdirectory(math)
 add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(render)
+add_subdirectory(app)
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

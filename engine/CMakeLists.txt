@@ -1,4 +1,4 @@
-# Engine: plants, obstacle motions, Bullet collision world, scenes, runs, metrics, CLI.
+# Engine: plants, obstacle motions, Bullet collision world, scenes, runs, metrics, plots.
 add_library(testbed_engine
   scene.cpp
   scene_loader.cpp
@@ -19,8 +19,3 @@ target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
 target_link_libraries(testbed_engine PUBLIC testbed_controllers yaml-cpp nlohmann_json::nlohmann_json
   ${BULLET_LIBRARIES})
-
-add_executable(testbed cli/main.cpp)
-target_link_libraries(testbed PRIVATE testbed_engine CLI11::CLI11)
-# The README's commands call ./build/testbed.
-set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

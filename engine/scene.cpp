@@ -22,6 +22,16 @@ std::string_view ToString(DriveType type) {
   return "?";
 }
 
+std::string_view ToString(FrameOutput frames) {
+  switch (frames) {
+    case FrameOutput::kNone: return "none";
+    case FrameOutput::kAll: return "all";
+    case FrameOutput::kEvery: return "every";
+    case FrameOutput::kLast: return "last";
+  }
+  return "?";
+}
+
 std::string_view ToString(MotionType type) {
   switch (type) {
     case MotionType::kFixed: return "fixed";

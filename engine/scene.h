@@ -90,9 +90,25 @@ struct ObstacleConfig {
   MotionConfig motion;
 };
 
+// Which rendered frames `run` keeps as PNG files.
+enum class FrameOutput { kNone, kAll, kEvery, kLast };
+std::string_view ToString(FrameOutput frames);
+
+// Rendering of a run (render/): frames at t = k / fps, k = 0 … ⌊simulated time · fps⌋.
+struct RenderOutputConfig {
+  bool enabled = false;  // render at all (`run --render` turns it on)
+  int width = 1280;      // pixels
+  int height = 720;      // pixels
+  double fps = 30.0;     // frames per simulated second (1/s)
+  FrameOutput frames = FrameOutput::kLast;  // PNG frames kept in frames/
+  int every = 10;        // with frames: every, keep every n-th frame
+  bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
+};
+
 struct OutputConfig {
   bool trajectory = true;  // write trajectory.csv
   bool plots = true;       // `run` / `compare` draw plots/ with gnuplot
+  RenderOutputConfig render;
 };
 
 // Optional assertions checked by `check` (absent = not asserted).

@@ -350,6 +350,7 @@ std::string ReadString(const Field& f) {
 
 std::string_view Name(PlantType t) { return ToString(t); }
 std::string_view Name(DriveType t) { return ToString(t); }
+std::string_view Name(FrameOutput t) { return ToString(t); }
 std::string_view Name(MotionType t) { return ToString(t); }
 std::string_view Name(ControllerType t) { return controllers::ToString(t); }
 std::string_view Name(CostVariant v) { return controllers::ToString(v); }
@@ -811,11 +812,35 @@ controllers::ControllerConfig ReadController(const Field& field, const RobotConf
   return c;
 }
 
+RenderOutputConfig ReadRender(const Field& field) {
+  const MapView m(field, {"enabled", "width", "height", "fps", "frames", "every", "video"});
+  RenderOutputConfig r;
+  if (const Field f = m.Get("enabled"); f.present) r.enabled = ReadBool(f);
+  for (const auto& [key, value] : {std::pair{"width", &r.width}, {"height", &r.height}}) {
+    if (const Field f = m.Get(key); f.present) {
+      *value = ReadPositiveInt(f);
+      if (*value < 16 || *value > 8192) f.Fail("must lie in 16..8192 pixels, found " + std::to_string(*value));
+      if (*value % 2 != 0) f.Fail("must be even (H.264 with yuv420p), found " + std::to_string(*value));
+    }
+  }
+  if (ReadOptional(m, "fps", "1/s", Bound::kPositive, &r.fps) && r.fps > 240) {
+    m.Get("fps").Fail("must be <= 240 frames per second, found " + Num(r.fps));
+  }
+  if (const Field f = m.Get("frames"); f.present) {
+    r.frames = ReadEnum(f, "frames choice",
+                        {FrameOutput::kNone, FrameOutput::kAll, FrameOutput::kEvery, FrameOutput::kLast});
+  }
+  if (const Field f = m.Get("every"); f.present) r.every = ReadPositiveInt(f);
+  if (const Field f = m.Get("video"); f.present) r.video = ReadBool(f);
+  return r;
+}
+
 OutputConfig ReadOutput(const Field& field) {
-  const MapView m(field, {"trajectory", "plots"});
+  const MapView m(field, {"trajectory", "plots", "render"});
   OutputConfig out;
   if (const Field f = m.Get("trajectory"); f.present) out.trajectory = ReadBool(f);
   if (const Field f = m.Get("plots"); f.present) out.plots = ReadBool(f);
+  out.render = ReadRender(m.Get("render"));
   return out;
 }
 

@@ -10,6 +10,8 @@ add_library(testbed_render
   mesh.cpp
   image.cpp
   world_snapshot.cpp
-  renderer.cpp)
+  renderer.cpp
+  video_encoder.cpp
+  run_recorder.cpp)
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_render PUBLIC testbed_engine PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG)

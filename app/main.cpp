@@ -1,7 +1,9 @@
 // `testbed`: the command-line front end. `run` simulates one scene and writes its
-// outputs; `check` runs scenes against their `expect:` blocks; `compare` runs one scene
+// outputs (metrics, trajectory, plots, and with --render frames and video); `check` runs scenes against their `expect:` blocks; `compare` runs one scene
 // on both plants and writes both runs and their comparison. Exit codes: 0 success,
 // 1 a run failed or an expectation did not hold, 2 bad input (scene or command line).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include "engine/expectations.h"
 #include "engine/plant_comparison.h"
 #include "engine/run_plots.h"
+#include "render/run_recorder.h"
 #include "engine/run_outputs.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
@@ -75,9 +78,9 @@ struct Timed {
   double wall_s;
 };
 
-Timed RunTimed(const Scene& scene) {
+Timed RunTimed(const Scene& scene, testbed::engine::RunObserver* observer = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
-  testbed::engine::RunResult result = testbed::engine::RunScene(scene);
+  testbed::engine::RunResult result = testbed::engine::RunScene(scene, observer);
   const auto t1 = std::chrono::steady_clock::now();
   return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
 }
@@ -97,20 +100,60 @@ std::string MaybePlots(const Scene& scene, const std::vector<testbed::engine::Pl
   return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
 }
 
+// A one-line progress bar on stderr, redrawn in place; only on a terminal.
+void ShowProgress(const char* what, int done, int total) {
+  if (!isatty(fileno(stderr)) || total <= 0) return;
+  constexpr int kWidth = 30;
+  const int filled = done * kWidth / total;
+  std::fprintf(stderr, "\r  %-9s [%.*s%*s] %d/%d", what, filled, "##############################",
+               kWidth - filled, "", done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+// Renders frames and video when the scene (or --render) asks; returns the lines to print.
+std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* recorder,
+                        const std::filesystem::path& out, const std::string& assets, bool quiet) {
+  if (!recorder) return "";
+  const testbed::render::RenderReport r = testbed::render::RenderRun(
+      scene, *recorder, out, assets,
+      [quiet](int done, int total) { if (!quiet) ShowProgress("rendering", done, total); });
+  char line[512];
+  std::string text;
+  if (r.video) {
+    std::snprintf(line, sizeof line, "  video           %s (%d frames at %g fps, %dx%d)\n",
+                  r.video->string().c_str(), r.frames, scene.output.render.fps,
+                  scene.output.render.width, scene.output.render.height);
+    text += line;
+  }
+  if (!r.pngs.empty()) {
+    std::snprintf(line, sizeof line, "  frames          %zu PNG in %s/frames/\n", r.pngs.size(),
+                  out.string().c_str());
+    text += line;
+  }
+  std::snprintf(line, sizeof line, "  render wall     %.2f s rendering, %.2f s encoding\n",
+                r.render_seconds, r.encode_seconds);
+  return text + line;
+}
+
 int RunCommand(const std::string& scene_path, const std::string& out_dir,
-               const std::string& plant, bool quiet, bool no_plots) {
+               const std::string& plant, bool quiet, bool no_plots, bool render,
+               const std::string& assets) {
   Scene scene = testbed::engine::LoadScene(scene_path);
   if (!plant.empty()) scene.plant = *ParsePlant(plant);
+  if (render) scene.output.render.enabled = true;
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
-  const Timed run = RunTimed(scene);
+  std::optional<testbed::render::RunRecorder> recorder;
+  if (scene.output.render.enabled) recorder.emplace(scene, scene.output.render.fps);
+  const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
   const std::string plots =
       MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out, no_plots);
+  if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
+  const std::string rendered = MaybeRender(scene, recorder ? &*recorder : nullptr, out, assets, quiet);
   if (!quiet) {
-    PrintSummary(scene, run.result.metrics, run.wall_s);
-    std::printf("  outputs         %s/{metrics.json%s}\n%s", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "", plots.c_str());
+    std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "", plots.c_str(), rendered.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
 }
@@ -206,8 +249,13 @@ int main(int argc, char** argv) {
   run->add_option("--plant", plant, "Override the scene's plant")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--quiet,-q", quiet, "Print nothing on success");
-  bool no_plots = false;
+  bool no_plots = false, render = false;
+  std::string assets = TESTBED_ASSET_DIR;
   run->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
+  run->add_flag("--render", render,
+                "Render the run (OSMesa): video.mp4 and frames/ as the scene's output.render says");
+  run->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
+      ->check(CLI::ExistingDirectory);
 
   std::vector<std::string> check_scenes;
   std::string check_out;
@@ -233,7 +281,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return RunCommand(scene_path, out_dir, plant, quiet, no_plots);
+    if (*run) return RunCommand(scene_path, out_dir, plant, quiet, no_plots, render, assets);
     if (*compare) return CompareCommand(compare_scene, compare_out, compare_quiet, no_plots);
     return CheckCommand(check_scenes, check_out);
   } catch (const testbed::engine::SceneError& e) {

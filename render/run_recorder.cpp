@@ -1,0 +1,147 @@
+#include "render/run_recorder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <system_error>
+
+#include "engine/obstacle_motion.h"
+#include "render/gl_context.h"
+#include "render/renderer.h"
+#include "render/video_encoder.h"
+
+namespace testbed::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool Keep(const engine::RenderOutputConfig& r, size_t k, size_t last) {
+  switch (r.frames) {
+    case engine::FrameOutput::kNone: return false;
+    case engine::FrameOutput::kAll: return true;
+    case engine::FrameOutput::kEvery: return k % static_cast<size_t>(r.every) == 0;
+    case engine::FrameOutput::kLast: return k == last;
+  }
+  return false;
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const engine::Scene& scene, double fps) : fps_(fps), dt_(scene.dt) {
+  if (!(fps > 0)) throw std::invalid_argument("RunRecorder: fps must be > 0");
+  Frame start;
+  start.state = scene.start;
+  for (const engine::ObstacleConfig& o : scene.obstacles) {
+    start.obstacles.push_back(engine::ObstaclePosition(o.motion, 0.0));
+  }
+  frames_.push_back(start);
+}
+
+// Frame k is taken at the first physics step with t ≥ k / fps − dt/2.
+void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
+                                const std::vector<Eigen::Vector2d>& obstacles) {
+  const double next = static_cast<double>(frames_.size()) / fps_;
+  if (t < next - 0.5 * dt_) return;
+  frames_.push_back({t, s, obstacles});
+}
+
+WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+                         size_t k) {
+  const RunRecorder::Frame& f = frames.at(k);
+  WorldSnapshot w = UprightSnapshot(scene.robot, f.state[0], f.state[1], f.state[2], f.state[4]);
+  w.time = f.time;
+  for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
+    BodyInstance b;
+    const double z = scene.obstacles[j].shape.type == engine::ShapeType::kBox
+                         ? 0.5 * scene.obstacles[j].shape.size.z()
+                         : scene.obstacles[j].shape.type == engine::ShapeType::kSphere
+                               ? scene.obstacles[j].shape.radius
+                               : 0.5 * scene.obstacles[j].shape.height;
+    b.position = Eigen::Vector3d(f.obstacles[j].x(), f.obstacles[j].y(), z);
+    w.obstacles.push_back(b);
+  }
+  w.obstacle_trails.resize(scene.obstacles.size());
+  for (size_t i = 0; i <= k; ++i) {
+    w.trail.push_back(frames[i].state.head<2>());
+    for (size_t j = 0; j < frames[i].obstacles.size() && j < w.obstacle_trails.size(); ++j) {
+      w.obstacle_trails[j].push_back(frames[i].obstacles[j]);
+    }
+  }
+  return w;
+}
+
+Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
+  Eigen::Vector2d lo = scene.goal.position.cwiseMin(scene.start.head<2>());
+  Eigen::Vector2d hi = scene.goal.position.cwiseMax(scene.start.head<2>());
+  for (const RunRecorder::Frame& f : frames) {
+    if (f.state.head<2>().allFinite()) {
+      lo = lo.cwiseMin(f.state.head<2>());
+      hi = hi.cwiseMax(f.state.head<2>());
+    }
+    for (const Eigen::Vector2d& o : f.obstacles) {
+      lo = lo.cwiseMin(o);
+      hi = hi.cwiseMax(o);
+    }
+  }
+  const double margin = 0.5 + scene.robot.body_length;
+  return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
+}
+
+RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
+                       const fs::path& out_dir, const fs::path& assets,
+                       const std::function<void(int, int)>& progress) {
+  const engine::RenderOutputConfig& rc = scene.output.render;
+  const std::vector<RunRecorder::Frame>& frames = recorder.frames();
+  RenderReport report;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("cannot create '" + out_dir.string() + "'");
+  if (rc.frames != engine::FrameOutput::kNone) {
+    fs::create_directories(out_dir / "frames", ec);
+    if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");
+  }
+  const std::unique_ptr<GlContext> context = CreateOsMesaContext();
+  RenderConfig config;
+  config.width = rc.width;
+  config.height = rc.height;
+  config.bounds = RunBounds(scene, frames);
+  config.assets = assets;
+  Renderer renderer(config, scene, context.get());
+  std::optional<VideoEncoder> video;
+  if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
+  const auto t0 = std::chrono::steady_clock::now();
+  double encode = 0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const Image image = renderer.Render(SnapshotAt(scene, frames, k));
+    if (Keep(rc, k, frames.size() - 1)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06zu.png", k);
+      WritePng(image, out_dir / "frames" / name);
+      report.pngs.push_back(out_dir / "frames" / name);
+    }
+    if (video) {
+      const auto e0 = std::chrono::steady_clock::now();
+      video->Add(image);
+      encode += Seconds(e0);
+    }
+    ++report.frames;
+    if (progress) progress(report.frames, static_cast<int>(frames.size()));
+  }
+  if (video) {
+    const auto e0 = std::chrono::steady_clock::now();
+    video->Finish();
+    encode += Seconds(e0);
+    report.video = out_dir / "video.mp4";
+  }
+  report.encode_seconds = encode;
+  report.render_seconds = Seconds(t0) - encode;
+  return report;
+}
+
+}  // namespace testbed::render

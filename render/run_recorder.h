@@ -1,0 +1,62 @@
+// Rendering of a whole run: a RunObserver that keeps the robot's measured state and the
+// obstacle centres at every frame time (t = k / fps), and RenderRun, which afterwards
+// draws those frames (top-down) into PNG files and an MP4 as the scene's output.render
+// says. With rendering off nothing is recorded, so it costs nothing.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/scene.h"
+#include "engine/simulation.h"
+#include "render/world_snapshot.h"
+
+namespace testbed::render {
+
+class RunRecorder final : public engine::RunObserver {
+ public:
+  struct Frame {
+    double time = 0.0;                               // s
+    controllers::StateVector state;                  // measured (x, y, θ, v, φ)
+    std::vector<Eigen::Vector2d> obstacles;          // centres (m)
+  };
+
+  // Frame 0 is the scene's start. Throws std::invalid_argument for fps <= 0.
+  RunRecorder(const engine::Scene& scene, double fps);
+  void OnPhysicsStep(double t, const controllers::StateVector& s,
+                     const std::vector<Eigen::Vector2d>& obstacles) override;
+  const std::vector<Frame>& frames() const { return frames_; }
+
+ private:
+  double fps_;
+  double dt_;
+  std::vector<Frame> frames_;
+};
+
+// The snapshot of frame k: the robot upright at its measured pose, obstacles, and the
+// robot's and obstacles' paths up to that frame.
+WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+                         size_t k);
+
+// World rectangle (xmin, ymin, xmax, ymax, m) holding the start, goal, every recorded
+// robot and obstacle position, with a margin for the bodies.
+Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
+
+struct RenderReport {
+  int frames = 0;                          // rendered
+  std::vector<std::filesystem::path> pngs; // frames/ kept
+  std::optional<std::filesystem::path> video;
+  double render_seconds = 0, encode_seconds = 0;  // wall time
+};
+
+// Renders every recorded frame with the scene's output.render settings into out_dir:
+// frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
+// (optional) is called after each frame with (done, total). Throws std::runtime_error
+// when the context, a mesh, a file or ffmpeg fails.
+RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
+                       const std::filesystem::path& out_dir, const std::filesystem::path& assets,
+                       const std::function<void(int, int)>& progress = nullptr);
+
+}  // namespace testbed::render
