@@ -102,6 +102,51 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
   }
 }
 
+// ffprobe's count of decoded video frames and the size, "W,H,N".
+std::string Probe(const fs::path& video) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 " +
+                          video.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[256];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// A 1 s run at 10 fps has frames at t = 0, 0.1, ..., 1.0: 11 of them.
+TEST(Cli, RenderWritesAVideoWithTheExpectedFramesAndSize) {
+  const fs::path dir = TempDir("render");
+  const fs::path scene = WriteScene(dir,
+      "name: short\nduration: 1\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n"
+      "obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n"
+      "output:\n  plots: false\n  render: {enabled: true, width: 320, height: 240, fps: 10, frames: every, every: 5}\n");
+  const Result r = RunCli("run " + scene.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("video.mp4 (11 frames at 10 fps, 320x240)"), std::string::npos) << r.out;
+  EXPECT_EQ(Probe(dir / "out" / "video.mp4"), "h264,320,240,yuv420p,11");
+  for (const char* f : {"frame_000000.png", "frame_000005.png", "frame_000010.png"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / "frames" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "frames" / "frame_000001.png"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "video.mp4.partial"));
+  // Same scene, same bytes, video included.
+  ASSERT_EQ(RunCli("run -q " + scene.string() + " --out " + (dir / "again").string()).code, 0);
+  EXPECT_TRUE(Slurp(dir / "out" / "video.mp4") == Slurp(dir / "again" / "video.mp4"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RenderOffWritesNoVideo) {
+  const fs::path out = TempDir("norender");
+  ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --out " + out.string()).code, 0);
+  EXPECT_FALSE(fs::exists(out / "video.mp4"));
+  EXPECT_FALSE(fs::exists(out / "frames"));
+  fs::remove_all(out);
+}
+
 TEST(Cli, NoPlotsFlagSkipsThem) {
   const fs::path out = TempDir("noplots");
   ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --out " + out.string()).code, 0);

@@ -1,0 +1,160 @@
+// The renderer on a known scene: the context really renders, the frame is not blank, the
+// robot's and the goal's pixels lie where their world positions project, the same frame
+// renders to the same bytes, a missing mesh is an error naming the file, PNGs are valid.
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "render/gl_context.h"
+#include "render/mesh.h"
+
+namespace testbed::render {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kAssets = fs::path(TESTBED_SOURCE_DIR) / "assets";
+
+engine::Scene KnownScene() {
+  engine::Scene s;
+  s.goal.position = {3.0, 1.0};
+  s.goal.tolerance = 0.3;
+  engine::ObstacleConfig o;
+  o.name = "post";
+  o.motion.start = {0.0, 2.0};
+  s.obstacles.push_back(o);
+  return s;
+}
+
+struct Fixture {
+  engine::Scene scene = KnownScene();
+  std::unique_ptr<GlContext> context = CreateOsMesaContext();
+  RenderConfig config;
+  std::unique_ptr<Renderer> renderer;
+  WorldSnapshot world;
+  Fixture() {
+    config.width = 640;
+    config.height = 480;
+    config.bounds = {-4, -1, 4, 4};
+    config.assets = kAssets;
+    renderer = std::make_unique<Renderer>(config, scene, context.get());
+    world = UprightSnapshot(scene.robot, -2.0, 1.0, 0.3, 0.2);
+    BodyInstance post;
+    post.position = {0.0, 2.0, 0.5};
+    world.obstacles.push_back(post);
+    world.trail = {{-3, 1}, {-2.5, 1}, {-2, 1}};
+  }
+};
+
+// The renderer's colours (shaded): robot blue, goal green, obstacle orange, ground grey.
+bool Bluish(const std::uint8_t* p) { return p[2] > 100 && p[2] > p[0] + 60; }
+bool Greenish(const std::uint8_t* p) { return p[1] > 100 && p[1] > p[0] + 40 && p[1] > p[2]; }
+bool Orange(const std::uint8_t* p) { return p[0] > 150 && p[0] > p[2] + 80; }
+
+TEST(Renderer, ContextIsCoreProfileOnMesa) {
+  const auto context = CreateOsMesaContext();
+  EXPECT_NE(context->Description().find("Core Profile"), std::string::npos) << context->Description();
+}
+
+TEST(Renderer, FrameIsNotBlankAndBodiesAreWhereTheyProject) {
+  Fixture f;
+  const Image img = f.renderer->Render(f.world);
+  ASSERT_EQ(img.width, 640);
+  ASSERT_EQ(img.height, 480);
+  std::set<int> colours;
+  for (size_t i = 0; i < img.rgb.size(); i += 3) {
+    colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+  }
+  EXPECT_GT(colours.size(), 20u);  // ground, grid, bodies, shading, antialiased edges
+
+  const auto pixel = [&](const Eigen::Vector3d& world) {
+    const Eigen::Vector2d p = f.renderer->Project(world);
+    return img.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()));
+  };
+  // Top of the chassis at its centre; the goal ring at its radius (0.9 of the tolerance
+  // ring, i.e. inside the band from 0.8 to 1); the obstacle's top.
+  const Eigen::Vector3d chassis_top = f.world.chassis.position + Eigen::Vector3d(0, 0, 0.1);
+  EXPECT_TRUE(Bluish(pixel(chassis_top))) << "robot not at its projected position";
+  EXPECT_TRUE(Greenish(pixel({3.0 + 0.9 * 0.3, 1.0, 0.02}))) << "goal ring not where it projects";
+  EXPECT_TRUE(Orange(pixel({0.0, 2.0, 1.0}))) << "obstacle not where it projects";
+  // Far from everything: ground.
+  const std::uint8_t* ground = pixel({2.0, 3.5, 0.0});
+  EXPECT_FALSE(Bluish(ground) || Greenish(ground) || Orange(ground));
+  // The robot moved: its old pixel turns to ground.
+  WorldSnapshot moved = UprightSnapshot(f.scene.robot, 1.0, 3.0, 0.0, 0.0);
+  moved.obstacles = f.world.obstacles;
+  const Image img2 = f.renderer->Render(moved);
+  const Eigen::Vector2d p = f.renderer->Project(chassis_top);
+  EXPECT_FALSE(Bluish(img2.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
+}
+
+TEST(Renderer, SameFrameSameBytes) {
+  Fixture f;
+  const Image a = f.renderer->Render(f.world);
+  const Image b = f.renderer->Render(f.world);
+  Fixture g;  // a second context and renderer
+  const Image c = g.renderer->Render(g.world);
+  EXPECT_TRUE(a.rgb == b.rgb);
+  EXPECT_TRUE(a.rgb == c.rgb);
+}
+
+TEST(Renderer, MissingMeshIsAnErrorNamingTheFile) {
+  const engine::Scene scene = KnownScene();
+  const auto context = CreateOsMesaContext();
+  RenderConfig config;
+  config.assets = "/nonexistent/assets";
+  try {
+    Renderer r(config, scene, context.get());
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/assets/chassis.obj"), std::string::npos)
+        << e.what();
+  }
+  const fs::path bad = fs::temp_directory_path() / ("bad_mesh_" + std::to_string(getpid()) + ".obj");
+  std::ofstream(bad) << "this is not a mesh\n";
+  EXPECT_THROW(LoadMesh(bad), std::runtime_error);
+  fs::remove(bad);
+}
+
+TEST(Renderer, ProjectAssetsLoad) {
+  for (const char* name : {"chassis.obj", "wheel.obj", "person.obj", "box.obj", "goal.obj"}) {
+    const Mesh m = LoadMesh(kAssets / name);
+    EXPECT_GT(m.indices.size(), 0u) << name;
+    EXPECT_EQ(m.indices.size() % 3, 0u) << name;
+  }
+}
+
+TEST(Renderer, RejectsBadSizesAndBounds) {
+  const engine::Scene scene = KnownScene();
+  const auto context = CreateOsMesaContext();
+  RenderConfig config;
+  config.assets = kAssets;
+  config.width = 8;
+  EXPECT_THROW(Renderer(config, scene, context.get()), std::invalid_argument);
+  config.width = 64;
+  config.bounds = {1, 1, 0, 2};
+  EXPECT_THROW(Renderer(config, scene, context.get()), std::invalid_argument);
+}
+
+TEST(Renderer, PngIsValid) {
+  Fixture f;
+  const fs::path p = fs::temp_directory_path() / ("frame_" + std::to_string(getpid()) + ".png");
+  WritePng(f.renderer->Render(f.world), p);
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string png = s.str();
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(static_cast<unsigned char>(png[18]) << 8 | static_cast<unsigned char>(png[19]), 640);
+  EXPECT_FALSE(fs::exists(p.string() + ".partial"));
+  fs::remove(p);
+}
+
+}  // namespace
+}  // namespace testbed::render
