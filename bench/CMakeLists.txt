@@ -27,3 +27,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene_bench.cpp)
   target_link_libraries(scene_bench PRIVATE testbed_engine benchmark::benchmark)
   target_compile_definitions(scene_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# --- render_bench: frames per second of render/ (OSMesa), with and without encoding ------
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE testbed_render benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
