@@ -567,6 +567,13 @@ BodyPose DynamicPlant::wheel_pose(int wheel) const {
   return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
 }
 
+std::optional<RobotBodyPoses> DynamicPlant::BodyPoses() const {
+  RobotBodyPoses poses;
+  poses.chassis = chassis_pose();
+  for (int i = 0; i < kWheelCount; ++i) poses.wheels[i] = wheel_pose(i);
+  return poses;
+}
+
 Eigen::Vector2d DynamicPlant::steering_angles() const { return impl_->SteeringAngles(); }
 
 }  // namespace testbed::engine

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "controllers/bicycle_model.h"
@@ -50,12 +51,6 @@ struct DriveState {
   double steer_ref = 0.0;  // integrated ω, clamped to ±φ_max (rad)
 };
 
-// Pose of one body: centre of mass (m) and orientation, world frame.
-struct BodyPose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-};
-
 // Wheel order everywhere: front left, front right, rear left, rear right.
 inline constexpr int kWheelCount = 4;
 
@@ -84,6 +79,7 @@ class DynamicPlant final : public Plant {
   double tilt() const override;
   bool DetectsContacts() const override { return true; }
   const std::vector<PlantContact>& StepContacts() const override;
+  std::optional<RobotBodyPoses> BodyPoses() const override;
 
   const DriveState& drive() const;
   // Drive torque applied to wheel i during the last step (N·m, + drives forward).

@@ -174,7 +174,12 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
     hit = SenseContacts(scene, t_next, t, &rs);
     rs.metrics.OnState(t_next, s, rs.applied);
     rs.metrics.OnTilt(t_next, rs.plant->tilt());
-    if (observer) observer->OnPhysicsStep(t_next, s, rs.obstacles);
+    if (observer) {
+      observer->OnPhysicsStep(t_next, s, rs.obstacles);
+      if (observer->WantsBodyPoses()) {
+        if (const auto poses = rs.plant->BodyPoses()) observer->OnBodyPoses(t_next, *poses);
+      }
+    }
   }
   rs.result.metrics = rs.metrics.Finish(rs.memory.warm_solves);
   return std::move(rs.result);

@@ -34,6 +34,10 @@ class RunObserver {
   virtual void OnControlStep(const ControlSample& /*sample*/) {}
   virtual void OnPhysicsStep(double /*t*/, const controllers::StateVector& /*s*/,
                              const std::vector<Eigen::Vector2d>& /*obstacles*/) {}
+  // Right after OnPhysicsStep, from plants with real bodies (the dynamic plant), when
+  // WantsBodyPoses() (reading them costs a little every step).
+  virtual bool WantsBodyPoses() const { return false; }
+  virtual void OnBodyPoses(double /*t*/, const RobotBodyPoses& /*poses*/) {}
 };
 
 struct RunResult {

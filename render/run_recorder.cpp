@@ -48,7 +48,12 @@ void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
                                 const std::vector<Eigen::Vector2d>& obstacles) {
   const double next = static_cast<double>(frames_.size()) / fps_;
   if (t < next - 0.5 * dt_) return;
-  frames_.push_back({t, s, obstacles});
+  frames_.push_back({t, s, obstacles, std::nullopt});
+}
+
+// Poses belong to the frame just taken at the same physics step.
+void RunRecorder::OnBodyPoses(double t, const engine::RobotBodyPoses& poses) {
+  if (frames_.size() > 1 && frames_.back().time == t) frames_.back().bodies = poses;
 }
 
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
@@ -56,6 +61,11 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   const RunRecorder::Frame& f = frames.at(k);
   WorldSnapshot w = UprightSnapshot(scene.robot, f.state[0], f.state[1], f.state[2], f.state[4]);
   w.time = f.time;
+  if (f.bodies) {
+    const auto as_instance = [](const engine::BodyPose& p) { return BodyInstance{p.position, p.orientation}; };
+    w.chassis = as_instance(f.bodies->chassis);
+    for (int i = 0; i < 4; ++i) w.wheels[i] = as_instance(f.bodies->wheels[i]);
+  }
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     BodyInstance b;
     const double z = scene.obstacles[j].shape.type == engine::ShapeType::kBox

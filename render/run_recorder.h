@@ -21,12 +21,15 @@ class RunRecorder final : public engine::RunObserver {
     double time = 0.0;                               // s
     controllers::StateVector state;                  // measured (x, y, θ, v, φ)
     std::vector<Eigen::Vector2d> obstacles;          // centres (m)
+    std::optional<engine::RobotBodyPoses> bodies;    // from plants with real bodies
   };
 
   // Frame 0 is the scene's start. Throws std::invalid_argument for fps <= 0.
   RunRecorder(const engine::Scene& scene, double fps);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
+  bool WantsBodyPoses() const override { return true; }
+  void OnBodyPoses(double t, const engine::RobotBodyPoses& poses) override;
   const std::vector<Frame>& frames() const { return frames_; }
 
  private:
@@ -35,8 +38,9 @@ class RunRecorder final : public engine::RunObserver {
   std::vector<Frame> frames_;
 };
 
-// The snapshot of frame k: the robot upright at its measured pose, obstacles, and the
-// robot's and obstacles' paths up to that frame.
+// The snapshot of frame k: the robot's bodies where the plant had them (the dynamic
+// plant), else upright at the measured pose; obstacles; the robot's and obstacles' paths
+// up to that frame.
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
                          size_t k);
 

@@ -1,0 +1,68 @@
+// The run recorder: one frame per 1/fps (the start included), the frame times, body
+// poses from the dynamic plant (and none from the kinematic one) reaching the snapshots,
+// trails growing with the frames, bounds holding the whole run.
+#include "render/run_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace testbed::render {
+namespace {
+
+engine::Scene ShortScene(engine::PlantType plant) {
+  engine::Scene s;
+  s.duration = 1.0;
+  s.plant = plant;
+  s.goal.position = {2.0, 0.5};
+  engine::ObstacleConfig o;
+  o.name = "walker";
+  o.motion.type = engine::MotionType::kConstantVelocity;
+  o.motion.start = {1.0, 2.0};
+  o.motion.velocity = {0.0, -0.5};
+  s.obstacles.push_back(o);
+  return s;
+}
+
+TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
+  const engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  RunRecorder rec(scene, 10.0);
+  engine::RunScene(scene, &rec);
+  ASSERT_EQ(rec.frames().size(), 11u);  // t = 0, 0.1, ..., 1.0
+  for (size_t k = 0; k < rec.frames().size(); ++k) {
+    EXPECT_NEAR(rec.frames()[k].time, 0.1 * static_cast<double>(k), 1e-9) << k;
+    EXPECT_FALSE(rec.frames()[k].bodies.has_value()) << "the kinematic plant has no bodies";
+  }
+  EXPECT_NEAR(rec.frames().back().obstacles[0].y(), 1.5, 1e-9);
+  const WorldSnapshot w = SnapshotAt(scene, rec.frames(), 5);
+  EXPECT_EQ(w.trail.size(), 6u);
+  EXPECT_EQ(w.obstacle_trails[0].size(), 6u);
+  EXPECT_NEAR(w.obstacles[0].position.z(), 0.5, 1e-12);  // a 1 m cylinder stands on the ground
+  const Eigen::Vector4d b = RunBounds(scene, rec.frames());
+  for (const RunRecorder::Frame& f : rec.frames()) {
+    EXPECT_TRUE(f.state[0] > b[0] && f.state[0] < b[2] && f.state[1] > b[1] && f.state[1] < b[3]);
+  }
+}
+
+TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
+  const engine::Scene scene = ShortScene(engine::PlantType::kDynamic);
+  RunRecorder rec(scene, 10.0);
+  engine::RunScene(scene, &rec);
+  ASSERT_EQ(rec.frames().size(), 11u);
+  EXPECT_FALSE(rec.frames()[0].bodies.has_value());  // the start is drawn from the scene
+  for (size_t k = 1; k < rec.frames().size(); ++k) ASSERT_TRUE(rec.frames()[k].bodies.has_value()) << k;
+  const RunRecorder::Frame& last = rec.frames().back();
+  const WorldSnapshot w = SnapshotAt(scene, rec.frames(), rec.frames().size() - 1);
+  EXPECT_TRUE(w.chassis.position.isApprox(last.bodies->chassis.position));
+  EXPECT_TRUE(w.wheels[2].position.isApprox(last.bodies->wheels[2].position));
+  // The rear-left wheel sits half a track left of the measured rear-axle point.
+  const Eigen::Vector2d axle = last.state.head<2>();
+  EXPECT_NEAR((w.wheels[2].position.head<2>() - axle).norm(), 0.5 * scene.robot.track, 0.01);
+}
+
+TEST(RunRecorder, RejectsNonPositiveFps) {
+  EXPECT_THROW(RunRecorder(ShortScene(engine::PlantType::kKinematic), 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace testbed::render
