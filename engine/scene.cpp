@@ -22,6 +22,15 @@ std::string_view ToString(DriveType type) {
   return "?";
 }
 
+std::string_view ToString(CameraMode camera) {
+  switch (camera) {
+    case CameraMode::kTopDown: return "top_down";
+    case CameraMode::kChase: return "chase";
+    case CameraMode::kPerspective: return "perspective";
+  }
+  return "?";
+}
+
 std::string_view ToString(FrameOutput frames) {
   switch (frames) {
     case FrameOutput::kNone: return "none";

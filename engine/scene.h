@@ -94,6 +94,10 @@ struct ObstacleConfig {
 enum class FrameOutput { kNone, kAll, kEvery, kLast };
 std::string_view ToString(FrameOutput frames);
 
+// Camera of the rendered frames.
+enum class CameraMode { kTopDown, kChase, kPerspective };
+std::string_view ToString(CameraMode camera);
+
 // Rendering of a run (render/): frames at t = k / fps, k = 0 … ⌊simulated time · fps⌋.
 struct RenderOutputConfig {
   bool enabled = false;  // render at all (`run --render` turns it on)
@@ -103,6 +107,9 @@ struct RenderOutputConfig {
   FrameOutput frames = FrameOutput::kLast;  // PNG frames kept in frames/
   int every = 10;        // with frames: every, keep every n-th frame
   bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
+  CameraMode camera = CameraMode::kTopDown;
+  // kPerspective only: eye and target (m); unset = from the run's extent.
+  std::optional<Eigen::Vector3d> eye, target;
 };
 
 struct OutputConfig {

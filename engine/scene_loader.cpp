@@ -351,6 +351,7 @@ std::string ReadString(const Field& f) {
 std::string_view Name(PlantType t) { return ToString(t); }
 std::string_view Name(DriveType t) { return ToString(t); }
 std::string_view Name(FrameOutput t) { return ToString(t); }
+std::string_view Name(CameraMode t) { return ToString(t); }
 std::string_view Name(MotionType t) { return ToString(t); }
 std::string_view Name(ControllerType t) { return controllers::ToString(t); }
 std::string_view Name(CostVariant v) { return controllers::ToString(v); }
@@ -813,7 +814,8 @@ controllers::ControllerConfig ReadController(const Field& field, const RobotConf
 }
 
 RenderOutputConfig ReadRender(const Field& field) {
-  const MapView m(field, {"enabled", "width", "height", "fps", "frames", "every", "video"});
+  const MapView m(field, {"enabled", "width", "height", "fps", "frames", "every", "video", "camera",
+                          "eye", "target"});
   RenderOutputConfig r;
   if (const Field f = m.Get("enabled"); f.present) r.enabled = ReadBool(f);
   for (const auto& [key, value] : {std::pair{"width", &r.width}, {"height", &r.height}}) {
@@ -832,6 +834,17 @@ RenderOutputConfig ReadRender(const Field& field) {
   }
   if (const Field f = m.Get("every"); f.present) r.every = ReadPositiveInt(f);
   if (const Field f = m.Get("video"); f.present) r.video = ReadBool(f);
+  if (const Field f = m.Get("camera"); f.present) {
+    r.camera = ReadEnum(f, "camera", {CameraMode::kTopDown, CameraMode::kChase, CameraMode::kPerspective});
+  }
+  const Field eye = m.Get("eye"), target = m.Get("target");
+  if ((eye.present || target.present) && r.camera != CameraMode::kPerspective) {
+    (eye.present ? eye : target).Fail("only used with camera: perspective");
+  }
+  if (eye.present) r.eye = ReadVector<3>(eye, "[x, y, z]", "m");
+  if (target.present) r.target = ReadVector<3>(target, "[x, y, z]", "m");
+  if (eye.present != target.present) (eye.present ? eye : target).Fail("eye and target go together");
+  if (r.eye && (*r.eye - *r.target).norm() < 1e-6) eye.Fail("eye must differ from target");
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -105,8 +106,11 @@ struct Renderer::Impl {
   void MakeProgram();
   void MakeFramebuffers();
   void MakeCamera();
+  Mat4 Perspective(double fov_y_deg) const;
+  static Mat4 LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+  void FollowRobot(const WorldSnapshot& world);
   void MakeGrid();
-  void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour);
+  void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour, bool lit = true);
   void DrawLines(const std::vector<float>& v, GLenum mode, const Eigen::Vector3f& colour);
 };
 
@@ -178,6 +182,54 @@ void Renderer::Impl::MakeCamera() {
   p(2, 3) = static_cast<float>(1 + 2 * kZmin / (kZmax - kZmin));
   p(3, 3) = 1;
   view_proj = p;
+  if (config.camera == engine::CameraMode::kPerspective) {
+    Eigen::Vector3d eye = config.eye, target = config.target;
+    if ((eye - target).norm() < 1e-9) {
+      const double span = std::max(b[2] - b[0], b[3] - b[1]);
+      target = Eigen::Vector3d(cx, cy, 0);
+      eye = target + span * Eigen::Vector3d(-0.55, -0.75, 0.85);
+    }
+    view_proj = Perspective(45.0) * LookAt(eye, target);
+  }
+}
+
+// gluPerspective with the vertical field of view in degrees; near 0.1 m, far 500 m.
+Mat4 Renderer::Impl::Perspective(double fov_y_deg) const {
+  const double f = 1.0 / std::tan(0.5 * fov_y_deg * std::numbers::pi / 180.0);
+  const double aspect = static_cast<double>(config.width) / config.height;
+  constexpr double kNear = 0.1, kFar = 500;
+  Mat4 p = Mat4::Zero();
+  p(0, 0) = static_cast<float>(f / aspect);
+  p(1, 1) = static_cast<float>(f);
+  p(2, 2) = static_cast<float>((kFar + kNear) / (kNear - kFar));
+  p(2, 3) = static_cast<float>(2 * kFar * kNear / (kNear - kFar));
+  p(3, 2) = -1;
+  return p;
+}
+
+// gluLookAt with z up.
+Mat4 Renderer::Impl::LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d f = (target - eye).normalized();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (std::abs(f.dot(up)) > 0.999) up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d s = f.cross(up).normalized(), u = s.cross(f);
+  Eigen::Matrix4d v = Eigen::Matrix4d::Identity();
+  v.block<1, 3>(0, 0) = s.transpose();
+  v.block<1, 3>(1, 0) = u.transpose();
+  v.block<1, 3>(2, 0) = -f.transpose();
+  v(0, 3) = -s.dot(eye);
+  v(1, 3) = -u.dot(eye);
+  v(2, 3) = f.dot(eye);
+  return v.cast<float>();
+}
+
+// Behind the robot and above it, looking a little ahead of it.
+void Renderer::Impl::FollowRobot(const WorldSnapshot& world) {
+  const Eigen::Vector3d heading = world.chassis.orientation * Eigen::Vector3d::UnitX();
+  Eigen::Vector3d flat(heading.x(), heading.y(), 0);
+  flat = flat.norm() > 1e-6 ? Eigen::Vector3d(flat.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d at(world.chassis.position.x(), world.chassis.position.y(), 0.2);
+  view_proj = Perspective(60.0) * LookAt(at - 3.0 * flat + Eigen::Vector3d(0, 0, 1.8), at + 1.5 * flat);
 }
 
 void Renderer::Impl::MakeGrid() {
@@ -186,19 +238,20 @@ void Renderer::Impl::MakeGrid() {
   const double x0 = std::floor(0.5 * (b[0] + b[2]) - span), x1 = std::ceil(0.5 * (b[0] + b[2]) + span);
   const double y0 = std::floor(0.5 * (b[1] + b[3]) - span), y1 = std::ceil(0.5 * (b[1] + b[3]) + span);
   const auto add = [this](double x, double y) {
-    grid.insert(grid.end(), {static_cast<float>(x), static_cast<float>(y), 0.001f, 0, 0, 1});
+    grid.insert(grid.end(), {static_cast<float>(x), static_cast<float>(y), 0.005f, 0, 0, 1});
   };
   for (double x = x0; x <= x1; x += 1) { add(x, y0); add(x, y1); }
   for (double y = y0; y <= y1; y += 1) { add(x0, y); add(x1, y); }
 }
 
-void Renderer::Impl::Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour) {
+void Renderer::Impl::Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour,
+                          bool lit) {
   const Mat4 mvp = view_proj * model;
   const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
   glUniformMatrix4fv(u_mvp, 1, GL_FALSE, mvp.data());
   glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
   glUniform3fv(u_colour, 1, colour.data());
-  glUniform1i(u_lit, 1);
+  glUniform1i(u_lit, lit ? 1 : 0);
   glBindVertexArray(m.vao);
   glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
 }
@@ -272,9 +325,10 @@ Renderer::~Renderer() {
 }
 
 Eigen::Vector2d Renderer::Project(const Eigen::Vector3d& world) const {
-  const Eigen::Vector4f ndc = impl_->view_proj * Eigen::Vector4f(
+  const Eigen::Vector4f clip = impl_->view_proj * Eigen::Vector4f(
       static_cast<float>(world.x()), static_cast<float>(world.y()), static_cast<float>(world.z()), 1);
-  return {(ndc.x() + 1) * 0.5 * impl_->config.width, (1 - ndc.y()) * 0.5 * impl_->config.height};
+  const double x = clip.x() / clip.w(), y = clip.y() / clip.w();  // perspective divide
+  return {(x + 1) * 0.5 * impl_->config.width, (1 - y) * 0.5 * impl_->config.height};
 }
 
 Image Renderer::Render(const WorldSnapshot& world) {
@@ -284,11 +338,18 @@ Image Renderer::Render(const WorldSnapshot& world) {
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
   glViewport(0, 0, m.config.width, m.config.height);
   glEnable(GL_DEPTH_TEST);
-  glClearColor(0.93f, 0.93f, 0.90f, 1.0f);  // the ground
+  if (m.config.camera == engine::CameraMode::kChase) m.FollowRobot(world);
+  glClearColor(0.80f, 0.88f, 0.96f, 1.0f);  // the sky, seen by the perspective cameras
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(m.program);
   const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
   glUniform3fv(m.u_light, 1, light.data());
+
+  BodyInstance ground;
+  const Eigen::Vector4d& b = m.config.bounds;
+  const double span = 4 * std::max(b[2] - b[0], b[3] - b[1]) + 40;
+  ground.position = Eigen::Vector3d(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), -0.005);
+  m.Draw(m.box, Model(ground, {span, span, 0.01}), {0.93f, 0.93f, 0.90f}, /*lit=*/false);
 
   m.DrawLines(m.grid, GL_LINES, {0.78f, 0.78f, 0.76f});
   const auto strip = [](const std::vector<Eigen::Vector2d>& pts, float z) {
@@ -297,8 +358,8 @@ Image Renderer::Render(const WorldSnapshot& world) {
       v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), z, 0, 0, 1});
     return v;
   };
-  for (const auto& path : world.obstacle_trails) m.DrawLines(strip(path, 0.002f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
-  m.DrawLines(strip(world.trail, 0.003f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
+  for (const auto& path : world.obstacle_trails) m.DrawLines(strip(path, 0.008f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
+  m.DrawLines(strip(world.trail, 0.01f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
 
   BodyInstance goal;
   goal.position = Eigen::Vector3d(m.scene.goal.position.x(), m.scene.goal.position.y(), 0);

@@ -1,7 +1,8 @@
 // Draws a WorldSnapshot of a scene into an image: ground with a 1 m grid, the robot from
 // its meshes (chassis and four wheels), obstacles (person cylinders, boxes, spheres as
 // cylinders), the goal ring, the robot's trail and the obstacles' paths; directional
-// light with Lambert shading; 4x MSAA. Camera: top-down orthographic over given bounds.
+// light with Lambert shading; 4x MSAA. Cameras: top-down orthographic over the bounds (the
+// paper's view), a fixed perspective view, or a chase camera behind the robot.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +24,11 @@ struct RenderConfig {
   // image's aspect ratio, centred.
   Eigen::Vector4d bounds = {-5, -5, 5, 5};
   std::filesystem::path assets = "assets";  // chassis.obj, wheel.obj, person.obj, box.obj, goal.obj
+  engine::CameraMode camera = engine::CameraMode::kTopDown;
+  // kPerspective: eye and target (m); when eye == target both come from the bounds (looking
+  // at their centre from the south-west at 40° elevation, the whole rectangle in view).
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
 };
 
 class Renderer {
@@ -37,7 +43,8 @@ class Renderer {
 
   Image Render(const WorldSnapshot& world);
 
-  // Pixel (column, row from the top) where the world point lands (m).
+  // Pixel (column, row from the top) where the world point lands (m), with the camera of
+  // the last Render (the chase camera moves with the robot).
   Eigen::Vector2d Project(const Eigen::Vector3d& world) const;
 
  private:

@@ -122,6 +122,11 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
   config.height = rc.height;
   config.bounds = RunBounds(scene, frames);
   config.assets = assets;
+  config.camera = rc.camera;
+  if (rc.eye && rc.target) {
+    config.eye = *rc.eye;
+    config.target = *rc.target;
+  }
   Renderer renderer(config, scene, context.get());
   std::optional<VideoEncoder> video;
   if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);

@@ -51,10 +51,11 @@ struct Fixture {
   }
 };
 
-// The renderer's colours (shaded): robot blue, goal green, obstacle orange, ground grey.
-bool Bluish(const std::uint8_t* p) { return p[2] > 100 && p[2] > p[0] + 60; }
-bool Greenish(const std::uint8_t* p) { return p[1] > 100 && p[1] > p[0] + 40 && p[1] > p[2]; }
-bool Orange(const std::uint8_t* p) { return p[0] > 150 && p[0] > p[2] + 80; }
+// The renderer's colours, by hue (shading scales all channels alike): robot blue, goal
+// green, obstacle orange; ground, grid, sky and tyres are none of these.
+bool Bluish(const std::uint8_t* p) { return p[2] > 40 && p[2] > 1.5 * p[0]; }
+bool Greenish(const std::uint8_t* p) { return p[1] > 40 && p[1] > 1.3 * p[0] && p[1] > p[2]; }
+bool Orange(const std::uint8_t* p) { return p[0] > 40 && p[0] > 2 * p[2] && p[0] > p[1]; }
 
 TEST(Renderer, ContextIsCoreProfileOnMesa) {
   const auto context = CreateOsMesaContext();
@@ -101,6 +102,43 @@ TEST(Renderer, SameFrameSameBytes) {
   const Image c = g.renderer->Render(g.world);
   EXPECT_TRUE(a.rgb == b.rgb);
   EXPECT_TRUE(a.rgb == c.rgb);
+}
+
+TEST(Renderer, PerspectiveCameraLooksAtItsTarget) {
+  Fixture top;
+  const Image flat = top.renderer->Render(top.world);
+  engine::Scene scene = KnownScene();
+  const auto context = CreateOsMesaContext();
+  RenderConfig config = top.config;
+  config.camera = engine::CameraMode::kPerspective;
+  config.eye = {-6, -6, 5};
+  config.target = {0, 2, 0.5};
+  Renderer r(config, scene, context.get());
+  const Image img = r.Render(top.world);
+  EXPECT_FALSE(img.rgb == flat.rgb);
+  const Eigen::Vector2d centre = r.Project(config.target);
+  EXPECT_NEAR(centre.x(), 320, 1.0);
+  EXPECT_NEAR(centre.y(), 240, 1.0);
+  // The target is the obstacle's centre: its colour fills the image centre.
+  EXPECT_TRUE(Orange(img.Pixel(320, 240)));
+}
+
+TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
+  Fixture top;
+  const engine::Scene scene = KnownScene();
+  const auto context = CreateOsMesaContext();
+  RenderConfig config = top.config;
+  config.camera = engine::CameraMode::kChase;
+  Renderer r(config, scene, context.get());
+  for (const Eigen::Vector3d& pose : {Eigen::Vector3d(-2, 1, 0.3), Eigen::Vector3d(3, -2, 2.5)}) {
+    const WorldSnapshot w = UprightSnapshot(scene.robot, pose.x(), pose.y(), pose.z(), 0.0);
+    const Image img = r.Render(w);
+    const Eigen::Vector2d p = r.Project(w.chassis.position + Eigen::Vector3d(0, 0, 0.1));
+    EXPECT_NEAR(p.x(), 320, 40) << "robot not centred left-right";
+    ASSERT_GT(p.y(), 0);
+    ASSERT_LT(p.y(), 480);
+    EXPECT_TRUE(Bluish(img.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
+  }
 }
 
 TEST(Renderer, MissingMeshIsAnErrorNamingTheFile) {
