@@ -32,6 +32,10 @@ struct RobotConfig {
   double max_accel = 5.0;        // |a| limit for `admissible` and saturation (m/s²)
   double max_steer_rate = 5.0;   // |ω| limit for `admissible` and saturation (rad/s)
   bool saturate_inputs = false;  // clamp (a, ω) to the limits above before the plant
+  // Meshes for rendering instead of the project's (in metres, origin at the body's centre,
+  // x forward, z up; the wheel's axle along y); "" = the project's, scaled to the body.
+  std::string chassis_mesh;
+  std::string wheel_mesh;
 };
 
 // Which wheels the dynamic plant drives.
@@ -66,6 +70,7 @@ struct ShapeConfig {
   double height = 1.0;    // cylinder height (m)
   Eigen::Vector3d size = {0.5, 0.5, 1.0};  // box full extents x, y, z (m)
   double yaw = 0.0;       // box orientation about z (rad)
+  std::string mesh;       // rendering only: mesh file in metres about the centre ("" = the project's)
 };
 
 enum class MotionType { kFixed, kConstantVelocity, kConstantAcceleration, kCircular, kWaypoints };

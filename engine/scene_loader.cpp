@@ -152,6 +152,7 @@ std::string Indexed(const std::string& parent, size_t i) {
 class Reporter {
  public:
   explicit Reporter(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
 
   // Marks are 0-based; a null mark (a node that has no place) is reported as 1:1.
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& key,
@@ -432,6 +433,23 @@ int ReadPositiveInt(const Field& f) {
 // ---------------------------------------------------------------------------------------
 // Sections of the scene, each a small reader of one map.
 
+// A mesh file for rendering, relative to the scene file's folder unless absolute. It must
+// be a readable, non-empty regular file; whether assimp can parse it is checked when the
+// run is rendered (engine/ does not load meshes).
+std::string ReadMeshPath(const Field& f) {
+  const std::string text = ReadString(f);
+  if (text.empty()) f.Fail("expected a mesh file name, found an empty string");
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::path(f.reporter->file()).parent_path() / p;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) f.Fail("mesh file '" + p.string() + "' does not exist");
+  std::ifstream in(p, std::ios::binary);
+  if (!in || in.peek() == std::ifstream::traits_type::eof()) {
+    f.Fail("mesh file '" + p.string() + "' cannot be read or is empty");
+  }
+  return p.string();
+}
+
 void ReadBody(const MapView& m, RobotConfig* robot) {
   ReadOptional(m, "length", "m", Bound::kPositive, &robot->body_length);
   ReadOptional(m, "width", "m", Bound::kPositive, &robot->body_width);
@@ -477,7 +495,7 @@ void CheckWheelGeometry(const MapView& m, const RobotConfig& r) {
 RobotConfig ReadRobot(const Field& field) {
   const MapView m(field, {"wheelbase", "track", "wheel_radius", "wheel_width", "mass",
                           "max_steer", "max_speed", "max_accel", "max_steer_rate",
-                          "saturate_inputs", "body"});
+                          "saturate_inputs", "body", "chassis_mesh", "wheel_mesh"});
   RobotConfig robot;
   ReadOptional(m, "wheelbase", "m", Bound::kPositive, &robot.wheelbase);
   ReadOptional(m, "track", "m", Bound::kPositive, &robot.track);
@@ -495,6 +513,8 @@ RobotConfig ReadRobot(const Field& field) {
   if (const Field f = m.Get("saturate_inputs"); f.present) robot.saturate_inputs = ReadBool(f);
   ReadBody(MapView(m.Get("body"), {"length", "width", "height", "rear_overhang"}), &robot);
   CheckWheelGeometry(m, robot);
+  if (const Field f = m.Get("chassis_mesh"); f.present) robot.chassis_mesh = ReadMeshPath(f);
+  if (const Field f = m.Get("wheel_mesh"); f.present) robot.wheel_mesh = ReadMeshPath(f);
   return robot;
 }
 
@@ -552,15 +572,15 @@ GoalConfig ReadGoal(const Field& field) {
 
 Keys ShapeKeys(ShapeType type) {
   switch (type) {
-    case ShapeType::kCylinder: return {"type", "radius", "height"};
-    case ShapeType::kBox: return {"type", "size", "yaw"};
-    case ShapeType::kSphere: return {"type", "radius"};
+    case ShapeType::kCylinder: return {"type", "radius", "height", "mesh"};
+    case ShapeType::kBox: return {"type", "size", "yaw", "mesh"};
+    case ShapeType::kSphere: return {"type", "radius", "mesh"};
   }
   return {};
 }
 
 ShapeConfig ReadShape(const Field& field) {
-  const MapView m(field, {"type", "radius", "height", "size", "yaw"});
+  const MapView m(field, {"type", "radius", "height", "size", "yaw", "mesh"});
   ShapeConfig shape;
   if (const Field f = m.Get("type"); f.present) {
     shape.type = ReadEnum(f, "shape type", {ShapeType::kCylinder, ShapeType::kBox,
@@ -573,6 +593,7 @@ ShapeConfig ReadShape(const Field& field) {
   if (const Field f = m.Get("size"); f.present) {
     shape.size = ReadVector<3>(f, "[sx, sy, sz]", "m", Bound::kPositive);
   }
+  if (const Field f = m.Get("mesh"); f.present) shape.mesh = ReadMeshPath(f);
   return shape;
 }
 

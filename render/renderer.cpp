@@ -84,6 +84,16 @@ GpuMesh Upload(const Mesh& m) {
   return g;
 }
 
+// A scene-named mesh; errors name the scene key that asked for it.
+GpuMesh UploadNamed(const std::string& key, const std::string& path) {
+  if (path.empty()) return {};
+  try {
+    return Upload(LoadMesh(path));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(key + ": " + e.what());
+  }
+}
+
 Mat4 Model(const BodyInstance& b, const Eigen::Vector3d& scale) {
   Eigen::Affine3d t = Eigen::Translation3d(b.position) * b.orientation * Eigen::Scaling(scale);
   return t.matrix().cast<float>();
@@ -98,6 +108,9 @@ struct Renderer::Impl {
   GLuint program = 0;
   GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1;
   GpuMesh chassis, wheel, person, box, goal;
+  // Scene-named meshes, drawn unscaled (metres); vao == 0 = the project's mesh.
+  GpuMesh chassis_custom, wheel_custom;
+  std::vector<GpuMesh> obstacle_custom;
   GLuint lines_vao = 0, lines_vbo = 0;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
   Mat4 view_proj = Mat4::Identity();
@@ -294,6 +307,12 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlCon
   m.person = Upload(LoadMesh(config.assets / "person.obj"));
   m.box = Upload(LoadMesh(config.assets / "box.obj"));
   m.goal = Upload(LoadMesh(config.assets / "goal.obj"));
+  m.chassis_custom = UploadNamed("robot.chassis_mesh", scene.robot.chassis_mesh);
+  m.wheel_custom = UploadNamed("robot.wheel_mesh", scene.robot.wheel_mesh);
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    m.obstacle_custom.push_back(UploadNamed("obstacles[" + std::to_string(i) + "].shape.mesh",
+                                            scene.obstacles[i].shape.mesh));
+  }
   glGenVertexArrays(1, &m.lines_vao);
   glGenBuffers(1, &m.lines_vbo);
   glBindVertexArray(m.lines_vao);
@@ -309,7 +328,11 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlCon
 Renderer::~Renderer() {
   Impl& m = *impl_;
   m.context->MakeCurrent();
-  for (GpuMesh* g : {&m.chassis, &m.wheel, &m.person, &m.box, &m.goal}) {
+  std::vector<GpuMesh*> meshes = {&m.chassis, &m.wheel, &m.person, &m.box, &m.goal,
+                                   &m.chassis_custom, &m.wheel_custom};
+  for (GpuMesh& g : m.obstacle_custom) meshes.push_back(&g);
+  for (GpuMesh* g : meshes) {
+    if (!g->vao) continue;
     glDeleteVertexArrays(1, &g->vao);
     glDeleteBuffers(1, &g->vbo);
     glDeleteBuffers(1, &g->ebo);
@@ -370,7 +393,12 @@ Image Renderer::Render(const WorldSnapshot& world) {
     const engine::ShapeConfig& s = m.scene.obstacles[i].shape;
     BodyInstance b = world.obstacles[i];
     const Eigen::Vector3f colour(0.84f, 0.37f, 0.0f);
-    if (s.type == engine::ShapeType::kBox) {
+    if (m.obstacle_custom[i].vao) {
+      if (s.type == engine::ShapeType::kBox) {
+        b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
+      }
+      m.Draw(m.obstacle_custom[i], Model(b, {1, 1, 1}), colour);
+    } else if (s.type == engine::ShapeType::kBox) {
       b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       m.Draw(m.box, Model(b, s.size), colour);
     } else {
@@ -378,11 +406,18 @@ Image Renderer::Render(const WorldSnapshot& world) {
       m.Draw(m.person, Model(b, {2 * s.radius, 2 * s.radius, height}), colour);
     }
   }
-  m.Draw(m.chassis, Model(world.chassis, {r.body_length, r.body_width, r.body_height}),
-         {0.0f, 0.45f, 0.70f});
+  const Eigen::Vector3f body_colour(0.0f, 0.45f, 0.70f), tyre_colour(0.15f, 0.15f, 0.15f);
+  if (m.chassis_custom.vao) {
+    m.Draw(m.chassis_custom, Model(world.chassis, {1, 1, 1}), body_colour);
+  } else {
+    m.Draw(m.chassis, Model(world.chassis, {r.body_length, r.body_width, r.body_height}), body_colour);
+  }
   for (const BodyInstance& w : world.wheels) {
-    m.Draw(m.wheel, Model(w, {2 * r.wheel_radius, r.wheel_width, 2 * r.wheel_radius}),
-           {0.15f, 0.15f, 0.15f});
+    if (m.wheel_custom.vao) {
+      m.Draw(m.wheel_custom, Model(w, {1, 1, 1}), tyre_colour);
+    } else {
+      m.Draw(m.wheel, Model(w, {2 * r.wheel_radius, r.wheel_width, 2 * r.wheel_radius}), tyre_colour);
+    }
   }
 
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);

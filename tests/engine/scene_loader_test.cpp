@@ -272,6 +272,18 @@ TEST(SceneLoader, DynamicsBlockLandsInEveryField) {
   EXPECT_DOUBLE_EQ(d.dynamics.wheel_mass, DynamicsConfig{}.wheel_mass);
 }
 
+TEST(SceneLoader, MeshPathsAreRelativeToTheSceneFile) {
+  const std::string assets = std::string(TESTBED_SOURCE_DIR) + "/assets";
+  const Scene s = LoadSceneFromString(std::string(kHead) +
+                                          "robot:\n  wheel_mesh: wheel.obj\n"
+                                          "obstacles:\n  - shape: {type: box, mesh: box.obj}\n"
+                                          "    motion: {type: fixed, start: [1, 1]}\n",
+                                      assets + "/scene.yaml");
+  EXPECT_EQ(s.robot.wheel_mesh, assets + "/wheel.obj");
+  EXPECT_EQ(s.obstacles[0].shape.mesh, assets + "/box.obj");
+  EXPECT_TRUE(s.robot.chassis_mesh.empty());
+}
+
 TEST(SceneLoader, DefaultObstacleShapeIsTheSpecCylinder) {
   const Scene s = LoadSceneFromString(
       std::string(kHead) + "obstacles:\n  - motion: {type: fixed, start: [2, 0]}\n", "o.yaml");
@@ -436,6 +448,11 @@ std::vector<BadCase> BadCases() {
        "output.render.eye", "only used with camera: perspective"},
       {"EyeWithoutTarget", H("output:\n  render: {camera: perspective, eye: [0, 0, 5]}\n"), 5, 38,
        "output.render.eye", "eye and target go together"},
+      {"MissingChassisMesh", H("robot:\n  chassis_mesh: nope.obj\n"), 5, 17, "robot.chassis_mesh",
+       "mesh file 'nope.obj' does not exist"},
+      {"MissingObstacleMesh",
+       H("obstacles:\n  - shape: {type: box, mesh: /nonexistent/crate.glb}\n"), 5, 30,
+       "obstacles[0].shape.mesh", "mesh file '/nonexistent/crate.glb' does not exist"},
       {"ZeroWheelMass", H("dynamics:\n  wheel_mass: 0\n"), 5, 15, "dynamics.wheel_mass",
        "must be > 0 kg, found 0 kg"},
       {"WheelsHeavierThanRobot", H("dynamics:\n  wheel_mass: 5\n"), 5, 15, "dynamics.wheel_mass",

@@ -159,6 +159,35 @@ TEST(Renderer, MissingMeshIsAnErrorNamingTheFile) {
   fs::remove(bad);
 }
 
+TEST(Renderer, SceneNamedMeshReplacesTheDefaultUnscaled) {
+  Fixture f;
+  const Eigen::Vector3d corner(0.42, 2.42, 1.0);  // inside a 1 m cube at (0, 2), outside r = 0.25
+  const Image plain = f.renderer->Render(f.world);
+  const Eigen::Vector2d p = f.renderer->Project(corner);
+  EXPECT_FALSE(Orange(plain.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
+  engine::Scene scene = KnownScene();
+  scene.obstacles[0].shape.mesh = (kAssets / "box.obj").string();  // a 1 m cube, in metres
+  Renderer r(f.config, scene, f.context.get());
+  const Image img = r.Render(f.world);
+  EXPECT_TRUE(Orange(img.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
+}
+
+TEST(Renderer, UnreadableSceneMeshNamesTheKey) {
+  Fixture f;
+  const fs::path bad = fs::temp_directory_path() / ("junk_" + std::to_string(getpid()) + ".obj");
+  std::ofstream(bad) << "junk junk junk\n";
+  engine::Scene scene = KnownScene();
+  scene.obstacles[0].shape.mesh = bad.string();
+  try {
+    Renderer r(f.config, scene, f.context.get());
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("obstacles[0].shape.mesh: mesh '" + bad.string()), std::string::npos)
+        << e.what();
+  }
+  fs::remove(bad);
+}
+
 TEST(Renderer, ProjectAssetsLoad) {
   for (const char* name : {"chassis.obj", "wheel.obj", "person.obj", "box.obj", "goal.obj"}) {
     const Mesh m = LoadMesh(kAssets / name);
