@@ -113,6 +113,7 @@ struct RenderOutputConfig {
   int every = 10;        // with frames: every, keep every n-th frame
   bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
   CameraMode camera = CameraMode::kTopDown;
+  bool overlay = true;   // time, v, a, ω printed in the top-left corner
   // kPerspective only: eye and target (m); unset = from the run's extent.
   std::optional<Eigen::Vector3d> eye, target;
 };

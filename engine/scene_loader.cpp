@@ -836,7 +836,7 @@ controllers::ControllerConfig ReadController(const Field& field, const RobotConf
 
 RenderOutputConfig ReadRender(const Field& field) {
   const MapView m(field, {"enabled", "width", "height", "fps", "frames", "every", "video", "camera",
-                          "eye", "target"});
+                          "eye", "target", "overlay"});
   RenderOutputConfig r;
   if (const Field f = m.Get("enabled"); f.present) r.enabled = ReadBool(f);
   for (const auto& [key, value] : {std::pair{"width", &r.width}, {"height", &r.height}}) {
@@ -855,6 +855,7 @@ RenderOutputConfig ReadRender(const Field& field) {
   }
   if (const Field f = m.Get("every"); f.present) r.every = ReadPositiveInt(f);
   if (const Field f = m.Get("video"); f.present) r.video = ReadBool(f);
+  if (const Field f = m.Get("overlay"); f.present) r.overlay = ReadBool(f);
   if (const Field f = m.Get("camera"); f.present) {
     r.camera = ReadEnum(f, "camera", {CameraMode::kTopDown, CameraMode::kChase, CameraMode::kPerspective});
   }

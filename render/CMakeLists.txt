@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
 
 add_library(testbed_render
   gl_context.cpp
@@ -12,6 +13,7 @@ add_library(testbed_render
   world_snapshot.cpp
   renderer.cpp
   video_encoder.cpp
-  run_recorder.cpp)
+  run_recorder.cpp
+  text_overlay.cpp)
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_render PUBLIC testbed_engine PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG)
+target_link_libraries(testbed_render PUBLIC testbed_engine PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG Freetype::Freetype)

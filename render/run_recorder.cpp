@@ -10,6 +10,7 @@
 #include "engine/obstacle_motion.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
+#include "render/text_overlay.h"
 #include "render/video_encoder.h"
 
 namespace testbed::render {
@@ -48,7 +49,7 @@ void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
                                 const std::vector<Eigen::Vector2d>& obstacles) {
   const double next = static_cast<double>(frames_.size()) / fps_;
   if (t < next - 0.5 * dt_) return;
-  frames_.push_back({t, s, obstacles, std::nullopt});
+  frames_.push_back({t, s, obstacles, std::nullopt, input_});
 }
 
 // Poses belong to the frame just taken at the same physics step.
@@ -128,12 +129,21 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
     config.target = *rc.target;
   }
   Renderer renderer(config, scene, context.get());
+  std::optional<TextOverlay> overlay;
+  if (rc.overlay) overlay.emplace();
   std::optional<VideoEncoder> video;
   if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
   const auto t0 = std::chrono::steady_clock::now();
   double encode = 0;
   for (size_t k = 0; k < frames.size(); ++k) {
-    const Image image = renderer.Render(SnapshotAt(scene, frames, k));
+    Image image = renderer.Render(SnapshotAt(scene, frames, k));
+    if (overlay) {
+      const RunRecorder::Frame& f = frames[k];
+      char text[160];
+      std::snprintf(text, sizeof text, "t %6.2f s   v %6.2f m/s   a %7.2f m/s^2   omega %7.2f rad/s",
+                    f.time, f.state[controllers::kV], f.input[0], f.input[1]);
+      overlay->Draw(&image, 12, 10, text);
+    }
     if (Keep(rc, k, frames.size() - 1)) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06zu.png", k);

@@ -22,12 +22,14 @@ class RunRecorder final : public engine::RunObserver {
     controllers::StateVector state;                  // measured (x, y, θ, v, φ)
     std::vector<Eigen::Vector2d> obstacles;          // centres (m)
     std::optional<engine::RobotBodyPoses> bodies;    // from plants with real bodies
+    controllers::InputVector input = controllers::InputVector::Zero();  // applied (a, ω) in force
   };
 
   // Frame 0 is the scene's start. Throws std::invalid_argument for fps <= 0.
   RunRecorder(const engine::Scene& scene, double fps);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
+  void OnControlStep(const engine::ControlSample& sample) override { input_ = sample.applied; }
   bool WantsBodyPoses() const override { return true; }
   void OnBodyPoses(double t, const engine::RobotBodyPoses& poses) override;
   const std::vector<Frame>& frames() const { return frames_; }
@@ -36,6 +38,7 @@ class RunRecorder final : public engine::RunObserver {
   double fps_;
   double dt_;
   std::vector<Frame> frames_;
+  controllers::InputVector input_ = controllers::InputVector::Zero();
 };
 
 // The snapshot of frame k: the robot's bodies where the plant had them (the dynamic
