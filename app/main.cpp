@@ -116,7 +116,11 @@ std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* 
   if (!recorder) return "";
   const testbed::render::RenderReport r = testbed::render::RenderRun(
       scene, *recorder, out, assets,
-      [quiet](int done, int total) { if (!quiet) ShowProgress("rendering", done, total); });
+      [quiet](int done, int total) {
+        if (quiet) return;
+        ShowProgress("rendering", done, total);
+        if (done == total && isatty(fileno(stderr))) std::fprintf(stderr, "  encoding: waiting for ffmpeg...\n");
+      });
   char line[512];
   std::string text;
   if (r.video) {
@@ -144,7 +148,10 @@ int RunCommand(const std::string& scene_path, const std::string& out_dir,
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
   std::optional<testbed::render::RunRecorder> recorder;
-  if (scene.output.render.enabled) recorder.emplace(scene, scene.output.render.fps);
+  if (scene.output.render.enabled) {
+    testbed::render::ValidateSceneMeshes(scene);  // a bad mesh is bad input: exit 2, nothing run
+    recorder.emplace(scene, scene.output.render.fps);
+  }
   const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
   const std::string plots =

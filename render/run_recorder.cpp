@@ -9,6 +9,7 @@
 
 #include "engine/obstacle_motion.h"
 #include "render/gl_context.h"
+#include "render/mesh.h"
 #include "render/renderer.h"
 #include "render/text_overlay.h"
 #include "render/video_encoder.h"
@@ -102,6 +103,22 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
   }
   const double margin = 0.5 + scene.robot.body_length;
   return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
+}
+
+void ValidateSceneMeshes(const engine::Scene& scene) {
+  std::vector<std::pair<std::string, std::string>> named = {
+      {"robot.chassis_mesh", scene.robot.chassis_mesh}, {"robot.wheel_mesh", scene.robot.wheel_mesh}};
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    named.emplace_back("obstacles[" + std::to_string(i) + "].shape.mesh", scene.obstacles[i].shape.mesh);
+  }
+  for (const auto& [key, path] : named) {
+    if (path.empty()) continue;
+    try {
+      LoadMesh(path);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(scene.source_path + ": " + key + ": " + e.what());
+    }
+  }
 }
 
 RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,

@@ -58,6 +58,11 @@ struct RenderReport {
   double render_seconds = 0, encode_seconds = 0;  // wall time
 };
 
+// Parses every mesh the scene names (robot.chassis_mesh, robot.wheel_mesh,
+// obstacles[i].shape.mesh) with assimp, so that a bad one stops the run before it starts.
+// Throws std::invalid_argument "FILE: KEY: mesh 'PATH': reason".
+void ValidateSceneMeshes(const engine::Scene& scene);
+
 // Renders every recorded frame with the scene's output.render settings into out_dir:
 // frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
 // (optional) is called after each frame with (done, total). Throws std::runtime_error

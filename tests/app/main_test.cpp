@@ -139,6 +139,19 @@ TEST(Cli, RenderWritesAVideoWithTheExpectedFramesAndSize) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, UnparseableSceneMeshIsBadInputNamingKeyAndFile) {
+  const fs::path dir = TempDir("badmesh");
+  std::ofstream(dir / "junk.obj") << "junk junk\n";
+  const fs::path scene = WriteScene(dir,
+      "name: m\nduration: 0.1\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n"
+      "obstacles:\n  - shape: {type: box, mesh: junk.obj}\n    motion: {type: fixed, start: [2, 2]}\n");
+  const Result r = RunCli("run --render " + scene.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("obstacles[0].shape.mesh: mesh '" + (dir / "junk.obj").string()), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "metrics.json"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, RenderOffWritesNoVideo) {
   const fs::path out = TempDir("norender");
   ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --out " + out.string()).code, 0);
