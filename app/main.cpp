@@ -116,10 +116,12 @@ std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* 
   if (!recorder) return "";
   const testbed::render::RenderReport r = testbed::render::RenderRun(
       scene, *recorder, out, assets,
-      [quiet](int done, int total) {
+      [quiet, &scene](int done, int total) {
         if (quiet) return;
         ShowProgress("rendering", done, total);
-        if (done == total && isatty(fileno(stderr))) std::fprintf(stderr, "  encoding: waiting for ffmpeg...\n");
+        if (done == total && scene.output.render.video && isatty(fileno(stderr))) {
+          std::fprintf(stderr, "  encoding: waiting for ffmpeg...\n");
+        }
       });
   char line[512];
   std::string text;

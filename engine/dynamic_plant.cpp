@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +29,10 @@ constexpr int kObstacleGroup = 4;
 // Collision objects carry what they are in their user indices.
 enum ObjectKind { kGround = 0, kRobotPart = 1, kObstacle = 2 };
 constexpr int kChassisPart = -1;
+
+// Friction coefficient of the obstacles' surfaces (Bullet's default, made explicit); a
+// robot–obstacle contact uses it times the tyre's (or chassis') dynamics.wheel_friction.
+constexpr double kObstacleFriction = 0.5;
 
 // Chassis collision margin (m), inside the box's extents: edges and corners are rounded
 // by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
@@ -124,6 +129,27 @@ void ValidateDynamicModel(const DynamicPlantModel& m) {
   }
   Require(r.max_steer > 0 && r.max_steer < std::numbers::pi / 2,
           "robot.max_steer must lie in (0, pi/2) rad", r.max_steer);
+  Require(0.5 * r.track * std::tan(r.max_steer) < r.wheelbase,
+          "robot.max_steer turns the inner wheel past 90 degrees (track/2 * tan(max_steer) must be "
+          "less than the wheelbase)", r.max_steer);
+  Require(std::isfinite(r.body_rear_overhang) && r.body_rear_overhang >= 0 &&
+              r.body_rear_overhang < r.body_length,
+          "robot.body.rear_overhang must lie in [0, body length)", r.body_rear_overhang);
+  Require(2 * r.wheel_radius < r.body_length, "the wheel diameter must be shorter than body.length",
+          r.wheel_radius);
+  for (double x : {r.body_length, r.body_width, r.body_height}) {
+    Require(x > 4 * kChassisMargin, "body dimensions must exceed 8 mm (twice the rounded edges)", x);
+  }
+  Require(m.dt >= 1e-6, "dt must be at least 1 us (Bullet skips shorter steps)", m.dt);
+  for (const ObstacleConfig& o : m.obstacles) {
+    const ShapeConfig& sh = o.shape;
+    const bool ok = sh.type == ShapeType::kBox
+                        ? sh.size.allFinite() && sh.size.minCoeff() > 0
+                        : std::isfinite(sh.radius) && sh.radius > 0 &&
+                              (sh.type == ShapeType::kSphere || (std::isfinite(sh.height) && sh.height > 0));
+    Require(ok, "obstacle '" + o.name + "' needs positive, finite dimensions",
+            sh.type == ShapeType::kBox ? sh.size.minCoeff() : sh.radius);
+  }
   Require(2 * r.wheel_radius < r.wheelbase,
           "wheel diameter must be shorter than the wheelbase (front and rear wheels overlap)",
           r.wheel_radius);
@@ -214,7 +240,8 @@ struct DynamicPlant::Impl {
   ~Impl();
   void Build(const StateVector& s0);
   std::unique_ptr<btRigidBody> MakeBody(double mass, btCollisionShape* shape,
-                                        const btTransform& pose, int group, int mask);
+                                        const btTransform& pose, int group, int mask,
+                                        bool kinematic = false);
   void CollectContacts();
   Eigen::Vector3d Heading() const;
   double LongitudinalSpeed() const;
@@ -236,13 +263,17 @@ DynamicPlant::Impl::~Impl() {
 
 std::unique_ptr<btRigidBody> DynamicPlant::Impl::MakeBody(double mass, btCollisionShape* shape,
                                                           const btTransform& pose, int group,
-                                                          int mask) {
+                                                          int mask, bool kinematic) {
   btVector3 inertia(0, 0, 0);
   if (mass > 0) shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
   btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass), nullptr, shape,
                                                 inertia);
   info.m_startWorldTransform = pose;
   auto body = std::make_unique<btRigidBody>(info);
+  if (kinematic) {  // before the world sees it, so it is filed as moving, not static
+    body->setCollisionFlags((body->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
+                            btCollisionObject::CF_KINEMATIC_OBJECT);
+  }
   // Every body stays awake: sleeping would make the run depend on Bullet's thresholds.
   body->setActivationState(DISABLE_DEACTIVATION);
   world.addRigidBody(body.get(), group, mask);
@@ -287,7 +318,6 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   chassis->setUserIndex(kRobotPart);
   chassis->setUserIndex2(kChassisPart);
   chassis->setFriction(static_cast<btScalar>(d.wheel_friction));
-  chassis->setLinearVelocity(velocity);
 
   // Wheels: axle along their local y, centres on the axles.
   wheel_shape = std::make_unique<WheelShape>(r.wheel_radius, r.wheel_width);
@@ -299,7 +329,6 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   const Eigen::Vector2d hi = AckermannAngles(r.max_steer, r.wheelbase, r.track);
   const Eigen::Vector2d start_angles =
       AckermannAngles(s0[controllers::kPhi], r.wheelbase, r.track);
-  const btVector3 spin = left * static_cast<btScalar>(s0[controllers::kV] / r.wheel_radius);
   for (int i = 0; i < kWheelCount; ++i) {
     const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[i]));
     wheels[i] = MakeBody(d.wheel_mass, wheel_shape.get(), pose, kRobotGroup,
@@ -307,8 +336,6 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     wheels[i]->setUserIndex(kRobotPart);
     wheels[i]->setUserIndex2(i);
     wheels[i]->setFriction(static_cast<btScalar>(d.wheel_friction));
-    wheels[i]->setLinearVelocity(velocity);
-    wheels[i]->setAngularVelocity(spin);
 
     btVector3 anchor = pose.getOrigin(), up(0, 0, 1), axle = left;
     if (i >= 2) {
@@ -341,10 +368,26 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     btTransform pose = wheels[i]->getWorldTransform();
     pose.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(start_angles[i])) *
                      pose.getRotation());
-    wheels[i]->setWorldTransform(pose);
-    const btVector3 axle_now = btMatrix3x3(pose.getRotation()) * btVector3(0, 1, 0);
-    wheels[i]->setAngularVelocity(axle_now * static_cast<btScalar>(s0[controllers::kV] /
-                                                                   r.wheel_radius));
+    wheels[i]->setCenterOfMassTransform(pose);  // also updates the world inertia
+  }
+  // Start moving as one rigid body turning about the bicycle's centre: yaw rate
+  // v·tan φ / L, each body at v_axle + ω × r, each wheel rolling (v_hub / r about its axle)
+  // and turning with the chassis. Otherwise a steered start would slip its tyres at t = 0.
+  const double yaw_rate = s0[controllers::kV] * std::tan(s0[controllers::kPhi]) / r.wheelbase;
+  const btVector3 omega(0, 0, static_cast<btScalar>(yaw_rate));
+  const btVector3 axle_point = robot_frame.getOrigin();
+  const auto body_velocity = [&](const btRigidBody& b) {
+    return velocity + omega.cross(b.getCenterOfMassPosition() - axle_point);
+  };
+  chassis->setLinearVelocity(body_velocity(*chassis));
+  chassis->setAngularVelocity(omega);
+  for (int i = 0; i < kWheelCount; ++i) {
+    const btVector3 hub_velocity = body_velocity(*wheels[i]);
+    const btVector3 axle_dir = wheels[i]->getWorldTransform().getBasis().getColumn(1);
+    const btVector3 forward_dir = axle_dir.cross(btVector3(0, 0, 1));  // wheel's rolling direction
+    const btScalar rolling = hub_velocity.dot(forward_dir) / static_cast<btScalar>(r.wheel_radius);
+    wheels[i]->setLinearVelocity(hub_velocity);
+    wheels[i]->setAngularVelocity(axle_dir * rolling + omega);
   }
 
   // Effective mass for the drive feedforward: translation of every body plus the spin of
@@ -366,8 +409,9 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     const Eigen::Vector2d& p = model.obstacles[i].motion.start;
     const btTransform pose(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw_o)),
                            Bt(Eigen::Vector3d(p.x(), p.y(), obstacle_z.back())));
-    auto body = MakeBody(0, obstacle_shapes.back().get(), pose, kObstacleGroup, kRobotGroup);
-    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    auto body = MakeBody(0, obstacle_shapes.back().get(), pose, kObstacleGroup, kRobotGroup,
+                         /*kinematic=*/true);
+    body->setFriction(static_cast<btScalar>(kObstacleFriction));
     body->setUserIndex(kObstacle);
     body->setUserIndex2(static_cast<int>(i));
     obstacles.push_back(std::move(body));
@@ -388,8 +432,8 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
       this, /*isPreTick=*/false);
 }
 
-// After the solve: every robot–obstacle manifold point at distance ≤ 0; per obstacle the
-// point with the largest normal impulse.
+// After the solve: every robot–obstacle manifold point at distance ≤ 0 or carrying an
+// impulse; per obstacle the point with the largest normal impulse.
 void DynamicPlant::Impl::CollectContacts() {
   contacts.clear();
   const int manifolds = dispatcher.getNumManifolds();
@@ -402,7 +446,8 @@ void DynamicPlant::Impl::CollectContacts() {
     const bool swapped = a != m->getBody0();
     for (int p = 0; p < m->getNumContacts(); ++p) {
       const btManifoldPoint& pt = m->getContactPoint(p);
-      if (pt.getDistance() > 0) continue;
+      // Touching, or stopped just short of it by the solver's speculative contact.
+      if (pt.getDistance() > 0 && !(pt.getAppliedImpulse() > 0)) continue;
       const int obstacle = b->getUserIndex2();
       auto it = std::find_if(contacts.begin(), contacts.end(),
                              [&](const PlantContact& c) { return c.obstacle == obstacle; });
@@ -486,6 +531,10 @@ void DynamicPlant::SetObstacles(const std::vector<Eigen::Vector2d>& centres,
                                 std::to_string(velocities.size()) + " velocities");
   }
   for (size_t i = 0; i < centres.size(); ++i) {
+    if (!centres[i].allFinite() || !velocities[i].allFinite()) {
+      throw std::invalid_argument("DynamicPlant::SetObstacles: obstacle " + std::to_string(i) +
+                                  " has a non-finite position or velocity");
+    }
     btTransform pose = m.obstacles[i]->getWorldTransform();
     pose.setOrigin(Bt(Eigen::Vector3d(centres[i].x(), centres[i].y(), m.obstacle_z[i])));
     m.obstacles[i]->setWorldTransform(pose);
@@ -495,6 +544,12 @@ void DynamicPlant::SetObstacles(const std::vector<Eigen::Vector2d>& centres,
 
 void DynamicPlant::Step(const InputVector& u) {
   Impl& m = *impl_;
+  if (!u.allFinite()) {
+    // Nothing non-finite may reach Bullet; the runner sees the NaN state and reports it.
+    m.measured.setConstant(std::numeric_limits<double>::quiet_NaN());
+    ++m.step;
+    return;
+  }
   const RobotConfig& r = m.model.robot;
   const DynamicsConfig& d = m.model.dynamics;
   const double dt = m.model.dt;
@@ -510,9 +565,12 @@ void DynamicPlant::Step(const InputVector& u) {
   const double per_wheel = std::clamp(wanted, -d.max_wheel_torque, d.max_wheel_torque);
   // Anti-windup (back-calculation): at the torque limit the reference is pulled back to
   // the speed error the limited torque corresponds to, so it cannot run away from v.
+  // Never behind v in the direction of the saturation: a command beyond the limit would
+  // otherwise leave the reference lagging, and the robot would brake once it eased off.
   if (per_wheel != wanted && d.speed_gain > 0) {
     const double force_limited = per_wheel * m.driven_count / r.wheel_radius;
-    m.drive.speed_ref = v + (force_limited / m.effective_mass - u[0]) / d.speed_gain;
+    const double back = (force_limited / m.effective_mass - u[0]) / d.speed_gain;
+    m.drive.speed_ref = v + (per_wheel > 0 ? std::max(0.0, back) : std::min(0.0, back));
   }
   for (int i = 0; i < kWheelCount; ++i) {
     const bool driven = (m.driven_mask >> i) & 1;

@@ -1,8 +1,8 @@
 // Dynamic plant: a Bullet rigid-body world with a ground plane, a four-wheeled robot and
-// kinematic obstacle bodies. The robot is a chassis box and four cylinder wheel bodies,
-// each on a btHinge2Constraint (wheel spin free, suspension travel locked; the front pair
-// steered by servo motors to Ackermann angles, the rear pair's steering locked), driven by
-// torques on the driven wheels. Nothing of the kinematic model is integrated here: the
+// kinematic obstacle bodies. The robot is a chassis box and four round-profile wheel
+// bodies: the front pair on btHinge2Constraints (spin free, suspension travel locked,
+// steered by servo motors to Ackermann angles), the rear pair on btHingeConstraints;
+// driven by torques on the driven wheels. Nothing of the kinematic model is integrated here: the
 // state is Bullet's, and Measured() reads it back from the bodies and joints.
 //
 // Why btHinge2Constraint (maximal coordinates) rather than btMultiBody: it is Bullet's own

@@ -222,13 +222,16 @@ void RunGnuplot(const fs::path& dir, const fs::path& script) {
         "); install it (Debian: apt-get install gnuplot-nox) or run without plots (--no-plots)");
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
+  if (waited < 0) throw std::runtime_error("gnuplot: cannot wait for it (" + std::string(std::strerror(errno)) + ")");
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  // gnuplot echoes the offending command first; its message is the last line.
   std::ifstream f(log);
   std::string line, first;
   while (std::getline(f, line))
-    if (first.empty() && !line.empty()) first = line;
+    if (!line.empty()) first = line;
   throw std::runtime_error("gnuplot " + script_path + " failed (exit status " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
                            "): " + first);
@@ -288,12 +291,17 @@ std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>&
     WriteText(scratch / "plots.gp", "cd " + Quoted(scratch.string()) + "\n" + PlotScript(scene, runs));
     RunGnuplot(scratch, scratch / "plots.gp");
     std::vector<fs::path> written;
-    for (const std::string& name : PlotNames()) {
-      for (const char* ext : {".png", ".svg"}) {
-        const fs::path target = dir / (name + ext);
-        fs::rename(scratch / (name + ext), target);
-        written.push_back(target);
+    try {
+      for (const std::string& name : PlotNames()) {
+        for (const char* ext : {".png", ".svg"}) {
+          const fs::path target = dir / (name + ext);
+          fs::rename(scratch / (name + ext), target);
+          written.push_back(target);
+        }
       }
+    } catch (...) {
+      for (const fs::path& p : written) fs::remove(p, ec);  // none rather than a mix
+      throw;
     }
     fs::remove_all(scratch, ec);
     return written;

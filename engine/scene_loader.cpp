@@ -484,6 +484,12 @@ void CheckWheelGeometry(const MapView& m, const RobotConfig& r) {
         .Fail("wheel_width = " + WithUnit(r.wheel_width, "m") +
               " must be less than the wheel diameter " + WithUnit(2 * r.wheel_radius, "m"));
   }
+  if (!(0.5 * r.track * std::tan(r.max_steer) < r.wheelbase)) {
+    blame("max_steer", "track")
+        .Fail("max_steer = " + WithUnit(r.max_steer, "rad") +
+              " turns the inner front wheel past 90 degrees: track/2 * tan(max_steer) must be "
+              "less than the wheelbase " + WithUnit(r.wheelbase, "m"));
+  }
   if (!(2 * r.wheel_radius < r.body_length)) {
     blame("wheel_radius", "body")
         .Fail("wheel_radius = " + WithUnit(r.wheel_radius, "m") +
@@ -518,7 +524,7 @@ RobotConfig ReadRobot(const Field& field) {
   return robot;
 }
 
-DynamicsConfig ReadDynamics(const Field& field, const RobotConfig& robot) {
+DynamicsConfig ReadDynamics(const Field& field, const RobotConfig& robot, PlantType plant) {
   const MapView m(field, {"gravity", "wheel_mass", "ground_friction", "wheel_friction", "drive",
                           "max_wheel_torque", "speed_gain", "steer_rate", "steer_torque",
                           "solver_iterations"});
@@ -535,7 +541,9 @@ DynamicsConfig ReadDynamics(const Field& field, const RobotConfig& robot) {
   ReadOptional(m, "steer_rate", "rad/s", Bound::kPositive, &d.steer_rate);
   ReadOptional(m, "steer_torque", "N*m", Bound::kPositive, &d.steer_torque);
   if (const Field f = m.Get("solver_iterations"); f.present) d.solver_iterations = ReadPositiveInt(f);
-  if (!(4 * d.wheel_mass < robot.mass)) {
+  // Only the dynamic plant has wheel bodies (a --plant dynamic override is checked when
+  // the plant is built).
+  if (plant == PlantType::kDynamic && !(4 * d.wheel_mass < robot.mass)) {
     const Field f = m.Get("wheel_mass");
     (f.present ? f : field)
         .Fail("four wheels of " + WithUnit(d.wheel_mass, "kg") + " weigh " +
@@ -936,7 +944,7 @@ Scene ReadScene(const Reporter& reporter, const YAML::Node& root) {
     s.plant = ReadEnum(f, "plant", {PlantType::kKinematic, PlantType::kDynamic});
   }
   s.robot = ReadRobot(m.Get("robot"));
-  s.dynamics = ReadDynamics(m.Get("dynamics"), s.robot);
+  s.dynamics = ReadDynamics(m.Get("dynamics"), s.robot, s.plant);
   s.start = ReadStart(m.Require("start", "initial state {x, y, theta, v, phi}"), s.robot);
   s.goal = ReadGoal(m.Require("goal", "goal point {x, y, tolerance}"));
   s.obstacles = ReadObstacles(m.Get("obstacles"));

@@ -21,8 +21,13 @@ class OsMesaContext final : public GlContext {
                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
-    MakeCurrent();
-    CheckRenders();
+    try {
+      MakeCurrent();
+      CheckRenders();
+    } catch (...) {
+      OSMesaDestroyContext(ctx_);  // the destructor does not run for a throwing constructor
+      throw;
+    }
   }
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
 

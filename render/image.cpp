@@ -45,7 +45,10 @@ void WritePng(const Image& image, const std::filesystem::path& path) {
     throw std::runtime_error("failed writing PNG '" + tmp.string() + "'");
   }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + path.string() + "'");
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + path.string() + "'");
+  }
 }
 
 }  // namespace testbed::render

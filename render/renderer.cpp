@@ -198,9 +198,13 @@ void Renderer::Impl::MakeCamera() {
   if (config.camera == engine::CameraMode::kPerspective) {
     Eigen::Vector3d eye = config.eye, target = config.target;
     if ((eye - target).norm() < 1e-9) {
-      const double span = std::max(b[2] - b[0], b[3] - b[1]);
+      // From the south-west, 42° above the horizon, far enough for the rectangle's
+      // circumscribed sphere to fit the vertical field of view.
+      constexpr double kFov = 45.0;
+      const double radius = 0.5 * std::hypot(b[2] - b[0], b[3] - b[1]);
+      const double distance = radius / std::sin(0.5 * kFov * std::numbers::pi / 180.0);
       target = Eigen::Vector3d(cx, cy, 0);
-      eye = target + span * Eigen::Vector3d(-0.55, -0.75, 0.85);
+      eye = target + distance * Eigen::Vector3d(-0.55, -0.75, 0.85).normalized();
     }
     view_proj = Perspective(45.0) * LookAt(eye, target);
   }
@@ -253,8 +257,11 @@ void Renderer::Impl::MakeGrid() {
   const auto add = [this](double x, double y) {
     grid.insert(grid.end(), {static_cast<float>(x), static_cast<float>(y), 0.005f, 0, 0, 1});
   };
-  for (double x = x0; x <= x1; x += 1) { add(x, y0); add(x, y1); }
-  for (double y = y0; y <= y1; y += 1) { add(x0, y); add(x1, y); }
+  // 1 m lines, coarser (10, 100, ... m) when there would be more than 400 of them.
+  double step = 1;
+  while ((x1 - x0) / step > 400 || (y1 - y0) / step > 400) step *= 10;
+  for (double x = std::floor(x0 / step) * step; x <= x1; x += step) { add(x, y0); add(x, y1); }
+  for (double y = std::floor(y0 / step) * step; y <= y1; y += step) { add(x0, y); add(x1, y); }
 }
 
 void Renderer::Impl::Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour,
@@ -290,8 +297,9 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlCon
     throw std::invalid_argument("Renderer: image size must be 16..8192 pixels per side (got " +
                                 std::to_string(config.width) + "x" + std::to_string(config.height) + ")");
   }
-  if (!(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1])) {
-    throw std::invalid_argument("Renderer: bounds must have xmax > xmin and ymax > ymin");
+  if (!config.bounds.allFinite() || !(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1]) ||
+      (config.bounds.tail<2>() - config.bounds.head<2>()).maxCoeff() > 1e5) {
+    throw std::invalid_argument("Renderer: bounds must be finite, at most 1e5 m wide, with xmax > xmin and ymax > ymin");
   }
   Impl& m = *impl_;
   m.config = config;

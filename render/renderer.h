@@ -26,7 +26,7 @@ struct RenderConfig {
   std::filesystem::path assets = "assets";  // chassis.obj, wheel.obj, person.obj, box.obj, goal.obj
   engine::CameraMode camera = engine::CameraMode::kTopDown;
   // kPerspective: eye and target (m); when eye == target both come from the bounds (looking
-  // at their centre from the south-west at 40° elevation, the whole rectangle in view).
+  // at their centre from the south-west, 42° above the horizon, the whole rectangle in view).
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
 };

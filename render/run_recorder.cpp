@@ -37,6 +37,7 @@ bool Keep(const engine::RenderOutputConfig& r, size_t k, size_t last) {
 
 RunRecorder::RunRecorder(const engine::Scene& scene, double fps) : fps_(fps), dt_(scene.dt) {
   if (!(fps > 0)) throw std::invalid_argument("RunRecorder: fps must be > 0");
+  max_frames_ = static_cast<size_t>(std::floor(scene.duration * fps + 1e-9)) + 1;
   Frame start;
   start.state = scene.start;
   for (const engine::ObstacleConfig& o : scene.obstacles) {
@@ -45,17 +46,20 @@ RunRecorder::RunRecorder(const engine::Scene& scene, double fps) : fps_(fps), dt
   frames_.push_back(start);
 }
 
-// Frame k is taken at the first physics step with t ≥ k / fps − dt/2.
+// Frame k is taken at the first physics step with t ≥ k / fps − dt/2; when frames come
+// faster than physics steps, a step fills every frame time it reaches (so the video
+// keeps its clock).
 void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
                                 const std::vector<Eigen::Vector2d>& obstacles) {
-  const double next = static_cast<double>(frames_.size()) / fps_;
-  if (t < next - 0.5 * dt_) return;
-  frames_.push_back({t, s, obstacles, std::nullopt, input_});
+  while (frames_.size() < max_frames_ &&
+         t >= static_cast<double>(frames_.size()) / fps_ - 0.5 * dt_) {
+    frames_.push_back({t, s, obstacles, std::nullopt, input_});
+  }
 }
 
 // Poses belong to the frame just taken at the same physics step.
 void RunRecorder::OnBodyPoses(double t, const engine::RobotBodyPoses& poses) {
-  if (frames_.size() > 1 && frames_.back().time == t) frames_.back().bodies = poses;
+  for (size_t k = frames_.size(); k-- > 1 && frames_[k].time == t;) frames_[k].bodies = poses;
 }
 
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
@@ -89,16 +93,31 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
 }
 
 Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
-  Eigen::Vector2d lo = scene.goal.position.cwiseMin(scene.start.head<2>());
-  Eigen::Vector2d hi = scene.goal.position.cwiseMax(scene.start.head<2>());
+  const double goal_ring = std::max(scene.goal.tolerance, 0.1);
+  Eigen::Vector2d lo = scene.goal.position.array() - goal_ring;
+  Eigen::Vector2d hi = scene.goal.position.array() + goal_ring;
+  lo = lo.cwiseMin(scene.start.head<2>());
+  hi = hi.cwiseMax(scene.start.head<2>());
+  double obstacle_reach = 0;  // largest footprint radius (m)
+  for (const engine::ObstacleConfig& o : scene.obstacles) {
+    const engine::ShapeConfig& s = o.shape;
+    obstacle_reach = std::max(obstacle_reach, s.type == engine::ShapeType::kBox
+                                                  ? 0.5 * std::hypot(s.size.x(), s.size.y())
+                                                  : s.radius);
+  }
+  // A diverged run could reach astronomic (or non-finite) positions: such samples are
+  // left out, and the rectangle is capped, so that the frame stays drawable.
+  constexpr double kLimit = 1e4;  // m
+  const auto usable = [](const Eigen::Vector2d& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() < kLimit; };
   for (const RunRecorder::Frame& f : frames) {
-    if (f.state.head<2>().allFinite()) {
+    if (usable(f.state.head<2>())) {
       lo = lo.cwiseMin(f.state.head<2>());
       hi = hi.cwiseMax(f.state.head<2>());
     }
     for (const Eigen::Vector2d& o : f.obstacles) {
-      lo = lo.cwiseMin(o);
-      hi = hi.cwiseMax(o);
+      if (!usable(o)) continue;
+      lo = lo.cwiseMin((o.array() - obstacle_reach).matrix());
+      hi = hi.cwiseMax((o.array() + obstacle_reach).matrix());
     }
   }
   const double margin = 0.5 + scene.robot.body_length;
@@ -130,6 +149,9 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir.string() + "'");
+  // A previous run's frames and video must not pass for this run's.
+  fs::remove_all(out_dir / "frames", ec);
+  fs::remove(out_dir / "video.mp4", ec);
   if (rc.frames != engine::FrameOutput::kNone) {
     fs::create_directories(out_dir / "frames", ec);
     if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");

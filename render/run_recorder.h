@@ -18,7 +18,7 @@ namespace testbed::render {
 class RunRecorder final : public engine::RunObserver {
  public:
   struct Frame {
-    double time = 0.0;                               // s
+    double time = 0.0;  // s: the physics step that served frame time k / fps (within dt)
     controllers::StateVector state;                  // measured (x, y, θ, v, φ)
     std::vector<Eigen::Vector2d> obstacles;          // centres (m)
     std::optional<engine::RobotBodyPoses> bodies;    // from plants with real bodies
@@ -37,6 +37,7 @@ class RunRecorder final : public engine::RunObserver {
  private:
   double fps_;
   double dt_;
+  size_t max_frames_ = 1;  // ⌊duration · fps⌋ + 1
   std::vector<Frame> frames_;
   controllers::InputVector input_ = controllers::InputVector::Zero();
 };

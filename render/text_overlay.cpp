@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace testbed::render {
 
@@ -16,6 +17,9 @@ struct TextOverlay::Impl {
 
 TextOverlay::TextOverlay(const std::filesystem::path& font, int pixel_size)
     : impl_(std::make_unique<Impl>()) {
+  if (pixel_size < 4 || pixel_size > 512) {
+    throw std::invalid_argument("TextOverlay: pixel size must be 4..512, got " + std::to_string(pixel_size));
+  }
   impl_->size = pixel_size;
   if (FT_Init_FreeType(&impl_->library) != 0) throw std::runtime_error("FreeType: cannot initialise");
   if (FT_New_Face(impl_->library, font.c_str(), 0, &impl_->face) != 0) {
@@ -23,7 +27,11 @@ TextOverlay::TextOverlay(const std::filesystem::path& font, int pixel_size)
     throw std::runtime_error("overlay font '" + font.string() +
                              "' cannot be loaded (Debian: apt-get install fonts-dejavu-core)");
   }
-  FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size));
+  if (FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size)) != 0) {
+    FT_Done_Face(impl_->face);
+    FT_Done_FreeType(impl_->library);
+    throw std::runtime_error("overlay font '" + font.string() + "' has no size " + std::to_string(pixel_size));
+  }
 }
 
 TextOverlay::~TextOverlay() {
@@ -52,8 +60,12 @@ void TextOverlay::Draw(Image* image, int x, int y, const std::string& text) cons
   int pen = x;
   const int baseline = y + impl_->size;
   for (char c : text) {
-    if (FT_Load_Char(face, static_cast<unsigned char>(c), FT_LOAD_RENDER) != 0) continue;
+    if (FT_Load_Char(face, static_cast<unsigned char>(c), FT_LOAD_RENDER | FT_LOAD_NO_BITMAP) != 0) continue;
     const FT_GlyphSlot g = face->glyph;
+    if (g->bitmap.pixel_mode != FT_PIXEL_MODE_GRAY || g->bitmap.pitch < 0) {
+      pen += static_cast<int>(g->advance.x >> 6);
+      continue;
+    }
     for (unsigned row = 0; row < g->bitmap.rows; ++row) {
       for (unsigned col = 0; col < g->bitmap.width; ++col) {
         const int px = pen + g->bitmap_left + static_cast<int>(col);

@@ -44,16 +44,29 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, int width, int hei
       "-fflags +bitexact -movflags +faststart -f mp4 " + ShellQuoted(partial_.string());
   pipe_ = popen(cmd.c_str(), "w");
   if (!pipe_) throw std::runtime_error("cannot start ffmpeg for '" + path.string() + "'");
+  // Unbuffered: every byte is written inside Add's SIGPIPE guard, none is left for pclose.
+  std::setvbuf(pipe_, nullptr, _IONBF, 0);
 }
+
+namespace {
+// pclose with SIGPIPE ignored (a dead ffmpeg must not kill us).
+int ClosePipe(std::FILE* pipe) {
+  void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+  const int status = pclose(pipe);
+  std::signal(SIGPIPE, previous);
+  return status;
+}
+}  // namespace
 
 VideoEncoder::~VideoEncoder() {
   if (!pipe_) return;
-  pclose(pipe_);
+  ClosePipe(pipe_);
   std::error_code ec;
   std::filesystem::remove(partial_, ec);
 }
 
 void VideoEncoder::Add(const Image& frame) {
+  if (!pipe_) throw std::logic_error("VideoEncoder::Add: the video is already finished");
   if (frame.width != width_ || frame.height != height_) {
     throw std::invalid_argument("VideoEncoder::Add: frame is " + std::to_string(frame.width) + "x" +
                                 std::to_string(frame.height) + ", the video " +
@@ -71,7 +84,8 @@ void VideoEncoder::Add(const Image& frame) {
 }
 
 void VideoEncoder::Finish() {
-  const int status = pclose(pipe_);
+  if (!pipe_) throw std::logic_error("VideoEncoder::Finish: called twice");
+  const int status = ClosePipe(pipe_);
   pipe_ = nullptr;
   std::error_code ec;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -115,8 +115,31 @@ TEST(DynamicPlant, TorqueLimitCapsTheAcceleration) {
       2 * model.dynamics.max_wheel_torque / model.robot.wheel_radius / model.robot.mass;
   EXPECT_LT(v, limit_accel * 0.5 * 1.01);
   EXPECT_GT(v, 0.5);
-  // The reference is held near the speed (anti-windup), not at a·t = 10 m/s.
+  // The reference is held at the speed (anti-windup), not at a·t = 10 m/s, and never
+  // behind it: easing off must not make the robot brake.
   EXPECT_LT(plant.drive().speed_ref, v + 2.0);
+  EXPECT_GE(plant.drive().speed_ref, v - 0.01);  // v at the step's start; one step adds ~6 mm/s
+  StepFor(&plant, InputVector(0, 0), 200);
+  EXPECT_GE(plant.Measured()[3], v - 0.1) << "braked after the saturation ended";
+}
+
+TEST(DynamicPlant, NonFiniteInputNeverReachesBullet) {
+  DynamicPlant plant(DefaultModel(), StateVector::Zero());
+  plant.Step(InputVector(std::nan(""), 0));
+  EXPECT_FALSE(plant.Measured().allFinite());  // the runner reports a numerical failure
+  EXPECT_TRUE(plant.chassis_pose().position.allFinite());
+}
+
+// A steered, moving start is a rigid turn already: no tyre slip, so the heading changes at
+// once at v·tan φ / L.
+TEST(DynamicPlant, SteeredStartTurnsAtTheBicycleYawRate) {
+  StateVector s0 = StateVector::Zero();
+  s0[3] = 1.0;
+  s0[4] = 0.3;
+  DynamicPlant plant(DefaultModel(), s0);
+  StepFor(&plant, InputVector::Zero(), 50);
+  const double rate = plant.Measured()[2] / 0.05;
+  EXPECT_NEAR(rate, 1.0 * std::tan(0.3) / 0.5, 0.05);
 }
 
 // Algebraic (Kåsa) circle fit: radius of the least-squares circle through the points.
@@ -275,6 +298,19 @@ TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   m = DefaultModel();
   m.robot.mass = 0.0;
   ExpectRejected(m, "robot dimensions and mass must be > 0 (got 0)");
+  m = DefaultModel();
+  m.robot.track = 1.2;
+  m.robot.max_steer = 1.2;
+  ExpectRejected(m, "turns the inner wheel past 90 degrees");
+  m = DefaultModel();
+  m.robot.body_rear_overhang = std::nan("");
+  ExpectRejected(m, "rear_overhang must lie in [0, body length)");
+  m = DefaultModel();
+  ObstacleConfig flat;
+  flat.name = "flat";
+  flat.shape.radius = 0.0;
+  m.obstacles.push_back(flat);
+  ExpectRejected(m, "obstacle 'flat' needs positive, finite dimensions");
   m = DefaultModel();
   m.dynamics.max_wheel_torque = 0.0;
   ExpectRejected(m, "dynamics.max_wheel_torque must be > 0");

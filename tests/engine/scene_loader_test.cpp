@@ -249,6 +249,11 @@ TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
   EXPECT_TRUE(s.expect.empty());
 }
 
+TEST(SceneLoader, WheelMassRuleOnlyForTheDynamicPlant) {
+  const Scene s = LoadSceneFromString(std::string(kHead) + "robot:\n  mass: 1.5\n", "light.yaml");
+  EXPECT_DOUBLE_EQ(s.robot.mass, 1.5);  // 4 × 0.5 kg wheels do not matter to the kinematic plant
+}
+
 TEST(SceneLoader, DynamicsBlockLandsInEveryField) {
   const Scene s = LoadSceneFromString(std::string(kHead) +
                                           "dynamics:\n  gravity: 9.0\n  wheel_mass: 0.7\n"
@@ -455,7 +460,9 @@ std::vector<BadCase> BadCases() {
        "obstacles[0].shape.mesh", "mesh file '/nonexistent/crate.glb' does not exist"},
       {"ZeroWheelMass", H("dynamics:\n  wheel_mass: 0\n"), 5, 15, "dynamics.wheel_mass",
        "must be > 0 kg, found 0 kg"},
-      {"WheelsHeavierThanRobot", H("dynamics:\n  wheel_mass: 5\n"), 5, 15, "dynamics.wheel_mass",
+      {"InnerWheelPast90Degrees", H("robot:\n  track: 1.2\n  max_steer: 1.2\n"), 6, 14,
+       "robot.max_steer", "turns the inner front wheel past 90 degrees"},
+      {"WheelsHeavierThanRobot", H("plant: dynamic\ndynamics:\n  wheel_mass: 5\n"), 6, 15, "dynamics.wheel_mass",
        "four wheels of 5 kg weigh 20 kg, not less than robot.mass 20 kg"},
       {"NegativeFriction", H("dynamics:\n  ground_friction: -0.2\n"), 5, 20,
        "dynamics.ground_friction", "must be >= 0, found -0.2"},

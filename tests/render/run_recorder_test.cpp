@@ -60,6 +60,33 @@ TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
   EXPECT_NEAR((w.wheels[2].position.head<2>() - axle).norm(), 0.5 * scene.robot.track, 0.01);
 }
 
+// Frames faster than physics steps: every frame time still gets a frame (the step's).
+TEST(RunRecorder, FramesFasterThanStepsKeepTheClock) {
+  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  scene.dt = 0.01;
+  scene.control_period = 0.01;
+  RunRecorder rec(scene, 240.0);
+  engine::RunScene(scene, &rec);
+  EXPECT_EQ(rec.frames().size(), 241u);
+  for (size_t k = 0; k < rec.frames().size(); ++k) {
+    EXPECT_NEAR(rec.frames()[k].time, static_cast<double>(k) / 240.0, scene.dt + 1e-9) << k;
+  }
+}
+
+TEST(RunRecorder, BoundsIgnoreDivergedSamplesAndHoldObstacleBodies) {
+  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  scene.obstacles[0].shape.radius = 2.0;
+  std::vector<RunRecorder::Frame> frames(2);
+  frames[0].state = controllers::StateVector::Zero();
+  frames[0].obstacles = {{10.0, 0.0}};
+  frames[1].state << 1e30, std::nan(""), 0, 0, 0;
+  frames[1].obstacles = {{10.0, 0.0}};
+  const Eigen::Vector4d b = RunBounds(scene, frames);
+  EXPECT_TRUE(b.allFinite());
+  EXPECT_GT(b[2], 12.0);  // obstacle centre 10 m plus its 2 m radius
+  EXPECT_LT(b[2], 20.0);
+}
+
 TEST(RunRecorder, RejectsNonPositiveFps) {
   EXPECT_THROW(RunRecorder(ShortScene(engine::PlantType::kKinematic), 0.0), std::invalid_argument);
 }
