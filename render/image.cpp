@@ -2,18 +2,24 @@
 
 #include <png.h>
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
-#include <system_error>
+
+#include "engine/atomic_file.h"
 
 namespace testbed::render {
 namespace {
 
+void Append(png_structp png, png_bytep data, png_size_t size) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
+}
+
+void NoFlush(png_structp) {}
+
 // libpng reports errors by longjmp back here; nothing is read after the jump but the result.
-bool Encode(png_structp png, png_infop info, std::FILE* f, const Image& image) {
+bool Encode(png_structp png, png_infop info, std::string* out, const Image& image) {
   if (setjmp(png_jmpbuf(png)) != 0) return false;
-  png_init_io(png, f);
+  png_set_write_fn(png, out, Append, NoFlush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -31,24 +37,13 @@ void WritePng(const Image& image, const std::filesystem::path& path) {
     throw std::invalid_argument("WritePng: inconsistent image " + std::to_string(image.width) +
                                 "x" + std::to_string(image.height));
   }
-  const std::filesystem::path tmp = path.string() + ".partial";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
-  bool ok = png && info && Encode(png, info, f, image);
+  const bool ok = png && info && Encode(png, info, &bytes, image);
   png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
-  ok = (std::fclose(f) == 0) && ok;
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("failed writing PNG '" + tmp.string() + "'");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + path.string() + "'");
-  }
+  if (!ok) throw std::runtime_error("cannot encode PNG '" + path.string() + "'");
+  engine::WriteFileAtomically(path, bytes);  // NAME.partial, then rename
 }
 
 }  // namespace testbed::render

@@ -56,6 +56,16 @@ GLuint Compile(GLenum type, const char* source) {
   return s;
 }
 
+// Attribute 0 = position, 1 = normal, interleaved six floats per vertex, in the bound
+// vertex array and buffer.
+void SetVertexLayout() {
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+}
+
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
@@ -74,11 +84,7 @@ GpuMesh Upload(const Mesh& m) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
                GL_STATIC_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<void*>(3 * sizeof(float)));
-  glEnableVertexAttribArray(0);
-  glEnableVertexAttribArray(1);
+  SetVertexLayout();
   glBindVertexArray(0);
   g.count = static_cast<GLsizei>(m.indices.size());
   return g;
@@ -325,11 +331,7 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlCon
   glGenBuffers(1, &m.lines_vbo);
   glBindVertexArray(m.lines_vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.lines_vbo);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<void*>(3 * sizeof(float)));
-  glEnableVertexAttribArray(0);
-  glEnableVertexAttribArray(1);
+  SetVertexLayout();
   glBindVertexArray(0);
 }
 

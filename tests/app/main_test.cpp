@@ -9,6 +9,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "tests/test_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,19 +31,9 @@ Result RunCli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testbed::testing_files::Slurp;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("testbed_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testbed::testing_files::FreshDir("cli", name, true); }
 
 fs::path WriteScene(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "scene.yaml";

@@ -13,25 +13,16 @@
 #include <unistd.h>
 
 #include "engine/scene_loader.h"
+#include "tests/test_files.h"
 
 namespace testbed::engine {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testbed::testing_files::Slurp;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("testbed_plots_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testbed::testing_files::FreshDir("plots", name, false); }
 
 // Width and height from a PNG's IHDR chunk; (0, 0) when it is not a PNG.
 std::pair<unsigned, unsigned> PngSize(const std::string& png) {
