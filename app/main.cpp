@@ -251,7 +251,8 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out_dir, plant;
   bool quiet = false;
-  CLI::App* run = app.add_subcommand("run", "Run one scene; write metrics.json and trajectory.csv");
+  CLI::App* run = app.add_subcommand(
+      "run", "Run one scene; write metrics.json, trajectory.csv, plots/ and, with --render, video.mp4 and frames/");
   run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md)")
       ->required()->check(CLI::ExistingFile);
   run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
