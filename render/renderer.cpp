@@ -372,17 +372,26 @@ Image Renderer::Render(const WorldSnapshot& world) {
   glViewport(0, 0, m.config.width, m.config.height);
   glEnable(GL_DEPTH_TEST);
   if (m.config.camera == engine::CameraMode::kChase) m.FollowRobot(world);
-  glClearColor(0.80f, 0.88f, 0.96f, 1.0f);  // the sky, seen by the perspective cameras
+  // From above the ground fills the frame: clearing to its colour is the ground. The
+  // perspective cameras see the horizon: sky, and a ground plane drawn to it.
+  const bool top_down = m.config.camera == engine::CameraMode::kTopDown;
+  const Eigen::Vector3f ground_colour(0.93f, 0.93f, 0.90f);
+  if (top_down) {
+    glClearColor(ground_colour.x(), ground_colour.y(), ground_colour.z(), 1.0f);
+  } else {
+    glClearColor(0.80f, 0.88f, 0.96f, 1.0f);
+  }
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(m.program);
   const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
   glUniform3fv(m.u_light, 1, light.data());
-
-  BodyInstance ground;
-  const Eigen::Vector4d& b = m.config.bounds;
-  const double span = 4 * std::max(b[2] - b[0], b[3] - b[1]) + 40;
-  ground.position = Eigen::Vector3d(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), -0.005);
-  m.Draw(m.box, Model(ground, {span, span, 0.01}), {0.93f, 0.93f, 0.90f}, /*lit=*/false);
+  if (!top_down) {
+    BodyInstance ground;
+    const Eigen::Vector4d& b = m.config.bounds;
+    const double span = 4 * std::max(b[2] - b[0], b[3] - b[1]) + 40;
+    ground.position = Eigen::Vector3d(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), -0.005);
+    m.Draw(m.box, Model(ground, {span, span, 0.01}), ground_colour, /*lit=*/false);
+  }
 
   m.DrawLines(m.grid, GL_LINES, {0.78f, 0.78f, 0.76f});
   const auto strip = [](const std::vector<Eigen::Vector2d>& pts, float z) {
