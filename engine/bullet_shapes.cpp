@@ -31,16 +31,4 @@ std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape) {
   throw std::invalid_argument("MakeObstacleShape: unknown obstacle shape type");
 }
 
-double TopHeight(const ShapeConfig& shape) {
-  switch (shape.type) {
-    case ShapeType::kCylinder:
-      return shape.height;
-    case ShapeType::kBox:
-      return shape.size.z();
-    case ShapeType::kSphere:
-      return 2 * shape.radius;
-  }
-  return 0.0;
-}
-
 }  // namespace testbed::engine

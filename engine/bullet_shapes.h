@@ -25,7 +25,4 @@ btScalar MarginFor(const btVector3& half_extents);
 // std::invalid_argument for an unknown shape type.
 std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape);
 
-// Height of the obstacle's top above the ground (m).
-double TopHeight(const ShapeConfig& shape);
-
 }  // namespace testbed::engine

@@ -52,4 +52,13 @@ std::string_view ToString(MotionType type) {
   return "?";
 }
 
+double TopHeight(const ShapeConfig& shape) {
+  switch (shape.type) {
+    case ShapeType::kCylinder: return shape.height;
+    case ShapeType::kBox: return shape.size.z();
+    case ShapeType::kSphere: return 2 * shape.radius;
+  }
+  return 0.0;
+}
+
 }  // namespace testbed::engine

@@ -73,6 +73,9 @@ struct ShapeConfig {
   std::string mesh;       // rendering only: mesh file in metres about the centre ("" = the project's)
 };
 
+// Height of the obstacle's top above the ground (m): every shape stands on z = 0.
+double TopHeight(const ShapeConfig& shape);
+
 enum class MotionType { kFixed, kConstantVelocity, kConstantAcceleration, kCircular, kWaypoints };
 std::string_view ToString(MotionType type);
 

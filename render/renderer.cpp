@@ -421,8 +421,7 @@ Image Renderer::Render(const WorldSnapshot& world) {
       b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       m.Draw(m.box, Model(b, s.size), colour);
     } else {
-      const double height = s.type == engine::ShapeType::kCylinder ? s.height : 2 * s.radius;
-      m.Draw(m.person, Model(b, {2 * s.radius, 2 * s.radius, height}), colour);
+      m.Draw(m.person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
     }
   }
   const Eigen::Vector3f body_colour(0.0f, 0.45f, 0.70f), tyre_colour(0.15f, 0.15f, 0.15f);

@@ -74,11 +74,7 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   }
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     BodyInstance b;
-    const double z = scene.obstacles[j].shape.type == engine::ShapeType::kBox
-                         ? 0.5 * scene.obstacles[j].shape.size.z()
-                         : scene.obstacles[j].shape.type == engine::ShapeType::kSphere
-                               ? scene.obstacles[j].shape.radius
-                               : 0.5 * scene.obstacles[j].shape.height;
+    const double z = 0.5 * engine::TopHeight(scene.obstacles[j].shape);  // centre height
     b.position = Eigen::Vector3d(f.obstacles[j].x(), f.obstacles[j].y(), z);
     w.obstacles.push_back(b);
   }

@@ -1,16 +1,8 @@
 #include "render/world_snapshot.h"
 
-#include <cmath>
+#include "engine/dynamic_plant.h"
 
 namespace testbed::render {
-namespace {
-
-Eigen::Vector2d Ackermann(double phi, double L, double track) {
-  const double s = std::sin(phi), c = std::cos(phi), h = 0.5 * track;
-  return {std::atan2(L * s, L * c - h * s), std::atan2(L * s, L * c + h * s)};
-}
-
-}  // namespace
 
 WorldSnapshot UprightSnapshot(const engine::RobotConfig& r, double x, double y, double theta,
                               double phi) {
@@ -22,7 +14,7 @@ WorldSnapshot UprightSnapshot(const engine::RobotConfig& r, double x, double y, 
   };
   w.chassis.position = at(0.5 * r.body_length - r.body_rear_overhang, 0, 0.5 * r.body_height);
   w.chassis.orientation = yaw;
-  const Eigen::Vector2d steer = Ackermann(phi, r.wheelbase, r.track);
+  const Eigen::Vector2d steer = engine::AckermannAngles(phi, r.wheelbase, r.track);
   const double h = 0.5 * r.track;
   const double fx[4] = {r.wheelbase, r.wheelbase, 0, 0}, fy[4] = {h, -h, h, -h};
   for (int i = 0; i < 4; ++i) {

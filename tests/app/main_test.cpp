@@ -20,9 +20,9 @@ struct Result {
   std::string out;  // stdout and stderr
 };
 
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(TESTBED_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
+// Runs a shell command; its exit code and stdout + stderr.
+Result Capture(const std::string& command) {
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
   std::string out;
   char buf[4096];
   size_t n;
@@ -30,6 +30,8 @@ Result RunCli(const std::string& args) {
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+Result RunCli(const std::string& args) { return Capture(std::string(TESTBED_CLI) + " " + args); }
 
 using testbed::testing_files::Slurp;
 
@@ -96,15 +98,9 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
 
 // ffprobe's count of decoded video frames and the size, "W,H,N".
 std::string Probe(const fs::path& video) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 " +
-                          video.string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[256];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  pclose(p);
+  std::string out = Capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 " +
+                            video.string()).out;
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
 }
