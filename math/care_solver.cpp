@@ -379,7 +379,7 @@ class LyapunovSolver {
   Eigen::Matrix<int, N, N> index_;
   std::conditional_t<kV == Eigen::Dynamic, std::vector<Pair>,
                      std::array<Pair, (kV == Eigen::Dynamic ? 1 : kV * ((kV + 2) / 2))>>
-      data_{};
+      data_;  // filled by Assemble
   RowArray<kV, Pair*> rows_{};
 };
 
