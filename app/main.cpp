@@ -1,7 +1,8 @@
 // `testbed`: the command-line front end. `run` simulates one scene and writes its
-// outputs (metrics, trajectory, plots, and with --render frames and video); `check` runs scenes against their `expect:` blocks; `compare` runs one scene
-// on both plants and writes both runs and their comparison. Exit codes: 0 success,
-// 1 a run failed or an expectation did not hold, 2 bad input (scene or command line).
+// outputs (metrics, trajectory, plots, and with --render frames and video); `check` runs
+// scenes against their `expect:` blocks; `compare` runs one scene on both plants and
+// writes both runs (rendered too with --render) and their comparison. Exit codes:
+// 0 success, 1 a run failed or an expectation did not hold, 2 bad input.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -186,18 +187,25 @@ void PrintComparison(const testbed::engine::PlantComparison& c) {
 }
 
 int CompareCommand(const std::string& scene_path, const std::string& out_dir, bool quiet,
-                   bool no_plots) {
+                   bool no_plots, bool render, const std::string& assets) {
   Scene scene = testbed::engine::LoadScene(scene_path);
+  if (render) scene.output.render.enabled = true;
   const std::filesystem::path out = out_dir.empty()
                                         ? std::filesystem::path("out") / (scene.name + "-compare")
                                         : std::filesystem::path(out_dir);
   Scene kin = scene, dyn = scene;
   kin.plant = testbed::engine::PlantType::kKinematic;
   dyn.plant = testbed::engine::PlantType::kDynamic;
+  std::optional<testbed::render::RunRecorder> kin_rec, dyn_rec;
+  if (scene.output.render.enabled) {
+    testbed::render::ValidateSceneMeshes(scene);  // bad mesh: exit 2 before anything runs
+    kin_rec.emplace(kin, scene.output.render.fps);
+    dyn_rec.emplace(dyn, scene.output.render.fps);
+  }
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
-  const Timed k = RunTimed(kin);
+  const Timed k = RunTimed(kin, kin_rec ? &*kin_rec : nullptr);
   if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
-  const Timed d = RunTimed(dyn);
+  const Timed d = RunTimed(dyn, dyn_rec ? &*dyn_rec : nullptr);
   const testbed::engine::PlantComparison c = testbed::engine::ComparePlants(k.result, d.result);
   testbed::engine::WriteRunOutputs(kin, k.result, out / "kinematic");
   testbed::engine::WriteRunOutputs(dyn, d.result, out / "dynamic");
@@ -209,8 +217,13 @@ int CompareCommand(const std::string& scene_path, const std::string& out_dir, bo
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
                 k.wall_s * 1e3, d.wall_s * 1e3);
     PrintComparison(c);
-    std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s", out.string().c_str(),
-                plots.c_str());
+  }
+  const std::string rendered =
+      MaybeRender(kin, kin_rec ? &*kin_rec : nullptr, out / "kinematic", assets, quiet) +
+      MaybeRender(dyn, dyn_rec ? &*dyn_rec : nullptr, out / "dynamic", assets, quiet);
+  if (!quiet) {
+    std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
+                plots.c_str(), rendered.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
@@ -282,6 +295,10 @@ int main(int argc, char** argv) {
                       "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
   compare->add_flag("--quiet,-q", compare_quiet, "Print nothing on success");
   compare->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
+  compare->add_flag("--render", render,
+                    "Render both runs (OSMesa): kinematic/ and dynamic/ each get video.mp4 and frames/");
+  compare->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
+      ->check(CLI::ExistingDirectory);
 
   try {
     app.parse(argc, argv);
@@ -292,7 +309,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return RunCommand(scene_path, out_dir, plant, quiet, no_plots, render, assets);
-    if (*compare) return CompareCommand(compare_scene, compare_out, compare_quiet, no_plots);
+    if (*compare) {
+      return CompareCommand(compare_scene, compare_out, compare_quiet, no_plots, render, assets);
+    }
     return CheckCommand(check_scenes, check_out);
   } catch (const testbed::engine::SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -106,12 +106,17 @@ std::string Probe(const fs::path& video) {
 }
 
 // A 1 s run at 10 fps has frames at t = 0, 0.1, ..., 1.0: 11 of them.
+// A 1 s scene with one fixed obstacle, rendered small as `render` (a YAML map) says.
+std::string ShortRenderScene(const std::string& render) {
+  return "name: short\nduration: 1\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n"
+         "obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n"
+         "output:\n  plots: false\n  render: " + render + "\n";
+}
+
 TEST(Cli, RenderWritesAVideoWithTheExpectedFramesAndSize) {
   const fs::path dir = TempDir("render");
-  const fs::path scene = WriteScene(dir,
-      "name: short\nduration: 1\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n"
-      "obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n"
-      "output:\n  plots: false\n  render: {enabled: true, width: 320, height: 240, fps: 10, frames: every, every: 5}\n");
+  const fs::path scene = WriteScene(dir, ShortRenderScene(
+      "{enabled: true, width: 320, height: 240, fps: 10, frames: every, every: 5}"));
   const Result r = RunCli("run " + scene.string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("video.mp4 (11 frames at 10 fps, 320x240)"), std::string::npos) << r.out;
@@ -124,6 +129,23 @@ TEST(Cli, RenderWritesAVideoWithTheExpectedFramesAndSize) {
   // Same scene, same bytes, video included.
   ASSERT_EQ(RunCli("run -q " + scene.string() + " --out " + (dir / "again").string()).code, 0);
   EXPECT_TRUE(Slurp(dir / "out" / "video.mp4") == Slurp(dir / "again" / "video.mp4"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CompareRenderWritesAVideoPerPlant) {
+  const fs::path dir = TempDir("compare_render");
+  const fs::path scene =
+      WriteScene(dir, ShortRenderScene("{width: 320, height: 240, fps: 10, frames: none}"));
+  ASSERT_EQ(RunCli("compare -q " + scene.string() + " --out " + (dir / "plain").string()).code, 0);
+  EXPECT_FALSE(fs::exists(dir / "plain" / "kinematic" / "video.mp4"));
+  const Result r = RunCli("compare --render " + scene.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* plant : {"kinematic", "dynamic"}) {
+    const fs::path video = dir / "out" / plant / "video.mp4";
+    EXPECT_NE(r.out.find(video.string() + " (11 frames at 10 fps, 320x240)"), std::string::npos) << r.out;
+    EXPECT_EQ(Probe(video), "h264,320,240,yuv420p,11") << plant;
+    EXPECT_FALSE(fs::exists(dir / "out" / plant / "frames")) << plant;
+  }
   fs::remove_all(dir);
 }
 
