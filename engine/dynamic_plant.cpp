@@ -14,6 +14,7 @@
 #include <string>
 
 #include "engine/bullet_shapes.h"
+#include "engine/obstacle_motion.h"
 
 namespace testbed::engine {
 namespace {
@@ -21,10 +22,13 @@ namespace {
 using controllers::InputVector;
 using controllers::StateVector;
 
-// Broadphase groups: the ground meets the robot; obstacles meet only the robot.
+// Broadphase groups: the ground meets the robot and free obstacles; kinematic obstacles
+// meet the robot and free obstacles; free obstacles meet everything.
 constexpr int kGroundGroup = 1;
 constexpr int kRobotGroup = 2;
 constexpr int kObstacleGroup = 4;
+constexpr int kFreeObstacleGroup = 8;
+constexpr int kAnyObstacle = kObstacleGroup | kFreeObstacleGroup;
 
 // Collision objects carry what they are in their user indices.
 enum ObjectKind { kGround = 0, kRobotPart = 1, kObstacle = 2 };
@@ -149,6 +153,8 @@ void ValidateDynamicModel(const DynamicPlantModel& m) {
                               (sh.type == ShapeType::kSphere || (std::isfinite(sh.height) && sh.height > 0));
     Require(ok, "obstacle '" + o.name + "' needs positive, finite dimensions",
             sh.type == ShapeType::kBox ? sh.size.minCoeff() : sh.radius);
+    Require(std::isfinite(o.mass) && o.mass >= 0,
+            "obstacle '" + o.name + "' mass must be 0 (immovable) or positive and finite", o.mass);
   }
   Require(2 * r.wheel_radius < r.wheelbase,
           "wheel diameter must be shorter than the wheelbase (front and rear wheels overlap)",
@@ -290,7 +296,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
 
   ground.setFriction(static_cast<btScalar>(d.ground_friction));
   ground.setUserIndex(kGround);
-  world.addRigidBody(&ground, kGroundGroup, kRobotGroup);
+  world.addRigidBody(&ground, kGroundGroup, kRobotGroup | kFreeObstacleGroup);
 
   const double yaw = s0[controllers::kTheta];
   const btQuaternion heading(btVector3(0, 0, 1), static_cast<btScalar>(yaw));
@@ -314,7 +320,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   const double chassis_mass = r.mass - kWheelCount * d.wheel_mass;
   chassis = MakeBody(chassis_mass, chassis_shape.get(),
                      robot_frame * btTransform(btQuaternion::getIdentity(), Bt(chassis_centre)),
-                     kRobotGroup, kGroundGroup | kObstacleGroup);
+                     kRobotGroup, kGroundGroup | kAnyObstacle);
   chassis->setUserIndex(kRobotPart);
   chassis->setUserIndex2(kChassisPart);
   chassis->setFriction(static_cast<btScalar>(d.wheel_friction));
@@ -332,7 +338,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   for (int i = 0; i < kWheelCount; ++i) {
     const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[i]));
     wheels[i] = MakeBody(d.wheel_mass, wheel_shape.get(), pose, kRobotGroup,
-                         kGroundGroup | kObstacleGroup);
+                         kGroundGroup | kAnyObstacle);
     wheels[i]->setUserIndex(kRobotPart);
     wheels[i]->setUserIndex2(i);
     wheels[i]->setFriction(static_cast<btScalar>(d.wheel_friction));
@@ -399,18 +405,28 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   drive.speed_ref = s0[controllers::kV];
   drive.steer_ref = s0[controllers::kPhi];
 
-  // Obstacles: kinematic bodies; their poses are set by SetObstacles, their velocities
-  // just before every solve (see the pre-tick callback).
+  // Obstacles: kinematic bodies, whose poses are set by SetObstacles and velocities just
+  // before every solve (see the pre-tick callback); or, with a mass, free upright bodies
+  // that start on their motions.
   for (size_t i = 0; i < model.obstacles.size(); ++i) {
     const ShapeConfig& shape = model.obstacles[i].shape;
+    const double mass = model.obstacles[i].mass;
     obstacle_shapes.push_back(MakeObstacleShape(shape));
     const double yaw_o = shape.type == ShapeType::kBox ? shape.yaw : 0.0;
     obstacle_z.push_back(0.5 * TopHeight(shape));
     const Eigen::Vector2d& p = model.obstacles[i].motion.start;
     const btTransform pose(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw_o)),
                            Bt(Eigen::Vector3d(p.x(), p.y(), obstacle_z.back())));
-    auto body = MakeBody(0, obstacle_shapes.back().get(), pose, kObstacleGroup, kRobotGroup,
-                         /*kinematic=*/true);
+    auto body = mass > 0
+                    ? MakeBody(mass, obstacle_shapes.back().get(), pose, kFreeObstacleGroup,
+                               kRobotGroup | kGroundGroup | kAnyObstacle)
+                    : MakeBody(0, obstacle_shapes.back().get(), pose, kObstacleGroup,
+                               kRobotGroup | kFreeObstacleGroup, /*kinematic=*/true);
+    if (mass > 0) {
+      body->setAngularFactor(btVector3(0, 0, 0));  // upright, yaw kept: the 2-D shape holds
+      const Eigen::Vector2d v0 = ObstacleVelocity(model.obstacles[i].motion, 0.0);
+      body->setLinearVelocity(Bt(Eigen::Vector3d(v0.x(), v0.y(), 0)));
+    }
     body->setFriction(static_cast<btScalar>(kObstacleFriction));
     body->setUserIndex(kObstacle);
     body->setUserIndex2(static_cast<int>(i));
@@ -422,6 +438,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
       [](btDynamicsWorld* w, btScalar) {
         auto* self = static_cast<Impl*>(w->getWorldUserInfo());
         for (size_t i = 0; i < self->obstacles.size(); ++i) {
+          if (!self->obstacles[i]->isKinematicObject()) continue;  // free bodies move alone
           self->obstacles[i]->setLinearVelocity(self->obstacle_velocity[i]);
           self->obstacles[i]->setAngularVelocity(btVector3(0, 0, 0));
         }
@@ -535,6 +552,7 @@ void DynamicPlant::SetObstacles(const std::vector<Eigen::Vector2d>& centres,
       throw std::invalid_argument("DynamicPlant::SetObstacles: obstacle " + std::to_string(i) +
                                   " has a non-finite position or velocity");
     }
+    if (!m.obstacles[i]->isKinematicObject()) continue;  // a free body: physics moves it
     btTransform pose = m.obstacles[i]->getWorldTransform();
     pose.setOrigin(Bt(Eigen::Vector3d(centres[i].x(), centres[i].y(), m.obstacle_z[i])));
     m.obstacles[i]->setWorldTransform(pose);
@@ -623,6 +641,20 @@ BodyPose DynamicPlant::wheel_pose(int wheel) const {
   if (wheel < 0 || wheel >= kWheelCount)
     throw std::out_of_range("DynamicPlant::wheel_pose: wheel " + std::to_string(wheel));
   return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
+}
+
+void DynamicPlant::FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) const {
+  const Impl& m = *impl_;
+  if (centres->size() != m.obstacles.size()) {
+    throw std::invalid_argument("DynamicPlant::FreeObstacleCentres: expected " +
+                                std::to_string(m.obstacles.size()) + " obstacles, got " +
+                                std::to_string(centres->size()));
+  }
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (m.obstacles[i]->isKinematicObject()) continue;
+    const btVector3& p = m.obstacles[i]->getWorldTransform().getOrigin();
+    (*centres)[i] = Eigen::Vector2d(p.x(), p.y());
+  }
 }
 
 std::optional<RobotBodyPoses> DynamicPlant::BodyPoses() const {

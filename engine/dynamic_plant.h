@@ -80,6 +80,7 @@ class DynamicPlant final : public Plant {
   bool DetectsContacts() const override { return true; }
   const std::vector<PlantContact>& StepContacts() const override;
   std::optional<RobotBodyPoses> BodyPoses() const override;
+  void FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) const override;
 
   const DriveState& drive() const;
   // Drive torque applied to wheel i during the last step (N·m, + drives forward).

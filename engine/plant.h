@@ -58,6 +58,9 @@ class Plant {
     static const std::vector<PlantContact> kNone;
     return kNone;
   }
+  // Overwrites the centres (m) of the obstacles this plant moves itself (free bodies);
+  // leaves the others, which follow their prescribed motions.
+  virtual void FreeObstacleCentres(std::vector<Eigen::Vector2d>* /*centres*/) const {}
   // The bodies' poses when the plant has bodies (the dynamic plant); none otherwise.
   virtual std::optional<RobotBodyPoses> BodyPoses() const { return std::nullopt; }
 };

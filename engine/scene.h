@@ -96,6 +96,11 @@ struct ObstacleConfig {
   std::string name;     // unique within the scene
   ShapeConfig shape;
   MotionConfig motion;
+  // 0: immovable, follows its motion on both plants. > 0 (kg): on the dynamic plant a free
+  // rigid body (upright: it slides, never turns) that starts on its motion at t = 0, with
+  // that motion's velocity, and is then moved only by contacts, friction and gravity; the
+  // kinematic plant cannot push anything, so there it follows its motion as before.
+  double mass = 0.0;
 };
 
 // Which rendered frames `run` keeps as PNG files.

@@ -706,7 +706,7 @@ std::string ReadName(const Field& f) {
 }
 
 ReadObstacleResult ReadObstacle(const Field& field, size_t index) {
-  const MapView m(field, {"name", "shape", "motion"});
+  const MapView m(field, {"name", "shape", "motion", "mass"});
   ReadObstacleResult out;
   out.config.name = "obstacle" + std::to_string(index + 1);
   if (const Field f = m.Get("name"); f.present) {
@@ -716,6 +716,14 @@ ReadObstacleResult ReadObstacle(const Field& field, size_t index) {
   out.config.shape = ReadShape(m.Get("shape"));
   out.config.motion =
       ReadMotion(m.Require("motion", "how the obstacle moves, e.g. {type: fixed, start: [x, y]}"));
+  if (ReadOptional(m, "mass", "kg", Bound::kPositive, &out.config.mass)) {
+    const MotionType type = out.config.motion.type;
+    if (type != MotionType::kFixed && type != MotionType::kConstantVelocity) {
+      m.Get("mass").Fail("a free body (mass given) takes only its start and initial velocity "
+                         "from its motion, so the motion must be fixed or constant_velocity, "
+                         "found " + std::string(ToString(type)));
+    }
+  }
   return out;
 }
 

@@ -81,6 +81,7 @@ struct RunState {
 // (poses at that step's start, t_contacts); clearance is always the collision world's.
 bool SenseContacts(const Scene& scene, double t, double t_contacts, RunState* rs) {
   ObstaclePositions(scene, t, &rs->obstacles);
+  rs->plant->FreeObstacleCentres(&rs->obstacles);
   const StateVector s = rs->plant->Measured();
   rs->world.SetPoses(Eigen::Vector3d(s[0], s[1], s[2]), rs->obstacles);
   bool hit = false;

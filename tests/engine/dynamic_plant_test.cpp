@@ -1,7 +1,7 @@
 // The Bullet dynamic plant against physical properties (not golden numbers): speed under
 // a constant acceleration command, the turning radius at constant steering, rest without
-// creep, Ackermann geometry, the measured start state, contacts, determinism, and the
-// validation of impossible models.
+// creep, Ackermann geometry, the measured start state, contacts, free obstacles that
+// slide and are pushed, determinism, and the validation of impossible models.
 #include "engine/dynamic_plant.h"
 
 #include <gtest/gtest.h>
@@ -276,6 +276,77 @@ TEST(DynamicPlant, SameInputsGiveIdenticalStates) {
   for (int k = 0; k < 5; ++k) EXPECT_EQ(sa[k], sb[k]) << k;
 }
 
+// ---- free (massive) obstacles ----------------------------------------------------
+
+// A free 2 kg box, 0.4 m cube, starting at `start` with velocity v0.
+DynamicPlantModel WithFreeBoxAt(const Eigen::Vector2d& start, const Eigen::Vector2d& v0) {
+  DynamicPlantModel m = DefaultModel();
+  ObstacleConfig o;
+  o.name = "crate";
+  o.shape.type = ShapeType::kBox;
+  o.shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
+  o.motion.type = v0.isZero() ? MotionType::kFixed : MotionType::kConstantVelocity;
+  o.motion.start = start;
+  o.motion.velocity = v0;
+  o.mass = 2.0;
+  m.obstacles.push_back(o);
+  return m;
+}
+
+// Where the plant has its free obstacle after n steps with the robot held still; the
+// prescribed positions handed to SetObstacles (the motion's) are ignored for it.
+Eigen::Vector2d FreeCentreAfter(DynamicPlant* plant, const DynamicPlantModel& m, long n) {
+  std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start};
+  const std::vector<Eigen::Vector2d> velocities = {m.obstacles[0].motion.velocity};
+  for (long i = 0; i < n; ++i) {
+    plant->SetObstacles(centres, velocities);
+    plant->Step(InputVector::Zero());
+  }
+  plant->FreeObstacleCentres(&centres);
+  return centres[0];
+}
+
+TEST(DynamicPlant, FreeObstacleSlidesToRestAfterVSquaredOverTwoMuG) {
+  const DynamicPlantModel m = WithFreeBoxAt({3.0, 0.0}, {1.0, 0.0});
+  DynamicPlant plant(m, StateVector::Zero());
+  const Eigen::Vector2d after1 = FreeCentreAfter(&plant, m, 1000);
+  const Eigen::Vector2d after2 = FreeCentreAfter(&plant, m, 500);
+  // Box–ground friction: Bullet multiplies the two coefficients (0.5 × ground 1.0).
+  const double mu = 0.5 * m.dynamics.ground_friction;
+  const double expected = 1.0 / (2.0 * mu * m.dynamics.gravity);  // 0.102 m
+  EXPECT_NEAR(after1.x() - 3.0, expected, 0.05 * expected);
+  EXPECT_NEAR(after1.y(), 0.0, 1e-4);
+  EXPECT_LT((after2 - after1).norm(), 1e-4);  // and then at rest
+}
+
+TEST(DynamicPlant, FreeObstacleAtRestStaysAtRestForTenSeconds) {
+  const DynamicPlantModel m = WithFreeBoxAt({3.0, 1.0}, Eigen::Vector2d::Zero());
+  DynamicPlant plant(m, StateVector::Zero());
+  EXPECT_LT((FreeCentreAfter(&plant, m, 10000) - Eigen::Vector2d(3.0, 1.0)).norm(), 1e-3);
+}
+
+TEST(DynamicPlant, RobotPushesAFreeObstacleButNotAKinematicOne) {
+  const auto pushed = [](bool free) {
+    DynamicPlantModel m = WithFreeBoxAt({2.0, 0.0}, Eigen::Vector2d::Zero());
+    if (!free) m.obstacles[0].mass = 0.0;
+    StateVector s0 = StateVector::Zero();
+    s0[3] = 1.0;
+    DynamicPlant plant(m, s0);
+    std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start};
+    bool hit = false;
+    for (int i = 0; i < 3000; ++i) {
+      plant.SetObstacles({m.obstacles[0].motion.start}, {Eigen::Vector2d::Zero()});
+      plant.Step(InputVector::Zero());
+      hit = hit || !plant.StepContacts().empty();
+    }
+    EXPECT_TRUE(hit) << (free ? "free" : "kinematic");
+    plant.FreeObstacleCentres(&centres);
+    return centres[0].x() - 2.0;
+  };
+  EXPECT_GT(pushed(true), 0.3);  // a 2 kg crate in front of a 20 kg robot at ~1 m/s
+  EXPECT_EQ(pushed(false), 0.0);
+}
+
 void ExpectRejected(DynamicPlantModel m, const std::string& fragment) {
   try {
     DynamicPlant plant(m, StateVector::Zero());
@@ -314,6 +385,9 @@ TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   m = DefaultModel();
   m.dynamics.max_wheel_torque = 0.0;
   ExpectRejected(m, "dynamics.max_wheel_torque must be > 0");
+  m = WithFreeBoxAt({2, 0}, Eigen::Vector2d::Zero());
+  m.obstacles[0].mass = -1.0;
+  ExpectRejected(m, "obstacle 'crate' mass must be 0 (immovable) or positive and finite (got -1)");
 }
 
 TEST(DynamicPlant, SetObstaclesRejectsAWrongCount) {

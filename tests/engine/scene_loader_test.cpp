@@ -570,6 +570,12 @@ std::vector<BadCase> BadCases() {
          "  - {motion: {type: fixed, start: [1, 1]}}\n"),
        6, 5, "obstacles[1]",
        "its default name 'obstacle2' is already used by obstacles[0]"},
+      {"ObstacleMassZero", H("obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n    mass: 0\n"),
+       6, 11, "obstacles[0].mass", "must be > 0 kg, found 0 kg"},
+      {"ObstacleMassWithCircularMotion",
+       H("obstacles:\n  - motion: {type: circular, start: [1, 0], centre: [0, 0], angular_rate: 1}\n"
+         "    mass: 3\n"),
+       6, 11, "obstacles[0].mass", "motion must be fixed or constant_velocity, found circular"},
       {"FractionalRiccatiFailures", H("expect:\n  max_riccati_failures: 1.5\n"), 5, 25,
        "expect.max_riccati_failures", "expected an integer, found '1.5'"},
       {"NegativeReachWithin", H("expect: {reach_within: -1}\n"), 4, 24, "expect.reach_within",

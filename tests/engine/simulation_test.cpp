@@ -1,5 +1,6 @@
 // Whole runs on the kinematic plant: closed-loop convergence, zero-order hold at the
-// control period, collision outcomes, metrics definitions, determinism.
+// control period, collision outcomes, metrics definitions, determinism; and a free
+// obstacle on both plants.
 #include "engine/simulation.h"
 
 #include <gtest/gtest.h>
@@ -49,6 +50,26 @@ TEST(Simulation, ObstacleOnTheLineCollidesAndOffTheLineDoesNot) {
   const RunResult off = RunScene(StraightRun(1.5, controllers::CostVariant::kNone));
   EXPECT_FALSE(off.metrics.collision);
   EXPECT_NEAR(off.metrics.min_clearance, 1.5 - 0.25 - 0.225, 0.02);
+}
+
+// A free obstacle (mass given) on the line: on the dynamic plant what the controller and
+// the trajectory see is where Bullet has pushed it; the kinematic plant cannot push, so
+// there it stays on its (fixed) motion.
+TEST(Simulation, FreeObstacleIsSeenWhereThePlantHasIt) {
+  Scene scene = StraightRun(0.0, controllers::CostVariant::kNone);
+  scene.duration = 6.0;
+  scene.obstacles[0].shape.type = ShapeType::kBox;
+  scene.obstacles[0].shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
+  scene.obstacles[0].mass = 2.0;
+  scene.plant = PlantType::kDynamic;
+  const RunResult dyn = RunScene(scene);
+  ASSERT_TRUE(dyn.metrics.collision);
+  EXPECT_GT(dyn.trajectory.back().obstacles[0].x(), 3.5);  // shoved ahead of the robot
+  EXPECT_GT(dyn.trajectory.back().obstacles[0].x(), dyn.trajectory.back().state[0]);
+  scene.plant = PlantType::kKinematic;
+  const RunResult kin = RunScene(scene);
+  EXPECT_TRUE(kin.metrics.collision);
+  EXPECT_EQ(kin.trajectory.back().obstacles[0], Eigen::Vector2d(3.0, 0.0));
 }
 
 TEST(Simulation, StopOnCollisionEndsTheRun) {
