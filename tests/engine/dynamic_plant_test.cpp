@@ -231,19 +231,23 @@ DynamicPlantModel WithObstacleAt(const Eigen::Vector2d& centre) {
   return m;
 }
 
-// Drives straight along +x at ~1 m/s for 3 s; returns the contacts seen.
-std::vector<PlantContact> DriveInto(const DynamicPlantModel& model) {
+// Drives straight along +x at ~1 m/s for 3 s; returns the contacts seen and, when asked,
+// where the plant has the (parked) obstacle at the end.
+std::vector<PlantContact> DriveInto(const DynamicPlantModel& model,
+                                    Eigen::Vector2d* final_centre = nullptr) {
   StateVector s0 = StateVector::Zero();
   s0[3] = 1.0;
   DynamicPlant plant(model, s0);
   std::vector<PlantContact> seen;
-  const std::vector<Eigen::Vector2d> centres = {model.obstacles[0].motion.start};
+  std::vector<Eigen::Vector2d> centres = {model.obstacles[0].motion.start};
   const std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d::Zero()};
   for (int i = 0; i < 3000; ++i) {
     plant.SetObstacles(centres, velocities);
     plant.Step(InputVector::Zero());
     for (const PlantContact& c : plant.StepContacts()) seen.push_back(c);
   }
+  plant.FreeObstacleCentres(&centres);
+  if (final_centre) *final_centre = centres[0];
   return seen;
 }
 
@@ -329,19 +333,9 @@ TEST(DynamicPlant, RobotPushesAFreeObstacleButNotAKinematicOne) {
   const auto pushed = [](bool free) {
     DynamicPlantModel m = WithFreeBoxAt({2.0, 0.0}, Eigen::Vector2d::Zero());
     if (!free) m.obstacles[0].mass = 0.0;
-    StateVector s0 = StateVector::Zero();
-    s0[3] = 1.0;
-    DynamicPlant plant(m, s0);
-    std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start};
-    bool hit = false;
-    for (int i = 0; i < 3000; ++i) {
-      plant.SetObstacles({m.obstacles[0].motion.start}, {Eigen::Vector2d::Zero()});
-      plant.Step(InputVector::Zero());
-      hit = hit || !plant.StepContacts().empty();
-    }
-    EXPECT_TRUE(hit) << (free ? "free" : "kinematic");
-    plant.FreeObstacleCentres(&centres);
-    return centres[0].x() - 2.0;
+    Eigen::Vector2d centre;
+    EXPECT_FALSE(DriveInto(m, &centre).empty()) << (free ? "free" : "kinematic");
+    return centre.x() - 2.0;
   };
   EXPECT_GT(pushed(true), 0.3);  // a 2 kg crate in front of a 20 kg robot at ~1 m/s
   EXPECT_EQ(pushed(false), 0.0);
