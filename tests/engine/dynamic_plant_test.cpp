@@ -329,6 +329,26 @@ TEST(DynamicPlant, FreeObstacleAtRestStaysAtRestForTenSeconds) {
   EXPECT_LT((FreeCentreAfter(&plant, m, 10000) - Eigen::Vector2d(3.0, 1.0)).norm(), 1e-3);
 }
 
+// A crate sliding at 2 m/s would go 0.41 m; a post 0.05 m ahead of it stops it.
+TEST(DynamicPlant, FreeObstacleIsStoppedByAKinematicOne) {
+  DynamicPlantModel m = WithFreeBoxAt({3.0, 1.0}, {2.0, 0.0});
+  ObstacleConfig post;
+  post.name = "post";
+  post.motion.start = Eigen::Vector2d(3.5, 1.0);  // cylinder r = 0.25: surface at x = 3.25
+  m.obstacles.push_back(post);
+  DynamicPlant plant(m, StateVector::Zero());
+  std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start, post.motion.start};
+  const std::vector<Eigen::Vector2d> velocities(2, Eigen::Vector2d::Zero());
+  for (int i = 0; i < 1500; ++i) {
+    plant.SetObstacles(centres, velocities);
+    plant.Step(InputVector::Zero());
+  }
+  plant.FreeObstacleCentres(&centres);
+  EXPECT_LT(centres[0].x(), 3.25 - 0.2 + 0.01);  // the crate's front face at the post
+  EXPECT_GT(centres[0].x(), 3.0);
+  EXPECT_EQ(centres[1], post.motion.start);  // the post never moves
+}
+
 TEST(DynamicPlant, RobotPushesAFreeObstacleButNotAKinematicOne) {
   const auto pushed = [](bool free) {
     DynamicPlantModel m = WithFreeBoxAt({2.0, 0.0}, Eigen::Vector2d::Zero());
