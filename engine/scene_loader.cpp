@@ -734,7 +734,7 @@ std::vector<ObstacleConfig> ReadObstacles(const Field& f) {
   for (size_t i = 0; i < f.node.size(); ++i) {
     const Field element = f.Element(i);
     if (!element.node.IsMap() && !element.node.IsNull()) {
-      element.Fail("expected an obstacle (a map with name, shape, motion), found " +
+      element.Fail("expected an obstacle (a map with name, shape, motion, mass), found " +
                    Describe(element.node));
     }
     ReadObstacleResult ob = ReadObstacle(element, i);

@@ -570,6 +570,8 @@ std::vector<BadCase> BadCases() {
          "  - {motion: {type: fixed, start: [1, 1]}}\n"),
        6, 5, "obstacles[1]",
        "its default name 'obstacle2' is already used by obstacles[0]"},
+      {"ObstacleNotAMap", H("obstacles: [3]\n"), 4, 13, "obstacles[0]",
+       "expected an obstacle (a map with name, shape, motion, mass), found"},
       {"ObstacleMassZero", H("obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n    mass: 0\n"),
        6, 11, "obstacles[0].mass", "must be > 0 kg, found 0 kg"},
       {"ObstacleMassWithCircularMotion",
