@@ -29,6 +29,9 @@ constexpr double kSignScalingOff = 1e-2;
 // Newton stops early at this fraction of the acceptance tolerance; when rounding stalls
 // it above that, any residual within the tolerance is accepted.
 constexpr double kNewtonTargetFraction = 1e-2;
+// A chord step ends Newton when its predicted residual r²/r₋ (see Newton) is below this
+// fraction of the target: the prediction is an order-of-magnitude estimate.
+constexpr double kChordMargin = 1e-2;
 
 constexpr int Twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
 constexpr int Vech(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : n * (n + 1) / 2; }
@@ -262,11 +265,6 @@ inline Pair operator*(const Pair& a, const Pair& b) {
 inline Pair Splat(double x) { return Pair{{x, x}}; }
 #endif
 
-// Per-row scratch of the elimination: a std::array for fixed sizes, a vector otherwise.
-template <int VS, class T>
-using RowArray = std::conditional_t<VS == Eigen::Dynamic, std::vector<T>,
-                                    std::array<T, (VS == Eigen::Dynamic ? 1 : VS)>>;
-
 // Index of the unknown X(i, j) = X(j, i) in the packed upper triangle (row by row).
 constexpr int VechIndex(int i, int j, int n) {
   if (i > j) std::swap(i, j);
@@ -274,113 +272,315 @@ constexpr int VechIndex(int i, int j, int n) {
 }
 
 // Solver for the Lyapunov equation MᵀX + XM = C on symmetric X, as the n(n+1)/2 linear
-// system of its symmetric Kronecker form. For n ≤ 12 this is cheaper than Bartels–Stewart
-// (no Schur decomposition): for n = 5 it is one 15×15 elimination. Fixed n: all storage
-// on the stack.
+// system of its symmetric Kronecker form, by Gaussian elimination with partial pivoting.
+// For n ≤ 12 this is cheaper than Bartels–Stewart (no Schur decomposition).
+//
+// Newton solves a sequence of these with M = A − BK: the rows of M where B is zero are
+// rows of A, the same in every step. The columns of the unknowns X(i, j) with i and j both
+// such "fixed" rows then hold entries of A only, so the first elimination steps (those
+// columns, ordered first) choose the same pivots and multipliers in every step: they are
+// done once (Prepare) and only replayed on the other ("free") columns. It is the same
+// elimination with partial pivoting as on the whole matrix, with the unknowns in another
+// order. For the SDRE pair (B = [0; I₂]) 6 of the 15 columns are fixed and sparse, which
+// leaves a 9×9 elimination per step. Fixed n: all storage on the stack.
 template <int N>
 class LyapunovSolver {
  public:
   static constexpr int kV = Vech(N);
   using MatN = Eigen::Matrix<double, N, N>;
+  using RowMask = Eigen::Matrix<bool, N, 1>;
 
-  explicit LyapunovSolver(int n)
-      : n_(n), v_(n * (n + 1) / 2), pairs_((v_ + 2) / 2), index_(n, n) {
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) index_(i, j) = VechIndex(i, j, n);
-    if constexpr (kV == Eigen::Dynamic) {
-      data_.resize(static_cast<size_t>(v_) * pairs_);
-      rows_.resize(v_);
+  // fixed(i): row i of M is the same in every Solve (the caller's promise).
+  LyapunovSolver(int n, const RowMask& fixed) {
+    if constexpr (N == Eigen::Dynamic) {
+      own_layout_ = MakeLayout(n, fixed);
+      layout_ = &own_layout_;
+    } else {
+      layout_ = &CachedLayout(fixed);
     }
+    const Layout& s = *layout_;
+    Resize(&fixed_, static_cast<size_t>(s.v) * std::max(s.nz, 1));
+    Resize(&free_, static_cast<size_t>(s.v) * s.free_pairs);
+    Resize(&base_, static_cast<size_t>(s.v) * s.free_pairs);
+    Resize(&perm_, s.v);
+    Resize(&prepared_perm_, s.v);
+    Resize(&inverse_pivot_, s.v);
+    Resize(&replay_, static_cast<size_t>(s.v) * std::max(s.nz, 1));
+    Resize(&free_replay_, static_cast<size_t>(s.v) * s.v);
   }
 
   // False when the operator is singular to working precision (M has eigenvalues with
-  // λᵢ + λⱼ ≈ 0) or the data are not finite.
-  bool Solve(const MatN& Mcl, const MatN& C, MatN* X) {
-    Assemble(Mcl, C);
-    Eigen::Matrix<double, kV, 1> x(v_);
+  // λᵢ + λⱼ ≈ 0) or the data are not finite. The first call also prepares the fixed part.
+  bool Solve(const MatN& M, const MatN& C, MatN* X) {
+    factored_ = false;
+    if (!prepared_) Prepare(M);
     // Every coefficient is a sum of at most two entries of M.
-    if (!Eliminate(2.0 * Mcl.cwiseAbs().maxCoeff(), x.data())) return false;
-    for (int i = 0; i < n_; ++i)
-      for (int j = i; j < n_; ++j) (*X)(i, j) = (*X)(j, i) = x(index_(i, j));
-    return true;
+    const double scale = 2.0 * M.cwiseAbs().maxCoeff();
+    if (!(scale > 0) || !std::isfinite(scale)) return false;
+    const double tiny = layout_->v * kEps * scale;
+    if (!(min_fixed_pivot_ > tiny)) return false;
+    if (IsSdreShape()) return SolveShaped<kSdreV, kSdreNz, kSdreFreePairs>(M, C, tiny, X);
+    return SolveShaped<0, 0, 0>(M, C, tiny, X);
+  }
+
+  // The same operator as the last successful Solve, a new right-hand side: only the
+  // recorded elimination is applied to C, then back substitution (a chord step's solve).
+  bool SolveAgain(const MatN& C, MatN* X) {
+    if (!factored_) return false;
+    const Layout& s = *layout_;
+    double* free = FreeDoubles();
+    const int stride = 2 * s.free_pairs, rhs = s.v - s.nz;
+    for (const Term& t : s.rhs_terms) free[t.dest] = C.data()[t.source];
+    const auto apply = [&](const Multiplier& m) {
+      free[m.row * stride + rhs] -= m.factor * free[m.pivot * stride + rhs];
+    };
+    std::for_each(replay_.begin(), replay_.begin() + replay_count_, apply);
+    std::for_each(free_replay_.begin(), free_replay_.begin() + free_replay_count_, apply);
+    if (IsSdreShape()) return BackSubstitute<kSdreV, kSdreNz, kSdreFreePairs>(X);
+    return BackSubstitute<0, 0, 0>(X);
   }
 
  private:
-  double Get(int r, int c) const { return rows_[r][c >> 1][c & 1]; }
+  // The SDRE pair's shape (n = 5, three rows of B zero): its kernels are instantiated with
+  // these sizes as constants, so that the compiler unrolls their short loops.
+  static constexpr int kSdreV = 15, kSdreNz = 6, kSdreFreePairs = 5;
+  bool IsSdreShape() const {
+    if constexpr (N != 5) return false;
+    return layout_->nz == kSdreNz;
+  }
 
-  // Row (k, l): (MᵀX + XM)(k, l) = Σ_q M(q,k) X(q,l) + Σ_q X(k,q) M(q,l) = C(k, l); the
-  // right-hand side is column v.
-  void Assemble(const MatN& Mcl, const MatN& C) {
-    std::fill(data_.begin(), data_.end(), Splat(0.0));
-    for (int r = 0; r < v_; ++r) rows_[r] = data_.data() + static_cast<size_t>(r) * pairs_;
-    const auto add = [this](int r, int c, double value) { rows_[r][c >> 1][c & 1] += value; };
-    for (int k = 0; k < n_; ++k) {
-      for (int l = k; l < n_; ++l) {
-        const int row = index_(k, l);
-        for (int q = 0; q < n_; ++q) {
-          add(row, index_(q, l), Mcl(q, k));
-          add(row, index_(k, q), Mcl(q, l));
+  // Sizes as template constants when V > 0, else from the layout.
+  template <int V, int NZ, int FP>
+  bool SolveShaped(const MatN& M, const MatN& C, double tiny, MatN* X) {
+    Assemble<V, NZ, FP>(M, C);
+    if (!EliminateFree<V, NZ, FP>(tiny)) return false;
+    factored_ = true;
+    return BackSubstitute<V, NZ, FP>(X);
+  }
+
+  struct Term { int dest, source; };                     // dest += M.data()[source]
+  struct Multiplier { int row, pivot; double factor; };  // blocks: row −= factor · pivot
+
+  // Where every coefficient of the operator goes; depends on n and the mask only. Block e
+  // is equation (k, l) in packed order; its fixed columns are fixed_[e·nz + c], its free
+  // columns and right-hand side (column v) the doubles of free_ from e·2·free_pairs.
+  struct Layout {
+    int n = 0, v = 0, nz = 0, free_pairs = 0;
+    Eigen::Matrix<int, N, N> column;  // unknown X(i, j) → column
+    std::vector<Term> fixed_terms;    // from fixed rows of M into fixed columns
+    std::vector<Term> base_terms;     // from fixed rows of M into free columns
+    std::vector<Term> varying_terms;  // from the other rows of M (free columns)
+    std::vector<Term> rhs_terms;      // C(k, l) into column v
+  };
+
+  // Row (k, l) of the operator: (MᵀX + XM)(k, l) = Σ_q M(q,k) X(q,l) + Σ_q X(k,q) M(q,l).
+  static Layout MakeLayout(int n, const RowMask& fixed) {
+    Layout s;
+    s.n = n;
+    s.v = n * (n + 1) / 2;
+    int fixed_rows = 0;
+    for (int i = 0; i < n; ++i) fixed_rows += fixed(i) ? 1 : 0;
+    s.nz = fixed_rows * (fixed_rows + 1) / 2;
+    s.free_pairs = (s.v - s.nz + 2) / 2;  // free unknowns and the right-hand side
+    s.column.resize(n, n);
+    int fixed_col = 0, free_col = s.nz;  // fixed unknowns first, each group in packed order
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < n; ++j)
+        s.column(i, j) = s.column(j, i) = fixed(i) && fixed(j) ? fixed_col++ : free_col++;
+    const int stride = 2 * s.free_pairs;
+    const auto add = [&](int e, int c, int source, bool from_fixed_row) {
+      if (c < s.nz) s.fixed_terms.push_back({e * s.nz + c, source});
+      else (from_fixed_row ? s.base_terms : s.varying_terms).push_back({e * stride + c - s.nz, source});
+    };
+    for (int k = 0; k < n; ++k)
+      for (int l = k; l < n; ++l) {
+        const int e = VechIndex(k, l, n);
+        for (int q = 0; q < n; ++q) {
+          add(e, s.column(q, l), q + k * n, fixed(q));  // M(q, k), column-major
+          add(e, s.column(k, q), q + l * n, fixed(q));  // M(q, l)
         }
-        add(row, v_, C(k, l));
+        s.rhs_terms.push_back({e * stride + s.v - s.nz, k + l * n});
+      }
+    return s;
+  }
+
+  // Fixed n: every mask's layout is built once per process (thread-safe static).
+  static const Layout& CachedLayout(const RowMask& fixed) {
+    static const std::array<Layout, (1 << N)> layouts = [] {
+      std::array<Layout, (1 << N)> all;
+      for (int bits = 0; bits < (1 << N); ++bits) {
+        RowMask mask;
+        for (int i = 0; i < N; ++i) mask(i) = ((bits >> i) & 1) != 0;
+        all[bits] = MakeLayout(N, mask);
+      }
+      return all;
+    }();
+    int bits = 0;
+    for (int i = 0; i < N; ++i) bits |= fixed(i) ? (1 << i) : 0;
+    return layouts[bits];
+  }
+
+  template <class Container>
+  static void Resize(Container* c, size_t size) {
+    if constexpr (kV == Eigen::Dynamic) c->resize(size);
+  }
+
+  double* FreeDoubles() { return reinterpret_cast<double*>(free_.data()); }
+
+  // Fills the fixed columns and the free columns' fixed part (base_) from M's fixed rows,
+  // then eliminates the fixed columns.
+  void Prepare(const MatN& M) {
+    prepared_ = true;
+    const Layout& s = *layout_;
+    std::fill(fixed_.begin(), fixed_.begin() + s.v * s.nz, 0.0);
+    std::fill(base_.begin(), base_.begin() + s.v * s.free_pairs, Splat(0.0));
+    const double* m = M.data();
+    double* base = reinterpret_cast<double*>(base_.data());
+    for (const Term& t : s.fixed_terms) fixed_[t.dest] += m[t.source];
+    for (const Term& t : s.base_terms) base[t.dest] += m[t.source];
+    for (int e = 0; e < s.v; ++e) perm_[e] = e;
+    EliminateFixed();
+    std::copy(perm_.begin(), perm_.begin() + s.v, prepared_perm_.begin());
+  }
+
+  // The first nz steps of the elimination, on the fixed columns only. Records the
+  // nonzero multipliers in step order for the free columns.
+  void EliminateFixed() {
+    const int v = layout_->v, nz = layout_->nz;
+    replay_count_ = 0;
+    min_fixed_pivot_ = kInf;
+    for (int c = 0; c < nz; ++c) {
+      int piv = c;
+      double best = -1;
+      for (int r = c; r < v; ++r) {
+        const double a = std::abs(fixed_[perm_[r] * nz + c]);
+        if (a > best) { best = a; piv = r; }
+      }
+      if (!(best > 0) || !std::isfinite(best)) { min_fixed_pivot_ = 0; return; }
+      min_fixed_pivot_ = std::min(min_fixed_pivot_, best);
+      std::swap(perm_[c], perm_[piv]);
+      const int pivot_block = perm_[c];
+      const double* pivot_row = &fixed_[pivot_block * nz];
+      const double inv = 1.0 / pivot_row[c];
+      inverse_pivot_[c] = inv;
+      for (int r = c + 1; r < v; ++r) {
+        double* row = &fixed_[perm_[r] * nz];
+        const double f = row[c] * inv;
+        if (f == 0.0) continue;
+        for (int j = c + 1; j < nz; ++j) row[j] -= f * pivot_row[j];
+        replay_[replay_count_++] = {perm_[r], pivot_block, f};
       }
     }
   }
 
-  // Gaussian elimination with partial pivoting on the augmented rows, then back
-  // substitution into x. Rows are swapped through pointers, the next column's pivot is
-  // searched while that column is updated, zero multipliers are skipped (the Kronecker
-  // matrix starts sparse), and back substitution runs column-wise so that its updates are
-  // independent (a row-wise dot product would be one long chain of dependent subtractions).
-  bool Eliminate(double scale, double* x) {
-    const int v = v_, w = pairs_;
-    if (!(scale > 0) || !std::isfinite(scale)) return false;
-    const double tiny = v * kEps * scale;
-    RowArray<kV, double> inverse_pivot{};
-    if constexpr (kV == Eigen::Dynamic) inverse_pivot.resize(v);
-    int piv = 0;
-    double best = -1;
-    for (int r = 0; r < v; ++r) {
-      const double m = std::abs(Get(r, 0));
-      if (m > best) { best = m; piv = r; }
+  // This step's free columns: the prepared base plus the terms of M's other rows, C in
+  // the last column; then the prepared elimination steps applied to them.
+  template <int V, int NZ, int FP>
+  void Assemble(const MatN& M, const MatN& C) {
+    const Layout& s = *layout_;
+    const int v = V > 0 ? V : s.v, fp = V > 0 ? FP : s.free_pairs;
+    std::copy(base_.begin(), base_.begin() + v * fp, free_.begin());
+    double* free = FreeDoubles();
+    for (const Term& t : s.varying_terms) free[t.dest] += M.data()[t.source];
+    for (const Term& t : s.rhs_terms) free[t.dest] = C.data()[t.source];
+    std::copy(prepared_perm_.begin(), prepared_perm_.begin() + v, perm_.begin());
+    for (int i = 0; i < replay_count_; ++i) {
+      const Multiplier& r = replay_[i];
+      Pair* row = &free_[r.row * fp];
+      const Pair* pivot_row = &free_[r.pivot * fp];
+      const Pair f = Splat(r.factor);
+      for (int j = 0; j < fp; ++j) row[j] -= f * pivot_row[j];
     }
-    for (int c = 0; c < v; ++c) {
+  }
+
+  // The remaining steps with partial pivoting on the free columns, recording the nonzero
+  // multipliers for SolveAgain. Rows are permuted through perm_, the next column's pivot
+  // is searched while that column is updated, and zero multipliers are skipped (the
+  // Kronecker matrix starts sparse).
+  template <int V, int NZ, int FP>
+  bool EliminateFree(double tiny) {
+    const int v = V > 0 ? V : layout_->v, nz = V > 0 ? NZ : layout_->nz;
+    const int fp = V > 0 ? FP : layout_->free_pairs;
+    const double* free = FreeDoubles();
+    const auto value = [&](int position, int fc) { return free[perm_[position] * 2 * fp + fc]; };
+    free_replay_count_ = 0;
+    int piv = nz;
+    double best = -1;
+    for (int r = nz; r < v; ++r) {
+      const double a = std::abs(value(r, 0));
+      if (a > best) { best = a; piv = r; }
+    }
+    for (int c = nz; c < v; ++c) {
       if (!(best > tiny)) return false;
-      std::swap(rows_[c], rows_[piv]);
-      const Pair* pivot_row = rows_[c];
-      const double inv = 1.0 / Get(c, c);
-      inverse_pivot[c] = inv;
-      const int j0 = c >> 1;  // pair holding column c; updating its other half is harmless
-      const int next = c + 1 < v ? c + 1 : c;
+      std::swap(perm_[c], perm_[piv]);
+      const int fc = c - nz, pivot_block = perm_[c];
+      const Pair* pivot_row = &free_[pivot_block * fp];
+      const double inv = 1.0 / value(c, fc);
+      inverse_pivot_[c] = inv;
+      const int j0 = fc >> 1;  // pair holding column c; updating its other half is harmless
+      const int next = c + 1 < v ? fc + 1 : fc;
       piv = c + 1;
       best = -1;
       for (int r = c + 1; r < v; ++r) {
-        Pair* row = rows_[r];
-        const double f = row[j0][c & 1] * inv;
+        const int block = perm_[r];
+        Pair* row = &free_[block * fp];
+        const double f = row[j0][fc & 1] * inv;
         if (f != 0.0) {
-          const Pair fp = Splat(f);
-          for (int j = j0; j < w; ++j) row[j] -= fp * pivot_row[j];
+          const Pair fpair = Splat(f);
+          for (int j = j0; j < fp; ++j) row[j] -= fpair * pivot_row[j];
+          free_replay_[free_replay_count_++] = {block, pivot_block, f};
         }
-        const double m = std::abs(row[next >> 1][next & 1]);
-        if (m > best) { best = m; piv = r; }
+        const double a = std::abs(row[next >> 1][next & 1]);
+        if (a > best) { best = a; piv = r; }
       }
     }
-    for (int r = 0; r < v; ++r) x[r] = Get(r, v);
-    for (int c = v - 1; c >= 0; --c) {
-      x[c] *= inverse_pivot[c];
-      const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= Get(r, c) * xc;
-    }
-    for (int r = 0; r < v; ++r)
-      if (!std::isfinite(x[r])) return false;
     return true;
   }
 
-  int n_, v_, pairs_;
-  Eigen::Matrix<int, N, N> index_;
-  std::conditional_t<kV == Eigen::Dynamic, std::vector<Pair>,
-                     std::array<Pair, (kV == Eigen::Dynamic ? 1 : kV * ((kV + 2) / 2))>>
-      data_;  // filled by Assemble
-  RowArray<kV, Pair*> rows_{};
+  // Back substitution from the right-hand side column, column-wise so that the updates
+  // are independent (a row-wise dot product is one long chain of dependent subtractions).
+  template <int V, int NZ, int FP>
+  bool BackSubstitute(MatN* X) {
+    const Layout& s = *layout_;
+    const int v = V > 0 ? V : s.v, nz = V > 0 ? NZ : s.nz;
+    const int stride = 2 * (V > 0 ? FP : s.free_pairs);
+    const double* free = FreeDoubles();
+    Eigen::Matrix<double, kV, 1> x(v);
+    for (int r = 0; r < v; ++r) x[r] = free[perm_[r] * stride + v - nz];
+    for (int c = v - 1; c >= nz; --c) {
+      x[c] *= inverse_pivot_[c];
+      const double xc = x[c];
+      for (int r = 0; r < c; ++r) x[r] -= free[perm_[r] * stride + c - nz] * xc;
+    }
+    for (int c = nz - 1; c >= 0; --c) {
+      x[c] *= inverse_pivot_[c];
+      const double xc = x[c];
+      for (int r = 0; r < c; ++r) x[r] -= fixed_[perm_[r] * nz + c] * xc;
+    }
+    if (!Finite(x)) return false;
+    for (int i = 0; i < s.n; ++i)
+      for (int j = i; j < s.n; ++j) (*X)(i, j) = (*X)(j, i) = x(s.column(i, j));
+    return true;
+  }
+
+  template <class T, size_t Fixed>
+  using Storage = std::conditional_t<kV == Eigen::Dynamic, std::vector<T>,
+                                     std::array<T, (kV == Eigen::Dynamic ? 1 : Fixed)>>;
+  static constexpr size_t kFixedV = kV == Eigen::Dynamic ? 1 : kV;
+
+  const Layout* layout_ = nullptr;
+  std::conditional_t<N == Eigen::Dynamic, Layout, char> own_layout_{};
+  bool prepared_ = false;
+  bool factored_ = false;        // the last Solve succeeded: SolveAgain may run
+  double min_fixed_pivot_ = 0;   // smallest |pivot| of the prepared steps
+  int replay_count_ = 0, free_replay_count_ = 0;
+  // Left uninitialised (written before read): zero-filling them on every solve costs
+  // more than a step of the elimination.
+  Storage<double, kFixedV * kFixedV> fixed_;                 // fixed columns, per block
+  Storage<Pair, kFixedV*((kFixedV + 2) / 2)> free_, base_;   // free columns and rhs
+  Storage<int, kFixedV> perm_, prepared_perm_;               // position → block
+  Storage<double, kFixedV> inverse_pivot_;
+  Storage<Multiplier, kFixedV * kFixedV> replay_, free_replay_;
 };
 
 // Rigorous sufficient test that A − BK is Hurwitz with max Re λ ≤ −μ: P ≻ 0 and
@@ -447,6 +647,14 @@ bool ClosedLoopStable(const Problem<N, M>& p, const CareOptions& options,
   return *max_real <= -mu;  // false for NaN
 }
 
+// Rows of B that are exactly zero: there A − BK equals A for every K.
+template <class MatNM>
+Eigen::Matrix<bool, MatNM::RowsAtCompileTime, 1> ZeroRows(const MatNM& B) {
+  Eigen::Matrix<bool, MatNM::RowsAtCompileTime, 1> zero(B.rows());
+  for (Eigen::Index i = 0; i < B.rows(); ++i) zero(i) = (B.row(i).array() == 0.0).all();
+  return zero;
+}
+
 struct NewtonReport {
   bool converged = false;
   bool gate_failed = false;  // Kleinman gate (see Newton) rejected the start
@@ -507,9 +715,13 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
 // correction, which keeps the accuracy set by the residual. t = 1 (plain Newton) unless
 // the full step fails to halve the residual; then t comes from an exact line search on
 // F(P + tΔ) = F + tL(Δ) − t²ΔGΔ (Benner–Byers), which keeps the residual decreasing in
-// the slow phase of ill-conditioned problems. (Chord steps, reusing the factored operator
-// once the steps are small, were tried and dropped: on the SDRE problems they contract
-// only ~100× per step, no cheaper than Newton per digit gained.)
+// the slow phase of ill-conditioned problems.
+// The last step may be a chord step: the previous step's operator, already factored, on
+// the new residual. After full steps with residuals r₋ → r, a chord step leaves about
+// r²/r₋ (its error is the product of the two last corrections, where Newton's is the
+// square of the last), so it is taken only when that is far below the target: then it
+// replaces a whole Newton step (a new elimination) by a back substitution. Chord steps
+// from further out contract only ~100× per step on the SDRE problems and are not taken.
 // *x must be evaluated on entry; it is the best iterate on exit.
 // kleinman_gate (needs Q ≻ 0): stop unless the first full step P₁ = P₀ + Δ₀ is positive
 // definite. P₁ solves (A−BK₀)ᵀP₁ + P₁(A−BK₀) = −(Q + K₀ᵀRK₀), so by Lyapunov's theorem
@@ -527,8 +739,9 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
   Iterate<N, M> other = *x;
   Iterate<N, M>* cur = x;
   Iterate<N, M>* trial = &other;
-  LyapunovSolver<N> lyapunov(n);
+  LyapunovSolver<N> lyapunov(n, ZeroRows(p.B));
   NewtonReport rep;
+  double before_full_step = kInf;  // residual before the last step, if it was a full one
   for (int it = 0;; ++it) {
     rep.iterations = it;
     rep.residual = cur->residual;
@@ -538,6 +751,16 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
       break;
     }
     if (it >= options.max_newton_iterations) break;
+    const double r = cur->residual;
+    if (r * r <= kChordMargin * target * before_full_step && lyapunov.SolveAgain(-cur->F, &D)) {
+      before_full_step = kInf;
+      trial->P = cur->P + D;
+      Evaluate(p, trial);
+      if (trial->residual < r) {
+        std::swap(cur, trial);
+        continue;
+      }
+    }
     if (!lyapunov.Solve(cur->Acl, -cur->F, &D)) break;
     trial->P = cur->P + D;  // exactly symmetric: both terms are
     if (kleinman_gate && it == 0 && !PositiveDefinite(trial->P)) {
@@ -545,12 +768,14 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
       break;
     }
     Evaluate(p, trial);
-    if (!(trial->residual <= 0.5 * cur->residual)) {
+    before_full_step = r;
+    if (!(trial->residual <= 0.5 * r)) {
+      before_full_step = kInf;
       const double t = LineSearchStep(p, *cur, D);
       if (t == 0.0) break;  // no decrease along Δ: stalled at rounding level
       trial->P = cur->P + t * D;
       Evaluate(p, trial);
-      if (!(trial->residual < cur->residual)) break;
+      if (!(trial->residual < r)) break;
     }
     std::swap(cur, trial);
   }
