@@ -312,15 +312,8 @@ class LyapunovSolver {
   // False when the operator is singular to working precision (M has eigenvalues with
   // λᵢ + λⱼ ≈ 0) or the data are not finite. The first call also prepares the fixed part.
   bool Solve(const MatN& M, const MatN& C, MatN* X) {
-    factored_ = false;
-    if (!prepared_) Prepare(M);
-    // Every coefficient is a sum of at most two entries of M.
-    const double scale = 2.0 * M.cwiseAbs().maxCoeff();
-    if (!(scale > 0) || !std::isfinite(scale)) return false;
-    const double tiny = layout_->v * kEps * scale;
-    if (!(min_fixed_pivot_ > tiny)) return false;
-    if (IsSdreShape()) return SolveShaped<kSdreV, kSdreNz, kSdreFreePairs>(M, C, tiny, X);
-    return SolveShaped<0, 0, 0>(M, C, tiny, X);
+    if (IsSdreShape()) return SolveShaped<kSdreV, kSdreNz, kSdreFreePairs>(M, C, X);
+    return SolveShaped<0, 0, 0>(M, C, X);
   }
 
   // The same operator as the last successful Solve, a new right-hand side: only the
@@ -351,7 +344,14 @@ class LyapunovSolver {
 
   // Sizes as template constants when V > 0, else from the layout.
   template <int V, int NZ, int FP>
-  bool SolveShaped(const MatN& M, const MatN& C, double tiny, MatN* X) {
+  bool SolveShaped(const MatN& M, const MatN& C, MatN* X) {
+    factored_ = false;
+    if (!prepared_) Prepare<V, NZ, FP>(M);
+    // Every coefficient is a sum of at most two entries of M.
+    const double scale = 2.0 * M.cwiseAbs().maxCoeff();
+    if (!(scale > 0) || !std::isfinite(scale)) return false;
+    const double tiny = layout_->v * kEps * scale;
+    if (!(min_fixed_pivot_ > tiny)) return false;
     Assemble<V, NZ, FP>(M, C);
     if (!EliminateFree<V, NZ, FP>(tiny)) return false;
     factored_ = true;
@@ -429,48 +429,61 @@ class LyapunovSolver {
 
   // Fills the fixed columns and the free columns' fixed part (base_) from M's fixed rows,
   // then eliminates the fixed columns.
+  template <int V, int NZ, int FP>
   void Prepare(const MatN& M) {
     prepared_ = true;
     const Layout& s = *layout_;
-    std::fill(fixed_.begin(), fixed_.begin() + s.v * s.nz, 0.0);
-    std::fill(base_.begin(), base_.begin() + s.v * s.free_pairs, Splat(0.0));
+    const int v = V > 0 ? V : s.v, nz = V > 0 ? NZ : s.nz, fp = V > 0 ? FP : s.free_pairs;
+    std::fill(fixed_.begin(), fixed_.begin() + v * nz, 0.0);
+    std::fill(base_.begin(), base_.begin() + v * fp, Splat(0.0));
     const double* m = M.data();
     double* base = reinterpret_cast<double*>(base_.data());
     for (const Term& t : s.fixed_terms) fixed_[t.dest] += m[t.source];
     for (const Term& t : s.base_terms) base[t.dest] += m[t.source];
-    for (int e = 0; e < s.v; ++e) perm_[e] = e;
-    EliminateFixed();
-    std::copy(perm_.begin(), perm_.begin() + s.v, prepared_perm_.begin());
+    EliminateFixed<V, NZ>();
+    std::copy(perm_.begin(), perm_.begin() + v, prepared_perm_.begin());
   }
 
   // The first nz steps of the elimination, on the fixed columns only. Records the
-  // nonzero multipliers in step order for the free columns.
+  // nonzero multipliers in step order for the free columns. (Here and below the row order
+  // and the records live in local arrays until the end: stores into members could alias
+  // the matrix and would force the compiler to reload it after every record.)
+  template <int V, int NZ>
   void EliminateFixed() {
-    const int v = layout_->v, nz = layout_->nz;
-    replay_count_ = 0;
-    min_fixed_pivot_ = kInf;
+    const int v = V > 0 ? V : layout_->v, nz = V > 0 ? NZ : layout_->nz;
+    Storage<int, kFixedV> perm;  // position → block
+    Resize(&perm, v);
+    for (int r = 0; r < v; ++r) perm[r] = r;
+    const auto row = [&](int position) { return fixed_.data() + perm[position] * nz; };
+    Storage<Multiplier, kFixedV * kFixedV> records;
+    Resize(&records, static_cast<size_t>(v) * std::max(nz, 1));
+    int count = 0;
+    double min_pivot = kInf;
     for (int c = 0; c < nz; ++c) {
       int piv = c;
       double best = -1;
       for (int r = c; r < v; ++r) {
-        const double a = std::abs(fixed_[perm_[r] * nz + c]);
+        const double a = std::abs(row(r)[c]);
         if (a > best) { best = a; piv = r; }
       }
-      if (!(best > 0) || !std::isfinite(best)) { min_fixed_pivot_ = 0; return; }
-      min_fixed_pivot_ = std::min(min_fixed_pivot_, best);
-      std::swap(perm_[c], perm_[piv]);
-      const int pivot_block = perm_[c];
-      const double* pivot_row = &fixed_[pivot_block * nz];
+      if (!(best > 0) || !std::isfinite(best)) { min_pivot = 0; break; }
+      min_pivot = std::min(min_pivot, best);
+      std::swap(perm[c], perm[piv]);
+      const double* pivot_row = row(c);
       const double inv = 1.0 / pivot_row[c];
       inverse_pivot_[c] = inv;
       for (int r = c + 1; r < v; ++r) {
-        double* row = &fixed_[perm_[r] * nz];
-        const double f = row[c] * inv;
+        double* target = row(r);
+        const double f = target[c] * inv;
         if (f == 0.0) continue;
-        for (int j = c + 1; j < nz; ++j) row[j] -= f * pivot_row[j];
-        replay_[replay_count_++] = {perm_[r], pivot_block, f};
+        for (int j = c + 1; j < nz; ++j) target[j] -= f * pivot_row[j];
+        records[count++] = {perm[r], perm[c], f};
       }
     }
+    std::copy(perm.begin(), perm.begin() + v, perm_.begin());
+    std::copy(records.begin(), records.begin() + count, replay_.begin());
+    replay_count_ = count;
+    min_fixed_pivot_ = min_pivot;
   }
 
   // This step's free columns: the prepared base plus the terms of M's other rows, C in
@@ -494,47 +507,53 @@ class LyapunovSolver {
   }
 
   // The remaining steps with partial pivoting on the free columns, recording the nonzero
-  // multipliers for SolveAgain. Rows are permuted through perm_, the next column's pivot
-  // is searched while that column is updated, and zero multipliers are skipped (the
-  // Kronecker matrix starts sparse).
+  // multipliers for SolveAgain. The next column's pivot is searched while that column is
+  // updated, and zero multipliers are skipped (the Kronecker matrix starts sparse).
   template <int V, int NZ, int FP>
   bool EliminateFree(double tiny) {
     const int v = V > 0 ? V : layout_->v, nz = V > 0 ? NZ : layout_->nz;
     const int fp = V > 0 ? FP : layout_->free_pairs;
-    const double* free = FreeDoubles();
-    const auto value = [&](int position, int fc) { return free[perm_[position] * 2 * fp + fc]; };
-    free_replay_count_ = 0;
+    Storage<int, kFixedV> perm;
+    Resize(&perm, v);
+    std::copy(perm_.begin(), perm_.begin() + v, perm.begin());
+    const auto row = [&](int position) { return free_.data() + perm[position] * fp; };
+    Storage<Multiplier, kFixedV * kFixedV> records;
+    Resize(&records, static_cast<size_t>(v) * v);
+    int count = 0;
+    bool ok = true;
     int piv = nz;
     double best = -1;
     for (int r = nz; r < v; ++r) {
-      const double a = std::abs(value(r, 0));
+      const double a = std::abs(row(r)[0][0]);
       if (a > best) { best = a; piv = r; }
     }
     for (int c = nz; c < v; ++c) {
-      if (!(best > tiny)) return false;
-      std::swap(perm_[c], perm_[piv]);
-      const int fc = c - nz, pivot_block = perm_[c];
-      const Pair* pivot_row = &free_[pivot_block * fp];
-      const double inv = 1.0 / value(c, fc);
+      if (!(best > tiny)) { ok = false; break; }
+      std::swap(perm[c], perm[piv]);
+      const int fc = c - nz;
+      const Pair* pivot_row = row(c);
+      const double inv = 1.0 / pivot_row[fc >> 1][fc & 1];
       inverse_pivot_[c] = inv;
       const int j0 = fc >> 1;  // pair holding column c; updating its other half is harmless
       const int next = c + 1 < v ? fc + 1 : fc;
       piv = c + 1;
       best = -1;
       for (int r = c + 1; r < v; ++r) {
-        const int block = perm_[r];
-        Pair* row = &free_[block * fp];
-        const double f = row[j0][fc & 1] * inv;
+        Pair* target = row(r);
+        const double f = target[j0][fc & 1] * inv;
         if (f != 0.0) {
           const Pair fpair = Splat(f);
-          for (int j = j0; j < fp; ++j) row[j] -= fpair * pivot_row[j];
-          free_replay_[free_replay_count_++] = {block, pivot_block, f};
+          for (int j = j0; j < fp; ++j) target[j] -= fpair * pivot_row[j];
+          records[count++] = {perm[r], perm[c], f};
         }
-        const double a = std::abs(row[next >> 1][next & 1]);
+        const double a = std::abs(target[next >> 1][next & 1]);
         if (a > best) { best = a; piv = r; }
       }
     }
-    return true;
+    std::copy(perm.begin(), perm.begin() + v, perm_.begin());
+    std::copy(records.begin(), records.begin() + count, free_replay_.begin());
+    free_replay_count_ = count;
+    return ok;
   }
 
   // Back substitution from the right-hand side column, column-wise so that the updates
@@ -545,17 +564,24 @@ class LyapunovSolver {
     const int v = V > 0 ? V : s.v, nz = V > 0 ? NZ : s.nz;
     const int stride = 2 * (V > 0 ? FP : s.free_pairs);
     const double* free = FreeDoubles();
+    Storage<const double*, kFixedV> free_row, fixed_row;
+    Resize(&free_row, v);
+    Resize(&fixed_row, v);
+    for (int r = 0; r < v; ++r) {
+      free_row[r] = free + perm_[r] * stride - nz;  // indexed by the column c ≥ nz
+      fixed_row[r] = fixed_.data() + perm_[r] * nz;
+    }
     Eigen::Matrix<double, kV, 1> x(v);
-    for (int r = 0; r < v; ++r) x[r] = free[perm_[r] * stride + v - nz];
+    for (int r = 0; r < v; ++r) x[r] = free_row[r][v];
     for (int c = v - 1; c >= nz; --c) {
       x[c] *= inverse_pivot_[c];
       const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= free[perm_[r] * stride + c - nz] * xc;
+      for (int r = 0; r < c; ++r) x[r] -= free_row[r][c] * xc;
     }
     for (int c = nz - 1; c >= 0; --c) {
       x[c] *= inverse_pivot_[c];
       const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= fixed_[perm_[r] * nz + c] * xc;
+      for (int r = 0; r < c; ++r) x[r] -= fixed_row[r][c] * xc;
     }
     if (!Finite(x)) return false;
     for (int i = 0; i < s.n; ++i)

@@ -10,8 +10,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "controllers/cost_shaping.h"
 #include "controllers/sdc_factorization.h"
@@ -171,6 +173,48 @@ TEST(CareSolver, WarmPathOnRandomSystemsFromPerturbedSolution) {
     }
   }
   EXPECT_GE(stabilising_starts, 200);
+}
+
+// Systems whose B has zero rows (unactuated states, like the SDC pair's B = [0; I₂]):
+// the Lyapunov solves then eliminate the unknowns that K cannot change once per solve
+// and replay that elimination in every Newton step. Random zero rows (any positions,
+// 0 to n − 1 of them), dense Gaussian A (so the pair is controllable with probability
+// one): cold and warm answers valid and equal, through the dynamic and the 5×2 API.
+TEST(CareSolver, RandomSystemsWithUnactuatedStates) {
+  std::mt19937_64 rng(4242);
+  std::uniform_int_distribution<int> nd(2, 12);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int warm_used = 0, zero_rows_seen = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = trial % 4 == 0 ? 5 : nd(rng);
+    const int m = trial % 4 == 0 ? 2 : std::uniform_int_distribution<int>(1, n - 1)(rng);
+    const int zero_rows = std::uniform_int_distribution<int>(0, n - 1)(rng);
+    MatrixXd A(n, n), B(n, m), C(n, n), S(m, m), E(n, n);
+    for (auto* X : {&A, &B, &C, &S, &E}) {
+      for (Eigen::Index i = 0; i < X->size(); ++i) X->data()[i] = g(rng);
+    }
+    std::vector<int> rows(n);
+    std::iota(rows.begin(), rows.end(), 0);
+    std::shuffle(rows.begin(), rows.end(), rng);
+    for (int k = 0; k < zero_rows; ++k) B.row(rows[k]).setZero();
+    zero_rows_seen += zero_rows;
+    const MatrixXd Q = C.transpose() * C + 0.1 * MatrixXd::Identity(n, n);
+    const MatrixXd R = S * S.transpose() + 0.5 * MatrixXd::Identity(m, m);
+    const CareResult cold = SolveCare(A, B, Q, R);
+    ASSERT_NO_FATAL_FAILURE(ExpectValidSolution(cold, A, B, Q, R)) << "trial " << trial;
+    const MatrixXd P0 = cold.P + 1e-4 * cold.P.norm() / n * (E + E.transpose());
+    const CareResult warm = SolveCareWarm(A, B, Q, R, P0);
+    ExpectValidSolution(warm, A, B, Q, R);
+    EXPECT_LE((warm.P - cold.P).norm(), 1e-8 * cold.P.norm()) << "trial " << trial;
+    warm_used += warm.used_warm_start ? 1 : 0;
+    if (n == 5 && m == 2) {
+      const CareResult5x2 fixed = SolveCareWarm5x2(A, B, Q, R, P0);
+      ASSERT_EQ(fixed.status, CareStatus::kOk) << "trial " << trial;
+      EXPECT_TRUE(fixed.P.isApprox(warm.P, 1e-12)) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(zero_rows_seen, 1000);
+  EXPECT_GT(warm_used, 300);
 }
 
 struct SdreProblem {
