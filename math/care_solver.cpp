@@ -29,9 +29,10 @@ constexpr double kSignScalingOff = 1e-2;
 // Newton stops early at this fraction of the acceptance tolerance; when rounding stalls
 // it above that, any residual within the tolerance is accepted.
 constexpr double kNewtonTargetFraction = 1e-2;
-// A chord step ends Newton when its predicted residual r²/r₋ (see Newton) is below this
-// fraction of the target: the prediction is an order-of-magnitude estimate.
-constexpr double kChordMargin = 1e-2;
+// A chord step is taken when its predicted residual r²/r₋ (see Newton) is below this
+// multiple of the target. On the SDRE trajectory the actual residual is 1-15× the
+// prediction; 1e-2, 0.1, 0.3 and 1 were compared by full-step counts (1 fewest).
+constexpr double kChordMargin = 1.0;
 
 constexpr int Twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
 constexpr int Vech(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : n * (n + 1) / 2; }
@@ -742,12 +743,13 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
 // the full step fails to halve the residual; then t comes from an exact line search on
 // F(P + tΔ) = F + tL(Δ) − t²ΔGΔ (Benner–Byers), which keeps the residual decreasing in
 // the slow phase of ill-conditioned problems.
-// The last step may be a chord step: the previous step's operator, already factored, on
-// the new residual. After full steps with residuals r₋ → r, a chord step leaves about
-// r²/r₋ (its error is the product of the two last corrections, where Newton's is the
-// square of the last), so it is taken only when that is far below the target: then it
-// replaces a whole Newton step (a new elimination) by a back substitution. Chord steps
-// from further out contract only ~100× per step on the SDRE problems and are not taken.
+// The last steps may be chord steps: the last factored operator on the new residual.
+// After a step with residuals r₋ → r, a chord step leaves about r²/r₋ (its error is the
+// product of the two last corrections, where Newton's is the square of the last), so it
+// is taken only when that reaches the target: then it replaces a whole Newton step (a
+// new elimination) by a back substitution. A chord step that does not decrease the
+// residual is discarded for a Newton step. Chord steps from further out contract only
+// ~100× per step on the SDRE problems, no cheaper per digit than Newton, and are not taken.
 // *x must be evaluated on entry; it is the best iterate on exit.
 // kleinman_gate (needs Q ≻ 0): stop unless the first full step P₁ = P₀ + Δ₀ is positive
 // definite. P₁ solves (A−BK₀)ᵀP₁ + P₁(A−BK₀) = −(Q + K₀ᵀRK₀), so by Lyapunov's theorem
@@ -767,7 +769,8 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
   Iterate<N, M>* trial = &other;
   LyapunovSolver<N> lyapunov(n, ZeroRows(p.B));
   NewtonReport rep;
-  double before_full_step = kInf;  // residual before the last step, if it was a full one
+  // Residual before the last step when that was a full Newton or a chord step, else 0.
+  double before_last_step = 0;
   for (int it = 0;; ++it) {
     rep.iterations = it;
     rep.residual = cur->residual;
@@ -778,11 +781,12 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
     }
     if (it >= options.max_newton_iterations) break;
     const double r = cur->residual;
-    if (r * r <= kChordMargin * target * before_full_step && lyapunov.SolveAgain(-cur->F, &D)) {
-      before_full_step = kInf;
+    if (r * r <= kChordMargin * target * before_last_step &&
+        lyapunov.SolveAgain(-cur->F, &D)) {
       trial->P = cur->P + D;
       Evaluate(p, trial);
       if (trial->residual < r) {
+        before_last_step = r;
         std::swap(cur, trial);
         continue;
       }
@@ -794,9 +798,9 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
       break;
     }
     Evaluate(p, trial);
-    before_full_step = r;
+    before_last_step = r;
     if (!(trial->residual <= 0.5 * r)) {
-      before_full_step = kInf;
+      before_last_step = 0;
       const double t = LineSearchStep(p, *cur, D);
       if (t == 0.0) break;  // no decrease along Δ: stalled at rounding level
       trial->P = cur->P + t * D;
