@@ -247,7 +247,8 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
     benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0));
   });
   state.counters["fell_back_to_cold"] = cold;
-  // Newton steps of the solves the warm path kept (each one 15×15 Lyapunov solve).
+  // Steps of the solves the warm path kept: Newton steps (a Lyapunov solve each) and
+  // chord steps (a back substitution each).
   state.counters["warm_newton_le2"] = steps_le2;
   state.counters["warm_newton_3"] = steps3;
   state.counters["warm_newton_ge4"] = steps_ge4;

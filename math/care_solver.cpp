@@ -390,8 +390,12 @@ class LyapunovSolver {
         s.column(i, j) = s.column(j, i) = fixed(i) && fixed(j) ? fixed_col++ : free_col++;
     const int stride = 2 * s.free_pairs;
     const auto add = [&](int e, int c, int source, bool from_fixed_row) {
-      if (c < s.nz) s.fixed_terms.push_back({e * s.nz + c, source});
-      else (from_fixed_row ? s.base_terms : s.varying_terms).push_back({e * stride + c - s.nz, source});
+      if (c < s.nz) {
+        s.fixed_terms.push_back({e * s.nz + c, source});
+      } else {
+        auto& terms = from_fixed_row ? s.base_terms : s.varying_terms;
+        terms.push_back({e * stride + c - s.nz, source});
+      }
     };
     for (int k = 0; k < n; ++k)
       for (int l = k; l < n; ++l) {

@@ -43,7 +43,7 @@ struct CareResult {
   CareStatus status = CareStatus::kNoConvergence;
   double relative_residual = 0; // as defined in CareOptions (dimensionless)
   double max_closed_loop_real = 0;  // max Re λ(A − B K) (1/s), or a bound: see below
-  int iterations = 0;           // iterations spent (sign + Newton, incl. a failed warm try)
+  int iterations = 0;           // sign, Newton and chord steps, incl. a failed warm try
   bool used_warm_start = false; // true when the warm path produced the answer
   // true: max_closed_loop_real is a certified upper bound on max Re λ(A − B K) from the
   // Lyapunov certificate (P ≻ 0 and (A−BK+μI)ᵀP + P(A−BK+μI) ≺ 0, with rounding
