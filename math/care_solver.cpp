@@ -246,10 +246,10 @@ void Evaluate(const Problem<N, M>& p, Iterate<N, M>* x) {
   x->residual = den > 0 ? num / den : (num == 0 ? 0.0 : kInf);
 }
 
-// Two doubles that the compiler keeps in one SSE register. Every access to the
-// elimination array goes through whole, 16-byte aligned pairs: mixing 8- and 16-byte
-// stores and loads on the same data defeats store-to-load forwarding, which made a
-// plain scalar version of the kernel below about 1.5× slower.
+// Two doubles that the compiler keeps in one SSE register. The row updates of the
+// elimination below go through whole, 16-byte aligned pairs (a plain scalar version was
+// about 1.5× slower; loads that span two recent 8-byte stores also defeat store-to-load
+// forwarding, so only assembly and back substitution touch single lanes).
 #if defined(__GNUC__) || defined(__clang__)
 typedef double Pair __attribute__((vector_size(16)));
 inline Pair Splat(double x) { return Pair{x, x}; }
@@ -573,15 +573,15 @@ class LyapunovSolver {
     Resize(&free_row, v);
     Resize(&fixed_row, v);
     for (int r = 0; r < v; ++r) {
-      free_row[r] = free + perm_[r] * stride - nz;  // indexed by the column c ≥ nz
+      free_row[r] = free + perm_[r] * stride;  // free column c at [c − nz]
       fixed_row[r] = fixed_.data() + perm_[r] * nz;
     }
     Eigen::Matrix<double, kV, 1> x(v);
-    for (int r = 0; r < v; ++r) x[r] = free_row[r][v];
+    for (int r = 0; r < v; ++r) x[r] = free_row[r][v - nz];
     for (int c = v - 1; c >= nz; --c) {
       x[c] *= inverse_pivot_[c];
       const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= free_row[r][c] * xc;
+      for (int r = 0; r < c; ++r) x[r] -= free_row[r][c - nz] * xc;
     }
     for (int c = nz - 1; c >= 0; --c) {
       x[c] *= inverse_pivot_[c];
