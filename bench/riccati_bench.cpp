@@ -211,6 +211,36 @@ void PerProblemTimes(benchmark::State& state, size_t count, Solve solve) {
   state.counters["p90_ns"] = ns[ns.size() * 9 / 10];
 }
 
+#ifdef TESTBED_HAVE_SLICOT
+// The same per-problem timing, alternating with SB02MD problem by problem, so that both
+// medians come from the same minutes of this machine (its speed drifts by ±20% between
+// benchmarks). Reports SB02MD's median and the ratio of the two medians.
+template <class Solve>
+void InterleavedWithSb02md(benchmark::State& state, const std::vector<Case>& cases,
+                           Solve solve) {
+  constexpr int kReps = 20;
+  const Setup& s = TheSetup();
+  Sb02md sb;
+  std::vector<double> ours(cases.size()), theirs(cases.size());
+  const auto time = [&](auto&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kReps; ++k) f();
+    const auto t1 = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::nano>(t1 - t0).count() / kReps;
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    ours[i] = time([&] { solve(i); });
+    theirs[i] = time([&] { benchmark::DoNotOptimize(sb.Solve(cases[i].A, s.G, cases[i].Q)); });
+  }
+  std::sort(ours.begin(), ours.end());
+  std::sort(theirs.begin(), theirs.end());
+  const double median_ours = ours[ours.size() / 2], median_theirs = theirs[theirs.size() / 2];
+  state.counters["interleaved_median_ns"] = median_ours;
+  state.counters["interleaved_sb02md_median_ns"] = median_theirs;
+  state.counters["interleaved_ratio_to_sb02md"] = median_ours / median_theirs;
+}
+#endif
+
 void SetCounters(benchmark::State& state, double worst, int failures, int n) {
   state.SetItemsProcessed(state.iterations());
   state.counters["worst_residual"] = worst;
@@ -242,10 +272,14 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
     }
   }
   SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  PerProblemTimes(state, cases.size(), [&](size_t k) {
+  const auto warm = [&](size_t k) {
     const Case& c = cases[k];
     benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0));
-  });
+  };
+  PerProblemTimes(state, cases.size(), warm);
+#ifdef TESTBED_HAVE_SLICOT
+  InterleavedWithSb02md(state, cases, warm);
+#endif
   state.counters["fell_back_to_cold"] = cold;
   // Steps of the solves the warm path kept: Newton steps (a Lyapunov solve each) and
   // chord steps (a back substitution each).
@@ -303,10 +337,14 @@ void ColdBody(benchmark::State& state, const std::vector<Case>& cases) {
     worst = std::max(worst, Residual(c.A, c.Q, r.P));
   }
   SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  PerProblemTimes(state, cases.size(), [&](size_t k) {
+  const auto cold = [&](size_t k) {
     const Case& c = cases[k];
     benchmark::DoNotOptimize(tmath::SolveCare5x2(c.A, s.B, c.Q, s.R));
-  });
+  };
+  PerProblemTimes(state, cases.size(), cold);
+#ifdef TESTBED_HAVE_SLICOT
+  InterleavedWithSb02md(state, cases, cold);
+#endif
 }
 
 void BM_OursCold_Trajectory(benchmark::State& state) { ColdBody(state, WarmCases()); }
