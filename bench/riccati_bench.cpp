@@ -192,20 +192,24 @@ struct Sb02md {
 
 // ---- benchmark bodies --------------------------------------------------------------
 
+// Mean time of kReps back-to-back calls of f (one clock read per batch), in ns.
+template <class F>
+double BatchNs(F&& f) {
+  constexpr int kReps = 20;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < kReps; ++k) f();
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / kReps;
+}
+
 // The benchmark's own time is the mean over the cycled sequence. Its median over the
 // problems is measured here: each problem solved kReps times back to back (one clock
 // read per batch), the per-problem mean taken, then the median (and 90th percentile)
 // over problems, in ns. Reported as counters next to the benchmark's own timing.
 template <class Solve>
 void PerProblemTimes(benchmark::State& state, size_t count, Solve solve) {
-  constexpr int kReps = 20;
   std::vector<double> ns(count);
-  for (size_t i = 0; i < count; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < kReps; ++k) solve(i);
-    const auto t1 = std::chrono::steady_clock::now();
-    ns[i] = std::chrono::duration<double, std::nano>(t1 - t0).count() / kReps;
-  }
+  for (size_t i = 0; i < count; ++i) ns[i] = BatchNs([&] { solve(i); });
   std::sort(ns.begin(), ns.end());
   state.counters["median_ns"] = ns[ns.size() / 2];
   state.counters["p90_ns"] = ns[ns.size() * 9 / 10];
@@ -218,19 +222,12 @@ void PerProblemTimes(benchmark::State& state, size_t count, Solve solve) {
 template <class Solve>
 void InterleavedWithSb02md(benchmark::State& state, const std::vector<Case>& cases,
                            Solve solve) {
-  constexpr int kReps = 20;
   const Setup& s = TheSetup();
   Sb02md sb;
   std::vector<double> ours(cases.size()), theirs(cases.size());
-  const auto time = [&](auto&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < kReps; ++k) f();
-    const auto t1 = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / kReps;
-  };
   for (size_t i = 0; i < cases.size(); ++i) {
-    ours[i] = time([&] { solve(i); });
-    theirs[i] = time([&] { benchmark::DoNotOptimize(sb.Solve(cases[i].A, s.G, cases[i].Q)); });
+    ours[i] = BatchNs([&] { solve(i); });
+    theirs[i] = BatchNs([&] { benchmark::DoNotOptimize(sb.Solve(cases[i].A, s.G, cases[i].Q)); });
   }
   std::sort(ours.begin(), ours.end());
   std::sort(theirs.begin(), theirs.end());
