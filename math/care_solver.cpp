@@ -480,19 +480,12 @@ class LyapunovSolver {
   }
 
   // The first nz steps of the elimination, on the fixed columns only. Records the
-  // nonzero multipliers in step order for the free columns. (Here and below the row order
-  // and the records live in local arrays until the end: stores into members may alias the
-  // matrix for the compiler. Working on the members directly measured ~4% slower on the
-  // warm-path median, in alternating A/B runs.)
+  // nonzero multipliers in step order for the free columns.
   template <int V, int NZ>
   void EliminateFixed() {
     const int v = V > 0 ? V : layout_->v, nz = V > 0 ? NZ : layout_->nz;
-    Storage<int, kFixedV> perm;  // position → block
-    Resize(&perm, v);
-    for (int r = 0; r < v; ++r) perm[r] = r;
-    const auto row = [&](int position) { return fixed_.data() + perm[position] * nz; };
-    Storage<Multiplier, kFixedV * kFixedV> records;
-    Resize(&records, static_cast<size_t>(v) * std::max(nz, 1));
+    for (int r = 0; r < v; ++r) perm_[r] = r;
+    const auto row = [&](int position) { return fixed_.data() + perm_[position] * nz; };
     int count = 0;
     double min_pivot = kInf;
     for (int c = 0; c < nz; ++c) {
@@ -504,7 +497,7 @@ class LyapunovSolver {
       }
       if (!(best > 0) || !std::isfinite(best)) { min_pivot = 0; break; }
       min_pivot = std::min(min_pivot, best);
-      std::swap(perm[c], perm[piv]);
+      std::swap(perm_[c], perm_[piv]);
       const double* pivot_row = row(c);
       const double inv = 1.0 / pivot_row[c];
       inverse_pivot_[c] = inv;
@@ -513,11 +506,9 @@ class LyapunovSolver {
         const double f = target[c] * inv;
         if (f == 0.0) continue;
         for (int j = c + 1; j < nz; ++j) target[j] -= f * pivot_row[j];
-        records[count++] = {perm[r], perm[c], f};
+        replay_[count++] = {perm_[r], perm_[c], f};
       }
     }
-    std::copy(perm.begin(), perm.begin() + v, perm_.begin());
-    std::copy(records.begin(), records.begin() + count, replay_.begin());
     replay_count_ = count;
     min_fixed_pivot_ = min_pivot;
   }
@@ -549,12 +540,7 @@ class LyapunovSolver {
   bool EliminateFree(double tiny) {
     const int v = V > 0 ? V : layout_->v, nz = V > 0 ? NZ : layout_->nz;
     const int fp = V > 0 ? FP : layout_->free_pairs;
-    Storage<int, kFixedV> perm;
-    Resize(&perm, v);
-    std::copy(perm_.begin(), perm_.begin() + v, perm.begin());
-    const auto row = [&](int position) { return free_.data() + perm[position] * fp; };
-    Storage<Multiplier, kFixedV * kFixedV> records;
-    Resize(&records, static_cast<size_t>(v) * v);
+    const auto row = [&](int position) { return free_.data() + perm_[position] * fp; };
     int count = 0;
     bool ok = true;
     int piv = nz;
@@ -565,7 +551,7 @@ class LyapunovSolver {
     }
     for (int c = nz; c < v; ++c) {
       if (!(best > tiny)) { ok = false; break; }
-      std::swap(perm[c], perm[piv]);
+      std::swap(perm_[c], perm_[piv]);
       const int fc = c - nz;
       const Pair* pivot_row = row(c);
       const double inv = 1.0 / pivot_row[fc >> 1][fc & 1];
@@ -580,14 +566,12 @@ class LyapunovSolver {
         if (f != 0.0) {
           const Pair fpair = Splat(f);
           for (int j = j0; j < fp; ++j) target[j] -= fpair * pivot_row[j];
-          records[count++] = {perm[r], perm[c], f};
+          free_replay_[count++] = {perm_[r], perm_[c], f};
         }
         const double a = std::abs(target[next >> 1][next & 1]);
         if (a > best) { best = a; piv = r; }
       }
     }
-    std::copy(perm.begin(), perm.begin() + v, perm_.begin());
-    std::copy(records.begin(), records.begin() + count, free_replay_.begin());
     free_replay_count_ = count;
     return ok;
   }
@@ -786,7 +770,8 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
 // is taken only when that reaches the target: then it replaces a whole Newton step (a
 // new elimination) by a back substitution. A chord step that does not decrease the
 // residual is discarded for a Newton step. Chord steps from further out contract only
-// ~100× per step on the SDRE problems, no cheaper per digit than Newton, and are not taken.
+// ~100× per step on the SDRE problems, no cheaper per digit than Newton, and are not taken
+// (taking them whenever two are predicted to finish measured no faster: tools/care_ab.sh).
 // *x must be evaluated on entry; it is the best iterate on exit.
 // kleinman_gate (needs Q ≻ 0): stop unless the first full step P₁ = P₀ + Δ₀ is positive
 // definite. P₁ solves (A−BK₀)ᵀP₁ + P₁(A−BK₀) = −(Q + K₀ᵀRK₀), so by Lyapunov's theorem
