@@ -3,6 +3,7 @@
 // namespaces testbed::math::variant_a and testbed::math::variant_b, so that they are timed
 // problem by problem, alternately, in the same minutes of this drifting machine: separate
 // benchmark runs differ by ±5% between runs of the same binary, which hides most changes.
+// Not a CMake target: the variants it includes exist only once the script has written them.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>

@@ -59,7 +59,7 @@ variant() {
 
 # SLICOT as in bench/CMakeLists.txt: SB02MD's median is printed when it is there.
 extra=()
-if ldconfig -p | grep -q 'libslicot\.so '; then
+if [[ $(c++ -print-file-name=libslicot.so) == /* ]]; then
   extra=(-DTESTBED_HAVE_SLICOT=1 -lslicot -llapack -lblas -lgfortran)
 fi
 
