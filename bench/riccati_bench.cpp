@@ -61,20 +61,20 @@ void SetCounters(benchmark::State& state, double worst, int failures, int n) {
   state.counters["problems"] = n;
 }
 
-void BM_OursWarm_Trajectory(benchmark::State& state) {
-  const Setup& s = TheSetup();
+// The warm path on the trajectory; solve(case) returns its CareResult5x2.
+template <class Solve>
+void WarmBody(benchmark::State& state, Solve solve) {
   const std::vector<Case>& cases = WarmCases();
   size_t i = 0;
   for (auto _ : state) {
-    const Case& c = cases[i];
-    tmath::CareResult5x2 r = tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0);
+    tmath::CareResult5x2 r = solve(cases[i]);
     benchmark::DoNotOptimize(r);
     if (++i == cases.size()) i = 0;
   }
   double worst = 0, iterations = 0;
   int failures = 0, cold = 0, steps_le2 = 0, steps3 = 0, steps_ge4 = 0;
   for (const Case& c : cases) {
-    const tmath::CareResult5x2 r = tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0);
+    const tmath::CareResult5x2 r = solve(c);
     if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
     worst = std::max(worst, Residual(c.A, c.Q, r.P));
     iterations += r.iterations;
@@ -85,10 +85,7 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
     }
   }
   SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  const auto warm = [&](size_t k) {
-    const Case& c = cases[k];
-    benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0));
-  };
+  const auto warm = [&](size_t k) { benchmark::DoNotOptimize(solve(cases[k])); };
   PerProblemTimes(state, cases.size(), warm);
 #ifdef TESTBED_HAVE_SLICOT
   InterleavedWithSb02md(state, cases, warm);
@@ -96,12 +93,28 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
   state.counters["fell_back_to_cold"] = cold;
   // Steps of the solves the warm path kept: Newton steps (a Lyapunov solve each) and
   // chord steps (a back substitution each).
-  state.counters["warm_newton_le2"] = steps_le2;
-  state.counters["warm_newton_3"] = steps3;
-  state.counters["warm_newton_ge4"] = steps_ge4;
+  state.counters["warm_steps_le2"] = steps_le2;
+  state.counters["warm_steps_3"] = steps3;
+  state.counters["warm_steps_ge4"] = steps_ge4;
   state.counters["mean_iterations"] = iterations / std::max<size_t>(1, cases.size() - failures);
 }
+
+// What the SDRE controller calls: the previous step's warm start (P and its operator).
+void BM_OursWarm_Trajectory(benchmark::State& state) {
+  const Setup& s = TheSetup();
+  tmath::CareWarmStart5x2 next;
+  WarmBody(state, [&](const Case& c) {
+    return tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.start, &next);
+  });
+}
 BENCHMARK(BM_OursWarm_Trajectory);
+
+// The same from the previous P alone (SolveCareWarm5x2 with P0, no operator).
+void BM_OursWarmFromP0_Trajectory(benchmark::State& state) {
+  const Setup& s = TheSetup();
+  WarmBody(state, [&](const Case& c) { return tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0); });
+}
+BENCHMARK(BM_OursWarmFromP0_Trajectory);
 
 // The same through the MatrixXd API (what a caller holding dynamic matrices pays).
 void BM_OursWarmDynamicApi_Trajectory(benchmark::State& state) {

@@ -33,6 +33,7 @@ struct Case {
   Mat5 Q;
   Mat5 P0;           // previous control step's stabilising P (warm start)
   bool has_p0 = false;
+  tmath::CareWarmStart5x2 start;  // what the controller passes: P0 and its operator
 };
 
 struct Setup {
@@ -64,8 +65,9 @@ inline StateVector Rk4(const StateVector& s, const InputVector& u, double dt, do
 // Scene "constant-velocity" (spec/paper-scenarios.md): start (−3, 3, 0, 0, 0), goal (3, 1),
 // obstacle from (0, 2) at (−0.2, −0.2) m/s, ppf cost with Q base (50, 50, 1, 1, 30),
 // R = diag(5, 5); RK4 at 1 ms, SDRE every 10 ms (zero-order hold), 10 s, |φ| ≤ 0.6 rad.
-// The control is the SDRE law itself, solved by our warm path; a failed step holds the
-// last good gain (as the controller does). Records every control step's problem.
+// The control is the SDRE law itself, solved as the controller does (each step's warm
+// start from the previous solve; a failed step holds the last good gain). Records every
+// control step's problem.
 inline std::vector<Case> BuildTrajectory() {
   const Setup& setup = TheSetup();
   const ctl::SdcParams sdc;
@@ -81,8 +83,7 @@ inline std::vector<Case> BuildTrajectory() {
   s << -3.0, 3.0, 0.0, 0.0, 0.0;
   InputVector u = InputVector::Zero();
   Eigen::Matrix<double, 2, 5> K = Eigen::Matrix<double, 2, 5>::Zero();
-  Mat5 last_p;
-  bool have_p = false;
+  tmath::CareWarmStart5x2 start, next;
   for (int k = 0; k < kControlSteps; ++k) {
     const double t = k * kStepsPerControl * kDt;
     const StateVector e = ctl::ErrorCoordinates(s, goal);
@@ -91,15 +92,13 @@ inline std::vector<Case> BuildTrajectory() {
     c.A = ctl::SdcA(s, sdc);
     c.Q = ctl::ShapedQDiagonal(ctl::CostVariant::kPpf, cost, e, xy, ob0 + t * ob_v)
               .asDiagonal();
-    c.has_p0 = have_p;
-    if (have_p) c.P0 = last_p;
-    const tmath::CareResult5x2 r = have_p ? tmath::SolveCareWarm5x2(c.A, setup.B, c.Q, setup.R, last_p)
-                                       : tmath::SolveCare5x2(c.A, setup.B, c.Q, setup.R);
-    if (r.status == tmath::CareStatus::kOk) {
-      last_p = r.P;
-      have_p = true;
-      K = r.K;
-    }
+    c.has_p0 = start.has_p();
+    c.P0 = start.P();
+    c.start = start;
+    const tmath::CareResult5x2 r =
+        tmath::SolveCareWarm5x2(c.A, setup.B, c.Q, setup.R, start, &next);
+    if (r.status == tmath::CareStatus::kOk) K = r.K;
+    start = next;  // a copy of start when the step failed
     u = -K * e;
     cases.push_back(c);
     for (int i = 0; i < kStepsPerControl; ++i) {

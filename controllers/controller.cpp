@@ -86,14 +86,14 @@ ControlOutput Controller::ComputeSdre(const Observation& obs, ControllerMemory* 
   const Eigen::Matrix<double, 5, 5> Q = out.q_diag.asDiagonal();
   const Eigen::Matrix2d R = config_.r_diag.asDiagonal();
   const SdcMatrixA A = SdcA(obs.state, config_.sdc);
-  const math::CareResult5x2 result =
-      memory->last_p ? math::SolveCareWarm5x2(A, SdcB(), Q, R, *memory->last_p, config_.care)
-                     : math::SolveCare5x2(A, SdcB(), Q, R, config_.care);
+  const int next = 1 - memory->current;  // the cold path while the start is empty
+  const math::CareResult5x2 result = math::SolveCareWarm5x2(
+      A, SdcB(), Q, R, memory->care[memory->current], &memory->care[next], config_.care);
   out.status = result.status;
   out.relative_residual = result.relative_residual;
 
   if (result.status == math::CareStatus::kOk) {
-    memory->last_p = result.P;
+    memory->current = next;
     memory->last_k = result.K;
     if (result.used_warm_start) ++memory->warm_solves;
     out.u = -result.K * e;

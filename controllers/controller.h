@@ -1,9 +1,10 @@
 // A feedback controller for the bicycle model: SDRE with an APF-shaped cost, or the
 // LQR baseline. `Controller` is the constant model; `ControllerMemory` is the mutable
-// state carried between control steps (warm-start P, held gain, counters).
+// state carried between control steps (Riccati warm start, held gain, counters).
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -43,11 +44,16 @@ struct Observation {
 };
 
 struct ControllerMemory {
-  std::optional<Eigen::Matrix<double, 5, 5>> last_p;  // last stabilising P (warm start)
+  // The Riccati warm starts: care[current] is the last stabilising solve's (its P and
+  // Newton operator, empty before the first), the other receives the next solve's.
+  std::array<math::CareWarmStart5x2, 2> care;
+  int current = 0;
   std::optional<Eigen::Matrix<double, 2, 5>> last_k;  // last good gain (fallback)
   long steps = 0;          // control steps computed
   long failures = 0;       // steps without a stabilising Riccati solution
   long warm_solves = 0;    // steps answered by the warm (Newton–Kleinman) path
+
+  const math::CareWarmStart5x2& warm_start() const { return care[current]; }
 };
 
 struct ControlOutput {

@@ -8,6 +8,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -349,19 +352,27 @@ class LyapunovSolver {
 
   // The same operator as the last successful Solve, a new right-hand side: only the
   // recorded elimination is applied to C, then back substitution (a chord step's solve).
-  bool SolveAgain(const MatN& C, MatN* X) {
+  // Leaves the factorisation untouched, so a later solve may use it too (const).
+  bool SolveAgain(const MatN& C, MatN* X) const {
     if (!factored_) return false;
     const Layout& s = *layout_;
-    double* free = FreeDoubles();
-    const int stride = 2 * s.free_pairs, rhs = s.v - s.nz;
-    for (const Term& t : s.rhs_terms) free[t.dest] = C.data()[t.source];
-    const auto apply = [&](const Multiplier& m) {
-      free[m.row * stride + rhs] -= m.factor * free[m.pivot * stride + rhs];
-    };
+    Storage<double, kFixedV> rhs;  // by block (equation), as the rows of free_
+    Resize(&rhs, s.v);
+    for (int e = 0; e < s.v; ++e) rhs[e] = C.data()[s.rhs_terms[e].source];  // block e's
+    const auto apply = [&](const Multiplier& m) { rhs[m.row] -= m.factor * rhs[m.pivot]; };
     std::for_each(replay_.begin(), replay_.begin() + replay_count_, apply);
     std::for_each(free_replay_.begin(), free_replay_.begin() + free_replay_count_, apply);
-    if (IsSdreShape()) return BackSubstitute<kSdreV, kSdreNz, kSdreFreePairs>(X);
-    return BackSubstitute<0, 0, 0>(X);
+    if (IsSdreShape()) return BackSubstitute<kSdreV, kSdreNz, kSdreFreePairs>(rhs.data(), 1, X);
+    return BackSubstitute<0, 0, 0>(rhs.data(), 1, X);
+  }
+
+  // Whether `other` is a solver of the same equation shape (n and fixed rows), so that its
+  // factorisation may stand in for this one's in a chord step.
+  bool factored() const { return factored_; }
+
+  bool SameShape(const LyapunovSolver& other) const {
+    if constexpr (N == Eigen::Dynamic) return false;  // layouts are per object there
+    return layout_ == other.layout_;
   }
 
  private:
@@ -386,7 +397,8 @@ class LyapunovSolver {
     Assemble<V, NZ, FP>(M, C);
     if (!EliminateFree<V, NZ, FP>(tiny)) return false;
     factored_ = true;
-    return BackSubstitute<V, NZ, FP>(X);
+    const Layout& s = *layout_;  // the right-hand side is free_'s column v − nz
+    return BackSubstitute<V, NZ, FP>(FreeDoubles() + (s.v - s.nz), 2 * s.free_pairs, X);
   }
 
   struct Term { int dest, source; };                     // dest += M.data()[source]
@@ -401,7 +413,7 @@ class LyapunovSolver {
     std::vector<Term> fixed_terms;    // from fixed rows of M into fixed columns
     std::vector<Term> base_terms;     // from fixed rows of M into free columns
     std::vector<Term> varying_terms;  // from the other rows of M (free columns)
-    std::vector<Term> rhs_terms;      // C(k, l) into column v
+    std::vector<Term> rhs_terms;      // C(k, l) into column v, block e's at [e]
   };
 
   // Row (k, l) of the operator: (MᵀX + XM)(k, l) = Σ_q M(q,k) X(q,l) + Σ_q X(k,q) M(q,l).
@@ -461,6 +473,7 @@ class LyapunovSolver {
   }
 
   double* FreeDoubles() { return reinterpret_cast<double*>(free_.data()); }
+  const double* FreeDoubles() const { return reinterpret_cast<const double*>(free_.data()); }
 
   // Fills the fixed columns and the free columns' fixed part (base_) from M's fixed rows,
   // then eliminates the fixed columns.
@@ -576,10 +589,11 @@ class LyapunovSolver {
     return ok;
   }
 
-  // Back substitution from the right-hand side column, column-wise so that the updates
-  // are independent (a row-wise dot product is one long chain of dependent subtractions).
+  // Back substitution, column-wise so that the updates are independent (a row-wise dot
+  // product is one long chain of dependent subtractions). The eliminated right-hand side
+  // of block b is rhs[b · rhs_stride].
   template <int V, int NZ, int FP>
-  bool BackSubstitute(MatN* X) {
+  bool BackSubstitute(const double* rhs, int rhs_stride, MatN* X) const {
     const Layout& s = *layout_;
     const int v = V > 0 ? V : s.v, nz = V > 0 ? NZ : s.nz;
     const int stride = 2 * (V > 0 ? FP : s.free_pairs);
@@ -592,7 +606,7 @@ class LyapunovSolver {
       fixed_row[r] = fixed_.data() + perm_[r] * nz;
     }
     Eigen::Matrix<double, kV, 1> x(v);
-    for (int r = 0; r < v; ++r) x[r] = free_row[r][v - nz];
+    for (int r = 0; r < v; ++r) x[r] = rhs[perm_[r] * rhs_stride];
     for (int c = v - 1; c >= nz; --c) {
       x[c] *= inverse_pivot_[c];
       const double xc = x[c];
@@ -706,6 +720,7 @@ Eigen::Matrix<bool, MatNM::RowsAtCompileTime, 1> ZeroRows(const MatNM& B) {
 struct NewtonReport {
   bool converged = false;
   bool gate_failed = false;  // Kleinman gate (see Newton) rejected the start
+  bool used_previous = false;  // the previous solve's operator gave the first step
   int iterations = 0;
   double residual = kInf;
 };
@@ -772,14 +787,20 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
 // residual is discarded for a Newton step. Chord steps from further out contract only
 // ~100× per step on the SDRE problems, no cheaper per digit than Newton, and are not taken
 // (taking them whenever two are predicted to finish measured no faster: tools/care_ab.sh).
-// *x must be evaluated on entry; it is the best iterate on exit.
+// *x must be evaluated on entry; it is the best iterate on exit. *lyapunov (built for this
+// problem's B) factors the steps' operators and holds the last one on exit.
 // kleinman_gate (needs Q ≻ 0): stop unless the first full step P₁ = P₀ + Δ₀ is positive
 // definite. P₁ solves (A−BK₀)ᵀP₁ + P₁(A−BK₀) = −(Q + K₀ᵀRK₀), so by Lyapunov's theorem
 // P₁ ≻ 0 exactly when A − BK₀ is Hurwitz, i.e. when the start stabilises: the check
 // Kleinman's convergence theorem needs, for the price of one LDLᵀ. (It only decides
 // whether to continue; the answer itself is certified separately.)
+// previous (may be null): the factored operator of the previous solve of a sequence. One
+// chord step with it comes first, kept only when it lowers the residual. On the SDRE
+// trajectory it takes the residual down ~5× (median) for the price of a back substitution,
+// which is often what lets one full step and a chord finish instead of two full steps.
 template <int N, int M>
 NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<N, M>* x,
+                    LyapunovSolver<N>* lyapunov, const LyapunovSolver<N>* previous = nullptr,
                     bool kleinman_gate = false) {
   using T = Types<N, M>;
   const int n = p.n();
@@ -789,11 +810,23 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
   Iterate<N, M> other = *x;
   Iterate<N, M>* cur = x;
   Iterate<N, M>* trial = &other;
-  LyapunovSolver<N> lyapunov(n, ZeroRows(p.B));
   NewtonReport rep;
-  // Residual before the last step when that was a full Newton or a chord step, else 0.
+  int it = 0;
+  if (previous != nullptr && previous->SameShape(*lyapunov) && cur->residual > target &&
+      std::isfinite(cur->residual) && previous->SolveAgain(-cur->F, &D)) {
+    it = 1;
+    trial->P = cur->P + D;
+    Evaluate(p, trial);
+    if (trial->residual < cur->residual) {
+      std::swap(cur, trial);
+      rep.used_previous = true;
+    }
+  }
+  // Residual before the last step when that was a full Newton or a chord step with the
+  // current operator, else 0.
   double before_last_step = 0;
-  for (int it = 0;; ++it) {
+  bool first_full_step = true;
+  for (;; ++it) {
     rep.iterations = it;
     rep.residual = cur->residual;
     if (!std::isfinite(cur->residual)) break;
@@ -804,7 +837,7 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
     if (it >= options.max_newton_iterations) break;
     const double r = cur->residual;
     if (r * r <= kChordMargin * target * before_last_step &&
-        lyapunov.SolveAgain(-cur->F, &D)) {
+        lyapunov->SolveAgain(-cur->F, &D)) {
       trial->P = cur->P + D;
       Evaluate(p, trial);
       if (trial->residual < r) {
@@ -813,12 +846,13 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
         continue;
       }
     }
-    if (!lyapunov.Solve(cur->Acl, -cur->F, &D)) break;
+    if (!lyapunov->Solve(cur->Acl, -cur->F, &D)) break;
     trial->P = cur->P + D;  // exactly symmetric: both terms are
-    if (kleinman_gate && it == 0 && !PositiveDefinite(trial->P)) {
+    if (kleinman_gate && first_full_step && !PositiveDefinite(trial->P)) {
       rep.gate_failed = true;
       break;
     }
+    first_full_step = false;
     Evaluate(p, trial);
     before_last_step = r;
     if (!(trial->residual <= 0.5 * r)) {
@@ -976,7 +1010,8 @@ Iterate<N, M> MakeIterate(const Problem<N, M>& p) {
 }
 
 template <int N, int M>
-Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
+Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options,
+                        LyapunovSolver<N>* lyapunov) {
   const int n = p.n();
   const int m = static_cast<int>(p.B.cols());
   Iterate<N, M> x = MakeIterate(p);
@@ -988,7 +1023,7 @@ Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
     return out;
   }
   Evaluate(p, &x);
-  const NewtonReport newton = Newton(p, options, &x);
+  const NewtonReport newton = Newton(p, options, &x, lyapunov);
   Outcome<N, M> out;
   Accept(p, options, x, &out);
   out.iterations = sign_iterations + newton.iterations;
@@ -998,20 +1033,32 @@ Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
 
 // Warm start: Newton–Kleinman from P0 when P0 stabilises, else the cold path. With
 // Q ≻ 0 the check is the Kleinman gate inside Newton; otherwise it is done up front
-// (Lyapunov certificate, eigenvalues when that is inconclusive).
+// (Lyapunov certificate, eigenvalues when that is inconclusive). The previous solve's
+// operator (may be null) is only tried behind the gate: when the chord step it gave
+// leads to a start the gate rejects, Newton is rerun from P0 itself.
 template <int N, int M, class DP>
-Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions& options) {
+Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions& options,
+                        LyapunovSolver<N>* lyapunov,
+                        const LyapunovSolver<N>* previous = nullptr) {
   int spent = 0;
   if (Finite(P0)) {
     Iterate<N, M> x = MakeIterate(p);
-    x.P = 0.5 * (P0 + P0.transpose());
-    Evaluate(p, &x);
+    const auto start = [&] {
+      x.P = 0.5 * (P0 + P0.transpose());
+      Evaluate(p, &x);
+    };
+    start();
     double max_real = 0;
     bool is_bound = false;
     const bool gate = p.q_positive_definite;
     if (gate || ClosedLoopStable(p, options, x.P, x.K, x.Acl, 0.0, &max_real, &is_bound)) {
-      const NewtonReport newton = Newton(p, options, &x, gate);
-      spent = newton.iterations;
+      NewtonReport newton = Newton(p, options, &x, lyapunov, gate ? previous : nullptr, gate);
+      if (newton.gate_failed && newton.used_previous) {
+        spent = newton.iterations;
+        start();
+        newton = Newton(p, options, &x, lyapunov, decltype(previous){}, gate);
+      }
+      spent += newton.iterations;
       if (newton.converged) {
         Outcome<N, M> out;
         Accept(p, options, x, &out);
@@ -1021,9 +1068,22 @@ Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions&
       }
     }
   }
-  Outcome<N, M> out = ColdSolve(p, options);
+  Outcome<N, M> out = ColdSolve(p, options, lyapunov);
   out.iterations += spent;
   return out;
+}
+
+// The stateless entry points: the Newton operator lives on the stack.
+template <int N, int M>
+Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options) {
+  LyapunovSolver<N> lyapunov(p.n(), ZeroRows(p.B));
+  return ColdSolve(p, options, &lyapunov);
+}
+
+template <int N, int M, class DP>
+Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions& options) {
+  LyapunovSolver<N> lyapunov(p.n(), ZeroRows(p.B));
+  return WarmSolve(p, P0, options, &lyapunov);
 }
 
 // --- Result conversion --------------------------------------------------------------
@@ -1106,6 +1166,32 @@ CareResult5x2 SolveCareWarm5x2(const Mat5& A, const Mat52& B, const Mat5& Q, con
                                const Mat5& P0, const CareOptions& options) {
   return ToResult<CareResult5x2>(BuildAndSolve<5, 2>(
       A, B, Q, R, options, [&](const auto& p) { return WarmSolve(p, P0, options); }));
+}
+
+CareResult5x2 SolveCareWarm5x2(const Mat5& A, const Mat52& B, const Mat5& Q, const Mat2& R,
+                               const CareWarmStart5x2& start, CareWarmStart5x2* next,
+                               const CareOptions& options) {
+  if (next == nullptr || next == &start) {
+    throw std::invalid_argument(std::string("SolveCareWarm5x2: next must be a warm start other "
+                                            "than start (got ") +
+                                (next == nullptr ? "null" : "&start") + ")");
+  }
+  // A LyapunovSolver<5> is trivially copyable (its layout pointer refers to a per-process
+  // table), so the warm start's byte copy copies it.
+  using Access = detail::WarmStartAccess<LyapunovSolver<5>>;
+  const LyapunovSolver<5>* previous = Access::Get(start);
+  LyapunovSolver<5>* op = nullptr;
+  const Outcome<5, 2> out = BuildAndSolve<5, 2>(A, B, Q, R, options, [&](const auto& p) {
+    op = Access::Make(next, ZeroRows(p.B));
+    return start.has_p() ? WarmSolve(p, start.P(), options, op, previous)
+                         : ColdSolve(p, options, op);
+  });
+  if (out.status == CareStatus::kOk) {
+    Access::Keep(next, out.P, op, previous);
+  } else {
+    *next = start;
+  }
+  return ToResult<CareResult5x2>(out);
 }
 
 CareResult SolveCare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,

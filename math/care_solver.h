@@ -5,6 +5,9 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstddef>
+#include <new>
+#include <type_traits>
 #include <string_view>
 
 namespace testbed::math {
@@ -100,6 +103,75 @@ CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
                                const Eigen::Matrix<double, 5, 5>& Q,
                                const Eigen::Matrix<double, 2, 2>& R,
                                const Eigen::Matrix<double, 5, 5>& P0,
+                               const CareOptions& options = {});
+
+// What one 5×2 solve of a sequence (successive SDRE steps) leaves for the next: its P and
+// the factored Lyapunov operator of its last Newton step. The next warm solve takes one
+// chord step with that operator first (a back substitution instead of an elimination)
+// and keeps it only when it lowers the residual, so a stale or unrelated start is safe.
+// A plain copyable value (~kOperatorBytes); default-constructed it is empty.
+namespace detail {
+template <class Operator>
+struct WarmStartAccess;  // the solver's access to the operator (math/care_solver.cpp)
+}
+
+class CareWarmStart5x2 {
+ public:
+  CareWarmStart5x2() = default;
+  explicit CareWarmStart5x2(const Eigen::Matrix<double, 5, 5>& P) : p_(P), has_p_(true) {}
+
+  bool has_p() const { return has_p_; }
+  const Eigen::Matrix<double, 5, 5>& P() const { return p_; }  // zero unless has_p()
+  bool has_operator() const { return has_operator_; }
+
+  static constexpr std::size_t kOperatorBytes = 13120;
+
+ private:
+  template <class Operator>
+  friend struct detail::WarmStartAccess;
+  Eigen::Matrix<double, 5, 5> p_ = Eigen::Matrix<double, 5, 5>::Zero();
+  bool has_p_ = false;
+  bool has_operator_ = false;
+  alignas(16) unsigned char operator_[kOperatorBytes] = {};  // the solver's own type
+};
+
+namespace detail {
+// How the solver keeps its operator (a trivially copyable type) in a CareWarmStart5x2.
+template <class Operator>
+struct WarmStartAccess {
+  static_assert(std::is_trivially_copyable_v<Operator>);
+  static_assert(sizeof(Operator) <= CareWarmStart5x2::kOperatorBytes);
+  static_assert(alignof(Operator) <= 16);
+
+  static const Operator* Get(const CareWarmStart5x2& w) {
+    if (!w.has_operator_) return nullptr;
+    return std::launder(reinterpret_cast<const Operator*>(w.operator_));
+  }
+  static Operator* Make(CareWarmStart5x2* w, const Eigen::Matrix<bool, 5, 1>& fixed) {
+    w->has_operator_ = false;
+    return new (w->operator_) Operator(5, fixed);
+  }
+  // *op is w's operator; when this solve factored none (its start was already accurate
+  // enough), the previous one (may be null) is handed on instead.
+  static void Keep(CareWarmStart5x2* w, const Eigen::Matrix<double, 5, 5>& P, Operator* op,
+                   const Operator* previous) {
+    if (!op->factored() && previous != nullptr) *op = *previous;
+    w->p_ = P;
+    w->has_p_ = true;
+    w->has_operator_ = op->factored();
+  }
+};
+}  // namespace detail
+
+// Sequence form of SolveCareWarm5x2: starts from start.P() (the cold path when start has
+// no P) and also uses start's operator; on kOk *next receives this solve's P and operator,
+// otherwise a copy of start (so that the next step retries from the last good P).
+// Throws std::invalid_argument when next is null or is &start.
+CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
+                               const Eigen::Matrix<double, 5, 2>& B,
+                               const Eigen::Matrix<double, 5, 5>& Q,
+                               const Eigen::Matrix<double, 2, 2>& R,
+                               const CareWarmStart5x2& start, CareWarmStart5x2* next,
                                const CareOptions& options = {});
 
 }  // namespace testbed::math

@@ -36,7 +36,7 @@ TEST(Controller, SdreLawIsMinusRInverseBTransposePE) {
   EXPECT_EQ(out.q_diag, q);
   EXPECT_FALSE(out.fallback);
   EXPECT_EQ(memory.failures, 0);
-  EXPECT_TRUE(memory.last_p.has_value());
+  EXPECT_TRUE(memory.warm_start().has_p());
 }
 
 TEST(Controller, WarmStartIsUsedOnTheNextStep) {

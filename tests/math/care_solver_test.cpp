@@ -1,7 +1,8 @@
 // The CARE solver's defining properties: closed-form cases, residual and Hurwitz closed
 // loop on many random stabilisable systems, the SDC pair's singular states reported as
 // such (never a huge-norm P with status kOk), warm and cold paths agreeing, warm falling
-// back to cold, non-stabilisable pairs, honest closed-loop reporting, bad input.
+// back to cold, warm starts handed along a sequence, non-stabilisable pairs, honest
+// closed-loop reporting, bad input.
 #include "math/care_solver.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,8 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -22,6 +25,16 @@ namespace testbed::math {
 namespace {
 
 using Eigen::MatrixXd;
+
+CareResult ToDynamic(const CareResult5x2& r) {
+  CareResult d;
+  d.P = r.P;
+  d.K = r.K;
+  d.status = r.status;
+  d.relative_residual = r.relative_residual;
+  d.used_warm_start = r.used_warm_start;
+  return d;
+}
 
 double MaxRealClosedLoop(const MatrixXd& A, const MatrixXd& B, const MatrixXd& K) {
   return Eigen::EigenSolver<MatrixXd>(A - B * K, false).eigenvalues().real().maxCoeff();
@@ -324,6 +337,89 @@ TEST(CareSolver, FixedSizePathMatchesDynamicApi) {
   const CareResult5x2 warm = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, fix.P);
   EXPECT_TRUE(warm.used_warm_start);
   EXPECT_TRUE(warm.P.isApprox(dyn.P, 1e-10));
+}
+
+// The sequence form along a smooth path of SDRE states: every answer valid and equal to
+// the cold path's, the first from the cold path (empty start), the others warm, each
+// leaving a factored operator for the next (the cold path's sign iterate can be accurate
+// enough to need no Newton step, hence no operator, at k = 0).
+TEST(CareSolver, SequenceOfWarmStartsAlongAPath) {
+  CareWarmStart5x2 a, b;
+  CareWarmStart5x2* start = &a;
+  CareWarmStart5x2* next = &b;
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.01 * k;
+    const SdreProblem p = AtState(0.8 * std::sin(t), 1.0 - 0.3 * t, 0.4 * std::cos(3 * t));
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, *start, next);
+    const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
+    ASSERT_EQ(r.status, CareStatus::kOk) << "k=" << k;
+    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm()) << "k=" << k;
+    EXPECT_EQ(r.used_warm_start, k > 0) << "k=" << k;
+    EXPECT_TRUE(next->has_p());
+    EXPECT_TRUE(next->has_operator() || k == 0) << "k=" << k;
+    EXPECT_EQ(next->P(), r.P);
+    std::swap(start, next);
+  }
+}
+
+// A start's operator is only a trial step: one from an unrelated problem, or from a pair
+// with another B, leaves the answer as good as without it.
+TEST(CareSolver, UnrelatedWarmStartOperatorIsHarmless) {
+  const SdreProblem far = AtState(-2.0, -1.5, 0.5);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::Matrix<double, 5, 2> dense_b;
+  for (double& x : dense_b.reshaped()) x = normal(rng);
+  const Eigen::Matrix<double, 5, 5> far_q = 1e3 * far.Q;
+  for (const Eigen::Matrix<double, 5, 2>& b : {Eigen::Matrix<double, 5, 2>(far.B), dense_b}) {
+    // A warm solve of a nearby problem factors an operator for `far`.
+    CareWarmStart5x2 nearby, unrelated, scratch;
+    ASSERT_EQ(SolveCareWarm5x2(far.A, b, 1.1 * far_q, far.R, CareWarmStart5x2(), &nearby).status,
+              CareStatus::kOk);
+    ASSERT_EQ(SolveCareWarm5x2(far.A, b, far_q, far.R, nearby, &unrelated).status,
+              CareStatus::kOk);
+    ASSERT_TRUE(unrelated.has_operator());
+    const SdreProblem p = AtState(0.6, 0.8, -0.2);
+    const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, unrelated, &scratch);
+    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm());
+  }
+}
+
+// No stabilising solution: the start is handed on unchanged, so that the next step
+// retries from the last good P.
+TEST(CareSolver, SequenceFailureHandsTheStartOn) {
+  const SdreProblem good = AtState(0.3, 1.0, 0.1);
+  CareWarmStart5x2 start, next;
+  ASSERT_EQ(SolveCareWarm5x2(good.A, good.B, good.Q, good.R, CareWarmStart5x2(), &start).status,
+            CareStatus::kOk);
+  const SdreProblem singular = AtState(std::numbers::pi, 1.0, 0.1);
+  const CareResult5x2 r = SolveCareWarm5x2(singular.A, singular.B, singular.Q, singular.R, start,
+                                           &next);
+  EXPECT_NE(r.status, CareStatus::kOk);
+  EXPECT_FALSE(r.P.allFinite());
+  EXPECT_TRUE(next.has_p());
+  EXPECT_EQ(next.P(), start.P());
+  EXPECT_EQ(next.has_operator(), start.has_operator());
+}
+
+TEST(CareSolver, SequenceNeedsASeparateNext) {
+  const SdreProblem p = AtState(0.3, 1.0, 0.1);
+  CareWarmStart5x2 start;
+  const auto message = [&](CareWarmStart5x2* next) {
+    try {
+      SolveCareWarm5x2(p.A, p.B, p.Q, p.R, start, next);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(message(nullptr),
+            "SolveCareWarm5x2: next must be a warm start other than start (got null)");
+  EXPECT_EQ(message(&start),
+            "SolveCareWarm5x2: next must be a warm start other than start (got &start)");
 }
 
 TEST(CareSolver, WarmFallsBackToColdWhenP0DoesNotStabilise) {
