@@ -1,5 +1,6 @@
 // In-process A/B of two versions of math/care_solver.cpp on the warm path of the
-// benchmark's SDRE trajectory. tools/care_ab.sh compiles both into this program, in the
+// benchmark's SDRE trajectory, as the controller calls it (each step's warm start from the
+// variant's own previous solve). tools/care_ab.sh compiles both into this program, in the
 // namespaces testbed::math::variant_a and testbed::math::variant_b, so that they are timed
 // problem by problem, alternately, in the same minutes of this drifting machine: separate
 // benchmark runs differ by ±5% between runs of the same binary, which hides most changes.
@@ -21,20 +22,35 @@ namespace vb = testbed::math::variant_b;
 
 volatile double g_sink;  // keeps the timed solves from being optimised away
 
+// Each variant's own warm starts along the trajectory (P and operator, as the controller
+// hands them on): starts[i] for WarmCases()[i]. The operator is the variant's own type.
+template <class Solve>
+std::vector<testbed::math::CareWarmStart5x2> Starts(Solve solve) {
+  std::vector<testbed::math::CareWarmStart5x2> starts;
+  testbed::math::CareWarmStart5x2 start, next;
+  for (const Case& c : Trajectory()) {
+    if (c.has_p0) starts.push_back(start);
+    solve(c, start, &next);
+    start = next;
+  }
+  return starts;
+}
+
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
 // Whether both variants give the same answers, and how accurate they are.
-void CompareAnswers(const std::vector<Case>& cases) {
-  const Setup& s = TheSetup();
+template <class SolveA, class SolveB>
+void CompareAnswers(const std::vector<Case>& cases, SolveA solve_a, SolveB solve_b) {
   double diff = 0, worst_a = 0, worst_b = 0;
   long iterations_a = 0, iterations_b = 0;
   int failures_a = 0, failures_b = 0;
-  for (const Case& c : cases) {
-    const auto a = va::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0, {});
-    const auto b = vb::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0, {});
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    const auto a = solve_a(i);
+    const auto b = solve_b(i);
     failures_a += a.status != testbed::math::CareStatus::kOk;
     failures_b += b.status != testbed::math::CareStatus::kOk;
     if (a.status != testbed::math::CareStatus::kOk || b.status != a.status) continue;
@@ -61,7 +77,21 @@ int main(int argc, char** argv) {
   }
   const std::vector<Case>& cases = WarmCases();
   const Setup& s = TheSetup();
-  CompareAnswers(cases);
+  using Start = testbed::math::CareWarmStart5x2;
+  const std::vector<Start> starts_a = Starts([&](const Case& c, const Start& w, Start* next) {
+    va::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, w, next, {});
+  });
+  const std::vector<Start> starts_b = Starts([&](const Case& c, const Start& w, Start* next) {
+    vb::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, w, next, {});
+  });
+  Start next_a, next_b;
+  const auto solve_a = [&](size_t i) {
+    return va::SolveCareWarm5x2(cases[i].A, s.B, cases[i].Q, s.R, starts_a[i], &next_a, {});
+  };
+  const auto solve_b = [&](size_t i) {
+    return vb::SolveCareWarm5x2(cases[i].A, s.B, cases[i].Q, s.R, starts_b[i], &next_b, {});
+  };
+  CompareAnswers(cases, solve_a, solve_b);
 #ifdef TESTBED_HAVE_SLICOT
   Sb02md sb;
 #endif
@@ -69,9 +99,8 @@ int main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r) {
     std::vector<double> ta(cases.size()), tb(cases.size()), tsb;
     for (size_t i = 0; i < cases.size(); ++i) {
-      const Case& c = cases[i];
-      const auto a = [&] { g_sink = va::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0, {}).P(0, 0); };
-      const auto b = [&] { g_sink = vb::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0, {}).P(0, 0); };
+      const auto a = [&] { g_sink = solve_a(i).P(0, 0); };
+      const auto b = [&] { g_sink = solve_b(i).P(0, 0); };
       if ((i + r) % 2 == 0) {  // alternate which variant runs first
         ta[i] = BatchNs(a);
         tb[i] = BatchNs(b);
@@ -80,7 +109,7 @@ int main(int argc, char** argv) {
         ta[i] = BatchNs(a);
       }
 #ifdef TESTBED_HAVE_SLICOT
-      tsb.push_back(BatchNs([&] { g_sink = sb.Solve(c.A, s.G, c.Q); }));
+      tsb.push_back(BatchNs([&] { g_sink = sb.Solve(cases[i].A, s.G, cases[i].Q); }));
 #endif
     }
     const double ma = Median(ta), mb = Median(tb);

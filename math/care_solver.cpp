@@ -607,15 +607,18 @@ class LyapunovSolver {
     }
     Eigen::Matrix<double, kV, 1> x(v);
     for (int r = 0; r < v; ++r) x[r] = rhs[perm_[r] * rhs_stride];
+    // The updates use x[c] before its scaling, with the coefficient scaled instead: that
+    // product does not wait for x[c], so each column adds one multiply and one subtraction
+    // to the chain of dependent operations instead of two multiplies and a subtraction.
     for (int c = v - 1; c >= nz; --c) {
-      x[c] *= inverse_pivot_[c];
-      const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= free_row[r][c - nz] * xc;
+      const double xc = x[c], inv = inverse_pivot_[c];
+      x[c] = xc * inv;
+      for (int r = 0; r < c; ++r) x[r] -= (free_row[r][c - nz] * inv) * xc;
     }
     for (int c = nz - 1; c >= 0; --c) {
-      x[c] *= inverse_pivot_[c];
-      const double xc = x[c];
-      for (int r = 0; r < c; ++r) x[r] -= fixed_row[r][c] * xc;
+      const double xc = x[c], inv = inverse_pivot_[c];
+      x[c] = xc * inv;
+      for (int r = 0; r < c; ++r) x[r] -= (fixed_row[r][c] * inv) * xc;
     }
     if (!Finite(x)) return false;
     for (int i = 0; i < s.n; ++i)
