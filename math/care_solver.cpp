@@ -503,16 +503,16 @@ class LyapunovSolver {
     double min_pivot = kInf;
     for (int c = 0; c < nz; ++c) {
       int piv = c;
-      double best = -1;
+      double best = -1, pivot = 0;  // signed pivot kept, as in EliminateFree
       for (int r = c; r < v; ++r) {
-        const double a = std::abs(row(r)[c]);
-        if (a > best) { best = a; piv = r; }
+        const double value = row(r)[c], a = std::abs(value);
+        if (a > best) { best = a; piv = r; pivot = value; }
       }
       if (!(best > 0) || !std::isfinite(best)) { min_pivot = 0; break; }
+      const double inv = 1.0 / pivot;
       min_pivot = std::min(min_pivot, best);
       std::swap(perm_[c], perm_[piv]);
       const double* pivot_row = row(c);
-      const double inv = 1.0 / pivot_row[c];
       inverse_pivot_[c] = inv;
       for (int r = c + 1; r < v; ++r) {
         double* target = row(r);
@@ -556,18 +556,20 @@ class LyapunovSolver {
     const auto row = [&](int position) { return free_.data() + perm_[position] * fp; };
     int count = 0;
     bool ok = true;
+    // The search keeps the pivot's signed value, so that its division starts as soon as
+    // the search ends instead of after the row swap and a reload through perm_.
     int piv = nz;
-    double best = -1;
+    double best = -1, pivot = 0;
     for (int r = nz; r < v; ++r) {
-      const double a = std::abs(row(r)[0][0]);
-      if (a > best) { best = a; piv = r; }
+      const double value = row(r)[0][0], a = std::abs(value);
+      if (a > best) { best = a; piv = r; pivot = value; }
     }
     for (int c = nz; c < v; ++c) {
       if (!(best > tiny)) { ok = false; break; }
+      const double inv = 1.0 / pivot;
       std::swap(perm_[c], perm_[piv]);
       const int fc = c - nz;
       const Pair* pivot_row = row(c);
-      const double inv = 1.0 / pivot_row[fc >> 1][fc & 1];
       inverse_pivot_[c] = inv;
       const int j0 = fc >> 1;  // pair holding column c; updating its other half is harmless
       const int next = c + 1 < v ? fc + 1 : fc;
@@ -581,8 +583,8 @@ class LyapunovSolver {
           for (int j = j0; j < fp; ++j) target[j] -= fpair * pivot_row[j];
           free_replay_[count++] = {perm_[r], perm_[c], f};
         }
-        const double a = std::abs(target[next >> 1][next & 1]);
-        if (a > best) { best = a; piv = r; }
+        const double value = target[next >> 1][next & 1], a = std::abs(value);
+        if (a > best) { best = a; piv = r; pivot = value; }
       }
     }
     free_replay_count_ = count;
