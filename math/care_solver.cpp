@@ -778,6 +778,17 @@ double LineSearchStep(const Problem<N, M>& p, const Iterate<N, M>& x,
                          x.F.cwiseProduct(W).sum(), V.cwiseProduct(W).sum(), W.squaredNorm());
 }
 
+template <int N, int M>
+Iterate<N, M> MakeIterate(const Problem<N, M>& p) {
+  const int n = p.n(), m = static_cast<int>(p.B.cols());
+  Iterate<N, M> x;
+  x.P.resize(n, n);
+  x.F.resize(n, n);
+  x.Acl.resize(n, n);
+  x.K.resize(m, n);
+  return x;
+}
+
 // Newton's method on F(P) = 0 in correction form: (A−BK)ᵀΔ + Δ(A−BK) = −F(P), then
 // P ← P + tΔ. This is Newton–Kleinman written so that each step solves for the
 // correction, which keeps the accuracy set by the residual. t = 1 (plain Newton) unless
@@ -812,7 +823,7 @@ NewtonReport Newton(const Problem<N, M>& p, const CareOptions& options, Iterate<
   const double tol = options.residual_tolerance;
   const double target = tol * kNewtonTargetFraction;
   typename T::MatN D(n, n);
-  Iterate<N, M> other = *x;
+  Iterate<N, M> other = MakeIterate(p);  // written before read
   Iterate<N, M>* cur = x;
   Iterate<N, M>* trial = &other;
   NewtonReport rep;
@@ -1003,16 +1014,6 @@ void PoisonUnlessOk(Outcome<N, M>* out) {
   out->K.setConstant(kNaN);
 }
 
-template <int N, int M>
-Iterate<N, M> MakeIterate(const Problem<N, M>& p) {
-  const int n = p.n(), m = static_cast<int>(p.B.cols());
-  Iterate<N, M> x;
-  x.P.resize(n, n);
-  x.F.resize(n, n);
-  x.Acl.resize(n, n);
-  x.K.resize(m, n);
-  return x;
-}
 
 template <int N, int M>
 Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options,
