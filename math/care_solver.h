@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 #include <cstddef>
 #include <new>
-#include <type_traits>
 #include <string_view>
+#include <type_traits>
 
 namespace testbed::math {
 
@@ -105,16 +105,17 @@ CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
                                const Eigen::Matrix<double, 5, 5>& P0,
                                const CareOptions& options = {});
 
+namespace detail {
+template <class Operator>
+struct WarmStartAccess;  // the solver's access to the operator (below)
+}
+
 // What one 5×2 solve of a sequence (successive SDRE steps) leaves for the next: its P and
 // the factored Lyapunov operator of its last Newton step. The next warm solve takes one
 // chord step with that operator first (a back substitution instead of an elimination)
 // and keeps it only when it lowers the residual, so a stale or unrelated start is safe.
-// A plain copyable value (~kOperatorBytes); default-constructed it is empty.
-namespace detail {
-template <class Operator>
-struct WarmStartAccess;  // the solver's access to the operator (math/care_solver.cpp)
-}
-
+// A plain copyable value, valid in the process that made it (the operator refers to the
+// solver's static tables); default-constructed it is empty.
 class CareWarmStart5x2 {
  public:
   CareWarmStart5x2() = default;
@@ -124,7 +125,7 @@ class CareWarmStart5x2 {
   const Eigen::Matrix<double, 5, 5>& P() const { return p_; }  // zero unless has_p()
   bool has_operator() const { return has_operator_; }
 
-  static constexpr std::size_t kOperatorBytes = 13120;
+  static constexpr std::size_t kOperatorBytes = 13120;  // the operator's storage (bytes)
 
  private:
   template <class Operator>

@@ -388,6 +388,34 @@ TEST(CareSolver, UnrelatedWarmStartOperatorIsHarmless) {
   }
 }
 
+// The same over random pairs of SDRE states and Q scales: whatever the start, the answer
+// is the cold path's. (About a quarter of these starts' chord steps lower the residual yet
+// lead to a start the Kleinman gate rejects, so Newton is rerun from the start's P.)
+TEST(CareSolver, RandomUnrelatedWarmStartsGiveTheColdAnswer) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> th(-3, 3), vel(-2, 2), st(-0.6, 0.6), scale(-3, 3);
+  int compared = 0;
+  for (int i = 0; i < 300; ++i) {
+    const SdreProblem far = AtState(th(rng), vel(rng), st(rng));
+    const Eigen::Matrix<double, 5, 5> far_q = std::pow(10.0, scale(rng)) * far.Q;
+    CareWarmStart5x2 nearby, start, out;
+    if (SolveCareWarm5x2(1.01 * far.A, far.B, far_q, far.R, CareWarmStart5x2(), &nearby).status !=
+            CareStatus::kOk ||
+        SolveCareWarm5x2(far.A, far.B, far_q, far.R, nearby, &start).status != CareStatus::kOk) {
+      continue;
+    }
+    const SdreProblem p = AtState(th(rng), vel(rng), st(rng));
+    const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, start, &out);
+    ASSERT_EQ(r.status, cold.status) << "i=" << i;
+    if (cold.status != CareStatus::kOk) continue;
+    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm()) << "i=" << i;
+    ++compared;
+  }
+  EXPECT_GT(compared, 250);
+}
+
 // No stabilising solution: the start is handed on unchanged, so that the next step
 // retries from the last good P.
 TEST(CareSolver, SequenceFailureHandsTheStartOn) {
