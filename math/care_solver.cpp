@@ -366,10 +366,10 @@ class LyapunovSolver {
     return BackSubstitute<0, 0, 0>(rhs.data(), 1, X);
   }
 
+  bool factored() const { return factored_; }  // SolveAgain may run
+
   // Whether `other` is a solver of the same equation shape (n and fixed rows), so that its
   // factorisation may stand in for this one's in a chord step.
-  bool factored() const { return factored_; }
-
   bool SameShape(const LyapunovSolver& other) const {
     if constexpr (N == Eigen::Dynamic) return false;  // layouts are per object there
     return layout_ == other.layout_;
@@ -1014,7 +1014,6 @@ void PoisonUnlessOk(Outcome<N, M>* out) {
   out->K.setConstant(kNaN);
 }
 
-
 template <int N, int M>
 Outcome<N, M> ColdSolve(const Problem<N, M>& p, const CareOptions& options,
                         LyapunovSolver<N>* lyapunov) {
@@ -1062,7 +1061,8 @@ Outcome<N, M> WarmSolve(const Problem<N, M>& p, const DP& P0, const CareOptions&
       if (newton.gate_failed && newton.used_previous) {
         spent = newton.iterations;
         start();
-        newton = Newton(p, options, &x, lyapunov, decltype(previous){}, gate);
+        newton = Newton(p, options, &x, lyapunov, static_cast<const LyapunovSolver<N>*>(nullptr),
+                        gate);
       }
       spent += newton.iterations;
       if (newton.converged) {
