@@ -26,21 +26,13 @@ namespace {
 
 using Eigen::MatrixXd;
 
-CareResult ToDynamic(const CareResult5x2& r) {
-  CareResult d;
-  d.P = r.P;
-  d.K = r.K;
-  d.status = r.status;
-  d.relative_residual = r.relative_residual;
-  d.used_warm_start = r.used_warm_start;
-  return d;
-}
-
 double MaxRealClosedLoop(const MatrixXd& A, const MatrixXd& B, const MatrixXd& K) {
   return Eigen::EigenSolver<MatrixXd>(A - B * K, false).eigenvalues().real().maxCoeff();
 }
 
-void ExpectValidSolution(const CareResult& r, const MatrixXd& A, const MatrixXd& B,
+// r: a CareResult or a CareResult5x2.
+template <class Result>
+void ExpectValidSolution(const Result& r, const MatrixXd& A, const MatrixXd& B,
                          const MatrixXd& Q, const MatrixXd& R, double tol = 1e-9) {
   ASSERT_EQ(r.status, CareStatus::kOk) << ToString(r.status);
   EXPECT_LE(CareRelativeResidual(A, B, Q, R, r.P), tol);
@@ -353,7 +345,7 @@ TEST(CareSolver, SequenceOfWarmStartsAlongAPath) {
     const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, *start, next);
     const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
     ASSERT_EQ(r.status, CareStatus::kOk) << "k=" << k;
-    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
     EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm()) << "k=" << k;
     EXPECT_EQ(r.used_warm_start, k > 0) << "k=" << k;
     EXPECT_TRUE(next->has_p());
@@ -383,7 +375,7 @@ TEST(CareSolver, UnrelatedWarmStartOperatorIsHarmless) {
     const SdreProblem p = AtState(0.6, 0.8, -0.2);
     const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
     const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, unrelated, &scratch);
-    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
     EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm());
   }
 }
@@ -409,7 +401,7 @@ TEST(CareSolver, RandomUnrelatedWarmStartsGiveTheColdAnswer) {
     const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, start, &out);
     ASSERT_EQ(r.status, cold.status) << "i=" << i;
     if (cold.status != CareStatus::kOk) continue;
-    ExpectValidSolution(ToDynamic(r), p.A, p.B, p.Q, p.R);
+    ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
     EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm()) << "i=" << i;
     ++compared;
   }
