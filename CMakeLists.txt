@@ -20,8 +20,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_options(-Wall -Wextra -Wpedantic
+  # Designated initialisers (the schema's FieldInfo{.unit = ..., .doc = ...}) leave the
+  # other members at their defaults on purpose; GCC before 14 warns about them anyway.
+  -Wno-missing-field-initializers)
 
+add_subdirectory(config)
 add_subdirectory(math)
 add_subdirectory(controllers)
 add_subdirectory(engine)

@@ -1,8 +1,9 @@
 // `testbed`: the command-line front end. `run` simulates one scene and writes its
 // outputs (metrics, trajectory, plots, and with --render frames and video); `check` runs
 // scenes against their `expect:` blocks; `compare` runs one scene on both plants and
-// writes both runs (rendered too with --render) and their comparison. Exit codes:
-// 0 success, 1 a run failed or an expectation did not hold, 2 bad input.
+// writes both runs (rendered too with --render) and their comparison; `export` prints the
+// effective scene. Every command takes --set KEY=VALUE / --unset KEY overrides. Exit codes:
+// 0 success, 1 a run failed or an expectation did not hold, 2 bad input, 3 a bug.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -14,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "config/overrides.h"
 #include "engine/atomic_file.h"
+#include "engine/canonical_scene.h"
 #include "engine/expectations.h"
 #include "engine/plant_comparison.h"
 #include "engine/run_plots.h"
@@ -25,11 +28,14 @@
 
 namespace {
 
+using testbed::config::Override;
 using testbed::engine::RunMetrics;
 using testbed::engine::Scene;
+using Overrides = std::vector<Override>;
 
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitBug = 3;
 
 std::string Seconds(const std::optional<double>& t) {
   if (!t) return "never";
@@ -41,9 +47,9 @@ std::string Seconds(const std::optional<double>& t) {
 void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
   std::printf("scene %s (%s plant, %s", scene.name.c_str(),
               std::string(ToString(scene.plant)).c_str(),
-              std::string(ToString(scene.controller.type)).c_str());
-  if (scene.controller.type == testbed::controllers::ControllerType::kSdre) {
-    std::printf(" cost %s", std::string(ToString(scene.controller.cost)).c_str());
+              std::string(testbed::controllers::LawName(scene.controller.law)).c_str());
+  if (const auto cost = testbed::controllers::CostNameOf(scene.controller)) {
+    std::printf(" cost %s", std::string(*cost).c_str());
   }
   std::printf(")\n");
   if (m.collisions.empty()) {
@@ -86,17 +92,11 @@ Timed RunTimed(const Scene& scene, testbed::engine::RunObserver* observer = null
   return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
 }
 
-std::optional<testbed::engine::PlantType> ParsePlant(const std::string& name) {
-  if (name == "kinematic") return testbed::engine::PlantType::kKinematic;
-  if (name == "dynamic") return testbed::engine::PlantType::kDynamic;
-  return std::nullopt;
-}
-
-// Draws the plots into out/plots when the scene asks for them and the user did not
-// switch them off; returns the line to print about them ("" when none were drawn).
+// Draws the plots into out/plots when the scene asks for them (--no-plots has set
+// output.plots to false); returns the line to print about them ("" when none were drawn).
 std::string MaybePlots(const Scene& scene, const std::vector<testbed::engine::PlotRun>& runs,
-                       const std::filesystem::path& out, bool no_plots) {
-  if (no_plots || !scene.output.plots) return "";
+                       const std::filesystem::path& out) {
+  if (!scene.output.plots) return "";
   testbed::engine::WritePlots(scene, runs, out / "plots");
   return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
 }
@@ -142,12 +142,9 @@ std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* 
   return text + line;
 }
 
-int RunCommand(const std::string& scene_path, const std::string& out_dir,
-               const std::string& plant, bool quiet, bool no_plots, bool render,
-               const std::string& assets) {
-  Scene scene = testbed::engine::LoadScene(scene_path);
-  if (!plant.empty()) scene.plant = *ParsePlant(plant);
-  if (render) scene.output.render.enabled = true;
+int RunCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
+               bool quiet, const std::string& assets) {
+  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
   std::optional<testbed::render::RunRecorder> recorder;
@@ -157,8 +154,7 @@ int RunCommand(const std::string& scene_path, const std::string& out_dir,
   }
   const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
-  const std::string plots =
-      MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out, no_plots);
+  const std::string plots = MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out);
   if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
   const std::string rendered = MaybeRender(scene, recorder ? &*recorder : nullptr, out, assets, quiet);
   if (!quiet) {
@@ -186,16 +182,21 @@ void PrintComparison(const testbed::engine::PlantComparison& c) {
               c.max_heading_deviation, c.rms_heading_deviation);
 }
 
-int CompareCommand(const std::string& scene_path, const std::string& out_dir, bool quiet,
-                   bool no_plots, bool render, const std::string& assets) {
-  Scene scene = testbed::engine::LoadScene(scene_path);
-  if (render) scene.output.render.enabled = true;
+// The scene as the overrides make it, then on `plant`: each plant's rules are checked at load.
+Scene LoadOnPlant(const std::string& scene_path, Overrides overrides, testbed::engine::PlantType plant) {
+  const std::string name(ToString(plant));
+  overrides.push_back(testbed::config::Set("plant=" + name, "compare (" + name + " plant): --set plant=" + name));
+  return testbed::engine::LoadScene(scene_path, overrides);
+}
+
+int CompareCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
+                   bool quiet, const std::string& assets) {
+  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty()
                                         ? std::filesystem::path("out") / (scene.name + "-compare")
                                         : std::filesystem::path(out_dir);
-  Scene kin = scene, dyn = scene;
-  kin.plant = testbed::engine::PlantType::kKinematic;
-  dyn.plant = testbed::engine::PlantType::kDynamic;
+  const Scene kin = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kKinematic);
+  const Scene dyn = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kDynamic);
   std::optional<testbed::render::RunRecorder> kin_rec, dyn_rec;
   if (scene.output.render.enabled) {
     testbed::render::ValidateSceneMeshes(scene);  // bad mesh: exit 2 before anything runs
@@ -211,8 +212,7 @@ int CompareCommand(const std::string& scene_path, const std::string& out_dir, bo
   testbed::engine::WriteRunOutputs(dyn, d.result, out / "dynamic");
   testbed::engine::WriteFileAtomically(out / "comparison.json",
                                        testbed::engine::ComparisonJson(scene, c).dump(2) + "\n");
-  const std::string plots =
-      MaybePlots(scene, {{"kinematic", &k.result}, {"dynamic", &d.result}}, out, no_plots);
+  const std::string plots = MaybePlots(scene, {{"kinematic", &k.result}, {"dynamic", &d.result}}, out);
   if (!quiet) {
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
                 k.wall_s * 1e3, d.wall_s * 1e3);
@@ -229,10 +229,11 @@ int CompareCommand(const std::string& scene_path, const std::string& out_dir, bo
   return failed ? kExitFailed : 0;
 }
 
-int CheckCommand(const std::vector<std::string>& scenes, const std::string& out_dir) {
+int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overrides,
+                 const std::string& out_dir) {
   int failed = 0;
   for (const std::string& path : scenes) {
-    const Scene scene = testbed::engine::LoadScene(path);
+    const Scene scene = testbed::engine::LoadScene(path, overrides);
     if (scene.expect.empty()) {
       std::printf("SKIP %s: no expect: block\n", path.c_str());
       continue;
@@ -254,51 +255,114 @@ int CheckCommand(const std::vector<std::string>& scenes, const std::string& out_
   return failed == 0 ? 0 : kExitFailed;
 }
 
+// The effective scene as canonical YAML on stdout: loading it gives the same scene, and its
+// FNV-1a hash is the scene_hash of the scene's metrics.json.
+int ExportCommand(const std::string& scene_path, const Overrides& overrides) {
+  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
+  std::printf("# The effective scene of %s (testbed export); scene_hash %s\n%s", scene_path.c_str(),
+              testbed::engine::SceneHash(scene).c_str(),
+              testbed::engine::CanonicalSceneYaml(scene).c_str());
+  return 0;
+}
+
+// --set, --unset and the options that are shorthands for them, in the order given.
+void AddOverrideOptions(CLI::App* command, Overrides* overrides) {
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--set", [](const std::vector<std::string>&) {},
+          "Override a scene key: KEY=VALUE, VALUE in YAML (a map or sequence replaces the whole "
+          "subtree), e.g. --set controller.cost=ppf, --set 'controller={type: lqr}', "
+          "--set obstacles[0].motion.velocity=[0,-0.2]; repeatable, applied in order")
+      ->each([overrides](const std::string& v) { overrides->push_back(testbed::config::Set(v)); })
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--unset", [](const std::vector<std::string>&) {},
+          "Remove a scene key (its default applies), e.g. --unset controller.apf; repeatable")
+      ->each([overrides](const std::string& v) { overrides->push_back(testbed::config::Unset(v)); })
+      ->type_name("KEY")
+      ->allow_extra_args(false);
+}
+
+void AddPlantOption(CLI::App* command, Overrides* overrides) {
+  command
+      ->add_option_function<std::string>(
+          "--plant", [](const std::string&) {}, "Override the scene's plant (same as --set plant=...)")
+      ->each([overrides](const std::string& v) {
+        overrides->push_back(testbed::config::Set("plant=" + v, "--plant " + v));
+      })
+      ->check(CLI::IsMember(testbed::engine::kPlantTypeNames.Names()));
+}
+
+// --render and --no-plots: shorthands for output keys.
+void AddOutputFlags(CLI::App* command, Overrides* overrides, const std::string& render_help) {
+  command->add_flag_callback(
+      "--no-plots", [overrides] { overrides->push_back(testbed::config::Set("output.plots=false", "--no-plots")); },
+      "Do not draw plots/ (gnuplot); same as --set output.plots=false");
+  command->add_flag_callback(
+      "--render",
+      [overrides] { overrides->push_back(testbed::config::Set("output.render.enabled=true", "--render")); },
+      render_help);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"SDRE-APF obstacle-avoidance testbed for car-like robots.\n"
-               "Exit codes: 0 success, 1 run failed or expectation not met, 2 bad input."};
+               "Exit codes: 0 success, 1 run failed or expectation not met, 2 bad input, 3 a bug "
+               "in the testbed."};
   app.set_version_flag("--version", "testbed 0.1.0");
   app.require_subcommand(1);
+  Overrides overrides;  // one command runs, so its options can share the list
+  std::string assets = TESTBED_ASSET_DIR;
+  const auto add_assets = [&assets](CLI::App* command) {
+    command->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
+        ->check(CLI::ExistingDirectory);
+  };
 
-  std::string scene_path, out_dir, plant;
+  std::string scene_path, out_dir;
   bool quiet = false;
   CLI::App* run = app.add_subcommand(
       "run", "Run one scene; write metrics.json, trajectory.csv, plots/ and, with --render, video.mp4 and frames/");
   run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md)")
       ->required()->check(CLI::ExistingFile);
   run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
-  run->add_option("--plant", plant, "Override the scene's plant")
-      ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  AddPlantOption(run, &overrides);
+  AddOverrideOptions(run, &overrides);
   run->add_flag("--quiet,-q", quiet, "Print nothing on success");
-  bool no_plots = false, render = false;
-  std::string assets = TESTBED_ASSET_DIR;
-  run->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
-  run->add_flag("--render", render,
-                "Render the run (OSMesa): video.mp4 and frames/ as the scene's output.render says");
-  run->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
-      ->check(CLI::ExistingDirectory);
+  AddOutputFlags(run, &overrides,
+                 "Render the run (OSMesa): video.mp4 and frames/ as the scene's output.render says "
+                 "(same as --set output.render.enabled=true)");
+  add_assets(run);
 
   std::vector<std::string> check_scenes;
   std::string check_out;
   CLI::App* check = app.add_subcommand("check", "Run scenes and compare with their expect: blocks");
   check->add_option("scenes", check_scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
   check->add_option("--out,-o", check_out, "Also write each run's outputs to DIR/<scene name>");
+  AddOverrideOptions(check, &overrides);
 
   std::string compare_scene, compare_out;
-  bool compare_quiet = false;
   CLI::App* compare = app.add_subcommand(
       "compare", "Run one scene on the kinematic and the dynamic plant; write both runs and comparison.json");
   compare->add_option("scene", compare_scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   compare->add_option("--out,-o", compare_out,
                       "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
-  compare->add_flag("--quiet,-q", compare_quiet, "Print nothing on success");
-  compare->add_flag("--no-plots", no_plots, "Do not draw plots/ (gnuplot)");
-  compare->add_flag("--render", render,
-                    "Render both runs (OSMesa): kinematic/ and dynamic/ each get video.mp4 and frames/");
-  compare->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
-      ->check(CLI::ExistingDirectory);
+  AddOverrideOptions(compare, &overrides);
+  compare->add_flag("--quiet,-q", quiet, "Print nothing on success");
+  AddOutputFlags(compare, &overrides,
+                 "Render both runs (OSMesa): kinematic/ and dynamic/ each get video.mp4 and frames/ "
+                 "(same as --set output.render.enabled=true)");
+  add_assets(compare);
+
+  std::string export_scene;
+  CLI::App* exporter = app.add_subcommand(
+      "export", "Print the effective scene (the file with its overrides, every default filled in) as "
+                "canonical YAML; metrics.json's scene_hash is the FNV-1a hash of this text");
+  exporter->add_option("scene", export_scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  AddPlantOption(exporter, &overrides);
+  AddOverrideOptions(exporter, &overrides);
 
   try {
     app.parse(argc, argv);
@@ -308,19 +372,21 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return RunCommand(scene_path, out_dir, plant, quiet, no_plots, render, assets);
-    if (*compare) {
-      return CompareCommand(compare_scene, compare_out, compare_quiet, no_plots, render, assets);
-    }
-    return CheckCommand(check_scenes, check_out);
-  } catch (const testbed::engine::SceneError& e) {
+    if (*run) return RunCommand(scene_path, overrides, out_dir, quiet, assets);
+    if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, assets);
+    if (*exporter) return ExportCommand(export_scene, overrides);
+    return CheckCommand(check_scenes, overrides, check_out);
+  } catch (const testbed::config::InputError& e) {  // a scene, an option or a file it names
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
+  } catch (const std::logic_error& e) {  // a violated contract: the loader lets no bad input through
+    std::fprintf(stderr, "internal error (a bug in the testbed; please report it): %s\n", e.what());
+    return kExitBug;
+  } catch (const std::exception& e) {  // the run failed: I/O, a tool, resources
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitFailed;
+  } catch (...) {
+    std::fprintf(stderr, "internal error (a bug in the testbed; please report it): unknown exception\n");
+    return kExitBug;
   }
 }

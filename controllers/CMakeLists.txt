@@ -1,9 +1,15 @@
-# Controllers: pure functions of the measured state; depend on math only.
+# Controllers: the bicycle model, the SDC factorisation, cost shaping, the SDRE and LQR
+# laws behind one interface, and their configuration (schema and rules). Math and the
+# configuration layer only.
 add_library(testbed_controllers
   bicycle_model.cpp
   sdc_factorization.cpp
   cost_shaping.cpp
+  controller_config.cpp
+  observation.cpp
+  controller.cpp
+  sdre_controller.cpp
   lqr_controller.cpp
-  controller.cpp)
+  control_stack.cpp)
 target_include_directories(testbed_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_controllers PUBLIC testbed_math)
+target_link_libraries(testbed_controllers PUBLIC testbed_math testbed_config)

@@ -1,92 +1,53 @@
-// A feedback controller for the bicycle model: SDRE with an APF-shaped cost, or the
-// LQR baseline. `Controller` is the constant model; `ControllerMemory` is the mutable
-// state carried between control steps (Riccati warm start, held gain, counters).
+// A feedback law for the bicycle model, as a run composes it: a nominal controller (SDRE
+// with a shaped cost, or the LQR baseline) and optional input filters (control_stack.h).
+// A Controller is constant (the model); what changes between control steps lives in the
+// ControllerState it makes (the context), so one controller serves any number of runs.
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
-#include <optional>
-#include <string_view>
-#include <vector>
+#include <memory>
 
 #include "controllers/bicycle_model.h"
-#include "controllers/cost_shaping.h"
-#include "controllers/sdc_factorization.h"
-#include "math/care_solver.h"
+#include "controllers/controller_config.h"
+#include "controllers/observation.h"
+#include "math/care_options.h"
 
 namespace testbed::controllers {
 
-enum class ControllerType { kSdre, kLqr };
-std::string_view ToString(ControllerType type);
-
-// Linearisation point of the LQR baseline (paper §4).
-struct WorkingPoint {
-  double theta = 0.7;  // heading (rad)
-  double v = 1.42;     // speed (m/s)
-  double phi = 0.33;   // steering angle (rad)
-};
-
-struct ControllerConfig {
-  ControllerType type = ControllerType::kSdre;
-  CostVariant cost = CostVariant::kPpf;
-  CostParams cost_params;                  // Q base weights and APF constants
-  Eigen::Vector2d r_diag = {5.0, 5.0};     // R_a (s⁴/m²), R_ω (s²/rad²)
-  SdcParams sdc;                           // wheelbase, α, v_floor
-  WorkingPoint working_point;              // LQR only
-  math::CareOptions care;                  // Riccati acceptance thresholds
-};
-
-// What the controller sees at a control step.
-struct Observation {
-  StateVector state;                        // measured s
-  Eigen::Vector2d goal;                     // (x_d, y_d) (m)
-  std::vector<Eigen::Vector2d> obstacles;   // obstacle centres (m)
-};
-
-struct ControllerMemory {
-  // The Riccati warm starts: care[current] is the last stabilising solve's (its P and
-  // Newton operator, empty before the first), the other receives the next solve's.
-  std::array<math::CareWarmStart5x2, 2> care;
-  int current = 0;
-  std::optional<Eigen::Matrix<double, 2, 5>> last_k;  // last good gain (fallback)
-  long steps = 0;          // control steps computed
-  long failures = 0;       // steps without a stabilising Riccati solution
-  long warm_solves = 0;    // steps answered by the warm (Newton–Kleinman) path
-
-  const math::CareWarmStart5x2& warm_start() const { return care[current]; }
+// The mutable state of one controller over one run; each controller defines its own.
+class ControllerState {
+ public:
+  virtual ~ControllerState() = default;
 };
 
 struct ControlOutput {
-  InputVector u = InputVector::Zero();                         // commanded (a, ω)
+  InputVector u = InputVector::Zero();                          // commanded (a, ω)
+  InputVector u_nominal = InputVector::Zero();  // the nominal law's u, before any filter
   Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e) used
-  math::CareStatus status = math::CareStatus::kOk;             // this step's Riccati status
-  bool fallback = false;      // true when u came from the documented fallback
-  double relative_residual = 0.0;  // this step's Riccati residual (dimensionless)
+  math::CareStatus status = math::CareStatus::kOk;              // this step's Riccati status
+  bool fallback = false;          // u came from the documented fallback (counted as a failure)
+  bool warm_solve = false;        // the warm-started Riccati path answered
+  double relative_residual = 0.0; // this step's Riccati residual (dimensionless)
 };
 
 class Controller {
  public:
-  // Validates the configuration; for LQR solves the Riccati equation once.
-  // Throws std::invalid_argument naming the offending value.
-  explicit Controller(const ControllerConfig& config);
+  virtual ~Controller() = default;
 
-  const ControllerConfig& config() const { return config_; }
+  virtual std::unique_ptr<ControllerState> MakeState() const = 0;
 
-  // One control step. Never throws for numerical trouble: when the Riccati equation has
-  // no stabilising solution, u = −K_prev e with the last good gain (u = 0 if there is
-  // none yet), `fallback` is set and memory->failures is incremented. A non-finite
-  // measurement gives u = 0, status kInvalidInput, and is counted the same way.
-  ControlOutput Compute(const Observation& obs, ControllerMemory* memory) const;
+  // One control step. Never throws for numerical trouble: a non-finite measured state
+  // gives u = 0, status kInvalidInput and `fallback`; each controller documents its own
+  // fallback for the rest.
+  ControlOutput Compute(const Observation& obs, ControllerState* state) const;
 
- private:
-  ControlOutput ComputeSdre(const Observation& obs, ControllerMemory* memory) const;
-
-  ControllerConfig config_;
-  Eigen::Matrix<double, 2, 5> lqr_gain_ = Eigen::Matrix<double, 2, 5>::Zero();
+ protected:
+  // Compute with a finite measured state.
+  virtual ControlOutput DoCompute(const Observation& obs, ControllerState* state) const = 0;
 };
 
-// Index of the obstacle centre nearest to `xy`, or nullopt when there is none.
-std::optional<Eigen::Vector2d> NearestObstacle(const Eigen::Vector2d& xy,
-                                               const std::vector<Eigen::Vector2d>& obstacles);
+// The nominal law the configuration names, for a robot of this wheelbase (m). Throws
+// config::ConfigError for a configuration that ValidateController rejects.
+std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase);
 
 }  // namespace testbed::controllers

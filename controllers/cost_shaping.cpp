@@ -2,74 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace testbed::controllers {
 namespace {
 
 double Reg(double z, double eps) { return std::max(z, eps); }
 
-}  // namespace
+// The squared distances every shaping uses: ρ² to the goal, d² to the obstacle.
+struct Distances {
+  double ex2, ey2, rho2, d2;
+};
 
-std::string_view ToString(CostVariant variant) {
-  switch (variant) {
-    case CostVariant::kPpf: return "ppf";
-    case CostVariant::kMohammadi2016: return "mohammadi2016";
-    case CostVariant::kRostami2018: return "rostami2018";
-    case CostVariant::kNone: return "none";
-  }
-  return "?";
+Distances DistancesOf(const ShapingInput& in) {
+  const double ex2 = in.e[kX] * in.e[kX];
+  const double ey2 = in.e[kY] * in.e[kY];
+  return {ex2, ey2, ex2 + ey2, (in.robot_xy - *in.obstacle_xy).squaredNorm()};
 }
 
-std::optional<CostVariant> CostVariantFromString(std::string_view name) {
-  for (CostVariant v : {CostVariant::kPpf, CostVariant::kMohammadi2016,
-                        CostVariant::kRostami2018, CostVariant::kNone}) {
-    if (ToString(v) == name) return v;
-  }
-  return std::nullopt;
-}
-
-CostParams DefaultCostParams(CostVariant variant) {
-  CostParams p;
-  if (variant == CostVariant::kMohammadi2016) p.w = 1000.0;
-  return p;
-}
-
-Eigen::Matrix<double, 5, 1> ShapedQDiagonal(CostVariant variant, const CostParams& p,
-                                            const StateVector& e,
-                                            const Eigen::Vector2d& robot_xy,
-                                            const std::optional<Eigen::Vector2d>& obstacle_xy) {
-  Eigen::Matrix<double, 5, 1> q = p.q_base;
-  if (variant == CostVariant::kNone || !obstacle_xy) return q;
-
-  const double ex2 = e[kX] * e[kX];
-  const double ey2 = e[kY] * e[kY];
-  const double rho2 = ex2 + ey2;
-  const double d2 = (robot_xy - *obstacle_xy).squaredNorm();
-  const double rx = Reg(ex2, p.epsilon);
-  const double ry = Reg(ey2, p.epsilon);
-
-  switch (variant) {
-    case CostVariant::kPpf: {
-      const double ppf_inv = (p.r_ob + p.s * d2) / (p.w * Reg(rho2, p.epsilon));
-      q[kX] = p.q_base[kX] + ppf_inv / rx;
-      q[kY] = p.q_base[kY] + ppf_inv / ry;
-      break;
-    }
-    case CostVariant::kMohammadi2016: {
-      const double obs = p.w * rho2 / (p.r_ob + std::sqrt(d2));
-      q << obs / rx, obs / ry, 1.0, 1.0, 1.0;
-      break;
-    }
-    case CostVariant::kRostami2018: {
-      const double r_at = std::sqrt(rho2);
-      const double r_rep_z = std::pow(std::sqrt(d2), p.z) + p.rostami_offset;
-      const double obs = p.m * std::pow(r_at, p.z) / r_rep_z + std::pow(r_at, p.z - 1.0) / r_rep_z;
-      q << obs / rx, obs / ry, 1.0, 1.0, 1.0;
-      break;
-    }
-    case CostVariant::kNone: break;
-  }
+// Q = diag(obs / reg(e_x²), obs / reg(e_y²), 1, 1, 1): the form of the two earlier costs.
+QDiagonal ObstacleForm(double obs, const Distances& d, double epsilon) {
+  QDiagonal q;
+  q << obs / Reg(d.ex2, epsilon), obs / Reg(d.ey2, epsilon), 1.0, 1.0, 1.0;
   return q;
 }
+
+}  // namespace
+
+QDiagonal ShapedQDiagonal(const CostConfig& cost, const ShapingInput& in) {
+  if (!in.obstacle_xy) return in.q_base;
+  return std::visit([&in](const auto& c) { return ShapedQ(c, in); }, cost);
+}
+
+QDiagonal ShapedQ(const PpfCost& c, const ShapingInput& in) {
+  const Distances d = DistancesOf(in);
+  const double ppf_inv = (c.r_ob + c.s * d.d2) / (c.w * Reg(d.rho2, in.epsilon));
+  QDiagonal q = in.q_base;
+  q[kX] += ppf_inv / Reg(d.ex2, in.epsilon);
+  q[kY] += ppf_inv / Reg(d.ey2, in.epsilon);
+  return q;
+}
+
+QDiagonal ShapedQ(const Mohammadi2016Cost& c, const ShapingInput& in) {
+  const Distances d = DistancesOf(in);
+  return ObstacleForm(c.w * d.rho2 / (c.r_ob + std::sqrt(d.d2)), d, in.epsilon);
+}
+
+QDiagonal ShapedQ(const Rostami2018Cost& c, const ShapingInput& in) {
+  const Distances d = DistancesOf(in);
+  const double r_at = std::sqrt(d.rho2);
+  const double r_rep_z = std::pow(std::sqrt(d.d2), c.z) + c.offset;
+  const double obs = c.m * std::pow(r_at, c.z) / r_rep_z + std::pow(r_at, c.z - 1.0) / r_rep_z;
+  return ObstacleForm(obs, d, in.epsilon);
+}
+
+QDiagonal ShapedQ(const NoCost&, const ShapingInput& in) { return in.q_base; }
 
 }  // namespace testbed::controllers

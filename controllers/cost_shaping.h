@@ -1,40 +1,32 @@
-// Artificial-potential-field cost shaping: the state weight Q(e) of each SDRE cost
-// variant of the spec ("Cost shaping"). Pure math, no I/O.
+// Artificial-potential-field cost shaping: the state weight Q(e) of each SDRE cost of the
+// spec ("Cost shaping"), one evaluation per cost struct of controller_config.h. Pure math.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
-#include <string_view>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/controller_config.h"
 
 namespace testbed::controllers {
 
-enum class CostVariant { kPpf, kMohammadi2016, kRostami2018, kNone };
+using QDiagonal = Eigen::Matrix<double, 5, 1>;
 
-std::string_view ToString(CostVariant variant);
-std::optional<CostVariant> CostVariantFromString(std::string_view name);
-
-struct CostParams {
-  Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};  // Q_x, Q_y (1/m²), Q_θ (1/rad²),
-                                                            // Q_v (s²/m²), Q_φ (1/rad²)
-  double epsilon = 1e-3;  // ε of reg(z) = max(z, ε) (m²)
-  double w = 1.0;         // weight w: ppf (dimensionless), mohammadi2016 (quoted 1000)
-  double s = 1.0;         // ppf reliability coefficient s (1/m² scale, dimensionless here)
-  double r_ob = 0.5;      // ppf / mohammadi2016 obstacle distance term r_ob (m² / m)
-  double m = 5.0;         // rostami2018 gain m (dimensionless)
-  double z = 2.0;         // rostami2018 exponent z (dimensionless)
-  double rostami_offset = 0.1;  // rostami2018 denominator offset (m^z)
+// What every shaping reads at one control step.
+struct ShapingInput {
+  QDiagonal q_base;                           // base weights (units as ControllerConfig::q_base)
+  double epsilon = 1e-3;                      // ε of reg(z) = max(z, ε) (m²)
+  StateVector e;                              // error coordinates
+  Eigen::Vector2d robot_xy;                   // rear-axle midpoint (m)
+  std::optional<Eigen::Vector2d> obstacle_xy; // nearest obstacle centre (m), if any
 };
 
-// Default CostParams for a variant (w = 1000 for mohammadi2016, w = 1 otherwise).
-CostParams DefaultCostParams(CostVariant variant);
+// Diagonal of Q(e); the base weights when there is no obstacle.
+QDiagonal ShapedQDiagonal(const CostConfig& cost, const ShapingInput& in);
 
-// Diagonal of Q(e). `e` are error coordinates; `robot_xy` and `obstacle_xy` (m) the
-// robot position and the nearest obstacle centre (ignored when absent or for kNone).
-Eigen::Matrix<double, 5, 1> ShapedQDiagonal(CostVariant variant, const CostParams& params,
-                                            const StateVector& e,
-                                            const Eigen::Vector2d& robot_xy,
-                                            const std::optional<Eigen::Vector2d>& obstacle_xy);
+QDiagonal ShapedQ(const PpfCost& cost, const ShapingInput& in);
+QDiagonal ShapedQ(const Mohammadi2016Cost& cost, const ShapingInput& in);
+QDiagonal ShapedQ(const Rostami2018Cost& cost, const ShapingInput& in);
+QDiagonal ShapedQ(const NoCost& cost, const ShapingInput& in);
 
 }  // namespace testbed::controllers

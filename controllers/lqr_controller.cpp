@@ -1,10 +1,22 @@
 #include "controllers/lqr_controller.h"
 
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
+
+#include "controllers/sdc_factorization.h"
+#include "math/care_solver.h"
 
 namespace testbed::controllers {
+namespace {
+
+const LqrConfig& Validated(const ControllerConfig& config, double wheelbase) {
+  config::ThrowIfIssue("LqrController", ValidateController(config, wheelbase));
+  if (const auto* lqr = std::get_if<LqrConfig>(&config.law)) return *lqr;
+  throw config::ConfigError("LqrController",
+                            config::Issue("type", "is '" + std::string(LawName(config.law)) +
+                                                      "', expected 'lqr'"));
+}
+
+}  // namespace
 
 Eigen::Matrix<double, 5, 5> LinearizedA(const WorkingPoint& wp, double wheelbase) {
   Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
@@ -19,22 +31,34 @@ Eigen::Matrix<double, 5, 5> LinearizedA(const WorkingPoint& wp, double wheelbase
   return A;
 }
 
-Eigen::Matrix<double, 2, 5> LqrGain(const WorkingPoint& wp, double wheelbase,
-                                    const Eigen::Matrix<double, 5, 1>& q_diag,
-                                    const Eigen::Vector2d& r_diag,
-                                    const math::CareOptions& options) {
+LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
+                     const Eigen::Matrix<double, 5, 1>& q_diag, const Eigen::Vector2d& r_diag,
+                     const math::CareOptions& options) {
   const Eigen::MatrixXd A = LinearizedA(wp, wheelbase);
   const Eigen::MatrixXd B = SdcB();
   const Eigen::MatrixXd Q = q_diag.asDiagonal();
   const Eigen::MatrixXd R = r_diag.asDiagonal();
   const math::CareResult result = math::SolveCare(A, B, Q, R, options);
-  if (result.status != math::CareStatus::kOk) {
-    std::ostringstream msg;
-    msg << "LqrGain: no stabilising Riccati solution at working point (theta=" << wp.theta
-        << ", v=" << wp.v << ", phi=" << wp.phi << "): " << math::ToString(result.status);
-    throw std::invalid_argument(msg.str());
-  }
-  return result.K;
+  LqrSolution out;
+  out.status = result.status;
+  if (result.status == math::CareStatus::kOk) out.K = result.K;
+  return out;
+}
+
+LqrController::LqrController(const ControllerConfig& config, double wheelbase)
+    : q_base_(config.q_base),
+      gain_(SolveLqr(Validated(config, wheelbase).working_point, wheelbase, config.q_base,
+                     config.r_diag, config.riccati).K) {}
+
+std::unique_ptr<ControllerState> LqrController::MakeState() const {
+  return std::make_unique<ControllerState>();
+}
+
+ControlOutput LqrController::DoCompute(const Observation& obs, ControllerState*) const {
+  ControlOutput out;
+  out.u = -gain_ * ErrorCoordinates(obs.state, obs.goal);
+  out.q_diag = q_base_;
+  return out;
 }
 
 }  // namespace testbed::controllers

@@ -1,8 +1,9 @@
-// LQR baseline of the paper (§4): the Jacobian of the bicycle model at a working
-// point, one Riccati solve with constant Q and R, and a constant gain.
+// LQR baseline of the paper (§4): the Jacobian of the bicycle model at a working point,
+// one Riccati solve with constant Q and R, and a constant gain on the error coordinates.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "controllers/controller.h"
 
@@ -11,11 +12,31 @@ namespace testbed::controllers {
 // ∂f/∂s at (θ, v, φ) of the working point, in error coordinates, for wheelbase L (m).
 Eigen::Matrix<double, 5, 5> LinearizedA(const WorkingPoint& wp, double wheelbase);
 
-// K = R⁻¹ Bᵀ P for the linearised pair. Throws std::invalid_argument when the Riccati
-// equation has no stabilising solution at this working point.
-Eigen::Matrix<double, 2, 5> LqrGain(const WorkingPoint& wp, double wheelbase,
-                                    const Eigen::Matrix<double, 5, 1>& q_diag,
-                                    const Eigen::Vector2d& r_diag,
-                                    const math::CareOptions& options);
+struct LqrSolution {
+  Eigen::Matrix<double, 2, 5> K = Eigen::Matrix<double, 2, 5>::Zero();  // valid when kOk
+  math::CareStatus status = math::CareStatus::kNoConvergence;
+};
+
+// K = R⁻¹ Bᵀ P for the linearised pair, or the status saying why there is none.
+LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
+                     const Eigen::Matrix<double, 5, 1>& q_diag, const Eigen::Vector2d& r_diag,
+                     const math::CareOptions& options);
+
+class LqrController final : public Controller {
+ public:
+  // Throws config::ConfigError when ValidateController rejects the configuration (no
+  // stabilising solution at the working point included) or its law is not LQR.
+  LqrController(const ControllerConfig& config, double wheelbase);
+
+  const Eigen::Matrix<double, 2, 5>& gain() const { return gain_; }
+  std::unique_ptr<ControllerState> MakeState() const override;
+
+ protected:
+  ControlOutput DoCompute(const Observation& obs, ControllerState* state) const override;
+
+ private:
+  Eigen::Matrix<double, 5, 1> q_base_;
+  Eigen::Matrix<double, 2, 5> gain_;
+};
 
 }  // namespace testbed::controllers

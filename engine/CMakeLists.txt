@@ -1,7 +1,11 @@
-# Engine: plants, obstacle motions, Bullet collision world, scenes, runs, metrics, plots.
+# Engine: the scene (configuration, schema, rules, loader, canonical form), plants,
+# obstacle motions, Bullet collision world, runs, metrics, outputs, plots.
 add_library(testbed_engine
-  scene.cpp
+  obstacle_config.cpp
+  scene_schema.cpp
+  scene_validation.cpp
   scene_loader.cpp
+  canonical_scene.cpp
   obstacle_motion.cpp
   kinematic_plant.cpp
   bullet_shapes.cpp
@@ -17,5 +21,5 @@ add_library(testbed_engine
   run_plots.cpp)
 target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
-target_link_libraries(testbed_engine PUBLIC testbed_controllers yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config nlohmann_json::nlohmann_json
   ${BULLET_LIBRARIES})

@@ -1,8 +1,6 @@
 // Bullet collision world (contacts) plus closed-form clearances. See collision_world.h.
 #include "engine/collision_world.h"
 
-#include "engine/bullet_shapes.h"
-
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -15,6 +13,10 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "engine/bullet_shapes.h"
+#include "engine/obstacle_motion.h"
+#include "engine/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -109,23 +111,6 @@ btDefaultCollisionConstructionInfo PoolsFor(std::size_t obstacle_count) {
   return info;
 }
 
-// Checked before Bullet sees anything, so a throw leaves nothing half-built.
-void Validate(const RobotConfig& robot, const std::vector<ObstacleConfig>& obstacles) {
-  if (!(robot.body_length > 0 && robot.body_width > 0 && robot.body_height > 0)) {
-    throw std::invalid_argument("CollisionWorld: body dimensions must be positive");
-  }
-  for (const auto& o : obstacles) {
-    const ShapeConfig& shape = o.shape;
-    const bool ok =
-        shape.type == ShapeType::kBox
-            ? (shape.size.array() > 0).all()
-            : shape.radius > 0 && (shape.type == ShapeType::kSphere || shape.height > 0);
-    if (!ok)
-      throw std::invalid_argument("CollisionWorld: obstacle '" + o.name +
-                                  "' dimensions must be positive");
-  }
-}
-
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -178,11 +163,11 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs)
     : configuration(PoolsFor(configs.size())),
-      body_shape(btVector3(robot.body_length / 2, robot.body_width / 2, robot.body_height / 2)) {
-  half_footprint = {robot.body_length / 2, robot.body_width / 2};
-  body_forward = robot.body_length / 2 - robot.body_rear_overhang;
+      body_shape(btVector3(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
+  half_footprint = {robot.body.length / 2, robot.body.width / 2};
+  body_forward = robot.body.length / 2 - robot.body.rear_overhang;
   body_bottom = robot.wheel_radius;
-  body_top = robot.wheel_radius + robot.body_height;
+  body_top = robot.wheel_radius + robot.body.height;
   body_shape.setMargin(MarginFor(body_shape.getHalfExtentsWithMargin()));
   body.setCollisionShape(&body_shape);
   body.setUserIndex(-1);
@@ -214,7 +199,7 @@ CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleC
 
   PlaceRobot(Eigen::Vector3d::Zero());
   for (std::size_t i = 0; i < configs.size(); ++i)
-    PlaceObstacle(obstacles[i], configs[i].motion.start);
+    PlaceObstacle(obstacles[i], MotionStart(configs[i].motion));
 }
 
 void CollisionWorld::Impl::PlaceRobot(const Eigen::Vector3d& pose) {
@@ -324,7 +309,9 @@ std::vector<int> CollisionWorld::Impl::CollectContacts() const {
 
 CollisionWorld::CollisionWorld(const RobotConfig& robot,
                                const std::vector<ObstacleConfig>& obstacles) {
-  Validate(robot, obstacles);
+  // Checked before Bullet sees anything, so a throw leaves nothing half-built.
+  config::ThrowIfIssue("CollisionWorld", ValidateRobot(robot));
+  config::ThrowIfIssue("CollisionWorld", ValidateObstacles(obstacles));
   impl_ = std::make_unique<Impl>(robot, obstacles);
 }
 

@@ -34,7 +34,7 @@ class CollisionWorld {
   // body_rear_overhang behind the rear axle, bottom at wheel_radius above the ground.
   // Obstacles: their shapes standing on the ground (z = 0), yaw from the shape (boxes).
   // Until SetPoses, the robot is at (0, 0, 0) and obstacle i at its motion.start.
-  // Throws std::invalid_argument on non-positive dimensions.
+  // Throws config::ConfigError for a robot or obstacles ValidateRobot / ValidateObstacles reject.
   CollisionWorld(const RobotConfig& robot, const std::vector<ObstacleConfig>& obstacles);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;

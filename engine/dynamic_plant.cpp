@@ -15,6 +15,7 @@
 
 #include "engine/bullet_shapes.h"
 #include "engine/obstacle_motion.h"
+#include "engine/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -37,13 +38,6 @@ constexpr int kChassisPart = -1;
 // Friction coefficient of the obstacles' surfaces (Bullet's default, made explicit); a
 // robot–obstacle contact uses it times the tyre's (or chassis') dynamics.wheel_friction.
 constexpr double kObstacleFriction = 0.5;
-
-// Chassis collision margin (m), inside the box's extents: edges and corners are rounded
-// by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
-// GJK then resolves resting contact on the cores; with the collision world's 0.1 mm every
-// step of a robot pushed by an obstacle ran EPA (a paper scene slowed from 82x to 67x real
-// time).
-constexpr double kChassisMargin = 2e-3;
 
 // A wheel as Bullet sees it: the Minkowski sum of a disc of radius r − w/2 in the wheel's
 // x-z plane and a sphere of radius w/2 (the shape's margin): radius r, width w, a round
@@ -105,12 +99,6 @@ btVector3 Bt(const Eigen::Vector3d& v) {
 }
 Eigen::Vector3d Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
-void Require(bool ok, const std::string& what, double value) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "DynamicPlant: " << what << " (got " << value << ")";
-  throw std::invalid_argument(msg.str());
-}
 
 int DrivenWheelMask(DriveType drive) {
   switch (drive) {
@@ -123,66 +111,11 @@ int DrivenWheelMask(DriveType drive) {
 
 }  // namespace
 
-void ValidateDynamicModel(const DynamicPlantModel& m) {
-  const RobotConfig& r = m.robot;
-  const DynamicsConfig& d = m.dynamics;
-  Require(std::isfinite(m.dt) && m.dt > 0, "dt must be > 0 s", m.dt);
-  for (double x : {r.wheelbase, r.track, r.wheel_radius, r.wheel_width, r.body_length,
-                   r.body_width, r.body_height, r.mass}) {
-    Require(std::isfinite(x) && x > 0, "robot dimensions and mass must be > 0", x);
-  }
-  Require(r.max_steer > 0 && r.max_steer < std::numbers::pi / 2,
-          "robot.max_steer must lie in (0, pi/2) rad", r.max_steer);
-  Require(0.5 * r.track * std::tan(r.max_steer) < r.wheelbase,
-          "robot.max_steer turns the inner wheel past 90 degrees (track/2 * tan(max_steer) must be "
-          "less than the wheelbase)", r.max_steer);
-  Require(std::isfinite(r.body_rear_overhang) && r.body_rear_overhang >= 0 &&
-              r.body_rear_overhang < r.body_length,
-          "robot.body.rear_overhang must lie in [0, body length)", r.body_rear_overhang);
-  Require(2 * r.wheel_radius < r.body_length, "the wheel diameter must be shorter than body.length",
-          r.wheel_radius);
-  for (double x : {r.body_length, r.body_width, r.body_height}) {
-    Require(x > 4 * kChassisMargin, "body dimensions must exceed 8 mm (twice the rounded edges)", x);
-  }
-  Require(m.dt >= 1e-6, "dt must be at least 1 us (Bullet skips shorter steps)", m.dt);
-  for (const ObstacleConfig& o : m.obstacles) {
-    const ShapeConfig& sh = o.shape;
-    const bool ok = sh.type == ShapeType::kBox
-                        ? sh.size.allFinite() && sh.size.minCoeff() > 0
-                        : std::isfinite(sh.radius) && sh.radius > 0 &&
-                              (sh.type == ShapeType::kSphere || (std::isfinite(sh.height) && sh.height > 0));
-    Require(ok, "obstacle '" + o.name + "' needs positive, finite dimensions",
-            sh.type == ShapeType::kBox ? sh.size.minCoeff() : sh.radius);
-    Require(std::isfinite(o.mass) && o.mass >= 0,
-            "obstacle '" + o.name + "' mass must be 0 (immovable) or positive and finite", o.mass);
-  }
-  Require(2 * r.wheel_radius < r.wheelbase,
-          "wheel diameter must be shorter than the wheelbase (front and rear wheels overlap)",
-          r.wheel_radius);
-  Require(r.wheel_width < r.track, "wheel_width must be narrower than the track",
-          r.wheel_width);
-  Require(r.wheel_width < 2 * r.wheel_radius,
-          "wheel_width must be less than the wheel diameter (round tyre profile)", r.wheel_width);
-  Require(std::isfinite(d.wheel_mass) && d.wheel_mass > 0, "dynamics.wheel_mass must be > 0 kg",
-          d.wheel_mass);
-  Require(4 * d.wheel_mass < r.mass, "four wheels must weigh less than robot.mass",
-          4 * d.wheel_mass);
-  Require(std::isfinite(d.gravity) && d.gravity > 0, "dynamics.gravity must be > 0 m/s^2",
-          d.gravity);
-  Require(std::isfinite(d.ground_friction) && d.ground_friction >= 0,
-          "dynamics.ground_friction must be >= 0", d.ground_friction);
-  Require(std::isfinite(d.wheel_friction) && d.wheel_friction >= 0,
-          "dynamics.wheel_friction must be >= 0", d.wheel_friction);
-  Require(std::isfinite(d.max_wheel_torque) && d.max_wheel_torque > 0,
-          "dynamics.max_wheel_torque must be > 0 N*m", d.max_wheel_torque);
-  Require(std::isfinite(d.speed_gain) && d.speed_gain >= 0,
-          "dynamics.speed_gain must be >= 0 1/s", d.speed_gain);
-  Require(std::isfinite(d.steer_rate) && d.steer_rate > 0, "dynamics.steer_rate must be > 0 rad/s",
-          d.steer_rate);
-  Require(std::isfinite(d.steer_torque) && d.steer_torque > 0,
-          "dynamics.steer_torque must be > 0 N*m", d.steer_torque);
-  Require(d.solver_iterations >= 1, "dynamics.solver_iterations must be >= 1",
-          d.solver_iterations);
+config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& m) {
+  if (config::MaybeIssue issue = ValidatePhysicsStep(m.dt)) return issue;
+  if (config::MaybeIssue issue = ValidateRobot(m.robot)) return issue;
+  if (config::MaybeIssue issue = ValidateDynamics(m.dynamics, m.robot, m.dt)) return issue;
+  return ValidateObstacles(m.obstacles);
 }
 
 Eigen::Vector2d AckermannAngles(double phi, double wheelbase, double track) {
@@ -309,12 +242,12 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
 
   // Chassis: the body box, bottom at axle height.
-  const Eigen::Vector3d chassis_centre(0.5 * r.body_length - r.body_rear_overhang, 0,
-                                       0.5 * r.body_height);
+  const Eigen::Vector3d chassis_centre(0.5 * r.body.length - r.body.rear_overhang, 0,
+                                       0.5 * r.body.height);
   axle_in_chassis = -chassis_centre;
-  const btVector3 half(static_cast<btScalar>(r.body_length / 2),
-                       static_cast<btScalar>(r.body_width / 2),
-                       static_cast<btScalar>(r.body_height / 2));
+  const btVector3 half(static_cast<btScalar>(r.body.length / 2),
+                       static_cast<btScalar>(r.body.width / 2),
+                       static_cast<btScalar>(r.body.height / 2));
   chassis_shape = std::make_unique<btBoxShape>(half);
   chassis_shape->setMargin(static_cast<btScalar>(kChassisMargin));
   const double chassis_mass = r.mass - kWheelCount * d.wheel_mass;
@@ -414,7 +347,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     obstacle_shapes.push_back(MakeObstacleShape(shape));
     const double yaw_o = shape.type == ShapeType::kBox ? shape.yaw : 0.0;
     obstacle_z.push_back(0.5 * TopHeight(shape));
-    const Eigen::Vector2d& p = model.obstacles[i].motion.start;
+    const Eigen::Vector2d p = MotionStart(model.obstacles[i].motion);
     const btTransform pose(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw_o)),
                            Bt(Eigen::Vector3d(p.x(), p.y(), obstacle_z.back())));
     auto body = mass > 0
@@ -522,10 +455,8 @@ Eigen::Vector2d DynamicPlant::Impl::SteeringAngles() const {
 namespace {
 // Checked before Bullet sees anything, so a throw leaves nothing half-built.
 const DynamicPlantModel& Validated(const DynamicPlantModel& model, const StateVector& s0) {
-  ValidateDynamicModel(model);
-  Require(s0.allFinite(), "the start state must be finite", s0.norm());
-  Require(std::abs(s0[controllers::kPhi]) <= model.robot.max_steer,
-          "the start steering angle exceeds robot.max_steer", s0[controllers::kPhi]);
+  config::ThrowIfIssue("DynamicPlant", ValidateDynamicModel(model));
+  config::ThrowIfIssue("DynamicPlant", ValidateStart(s0, model.robot));
   return model;
 }
 }  // namespace
@@ -654,6 +585,20 @@ void DynamicPlant::FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) co
     if (m.obstacles[i]->isKinematicObject()) continue;
     const btVector3& p = m.obstacles[i]->getWorldTransform().getOrigin();
     (*centres)[i] = Eigen::Vector2d(p.x(), p.y());
+  }
+}
+
+void DynamicPlant::FreeObstacleVelocities(std::vector<Eigen::Vector2d>* velocities) const {
+  const Impl& m = *impl_;
+  if (velocities->size() != m.obstacles.size()) {
+    throw std::invalid_argument("DynamicPlant::FreeObstacleVelocities: expected " +
+                                std::to_string(m.obstacles.size()) + " obstacles, got " +
+                                std::to_string(velocities->size()));
+  }
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (m.obstacles[i]->isKinematicObject()) continue;
+    const btVector3& v = m.obstacles[i]->getLinearVelocity();
+    (*velocities)[i] = Eigen::Vector2d(v.x(), v.y());
   }
 }
 

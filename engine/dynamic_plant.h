@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "config/config_issue.h"
 #include "controllers/bicycle_model.h"
 #include "engine/plant.h"
 #include "engine/scene.h"
@@ -32,10 +33,15 @@ struct DynamicPlantModel {
   double dt = 0.001;  // physics step (s)
 };
 
-// Throws std::invalid_argument naming the offending field and value (impossible geometry,
-// non-positive masses, negative friction, ...). The scene loader reports the same problems
-// with file and line; this guards callers that build models in code.
-void ValidateDynamicModel(const DynamicPlantModel& model);
+// The scene's rules for what the model holds (scene_validation.h: the physics step, the
+// robot, the dynamics, the obstacles); the constructor throws config::ConfigError on one.
+config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& model);
+
+// Chassis collision margin (m), inside the box's extents: edges and corners are rounded
+// by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
+// GJK then resolves resting contact on the cores (a 0.1 mm margin made every step of a
+// robot pushed by an obstacle run EPA). The body must be larger than twice the rounding.
+inline constexpr double kChassisMargin = 2e-3;
 
 // Steering angles (rad) of the left and right front wheels for the bicycle angle φ (rad):
 // both wheel axes pass through the turning centre on the rear-axle line (Ackermann).
@@ -59,7 +65,7 @@ class DynamicPlant final : public Plant {
   // The robot starts with its rear-axle midpoint at (x, y), heading θ, all bodies moving
   // at v along the heading (wheels rolling), front wheels at the Ackermann angles of φ,
   // wheels touching the ground. Obstacles start at their motions' start positions.
-  // Throws std::invalid_argument for an invalid model or a start beyond the steering limit.
+  // Throws config::ConfigError for an invalid model or a start beyond the steering limit.
   DynamicPlant(const DynamicPlantModel& model, const controllers::StateVector& s0);
   ~DynamicPlant() override;
   DynamicPlant(const DynamicPlant&) = delete;
@@ -81,6 +87,7 @@ class DynamicPlant final : public Plant {
   const std::vector<PlantContact>& StepContacts() const override;
   std::optional<RobotBodyPoses> BodyPoses() const override;
   void FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) const override;
+  void FreeObstacleVelocities(std::vector<Eigen::Vector2d>* velocities) const override;
 
   const DriveState& drive() const;
   // Drive torque applied to wheel i during the last step (N·m, + drives forward).

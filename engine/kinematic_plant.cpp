@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <sstream>
-#include <stdexcept>
+
+#include "engine/scene_schema.h"
+#include "engine/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -24,20 +24,19 @@ StateVector LimitedDynamics(const KinematicPlantModel& m, const StateVector& s,
   return controllers::BicycleDynamics(s, u_eff, m.wheelbase);
 }
 
-void Require(bool ok, const char* what, double value) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "KinematicPlant: " << what << " (got " << value << ")";
-  throw std::invalid_argument(msg.str());
-}
 
 }  // namespace
 
-void ValidateKinematicModel(const KinematicPlantModel& m) {
-  Require(std::isfinite(m.wheelbase) && m.wheelbase > 0, "wheelbase must be > 0", m.wheelbase);
-  Require(m.max_steer > 0 && m.max_steer < std::numbers::pi / 2,
-          "max_steer must be in (0, pi/2)", m.max_steer);
-  Require(std::isfinite(m.dt) && m.dt > 0, "dt must be > 0", m.dt);
+config::MaybeIssue ValidateKinematicModel(const KinematicPlantModel& m) {
+  // The robot's declared bounds of these two fields, and the scene's of dt.
+  RobotConfig robot;
+  robot.wheelbase = m.wheelbase;
+  robot.max_steer = m.max_steer;
+  for (const char* key : {"wheelbase", "max_steer"}) {
+    const config::MaybeIssue issue = SchemaOf(config::Tag<RobotConfig>{}).CheckKey(key, robot);
+    if (issue) return config::Prefixed("robot", issue);
+  }
+  return ValidatePhysicsStep(m.dt);
 }
 
 void StepKinematic(const KinematicPlantModel& m, const InputVector& u,
@@ -55,7 +54,7 @@ void StepKinematic(const KinematicPlantModel& m, const InputVector& u,
 
 KinematicPlant::KinematicPlant(const KinematicPlantModel& model, const StateVector& s0)
     : model_(model) {
-  ValidateKinematicModel(model_);
+  config::ThrowIfIssue("KinematicPlant", ValidateKinematicModel(model_));
   state_.s = s0;
 }
 

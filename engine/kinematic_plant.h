@@ -2,6 +2,7 @@
 // at dt, with the steering angle a physical joint limited to |φ| ≤ φ_max.
 #pragma once
 
+#include "config/config_issue.h"
 #include "controllers/bicycle_model.h"
 #include "engine/plant.h"
 
@@ -18,8 +19,9 @@ struct KinematicPlantState {
   controllers::StateVector s = controllers::StateVector::Zero();  // (x, y, θ, v, φ)
 };
 
-// Throws std::invalid_argument naming the offending value.
-void ValidateKinematicModel(const KinematicPlantModel& model);
+// The robot's and the scene's rules for these fields (keys robot.wheelbase,
+// robot.max_steer, dt); the constructor throws config::ConfigError on one.
+config::MaybeIssue ValidateKinematicModel(const KinematicPlantModel& model);
 
 // One RK4 step of dt. ω is not integrated past the steering limit (φ' = 0 there) and φ
 // is clamped to [−φ_max, φ_max] afterwards.

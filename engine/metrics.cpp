@@ -13,9 +13,11 @@ MetricsAccumulator::MetricsAccumulator(const Scene& scene)
   m_.min_clearance = std::numeric_limits<double>::infinity();
 }
 
-void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed) {
+void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,
+                                   bool warm_solve) {
   ++m_.control_steps;
   if (riccati_failed) ++m_.riccati_failures;
+  if (warm_solve) ++m_.warm_solves;
   if (saturated) ++m_.saturated_steps;
   m_.max_abs_a = std::max(m_.max_abs_a, std::abs(u[controllers::kAccel]));
   m_.max_abs_omega = std::max(m_.max_abs_omega, std::abs(u[controllers::kSteerRate]));
@@ -79,8 +81,7 @@ void MetricsAccumulator::OnNumericalFailure(double t, const std::string& what) {
   m_.stopped_early = true;
 }
 
-RunMetrics MetricsAccumulator::Finish(long warm_solves) {
-  m_.warm_solves = warm_solves;
+RunMetrics MetricsAccumulator::Finish() {
   m_.settle_time = inside_since_;
   return m_;
 }

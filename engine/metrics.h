@@ -53,7 +53,8 @@ class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const Scene& scene);
 
-  void OnControl(const controllers::InputVector& commanded, bool saturated, bool riccati_failed);
+  void OnControl(const controllers::InputVector& commanded, bool saturated, bool riccati_failed,
+                 bool warm_solve);
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
   void OnContact(double t, int obstacle);
@@ -70,7 +71,7 @@ class MetricsAccumulator {
     }
   }
 
-  RunMetrics Finish(long warm_solves);
+  RunMetrics Finish();
 
  private:
   const Scene& scene_;

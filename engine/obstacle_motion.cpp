@@ -1,18 +1,51 @@
 #include "engine/obstacle_motion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace testbed::engine {
-namespace {
 
-struct PathPoint {
-  Eigen::Vector2d position;
-  Eigen::Vector2d velocity;
-};
+MotionPoint EvaluateMotion(const MotionConfig& motion, double t) {
+  return std::visit([t](const auto& m) { return Evaluate(m, t); }, motion);
+}
+
+Eigen::Vector2d MotionStart(const MotionConfig& motion) {
+  return std::visit(
+      [](const auto& m) -> Eigen::Vector2d {
+        if constexpr (requires { m.start; }) {
+          return m.start;
+        } else {
+          return Evaluate(m, 0.0).position;
+        }
+      },
+      motion);
+}
+
+MotionPoint Evaluate(const FixedMotion& m, double) { return {m.start, Eigen::Vector2d::Zero()}; }
+
+MotionPoint Evaluate(const ConstantVelocityMotion& m, double t) {
+  return {m.start + m.velocity * t, m.velocity};
+}
+
+MotionPoint Evaluate(const ConstantAccelerationMotion& m, double t) {
+  return {m.start + m.velocity * t + 0.5 * m.acceleration * t * t, m.velocity + m.acceleration * t};
+}
+
+MotionPoint Evaluate(const CircularMotion& m, double t) {
+  const Eigen::Vector2d r0 = m.start - m.centre;
+  const double radius = r0.norm();
+  const double angle =
+      std::atan2(r0.y(), r0.x()) + m.angular_rate * t + 0.5 * m.angular_acceleration * t * t;
+  const double rate = m.angular_rate + m.angular_acceleration * t;
+  const Eigen::Vector2d radial(std::cos(angle), std::sin(angle));
+  const Eigen::Vector2d tangent(-std::sin(angle), std::cos(angle));
+  return {m.centre + radius * radial, radius * rate * tangent};
+}
 
 // Polyline start → waypoints (→ start again when looping) at constant speed; the
 // obstacle stops at the last point of a non-looping path.
-PathPoint AlongWaypoints(const MotionConfig& m, double t) {
+MotionPoint Evaluate(const WaypointsMotion& m, double t) {
   std::vector<Eigen::Vector2d> pts{m.start};
   pts.insert(pts.end(), m.waypoints.begin(), m.waypoints.end());
   if (m.loop) pts.push_back(m.start);
@@ -34,39 +67,20 @@ PathPoint AlongWaypoints(const MotionConfig& m, double t) {
   return {pts.back(), Eigen::Vector2d::Zero()};
 }
 
-PathPoint Evaluate(const MotionConfig& m, double t) {
-  switch (m.type) {
-    case MotionType::kFixed:
-      return {m.start, Eigen::Vector2d::Zero()};
-    case MotionType::kConstantVelocity:
-      return {m.start + m.velocity * t, m.velocity};
-    case MotionType::kConstantAcceleration:
-      return {m.start + m.velocity * t + 0.5 * m.acceleration * t * t,
-              m.velocity + m.acceleration * t};
-    case MotionType::kCircular: {
-      const Eigen::Vector2d r0 = m.start - m.centre;
-      const double radius = r0.norm();
-      const double angle = std::atan2(r0.y(), r0.x()) + m.angular_rate * t +
-                           0.5 * m.angular_acceleration * t * t;
-      const double rate = m.angular_rate + m.angular_acceleration * t;
-      const Eigen::Vector2d radial(std::cos(angle), std::sin(angle));
-      const Eigen::Vector2d tangent(-std::sin(angle), std::cos(angle));
-      return {m.centre + radius * radial, radius * rate * tangent};
-    }
-    case MotionType::kWaypoints:
-      return AlongWaypoints(m, t);
-  }
-  return {m.start, Eigen::Vector2d::Zero()};
-}
-
-}  // namespace
-
-Eigen::Vector2d ObstaclePosition(const MotionConfig& motion, double t) {
-  return Evaluate(motion, t).position;
-}
-
-Eigen::Vector2d ObstacleVelocity(const MotionConfig& motion, double t) {
-  return Evaluate(motion, t).velocity;
+// Linear between the timed points; at the first point before its time and at the last
+// after it, at rest. At a point's own time the segment that starts there applies.
+MotionPoint Evaluate(const TimedWaypointsMotion& m, double t) {
+  const std::vector<Eigen::Vector3d>& w = m.waypoints;
+  if (w.empty()) return {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  if (t < w.front()[0]) return {w.front().tail<2>(), Eigen::Vector2d::Zero()};
+  if (t >= w.back()[0]) return {w.back().tail<2>(), Eigen::Vector2d::Zero()};
+  // The last point at or before t.
+  const auto after = std::upper_bound(w.begin(), w.end(), t,
+                                      [](double time, const Eigen::Vector3d& p) { return time < p[0]; });
+  const Eigen::Vector3d& a = *(after - 1);
+  const Eigen::Vector3d& b = *after;
+  const Eigen::Vector2d velocity = (b.tail<2>() - a.tail<2>()) / (b[0] - a[0]);
+  return {a.tail<2>() + velocity * (t - a[0]), velocity};
 }
 
 }  // namespace testbed::engine

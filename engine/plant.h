@@ -61,6 +61,8 @@ class Plant {
   // Overwrites the centres (m) of the obstacles this plant moves itself (free bodies);
   // leaves the others, which follow their prescribed motions.
   virtual void FreeObstacleCentres(std::vector<Eigen::Vector2d>* /*centres*/) const {}
+  // The same for their velocities (m/s).
+  virtual void FreeObstacleVelocities(std::vector<Eigen::Vector2d>* /*velocities*/) const {}
   // The bodies' poses when the plant has bodies (the dynamic plant); none otherwise.
   virtual std::optional<RobotBodyPoses> BodyPoses() const { return std::nullopt; }
 };

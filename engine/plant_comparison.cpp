@@ -1,5 +1,7 @@
 #include "engine/plant_comparison.h"
 
+#include "engine/canonical_scene.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -82,7 +84,7 @@ PlantComparison ComparePlants(const RunResult& kinematic, const RunResult& dynam
 nlohmann::ordered_json ComparisonJson(const Scene& scene, const PlantComparison& c) {
   nlohmann::ordered_json j;
   j["scene"] = scene.name;
-  j["scene_hash"] = scene.source_hash;
+  j["scene_hash"] = SceneHash(scene);
   j["samples"] = c.samples;
   j["position_deviation"] = {{"max", c.max_position_deviation},
                              {"rms", c.rms_position_deviation},

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "engine/atomic_file.h"
+#include "engine/canonical_scene.h"
 #include "engine/trajectory_writer.h"
 
 namespace testbed::engine {
@@ -29,12 +30,11 @@ const char* RobotPartName(int part) {
 nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   nlohmann::ordered_json j;
   j["scene"] = scene.name;
-  j["scene_hash"] = scene.source_hash;
+  j["scene_hash"] = SceneHash(scene);
   j["plant"] = ToString(scene.plant);
-  j["controller"] = ToString(scene.controller.type);
-  j["cost"] = scene.controller.type == controllers::ControllerType::kSdre
-                  ? nlohmann::ordered_json(ToString(scene.controller.cost))
-                  : nlohmann::ordered_json(nullptr);
+  j["controller"] = controllers::LawName(scene.controller.law);
+  const std::optional<std::string_view> cost = controllers::CostNameOf(scene.controller);
+  j["cost"] = cost ? nlohmann::ordered_json(*cost) : nlohmann::ordered_json(nullptr);
   j["collision"] = m.collision;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const CollisionEvent& c : m.collisions) {

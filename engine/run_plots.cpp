@@ -19,6 +19,8 @@
 
 extern char** environ;
 
+#include "engine/obstacle_motion.h"
+
 namespace testbed::engine {
 namespace {
 
@@ -102,7 +104,7 @@ std::string Outlines(const Scene& scene, const RunResult& r) {
     const ShapeConfig& sh = scene.obstacles[j].shape;
     const Eigen::Vector2d c =
         r.trajectory.empty() || r.trajectory.front().obstacles.size() <= j
-            ? scene.obstacles[j].motion.start
+            ? MotionStart(scene.obstacles[j].motion)
             : r.trajectory.front().obstacles[j];
     if (sh.type == ShapeType::kBox) {
       const double co = std::cos(sh.yaw), si = std::sin(sh.yaw);

@@ -6,10 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/control_stack.h"
 #include "engine/collision_world.h"
 #include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
+#include "engine/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -17,17 +19,8 @@ namespace {
 using controllers::InputVector;
 using controllers::StateVector;
 
-long StepsPerControl(const Scene& scene) {
-  const double ratio = scene.control_period / scene.dt;
-  const long n = std::lround(ratio);
-  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
-    std::ostringstream msg;
-    msg << "RunScene: control_period (" << scene.control_period
-        << " s) must be a positive multiple of dt (" << scene.dt << " s)";
-    throw std::invalid_argument(msg.str());
-  }
-  return n;
-}
+// ValidateTiming has checked that the ratio is a whole number.
+long StepsPerControl(const Scene& scene) { return std::lround(scene.control_period / scene.dt); }
 
 void ObstaclePositions(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
   out->resize(scene.obstacles.size());
@@ -51,16 +44,38 @@ bool Saturate(const RobotConfig& robot, InputVector* u) {
   return *u != before;
 }
 
-controllers::ControllerConfig ControllerFor(const Scene& scene) {
-  controllers::ControllerConfig config = scene.controller;
-  config.sdc.wheelbase = scene.robot.wheelbase;  // one wheelbase for plant and model
-  return config;
+controllers::ObstacleFootprint FootprintOf(const ShapeConfig& shape) {
+  controllers::ObstacleFootprint f;
+  if (shape.type == ShapeType::kBox) {
+    f.kind = controllers::ObstacleFootprint::Kind::kBox;
+    f.half_extents = 0.5 * shape.size.head<2>();
+    f.yaw = shape.yaw;
+  } else {
+    f.radius = shape.radius;
+  }
+  return f;
+}
+
+// What the controller is given every control step besides the measurements.
+controllers::Observation ObservationTemplate(const Scene& scene) {
+  controllers::Observation obs;
+  obs.goal = scene.goal.position;
+  const RobotConfig& r = scene.robot;
+  obs.robot = {r.wheelbase, r.track, r.body.length, r.body.width, r.body.rear_overhang};
+  for (const ObstacleConfig& o : scene.obstacles) {
+    controllers::ObstacleObservation ob;
+    ob.footprint = FootprintOf(o.shape);
+    obs.obstacles.push_back(ob);
+  }
+  return obs;
 }
 
 // Everything that changes during a run, kept together so the loop stays small.
 struct RunState {
   std::unique_ptr<Plant> plant;
-  controllers::ControllerMemory memory;
+  const controllers::ControlStack controller;
+  std::unique_ptr<controllers::ControllerState> controller_state;
+  controllers::Observation observation;
   CollisionWorld world;
   MetricsAccumulator metrics;
   std::vector<Eigen::Vector2d> obstacles;
@@ -71,6 +86,9 @@ struct RunState {
 
   explicit RunState(const Scene& scene)
       : plant(MakePlant(scene)),
+        controller(controllers::MakeControlStack(scene.controller, scene.robot.wheelbase)),
+        controller_state(controller.MakeState()),
+        observation(ObservationTemplate(scene)),
         world(scene.robot, scene.obstacles),
         metrics(scene),
         min_clearance(std::numeric_limits<double>::infinity()) {}
@@ -104,14 +122,28 @@ bool SenseContacts(const Scene& scene, double t, double t_contacts, RunState* rs
   return hit;
 }
 
-void ControlStep(const Scene& scene, const controllers::Controller& controller, double t,
-                 RunState* rs, RunObserver* observer) {
+// The observation at time t: measured state, obstacle centres as sensed for the step,
+// their velocities (prescribed, or the free bodies' own).
+const controllers::Observation& Observe(const Scene& scene, double t, RunState* rs) {
+  controllers::Observation& obs = rs->observation;
+  obs.time = t;
+  obs.state = rs->plant->Measured();
+  ObstacleVelocities(scene, t, &rs->obstacle_velocities);
+  rs->plant->FreeObstacleVelocities(&rs->obstacle_velocities);
+  for (size_t i = 0; i < obs.obstacles.size(); ++i) {
+    obs.obstacles[i].centre = rs->obstacles[i];
+    obs.obstacles[i].velocity = rs->obstacle_velocities[i];
+  }
+  return obs;
+}
+
+void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observer) {
   ControlSample sample;
   sample.time = t;
   sample.state = rs->plant->Measured();
   sample.obstacles = rs->obstacles;
   const controllers::ControlOutput out =
-      controller.Compute({sample.state, scene.goal.position, rs->obstacles}, &rs->memory);
+      rs->controller.Compute(Observe(scene, t, rs), rs->controller_state.get());
   sample.commanded = out.u;
   sample.applied = out.u;
   const bool saturated = scene.robot.saturate_inputs && Saturate(scene.robot, &sample.applied);
@@ -119,7 +151,7 @@ void ControlStep(const Scene& scene, const controllers::Controller& controller, 
   sample.status = out.status;
   sample.relative_residual = out.relative_residual;
   sample.fallback = out.fallback;
-  rs->metrics.OnControl(sample.commanded, saturated, out.fallback);
+  rs->metrics.OnControl(sample.commanded, saturated, out.fallback, out.warm_solve);
   rs->applied = sample.applied;
   if (observer) observer->OnControlStep(sample);
   rs->result.trajectory.push_back(std::move(sample));
@@ -142,15 +174,9 @@ std::unique_ptr<Plant> MakePlant(const Scene& scene) {
 }
 
 RunResult RunScene(const Scene& scene, RunObserver* observer) {
-  if (!(scene.duration > 0) || !(scene.dt > 0)) {
-    std::ostringstream msg;
-    msg << "RunScene: duration and dt must be > 0 (got duration=" << scene.duration
-        << ", dt=" << scene.dt << ")";
-    throw std::invalid_argument(msg.str());
-  }
+  config::ThrowIfIssue("RunScene", ValidateScene(scene));
   const long per_control = StepsPerControl(scene);
   const long total_steps = std::lround(scene.duration / scene.dt);
-  const controllers::Controller controller(ControllerFor(scene));
   RunState rs(scene);
   rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
 
@@ -162,7 +188,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
       break;
     }
     const double t = static_cast<double>(k) * scene.dt;
-    if (k % per_control == 0) ControlStep(scene, controller, t, &rs, observer);
+    if (k % per_control == 0) ControlStep(scene, t, &rs, observer);
     ObstacleVelocities(scene, t, &rs.obstacle_velocities);
     rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
     rs.plant->Step(rs.applied);
@@ -182,7 +208,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
       }
     }
   }
-  rs.result.metrics = rs.metrics.Finish(rs.memory.warm_solves);
+  rs.result.metrics = rs.metrics.Finish();
   return std::move(rs.result);
 }
 

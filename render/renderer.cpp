@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "config/render_output_config.h"
 #include "render/mesh.h"
 
 namespace testbed::render {
@@ -201,7 +202,7 @@ void Renderer::Impl::MakeCamera() {
   p(2, 3) = static_cast<float>(1 + 2 * kZmin / (kZmax - kZmin));
   p(3, 3) = 1;
   view_proj = p;
-  if (config.camera == engine::CameraMode::kPerspective) {
+  if (config.camera == config::CameraMode::kPerspective) {
     Eigen::Vector3d eye = config.eye, target = config.target;
     if ((eye - target).norm() < 1e-9) {
       // From the south-west, 42° above the horizon, far enough for the rectangle's
@@ -299,9 +300,11 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
 
 Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
     : impl_(std::make_unique<Impl>()) {
-  if (config.width < 16 || config.height < 16 || config.width > 8192 || config.height > 8192) {
-    throw std::invalid_argument("Renderer: image size must be 16..8192 pixels per side (got " +
-                                std::to_string(config.width) + "x" + std::to_string(config.height) + ")");
+  config::RenderOutputConfig size;  // the scene's bounds of output.render.width and height
+  size.width = config.width;
+  size.height = config.height;
+  for (const char* key : {"width", "height"}) {
+    config::ThrowIfIssue("Renderer", SchemaOf(config::Tag<config::RenderOutputConfig>{}).CheckKey(key, size));
   }
   if (!config.bounds.allFinite() || !(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1]) ||
       (config.bounds.tail<2>() - config.bounds.head<2>()).maxCoeff() > 1e5) {
@@ -371,10 +374,10 @@ Image Renderer::Render(const WorldSnapshot& world) {
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
   glViewport(0, 0, m.config.width, m.config.height);
   glEnable(GL_DEPTH_TEST);
-  if (m.config.camera == engine::CameraMode::kChase) m.FollowRobot(world);
+  if (m.config.camera == config::CameraMode::kChase) m.FollowRobot(world);
   // From above the ground fills the frame: clearing to its colour is the ground. The
   // perspective cameras see the horizon: sky, and a ground plane drawn to it.
-  const bool top_down = m.config.camera == engine::CameraMode::kTopDown;
+  const bool top_down = m.config.camera == config::CameraMode::kTopDown;
   const Eigen::Vector3f ground_colour(0.93f, 0.93f, 0.90f);
   if (top_down) {
     glClearColor(ground_colour.x(), ground_colour.y(), ground_colour.z(), 1.0f);
@@ -428,7 +431,7 @@ Image Renderer::Render(const WorldSnapshot& world) {
   if (m.chassis_custom.vao) {
     m.Draw(m.chassis_custom, Model(world.chassis, {1, 1, 1}), body_colour);
   } else {
-    m.Draw(m.chassis, Model(world.chassis, {r.body_length, r.body_width, r.body_height}), body_colour);
+    m.Draw(m.chassis, Model(world.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
   }
   for (const BodyInstance& w : world.wheels) {
     if (m.wheel_custom.vao) {

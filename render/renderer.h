@@ -24,7 +24,7 @@ struct RenderConfig {
   // image's aspect ratio, centred.
   Eigen::Vector4d bounds = {-5, -5, 5, 5};
   std::filesystem::path assets = "assets";  // chassis.obj, wheel.obj, person.obj, box.obj, goal.obj
-  engine::CameraMode camera = engine::CameraMode::kTopDown;
+  config::CameraMode camera = config::CameraMode::kTopDown;
   // kPerspective: eye and target (m); when eye == target both come from the bounds (looking
   // at their centre from the south-west, 42° above the horizon, the whole rectangle in view).
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();

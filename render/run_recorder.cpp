@@ -23,12 +23,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-bool Keep(const engine::RenderOutputConfig& r, size_t k, size_t last) {
+bool Keep(const config::RenderOutputConfig& r, size_t k, size_t last) {
   switch (r.frames) {
-    case engine::FrameOutput::kNone: return false;
-    case engine::FrameOutput::kAll: return true;
-    case engine::FrameOutput::kEvery: return k % static_cast<size_t>(r.every) == 0;
-    case engine::FrameOutput::kLast: return k == last;
+    case config::FrameOutput::kNone: return false;
+    case config::FrameOutput::kAll: return true;
+    case config::FrameOutput::kEvery: return k % static_cast<size_t>(r.every) == 0;
+    case config::FrameOutput::kLast: return k == last;
   }
   return false;
 }
@@ -116,7 +116,7 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
       hi = hi.cwiseMax((o.array() + obstacle_reach).matrix());
     }
   }
-  const double margin = 0.5 + scene.robot.body_length;
+  const double margin = 0.5 + scene.robot.body.length;
   return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
 }
 
@@ -131,7 +131,7 @@ void ValidateSceneMeshes(const engine::Scene& scene) {
     try {
       LoadMesh(path);
     } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(scene.source_path + ": " + key + ": " + e.what());
+      throw config::InputError(scene.source_path + ": " + key + ": " + e.what());
     }
   }
 }
@@ -139,7 +139,7 @@ void ValidateSceneMeshes(const engine::Scene& scene) {
 RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
                        const fs::path& out_dir, const fs::path& assets,
                        const std::function<void(int, int)>& progress) {
-  const engine::RenderOutputConfig& rc = scene.output.render;
+  const config::RenderOutputConfig& rc = scene.output.render;
   const std::vector<RunRecorder::Frame>& frames = recorder.frames();
   RenderReport report;
   std::error_code ec;
@@ -148,7 +148,7 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
   // A previous run's frames and video must not pass for this run's.
   fs::remove_all(out_dir / "frames", ec);
   fs::remove(out_dir / "video.mp4", ec);
-  if (rc.frames != engine::FrameOutput::kNone) {
+  if (rc.frames != config::FrameOutput::kNone) {
     fs::create_directories(out_dir / "frames", ec);
     if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");
   }

@@ -61,7 +61,7 @@ struct RenderReport {
 
 // Parses every mesh the scene names (robot.chassis_mesh, robot.wheel_mesh,
 // obstacles[i].shape.mesh) with assimp, so that a bad one stops the run before it starts.
-// Throws std::invalid_argument "FILE: KEY: mesh 'PATH': reason".
+// Throws config::InputError "FILE: KEY: mesh 'PATH': reason" (bad input: exit code 2).
 void ValidateSceneMeshes(const engine::Scene& scene);
 
 // Renders every recorded frame with the scene's output.render settings into out_dir:

@@ -12,7 +12,7 @@ WorldSnapshot UprightSnapshot(const engine::RobotConfig& r, double x, double y, 
   const auto at = [&](double fx, double fy, double fz) {
     return Eigen::Vector3d(axle + yaw * Eigen::Vector3d(fx, fy, fz));
   };
-  w.chassis.position = at(0.5 * r.body_length - r.body_rear_overhang, 0, 0.5 * r.body_height);
+  w.chassis.position = at(0.5 * r.body.length - r.body.rear_overhang, 0, 0.5 * r.body.height);
   w.chassis.orientation = yaw;
   const Eigen::Vector2d steer = engine::AckermannAngles(phi, r.wheelbase, r.track);
   const double h = 0.5 * r.track;

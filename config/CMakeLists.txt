@@ -1,0 +1,17 @@
+# Configuration: the scene document (nodes with their places), the schema machinery that
+# reads, writes, checks and documents configuration structs, enum name tables, and the
+# render configuration shared by the engine and render/. Below every other layer.
+add_library(testbed_config
+  config_issue.cpp
+  key_path.cpp
+  node.cpp
+  overrides.cpp
+  range.cpp
+  render_output_config.cpp
+  scalars.cpp
+  scene_error.cpp
+  schema.cpp
+  yaml_document.cpp
+  yaml_writer.cpp)
+target_include_directories(testbed_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_config PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

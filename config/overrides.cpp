@@ -1,0 +1,158 @@
+#include "config/overrides.h"
+
+#include <memory>
+#include <utility>
+
+#include "config/scalars.h"
+#include "config/yaml_document.h"
+
+namespace testbed::config {
+namespace {
+
+// One override being applied: its text, the place of its pieces, its errors.
+class Application {
+ public:
+  explicit Application(const Override& o)
+      : label_(std::make_shared<const std::string>(
+            !o.label.empty() ? o.label : (o.kind == Override::Kind::kSet ? "--set " : "--unset ") + o.text)),
+        offset_(static_cast<int>(label_->size() - o.text.size())) {}
+
+  Source At(int column) const { return {label_, true, 1, column}; }
+  int Column(size_t index_in_text) const { return offset_ + 1 + static_cast<int>(index_in_text); }
+  [[noreturn]] void Fail(int column, const std::string& key, const std::string& message) const {
+    config::Fail(At(column), key, message);
+  }
+  const std::shared_ptr<const std::string>& label() const { return label_; }
+
+ private:
+  std::shared_ptr<const std::string> label_;
+  int offset_;  // columns before the text in the label ("--set " = 6)
+};
+
+KeyPath ParsePath(const Application& app, std::string_view key_text) {
+  std::string error;
+  KeyPath path = ParseKeyPath(key_text, app.Column(0), &error);
+  if (path.empty()) app.Fail(app.Column(0), "<option>", "bad key '" + std::string(key_text) + "': " + error);
+  return path;
+}
+
+void CheckDeclared(const Application& app, const KeyPath& path,
+                   const std::function<bool(const KeyPath&)>& declared,
+                   const std::vector<std::string>& top_level_keys) {
+  if (declared(path)) return;
+  size_t known = 0;  // the longest declared prefix
+  while (known < path.size() && declared(KeyPath(path.begin(), path.begin() + static_cast<long>(known) + 1))) ++known;
+  const std::string key = FormatKeyPath(path, path.size());
+  const std::string suggestion = known == 0 ? DidYouMean(path[0].key, top_level_keys) : "";
+  app.Fail(path[known].column, key,
+           "the scene format has no key '" + FormatKeyPath(path, known + 1) + "'" + suggestion);
+}
+
+std::string KindOf(const Node& n) {
+  return n.IsMap() ? "a map" : n.IsSequence() ? "a sequence" : n.Describe();
+}
+
+// The node at segment i of the path, created when absent (maps) or appended (index = size).
+Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at) {
+  const KeySegment& seg = path[i];
+  const std::string parent = FormatKeyPath(path, i);
+  if (!seg.is_index()) {
+    if (at->IsNull()) *at = Node::Map(app.At(seg.column));
+    if (!at->IsMap()) {
+      app.Fail(seg.column, FormatKeyPath(path, i + 1),
+               "cannot set a key in '" + parent + "': it is " + KindOf(*at) + ", not a map");
+    }
+    if (Node::Entry* e = at->FindEntry(seg.key)) return &e->value;
+    Node value;
+    value.source = app.At(seg.column);
+    at->entries.push_back({seg.key, app.At(seg.column), std::move(value)});
+    return &at->entries.back().value;
+  }
+  if (at->IsNull()) *at = Node::Sequence(app.At(seg.column));
+  if (!at->IsSequence()) {
+    app.Fail(seg.column, FormatKeyPath(path, i + 1),
+             "cannot index '" + parent + "': it is " + KindOf(*at) + ", not a sequence");
+  }
+  if (seg.index < at->items.size()) return &at->items[seg.index];
+  if (seg.index > at->items.size()) {
+    app.Fail(seg.column, FormatKeyPath(path, i + 1),
+             "index " + std::to_string(seg.index) + " is out of range: '" + parent + "' has " +
+                 std::to_string(at->items.size()) + " entries (" + parent + "[" +
+                 std::to_string(at->items.size()) + "] appends one)");
+  }
+  Node value;
+  value.source = app.At(seg.column);
+  at->items.push_back(std::move(value));
+  return &at->items.back();
+}
+
+void ApplySet(const Override& o, Node* root, const std::function<bool(const KeyPath&)>& declared,
+              const std::vector<std::string>& top_level_keys) {
+  const Application app(o);
+  const size_t eq = o.text.find('=');
+  if (eq == std::string::npos) {
+    app.Fail(app.Column(0), "<option>", "expected KEY=VALUE, e.g. --set controller.cost=ppf");
+  }
+  const KeyPath path = ParsePath(app, std::string_view(o.text).substr(0, eq));
+  // Unknown keys are left to the reader, which knows the variants and suggests spellings;
+  // the first segment is checked here so that a typo there names the option.
+  if (!declared(KeyPath(path.begin(), path.begin() + 1))) CheckDeclared(app, path, declared, top_level_keys);
+  Node value = ParseOptionValue(std::string_view(o.text).substr(eq + 1), app.label(), app.Column(eq + 1),
+                                FormatKeyPath(path, path.size()));
+  Node* at = root;
+  for (size_t i = 0; i < path.size(); ++i) at = Step(app, path, i, at);
+  const Source key_place = at->source;
+  *at = std::move(value);
+  if (at->IsNull()) at->source = key_place;  // an empty value is blamed on its key
+}
+
+void ApplyUnset(const Override& o, Node* root, const std::function<bool(const KeyPath&)>& declared,
+                const std::vector<std::string>& top_level_keys) {
+  const Application app(o);
+  const KeyPath path = ParsePath(app, o.text);
+  CheckDeclared(app, path, declared, top_level_keys);
+  Node* at = root;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const KeySegment& seg = path[i];
+    if (seg.is_index()) {
+      if (!at->IsSequence() || seg.index >= at->items.size()) return;
+      at = &at->items[seg.index];
+    } else {
+      Node::Entry* e = at->IsMap() ? at->FindEntry(seg.key) : nullptr;
+      if (!e) return;
+      at = &e->value;
+    }
+  }
+  const KeySegment& last = path.back();
+  if (last.is_index()) {
+    if (at->IsSequence() && last.index < at->items.size()) {
+      at->items.erase(at->items.begin() + static_cast<long>(last.index));
+    }
+  } else if (at->IsMap()) {
+    std::erase_if(at->entries, [&last](const Node::Entry& e) { return e.key == last.key; });
+  }
+}
+
+}  // namespace
+
+Override Set(std::string text, std::string label) {
+  return {Override::Kind::kSet, std::move(text), std::move(label)};
+}
+
+Override Unset(std::string text, std::string label) {
+  return {Override::Kind::kUnset, std::move(text), std::move(label)};
+}
+
+void ApplyOverrides(const std::vector<Override>& overrides, Node* root,
+                    const std::function<bool(const KeyPath&)>& declared,
+                    const std::vector<std::string>& top_level_keys) {
+  for (const Override& o : overrides) {
+    if (o.kind == Override::Kind::kSet) {
+      ApplySet(o, root, declared, top_level_keys);
+    } else {
+      ApplyUnset(o, root, declared, top_level_keys);
+    }
+  }
+}
+
+}  // namespace testbed::config

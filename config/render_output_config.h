@@ -1,0 +1,55 @@
+// How a run is rendered (`output.render` of a scene): image size, frame rate, which frames
+// are kept, video, camera, overlay. Plain configuration read by the scene loader and by
+// render/, which is why it sits below both; ValidateRenderOutput is its one set of rules.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+
+#include "config/config_issue.h"
+#include "config/enum_names.h"
+#include "config/schema.h"
+
+namespace testbed::config {
+
+// Which rendered frames are kept as PNG files.
+enum class FrameOutput { kNone, kAll, kEvery, kLast };
+inline constexpr EnumNames<FrameOutput, 4> kFrameOutputNames{
+    "frames choice",
+    {{{FrameOutput::kNone, "none"}, {FrameOutput::kAll, "all"}, {FrameOutput::kEvery, "every"},
+      {FrameOutput::kLast, "last"}}}};
+constexpr const auto& NamesOf(Tag<FrameOutput>) { return kFrameOutputNames; }
+inline std::string_view ToString(FrameOutput f) { return kFrameOutputNames.Name(f); }
+
+// Camera of the rendered frames.
+enum class CameraMode { kTopDown, kChase, kPerspective };
+inline constexpr EnumNames<CameraMode, 3> kCameraModeNames{
+    "camera",
+    {{{CameraMode::kTopDown, "top_down"}, {CameraMode::kChase, "chase"},
+      {CameraMode::kPerspective, "perspective"}}}};
+constexpr const auto& NamesOf(Tag<CameraMode>) { return kCameraModeNames; }
+inline std::string_view ToString(CameraMode c) { return kCameraModeNames.Name(c); }
+
+// Frames at t = k / fps, k = 0 … ⌊simulated time · fps⌋.
+struct RenderOutputConfig {
+  bool enabled = false;  // render at all (`run --render` turns it on)
+  int width = 1280;      // pixels
+  int height = 720;      // pixels
+  double fps = 30.0;     // frames per simulated second (1/s)
+  FrameOutput frames = FrameOutput::kLast;  // PNG frames kept in frames/
+  int every = 10;        // with frames: every, keep every n-th frame
+  bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
+  CameraMode camera = CameraMode::kTopDown;
+  bool overlay = true;   // time, v, a, ω printed in the top-left corner
+  // kPerspective only: eye and target (m); unset = from the run's extent.
+  std::optional<Eigen::Vector3d> eye, target;
+};
+
+const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>);
+
+// Bounds of every field, even width and height (H.264 with yuv420p), eye and target
+// together and apart. Keys relative to output.render.
+MaybeIssue ValidateRenderOutput(const RenderOutputConfig& config);
+
+}  // namespace testbed::config

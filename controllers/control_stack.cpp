@@ -1,0 +1,44 @@
+#include "controllers/control_stack.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace testbed::controllers {
+namespace {
+
+struct StackState final : ControllerState {
+  std::unique_ptr<ControllerState> nominal;
+  std::vector<std::unique_ptr<ControllerState>> filters;
+};
+
+}  // namespace
+
+ControlStack::ControlStack(std::unique_ptr<Controller> nominal,
+                           std::vector<std::unique_ptr<InputFilter>> filters)
+    : nominal_(std::move(nominal)), filters_(std::move(filters)) {
+  if (!nominal_) throw std::invalid_argument("ControlStack: no nominal controller");
+  for (const auto& f : filters_) {
+    if (!f) throw std::invalid_argument("ControlStack: a filter is null");
+  }
+}
+
+std::unique_ptr<ControllerState> ControlStack::MakeState() const {
+  auto state = std::make_unique<StackState>();
+  state->nominal = nominal_->MakeState();
+  for (const auto& f : filters_) state->filters.push_back(f->MakeState());
+  return state;
+}
+
+ControlOutput ControlStack::DoCompute(const Observation& obs, ControllerState* state) const {
+  StackState& s = static_cast<StackState&>(*state);
+  ControlOutput out = nominal_->Compute(obs, s.nominal.get());
+  out.u_nominal = out.u;
+  for (size_t i = 0; i < filters_.size(); ++i) filters_[i]->Filter(obs, &out, s.filters[i].get());
+  return out;
+}
+
+ControlStack MakeControlStack(const ControllerConfig& config, double wheelbase) {
+  return ControlStack(MakeController(config, wheelbase));
+}
+
+}  // namespace testbed::controllers

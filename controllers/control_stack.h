@@ -1,0 +1,42 @@
+// What a run steps every control period: a nominal controller followed by input filters,
+// each of which may change the input commanded so far (a safety filter keeping a barrier
+// condition, say). The stack is itself a Controller; its state holds the nominal's and
+// every filter's.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "controllers/controller.h"
+
+namespace testbed::controllers {
+
+class InputFilter {
+ public:
+  virtual ~InputFilter() = default;
+  virtual std::unique_ptr<ControllerState> MakeState() const = 0;
+  // Changes out->u, the input commanded so far, for this observation.
+  virtual void Filter(const Observation& obs, ControlOutput* out, ControllerState* state) const = 0;
+};
+
+class ControlStack final : public Controller {
+ public:
+  explicit ControlStack(std::unique_ptr<Controller> nominal,
+                        std::vector<std::unique_ptr<InputFilter>> filters = {});
+
+  const Controller& nominal() const { return *nominal_; }
+  std::unique_ptr<ControllerState> MakeState() const override;
+
+ protected:
+  ControlOutput DoCompute(const Observation& obs, ControllerState* state) const override;
+
+ private:
+  std::unique_ptr<Controller> nominal_;
+  std::vector<std::unique_ptr<InputFilter>> filters_;
+};
+
+// The scene's controller block as a stack: its nominal law (MakeController) and, as the
+// configuration gains them, its filters. Throws config::ConfigError like MakeController.
+ControlStack MakeControlStack(const ControllerConfig& config, double wheelbase);
+
+}  // namespace testbed::controllers

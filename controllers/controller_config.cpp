@@ -1,0 +1,186 @@
+#include "controllers/controller_config.h"
+
+#include <numbers>
+#include <sstream>
+
+#include "controllers/lqr_controller.h"
+
+namespace testbed::controllers {
+namespace {
+
+using config::FieldInfo;
+using config::kAtLeastOne;
+using config::kNonNegative;
+using config::kPositive;
+using config::MapSchema;
+using config::Tag;
+
+const MapSchema<math::CareOptions>& RiccatiSchema() {
+  using O = math::CareOptions;
+  static const MapSchema<O> schema = [] {
+    MapSchema<O> s;
+    s.Field("residual_tolerance", &O::residual_tolerance,
+            {.range = kPositive, .doc = "accept P when its relative residual is at most this"})
+        .Field("stability_margin", &O::stability_margin,
+               {.range = kPositive,
+                .doc = "required closed-loop margin (dimensionless, see `math/care_options.h`)"})
+        .Field("max_newton_iterations", &O::max_newton_iterations,
+               {.range = kAtLeastOne, .doc = "warm-start (Newton–Kleinman) budget"})
+        .Field("max_sign_iterations", &O::max_sign_iterations,
+               {.range = kAtLeastOne, .doc = "cold-start (matrix sign) budget"});
+    return s;
+  }();
+  return schema;
+}
+
+std::string Num(double v) {
+  std::ostringstream out;
+  out.precision(12);
+  out << v;
+  return out.str();
+}
+
+config::MaybeIssue CheckAlpha(const Eigen::Vector3d& alpha) {
+  if (alpha[0] == alpha[1]) {
+    return config::Issue("alpha", "alpha1 = alpha2 = " + Num(alpha[0]) +
+                                      " makes the SDC pair (A, B) uncontrollable; choose alpha1 != alpha2");
+  }
+  if (alpha[2] == 0.0) {
+    return config::Issue("alpha[2]", "alpha3 = 0 makes the SDC pair (A, B) uncontrollable (the "
+                                     "heading loses its steering input); choose alpha3 != 0");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view LawName(const LawConfig& law) {
+  return std::visit([](const auto& l) { return l.kName; }, law);
+}
+
+std::string_view CostName(const CostConfig& cost) {
+  return std::visit([](const auto& c) { return c.kName; }, cost);
+}
+
+std::optional<std::string_view> CostNameOf(const ControllerConfig& config) {
+  if (const auto* sdre = std::get_if<SdreConfig>(&config.law)) return CostName(sdre->cost);
+  return std::nullopt;
+}
+
+const MapSchema<PpfCost>& SchemaOf(Tag<PpfCost>) {
+  static const MapSchema<PpfCost> schema = [] {
+    MapSchema<PpfCost> s;
+    s.Field("w", &PpfCost::w, {.range = kPositive, .doc = "weight w"})
+        .Field("s", &PpfCost::s, {.range = kNonNegative, .doc = "reliability coefficient s"})
+        .Field("r_ob", &PpfCost::r_ob, {.unit = "m²", .range = kNonNegative, .doc = "added to s·d²"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<Mohammadi2016Cost>& SchemaOf(Tag<Mohammadi2016Cost>) {
+  static const MapSchema<Mohammadi2016Cost> schema = [] {
+    MapSchema<Mohammadi2016Cost> s;
+    s.Field("w", &Mohammadi2016Cost::w, {.range = kPositive, .doc = "weight w (the paper quotes 1000)"})
+        .Field("r_ob", &Mohammadi2016Cost::r_ob,
+               {.unit = "m",
+                .range = {0.0, true, config::kPositive.hi, false, {},
+                          "it divides by r_ob + d, and d = 0 at an obstacle centre"},
+                .doc = "added to the distance d"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<Rostami2018Cost>& SchemaOf(Tag<Rostami2018Cost>) {
+  static const MapSchema<Rostami2018Cost> schema = [] {
+    MapSchema<Rostami2018Cost> s;
+    s.Field("m", &Rostami2018Cost::m, {.range = kNonNegative, .doc = "gain m"})
+        .Field("z", &Rostami2018Cost::z, {.range = kPositive, .doc = "exponent z"})
+        .Field("offset", &Rostami2018Cost::offset,
+               {.unit = "m^z", .range = kPositive, .doc = "the `+ 0.1` of the denominator"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<NoCost>& SchemaOf(Tag<NoCost>) {
+  static const MapSchema<NoCost> schema;
+  return schema;
+}
+
+const MapSchema<WorkingPoint>& SchemaOf(Tag<WorkingPoint>) {
+  static const MapSchema<WorkingPoint> schema = [] {
+    MapSchema<WorkingPoint> s;
+    s.Field("theta", &WorkingPoint::theta, {.unit = "rad", .doc = "heading"})
+        .Field("v", &WorkingPoint::v, {.unit = "m/s", .doc = "speed"})
+        .Field("phi", &WorkingPoint::phi,
+               {.unit = "rad",
+                .range = {-std::numbers::pi / 2, true, std::numbers::pi / 2, true, "pi/2",
+                          "tan phi is singular there"},
+                .doc = "steering angle"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<SdreConfig>& SchemaOf(Tag<SdreConfig>) {
+  static const MapSchema<SdreConfig> schema = [] {
+    MapSchema<SdreConfig> s;
+    s.Variant("cost", &SdreConfig::cost,
+              {.what = "cost", .doc = "the shaping of Q(e), see \"Cost shaping\" below", .fields_in = "apf"})
+        .Field("alpha", &SdreConfig::alpha,
+               {.doc = "`alpha1 ≠ alpha2` and `alpha3 ≠ 0`, otherwise the SDC pair (A, B) is not controllable",
+                .shape = "[alpha1, alpha2, alpha3]"})
+        .Field("epsilon", &SdreConfig::epsilon,
+               {.unit = "m²", .range = kPositive, .doc = "ε of `reg(z) = max(z, ε)`"})
+        .Field("v_floor", &SdreConfig::v_floor,
+               {.unit = "m/s", .range = kPositive, .doc = "floor of `|v|` inside A(s) only"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<LqrConfig>& SchemaOf(Tag<LqrConfig>) {
+  static const MapSchema<LqrConfig> schema = [] {
+    MapSchema<LqrConfig> s;
+    s.Field("working_point", &LqrConfig::working_point, {.doc = "the linearisation point"});
+    return s;
+  }();
+  return schema;
+}
+
+const MapSchema<ControllerConfig>& SchemaOf(Tag<ControllerConfig>) {
+  using C = ControllerConfig;
+  static const MapSchema<C> schema = [] {
+    MapSchema<C> s;
+    s.Variant("type", &C::law,
+              {.what = "controller type",
+               .doc = "SDRE with a shaped cost, or the paper's LQR baseline linearised at `working_point`"})
+        .Field("Q", &C::q_base,
+               {.unit = "1/m², 1/m², 1/rad², s²/m², 1/rad²", .range = kNonNegative,
+                .doc = "the base state weights, in state order", .shape = "[Qx, Qy, Qtheta, Qv, Qphi]"})
+        .Field("R", &C::r_diag,
+               {.unit = "s⁴/m², s²/rad²",
+                .range = {0.0, true, config::kPositive.hi, false, {}, "R must be positive definite"},
+                .doc = "input weights", .shape = "[Ra, Romega]"})
+        .Map("riccati", &C::riccati, RiccatiSchema(), {.doc = "acceptance thresholds of the Riccati solver"});
+    return s;
+  }();
+  return schema;
+}
+
+config::MaybeIssue ValidateController(const ControllerConfig& c, double wheelbase) {
+  if (config::MaybeIssue issue = SchemaOf(Tag<ControllerConfig>{}).Check(c)) return issue;
+  if (const auto* sdre = std::get_if<SdreConfig>(&c.law)) return CheckAlpha(sdre->alpha);
+  const WorkingPoint& wp = std::get<LqrConfig>(c.law).working_point;
+  const LqrSolution lqr = SolveLqr(wp, wheelbase, c.q_base, c.r_diag, c.riccati);
+  if (lqr.status == math::CareStatus::kOk) return std::nullopt;
+  return config::Issue(std::vector<std::string>{"working_point", "type"},
+                       "no stabilising Riccati solution at the working point (theta = " + Num(wp.theta) +
+                           " rad, v = " + Num(wp.v) + " m/s, phi = " + Num(wp.phi) +
+                           " rad, wheelbase " + Num(wheelbase) + " m): " +
+                           std::string(math::ToString(lqr.status)) + "; choose another working point");
+}
+
+}  // namespace testbed::controllers

@@ -1,0 +1,95 @@
+// The controller block of a scene as plain configuration: the nominal law (SDRE with one
+// of the cost shapings, or the paper's LQR baseline), the weights Q and R, and the Riccati
+// solver's acceptance thresholds. A new cost is one struct here, one evaluation in
+// cost_shaping.cpp and one schema entry in controller_config.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+#include <variant>
+
+#include "config/config_issue.h"
+#include "config/schema.h"
+#include "math/care_options.h"
+
+namespace testbed::controllers {
+
+// Cost shapings of the SDRE state weight (spec "Cost shaping"; formulas in
+// docs/scene-format.md). Their constants sit under `controller.apf`.
+struct PpfCost {  // this paper, eq. 24–26
+  static constexpr std::string_view kName = "ppf";
+  double w = 1.0;     // weight w (dimensionless)
+  double s = 1.0;     // reliability coefficient s (dimensionless)
+  double r_ob = 0.5;  // obstacle term r_ob, added to s·d² (m²)
+};
+
+struct Mohammadi2016Cost {  // paper ref. [30], eq. 27–28
+  static constexpr std::string_view kName = "mohammadi2016";
+  double w = 1000.0;  // weight w, as the paper quotes it (dimensionless)
+  double r_ob = 0.5;  // obstacle term r_ob, added to the distance d (m)
+};
+
+struct Rostami2018Cost {  // paper ref. [31]
+  static constexpr std::string_view kName = "rostami2018";
+  double m = 5.0;       // gain m (dimensionless)
+  double z = 2.0;       // exponent z (dimensionless)
+  double offset = 0.1;  // denominator offset, the spec's + 0.1 (m^z)
+};
+
+struct NoCost {  // plain SDRE regulation with the base weights
+  static constexpr std::string_view kName = "none";
+};
+
+using CostConfig = std::variant<PpfCost, Mohammadi2016Cost, Rostami2018Cost, NoCost>;
+
+// Linearisation point of the LQR baseline (paper §4).
+struct WorkingPoint {
+  double theta = 0.7;  // heading (rad)
+  double v = 1.42;     // speed (m/s)
+  double phi = 0.33;   // steering angle (rad)
+};
+
+struct SdreConfig {
+  static constexpr std::string_view kName = "sdre";
+  CostConfig cost;                          // shaping of Q(e)
+  Eigen::Vector3d alpha = {0.3, 0.7, 0.5};  // SDC weights α1, α2, α3 (dimensionless)
+  double epsilon = 1e-3;                    // ε of reg(z) = max(z, ε) (m²)
+  double v_floor = 0.01;                    // |v| floor inside A(s) only (m/s)
+};
+
+struct LqrConfig {
+  static constexpr std::string_view kName = "lqr";
+  WorkingPoint working_point;
+};
+
+using LawConfig = std::variant<SdreConfig, LqrConfig>;
+
+struct ControllerConfig {
+  LawConfig law;  // `type`
+  // Base weights Q_x, Q_y (1/m²), Q_θ (1/rad²), Q_v (s²/m²), Q_φ (1/rad²).
+  Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};
+  Eigen::Vector2d r_diag = {5.0, 5.0};  // R_a (s⁴/m²), R_ω (s²/rad²)
+  math::CareOptions riccati;            // acceptance thresholds of the Riccati solver
+};
+
+std::string_view LawName(const LawConfig& law);    // "sdre", "lqr"
+std::string_view CostName(const CostConfig& cost);  // "ppf", ...
+// The SDRE's cost, or nothing for LQR.
+std::optional<std::string_view> CostNameOf(const ControllerConfig& config);
+
+const config::MapSchema<ControllerConfig>& SchemaOf(config::Tag<ControllerConfig>);
+const config::MapSchema<SdreConfig>& SchemaOf(config::Tag<SdreConfig>);
+const config::MapSchema<LqrConfig>& SchemaOf(config::Tag<LqrConfig>);
+const config::MapSchema<WorkingPoint>& SchemaOf(config::Tag<WorkingPoint>);
+const config::MapSchema<PpfCost>& SchemaOf(config::Tag<PpfCost>);
+const config::MapSchema<Mohammadi2016Cost>& SchemaOf(config::Tag<Mohammadi2016Cost>);
+const config::MapSchema<Rostami2018Cost>& SchemaOf(config::Tag<Rostami2018Cost>);
+const config::MapSchema<NoCost>& SchemaOf(config::Tag<NoCost>);
+
+// Every rule of the controller block, for a robot of this wheelbase (m): the declared
+// bounds, α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
+// solution at the working point. Keys relative to `controller`.
+config::MaybeIssue ValidateController(const ControllerConfig& config, double wheelbase);
+
+}  // namespace testbed::controllers

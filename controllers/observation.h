@@ -1,0 +1,53 @@
+// What a controller sees at a control step: time, the robot's measured state and its
+// geometry, the goal, and per obstacle its measured centre, velocity and footprint, whether
+// it is seen and how old its measurement is. Until sensing models exist every obstacle is
+// seen, exactly and freshly.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "controllers/bicycle_model.h"
+
+namespace testbed::controllers {
+
+// An obstacle's outline in the plane.
+struct ObstacleFootprint {
+  enum class Kind { kDisc, kBox };
+  Kind kind = Kind::kDisc;
+  double radius = 0.25;                                      // kDisc (m)
+  Eigen::Vector2d half_extents = Eigen::Vector2d::Zero();    // kBox, along its axes (m)
+  double yaw = 0.0;                                          // kBox orientation (rad)
+};
+
+struct ObstacleObservation {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();    // m
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
+  ObstacleFootprint footprint;
+  bool seen = true;   // false: centre and velocity are the last ones seen
+  double age = 0.0;   // time since the measurement was taken (s)
+};
+
+// The robot's size: the bicycle's wheelbase and the body box around the rear axle.
+struct RobotGeometry {
+  double wheelbase = 0.5;           // L (m)
+  double track = 0.4;               // between left and right wheels (m)
+  double body_length = 0.7;         // along the heading (m)
+  double body_width = 0.45;         // m
+  double body_rear_overhang = 0.1;  // rear face behind the rear axle (m)
+};
+
+struct Observation {
+  double time = 0.0;                                     // s
+  StateVector state = StateVector::Zero();               // measured s
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();        // (x_d, y_d) (m)
+  std::vector<ObstacleObservation> obstacles;
+  RobotGeometry robot;
+};
+
+// The centre of the seen obstacle nearest to `xy` (m), or nothing when none is seen.
+std::optional<Eigen::Vector2d> NearestObstacleCentre(const Eigen::Vector2d& xy,
+                                                     const std::vector<ObstacleObservation>& obstacles);
+
+}  // namespace testbed::controllers

@@ -1,0 +1,59 @@
+#include "controllers/sdre_controller.h"
+
+#include "controllers/cost_shaping.h"
+
+namespace testbed::controllers {
+namespace {
+
+const ControllerConfig& Validated(const ControllerConfig& config, double wheelbase) {
+  config::ThrowIfIssue("SdreController", ValidateController(config, wheelbase));
+  if (!std::holds_alternative<SdreConfig>(config.law)) {
+    throw config::ConfigError("SdreController",
+                              config::Issue("type", "is '" + std::string(LawName(config.law)) +
+                                                        "', expected 'sdre'"));
+  }
+  return config;
+}
+
+}  // namespace
+
+SdreController::SdreController(const ControllerConfig& config, double wheelbase)
+    : config_(Validated(config, wheelbase)),
+      sdc_{wheelbase, sdre().alpha, sdre().v_floor} {}
+
+std::unique_ptr<ControllerState> SdreController::MakeState() const {
+  return std::make_unique<SdreState>();
+}
+
+ControlOutput SdreController::DoCompute(const Observation& obs, ControllerState* state) const {
+  SdreState& memory = static_cast<SdreState&>(*state);
+  const StateVector e = ErrorCoordinates(obs.state, obs.goal);
+  const Eigen::Vector2d xy = obs.state.head<2>();
+  ControlOutput out;
+  out.q_diag = ShapedQDiagonal(sdre().cost, {config_.q_base, sdre().epsilon, e, xy,
+                                            NearestObstacleCentre(xy, obs.obstacles)});
+
+  // Fixed-size solver: no heap allocation on the per-step hot path.
+  const Eigen::Matrix<double, 5, 5> Q = out.q_diag.asDiagonal();
+  const Eigen::Matrix2d R = config_.r_diag.asDiagonal();
+  const SdcMatrixA A = SdcA(obs.state, sdc_);
+  const int next = 1 - memory.current;  // the cold path while the start is empty
+  const math::CareResult5x2 result = math::SolveCareWarm5x2(
+      A, SdcB(), Q, R, memory.care[memory.current], &memory.care[next], config_.riccati);
+  out.status = result.status;
+  out.relative_residual = result.relative_residual;
+
+  if (result.status == math::CareStatus::kOk) {
+    memory.current = next;
+    memory.last_k = result.K;
+    out.warm_solve = result.used_warm_start;
+    out.u = -result.K * e;
+    return out;
+  }
+  // Documented fallback: hold the last stabilising gain; with none yet, command zero.
+  out.fallback = true;
+  out.u = memory.last_k ? InputVector(-*memory.last_k * e) : InputVector::Zero();
+  return out;
+}
+
+}  // namespace testbed::controllers

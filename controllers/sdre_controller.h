@@ -1,0 +1,48 @@
+// The SDRE controller of the paper: every control step, Q(e) from the cost shaping, the
+// SDC pair (A(s), B), a warm-started Riccati solve and u = −R⁻¹BᵀP e.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "controllers/controller.h"
+#include "controllers/sdc_factorization.h"
+#include "math/care_solver.h"
+
+namespace testbed::controllers {
+
+struct SdreState final : ControllerState {
+  // The Riccati warm starts: care[current] is the last stabilising solve's (its P and
+  // Newton operator, empty before the first), the other receives the next solve's.
+  std::array<math::CareWarmStart5x2, 2> care;
+  int current = 0;
+  std::optional<Eigen::Matrix<double, 2, 5>> last_k;  // last good gain (fallback)
+
+  const math::CareWarmStart5x2& warm_start() const { return care[current]; }
+};
+
+class SdreController final : public Controller {
+ public:
+  // Throws config::ConfigError when ValidateController rejects the configuration or its
+  // law is not SDRE.
+  SdreController(const ControllerConfig& config, double wheelbase);
+
+  const ControllerConfig& config() const { return config_; }
+  const SdcParams& sdc() const { return sdc_; }
+  std::unique_ptr<ControllerState> MakeState() const override;
+
+ protected:
+  // When the Riccati equation has no stabilising solution, u = −K_prev e with the last
+  // good gain (u = 0 if there is none yet) and `fallback` is set.
+  ControlOutput DoCompute(const Observation& obs, ControllerState* state) const override;
+
+ private:
+  const SdreConfig& sdre() const { return std::get<SdreConfig>(config_.law); }
+
+  ControllerConfig config_;
+  SdcParams sdc_;
+};
+
+}  // namespace testbed::controllers

@@ -1,0 +1,28 @@
+#include "engine/canonical_scene.h"
+
+#include <cstdint>
+
+#include "config/yaml_writer.h"
+#include "engine/scene_schema.h"
+
+namespace testbed::engine {
+
+std::string CanonicalSceneYaml(const Scene& scene) {
+  return config::WriteYaml(config::WriteMap(SchemaOf(config::Tag<Scene>{}), scene));
+}
+
+std::string SceneHash(const Scene& scene) { return Fnv1a64Hex(CanonicalSceneYaml(scene)); }
+
+std::string Fnv1a64Hex(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string hex(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) hex[static_cast<size_t>(i)] = kDigits[h & 0xF];
+  return hex;
+}
+
+}  // namespace testbed::engine
