@@ -9,6 +9,7 @@
 
 #include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
+#include "engine/obstacle_motion.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
 
@@ -54,7 +55,7 @@ void BM_DynamicPlantOnly(benchmark::State& state) {
   const long steps = std::lround(scene.duration / scene.dt);
   std::vector<Eigen::Vector2d> centres, velocities;
   for (const auto& o : scene.obstacles) {
-    centres.push_back(o.motion.start);
+    centres.push_back(testbed::engine::MotionStart(o.motion));
     velocities.push_back(Eigen::Vector2d::Zero());
   }
   for (auto _ : state) {

@@ -71,8 +71,9 @@ inline StateVector Rk4(const StateVector& s, const InputVector& u, double dt, do
 inline std::vector<Case> BuildTrajectory() {
   const Setup& setup = TheSetup();
   const ctl::SdcParams sdc;
-  ctl::CostParams cost = ctl::DefaultCostParams(ctl::CostVariant::kPpf);
-  cost.q_base << 50, 50, 1, 1, 30;
+  const ctl::PpfCost cost;
+  const ctl::QDiagonal q_base(50, 50, 1, 1, 30);
+  const double epsilon = ctl::SdreConfig{}.epsilon;
   const Eigen::Vector2d goal(3.0, 1.0);
   const Eigen::Vector2d ob0(0.0, 2.0), ob_v(-0.2, -0.2);
   constexpr double kDt = 1e-3, kPhiMax = 0.6;
@@ -90,8 +91,7 @@ inline std::vector<Case> BuildTrajectory() {
     const Eigen::Vector2d xy = s.head<2>();
     Case c;
     c.A = ctl::SdcA(s, sdc);
-    c.Q = ctl::ShapedQDiagonal(ctl::CostVariant::kPpf, cost, e, xy, ob0 + t * ob_v)
-              .asDiagonal();
+    c.Q = ctl::ShapedQDiagonal(cost, {q_base, epsilon, e, xy, ob0 + t * ob_v}).asDiagonal();
     c.has_p0 = start.has_p();
     c.P0 = start.P();
     c.start = start;
@@ -131,8 +131,9 @@ inline const std::vector<Case>& WarmCases() {
 // [−5, 5]² m, goal (3, 1), ppf cost as in (a). Fixed seed.
 inline std::vector<Case> BuildRandom() {
   const ctl::SdcParams sdc;
-  ctl::CostParams cost = ctl::DefaultCostParams(ctl::CostVariant::kPpf);
-  cost.q_base << 50, 50, 1, 1, 30;
+  const ctl::PpfCost cost;
+  const ctl::QDiagonal q_base(50, 50, 1, 1, 30);
+  const double epsilon = ctl::SdreConfig{}.epsilon;
   const Eigen::Vector2d goal(3.0, 1.0);
   std::mt19937_64 rng(20240601);
   std::uniform_real_distribution<double> pos(-5.0, 5.0), theta(-std::numbers::pi, std::numbers::pi),
@@ -144,8 +145,7 @@ inline std::vector<Case> BuildRandom() {
     const Eigen::Vector2d obstacle(pos(rng), pos(rng));
     const StateVector e = ctl::ErrorCoordinates(s, goal);
     c.A = ctl::SdcA(s, sdc);
-    c.Q = ctl::ShapedQDiagonal(ctl::CostVariant::kPpf, cost, e, s.head<2>(), obstacle)
-              .asDiagonal();
+    c.Q = ctl::ShapedQDiagonal(cost, {q_base, epsilon, e, s.head<2>(), obstacle}).asDiagonal();
   }
   return cases;
 }

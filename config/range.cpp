@@ -29,6 +29,7 @@ std::string FormatNumber(double v) {
 
 MaybeIssue CheckRange(double v, const Range& r, std::string_view unit, const std::string& key,
                       bool integer) {
+  if (!std::isfinite(v)) return Issue(key, "must be a finite number, found " + Short(v));
   if (r.Contains(v)) return std::nullopt;
   const std::string u = unit.empty() ? "" : " " + std::string(unit);
   const std::string found = ", found " + (integer ? Short(v) : Short(v) + u);

@@ -33,8 +33,8 @@ inline constexpr Range kPositive{0.0, true};
 inline constexpr Range kNonNegative{0.0, false};
 inline constexpr Range kAtLeastOne{1.0, false};
 
-// "must be > 0 m, found -1 m" at `key`, or nothing when v lies in the range. Integers
-// read as "must be a positive integer, found 0".
+// "must be > 0 m, found -1 m" at `key`, or nothing when v is finite and lies in the range.
+// Integers read as "must be a positive integer, found 0".
 MaybeIssue CheckRange(double v, const Range& range, std::string_view unit, const std::string& key,
                       bool integer = false);
 

@@ -142,8 +142,9 @@ void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observ
   sample.time = t;
   sample.state = rs->plant->Measured();
   sample.obstacles = rs->obstacles;
-  const controllers::ControlOutput out =
-      rs->controller.Compute(Observe(scene, t, rs), rs->controller_state.get());
+  const controllers::Observation& obs = Observe(scene, t, rs);
+  if (observer) observer->OnObservation(obs);
+  const controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
   sample.commanded = out.u;
   sample.applied = out.u;
   const bool saturated = scene.robot.saturate_inputs && Saturate(scene.robot, &sample.applied);

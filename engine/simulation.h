@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "controllers/controller.h"
+#include "controllers/observation.h"
 #include "engine/metrics.h"
 #include "engine/plant.h"
 #include "engine/scene.h"
@@ -32,6 +32,8 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void OnControlStep(const ControlSample& /*sample*/) {}
+  // What the controller is given at that control step, just before it computes.
+  virtual void OnObservation(const controllers::Observation& /*observation*/) {}
   virtual void OnPhysicsStep(double /*t*/, const controllers::StateVector& /*s*/,
                              const std::vector<Eigen::Vector2d>& /*obstacles*/) {}
   // Right after OnPhysicsStep, from plants with real bodies (the dynamic plant), when

@@ -17,8 +17,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-ObstacleConfig Cylinder(double radius, double height = 1.0) {
+// Obstacles need names, unique within a world: each helper call makes a new one.
+ObstacleConfig Named() {
+  static int count = 0;
   ObstacleConfig o;
+  o.name = "o" + std::to_string(++count);
+  return o;
+}
+
+ObstacleConfig Cylinder(double radius, double height = 1.0) {
+  ObstacleConfig o = Named();
   o.shape.type = ShapeType::kCylinder;
   o.shape.radius = radius;
   o.shape.height = height;
@@ -26,7 +34,7 @@ ObstacleConfig Cylinder(double radius, double height = 1.0) {
 }
 
 ObstacleConfig Box(const Eigen::Vector3d& size, double yaw) {
-  ObstacleConfig o;
+  ObstacleConfig o = Named();
   o.shape.type = ShapeType::kBox;
   o.shape.size = size;
   o.shape.yaw = yaw;
@@ -34,7 +42,7 @@ ObstacleConfig Box(const Eigen::Vector3d& size, double yaw) {
 }
 
 ObstacleConfig Sphere(double radius) {
-  ObstacleConfig o;
+  ObstacleConfig o = Named();
   o.shape.type = ShapeType::kSphere;
   o.shape.radius = radius;
   return o;
@@ -44,7 +52,7 @@ ObstacleConfig Sphere(double radius) {
 const RobotConfig kRobot;
 
 Eigen::Vector2d BodyCentre(const RobotConfig& robot, const Eigen::Vector3d& pose) {
-  const double forward = robot.body_length / 2 - robot.body_rear_overhang;
+  const double forward = robot.body.length / 2 - robot.body.rear_overhang;
   return pose.head<2>() + forward * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
 }
 
@@ -58,8 +66,8 @@ Eigen::Vector2d FromBody(const RobotConfig& robot, const Eigen::Vector3d& pose,
 
 // Planar distance from a body-frame point to the body's footprint rectangle (m).
 double ToFootprint(const RobotConfig& robot, const Eigen::Vector2d& local) {
-  const double qx = std::max(std::abs(local.x()) - robot.body_length / 2, 0.0);
-  const double qy = std::max(std::abs(local.y()) - robot.body_width / 2, 0.0);
+  const double qx = std::max(std::abs(local.x()) - robot.body.length / 2, 0.0);
+  const double qy = std::max(std::abs(local.y()) - robot.body.width / 2, 0.0);
   return std::hypot(qx, qy);
 }
 
@@ -222,7 +230,7 @@ TEST(CollisionWorldTest, RearOverhangIsPartOfTheBody) {
   EXPECT_NEAR(with_overhang.Distance(0), -0.08, 1e-9);
 
   RobotConfig flush = kRobot;
-  flush.body_rear_overhang = 0.0;
+  flush.body.rear_overhang = 0.0;
   CollisionWorld without_overhang(flush, {Cylinder(0.05)});
   without_overhang.SetPoses(Eigen::Vector3d::Zero(), {post});
   EXPECT_TRUE(without_overhang.Contacts().empty());
@@ -334,11 +342,19 @@ TEST(CollisionWorldTest, RejectsBadInput) {
   EXPECT_THROW((void)world.Distance(3), std::out_of_range);
   EXPECT_THROW((void)world.Distance(-1), std::out_of_range);
   EXPECT_THROW((void)world.BulletDistance(3), std::out_of_range);
-  EXPECT_THROW(CollisionWorld(kRobot, {Cylinder(0.0)}), std::invalid_argument);
-  EXPECT_THROW(CollisionWorld(kRobot, {Box({0.5, 0.0, 1.0}, 0.0)}), std::invalid_argument);
+  EXPECT_THROW(CollisionWorld(kRobot, {Cylinder(0.0)}), config::ConfigError);
+  EXPECT_THROW(CollisionWorld(kRobot, {Box({0.5, 0.0, 1.0}, 0.0)}), config::ConfigError);
+  ObstacleConfig twin = Cylinder(0.1);
+  EXPECT_THROW(CollisionWorld(kRobot, {twin, twin}), config::ConfigError);  // same name twice
   RobotConfig flat = kRobot;
-  flat.body_height = 0.0;
-  EXPECT_THROW(CollisionWorld(flat, {}), std::invalid_argument);
+  flat.body.height = 0.0;
+  try {
+    CollisionWorld world_of_flat(flat, {});
+    ADD_FAILURE() << "a flat body was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.issue().key(), "robot.body.height");
+    EXPECT_STREQ(e.what(), "CollisionWorld: robot.body.height: must be > 0 m, found 0 m");
+  }
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/obstacle_motion.h"
+
 namespace testbed::engine {
 namespace {
 
@@ -226,7 +228,7 @@ DynamicPlantModel WithObstacleAt(const Eigen::Vector2d& centre) {
   DynamicPlantModel m = DefaultModel();
   ObstacleConfig o;
   o.name = "post";
-  o.motion.start = centre;
+  o.motion = FixedMotion{centre};
   m.obstacles.push_back(o);
   return m;
 }
@@ -239,7 +241,7 @@ std::vector<PlantContact> DriveInto(const DynamicPlantModel& model,
   s0[3] = 1.0;
   DynamicPlant plant(model, s0);
   std::vector<PlantContact> seen;
-  std::vector<Eigen::Vector2d> centres = {model.obstacles[0].motion.start};
+  std::vector<Eigen::Vector2d> centres = {MotionStart(model.obstacles[0].motion)};
   const std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d::Zero()};
   for (int i = 0; i < 3000; ++i) {
     plant.SetObstacles(centres, velocities);
@@ -289,9 +291,11 @@ DynamicPlantModel WithFreeBoxAt(const Eigen::Vector2d& start, const Eigen::Vecto
   o.name = "crate";
   o.shape.type = ShapeType::kBox;
   o.shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
-  o.motion.type = v0.isZero() ? MotionType::kFixed : MotionType::kConstantVelocity;
-  o.motion.start = start;
-  o.motion.velocity = v0;
+  if (v0.isZero()) {
+    o.motion = FixedMotion{start};
+  } else {
+    o.motion = ConstantVelocityMotion{start, v0};
+  }
   o.mass = 2.0;
   m.obstacles.push_back(o);
   return m;
@@ -300,8 +304,8 @@ DynamicPlantModel WithFreeBoxAt(const Eigen::Vector2d& start, const Eigen::Vecto
 // Where the plant has its free obstacle after n steps with the robot held still; the
 // prescribed positions handed to SetObstacles (the motion's) are ignored for it.
 Eigen::Vector2d FreeCentreAfter(DynamicPlant* plant, const DynamicPlantModel& m, long n) {
-  std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start};
-  const std::vector<Eigen::Vector2d> velocities = {m.obstacles[0].motion.velocity};
+  std::vector<Eigen::Vector2d> centres = {MotionStart(m.obstacles[0].motion)};
+  const std::vector<Eigen::Vector2d> velocities = {ObstacleVelocity(m.obstacles[0].motion, 0.0)};
   for (long i = 0; i < n; ++i) {
     plant->SetObstacles(centres, velocities);
     plant->Step(InputVector::Zero());
@@ -334,10 +338,11 @@ TEST(DynamicPlant, FreeObstacleIsStoppedByAKinematicOne) {
   DynamicPlantModel m = WithFreeBoxAt({3.0, 1.0}, {2.0, 0.0});
   ObstacleConfig post;
   post.name = "post";
-  post.motion.start = Eigen::Vector2d(3.5, 1.0);  // cylinder r = 0.25: surface at x = 3.25
+  const Eigen::Vector2d post_at(3.5, 1.0);  // cylinder r = 0.25: surface at x = 3.25
+  post.motion = FixedMotion{post_at};
   m.obstacles.push_back(post);
   DynamicPlant plant(m, StateVector::Zero());
-  std::vector<Eigen::Vector2d> centres = {m.obstacles[0].motion.start, post.motion.start};
+  std::vector<Eigen::Vector2d> centres = {MotionStart(m.obstacles[0].motion), post_at};
   const std::vector<Eigen::Vector2d> velocities(2, Eigen::Vector2d::Zero());
   for (int i = 0; i < 1500; ++i) {
     plant.SetObstacles(centres, velocities);
@@ -346,7 +351,7 @@ TEST(DynamicPlant, FreeObstacleIsStoppedByAKinematicOne) {
   plant.FreeObstacleCentres(&centres);
   EXPECT_LT(centres[0].x(), 3.25 - 0.2 + 0.01);  // the crate's front face at the post
   EXPECT_GT(centres[0].x(), 3.0);
-  EXPECT_EQ(centres[1], post.motion.start);  // the post never moves
+  EXPECT_EQ(centres[1], post_at);  // the post never moves
 }
 
 TEST(DynamicPlant, RobotPushesAFreeObstacleButNotAKinematicOne) {
@@ -365,43 +370,54 @@ void ExpectRejected(DynamicPlantModel m, const std::string& fragment) {
   try {
     DynamicPlant plant(m, StateVector::Zero());
     ADD_FAILURE() << "accepted a model that should fail with: " << fragment;
-  } catch (const std::invalid_argument& e) {
+  } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
 }
 
+// The scene's own rules (scene_validation.h), with the keys of the scene file.
 TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   DynamicPlantModel m = DefaultModel();
   m.dynamics.wheel_mass = 6.0;  // 4 × 6 kg > 20 kg
-  ExpectRejected(m, "four wheels must weigh less than robot.mass");
+  ExpectRejected(m, "DynamicPlant: dynamics.wheel_mass: four wheels of 6 kg weigh 24 kg, not less "
+                    "than robot.mass 20 kg");
   m = DefaultModel();
   m.robot.wheel_radius = 0.3;  // 0.6 m > wheelbase 0.5 m
-  ExpectRejected(m, "wheel diameter must be shorter than the wheelbase");
+  ExpectRejected(m, "robot.wheel_radius: wheel diameter 0.6 m must be shorter than the wheelbase");
   m = DefaultModel();
   m.dynamics.ground_friction = -0.1;
-  ExpectRejected(m, "dynamics.ground_friction must be >= 0 (got -0.1)");
+  ExpectRejected(m, "dynamics.ground_friction: must be >= 0, found -0.1");
   m = DefaultModel();
   m.robot.mass = 0.0;
-  ExpectRejected(m, "robot dimensions and mass must be > 0 (got 0)");
+  ExpectRejected(m, "robot.mass: must be > 0 kg, found 0 kg");
   m = DefaultModel();
   m.robot.track = 1.2;
   m.robot.max_steer = 1.2;
-  ExpectRejected(m, "turns the inner wheel past 90 degrees");
+  ExpectRejected(m, "turns the inner front wheel past 90 degrees");
   m = DefaultModel();
-  m.robot.body_rear_overhang = std::nan("");
-  ExpectRejected(m, "rear_overhang must lie in [0, body length)");
+  m.robot.body.rear_overhang = std::nan("");
+  ExpectRejected(m, "robot.body.rear_overhang: must be a finite number, found nan");
   m = DefaultModel();
   ObstacleConfig flat;
   flat.name = "flat";
   flat.shape.radius = 0.0;
   m.obstacles.push_back(flat);
-  ExpectRejected(m, "obstacle 'flat' needs positive, finite dimensions");
+  ExpectRejected(m, "obstacles[0].shape.radius: must be > 0 m, found 0 m");
   m = DefaultModel();
   m.dynamics.max_wheel_torque = 0.0;
-  ExpectRejected(m, "dynamics.max_wheel_torque must be > 0");
+  ExpectRejected(m, "dynamics.max_wheel_torque: must be > 0 N*m");
+  m = DefaultModel();
+  m.robot.body.height = 0.005;
+  ExpectRejected(m, "robot.body.height: the dynamic plant's chassis needs a body larger than 0.008 m");
+  m = DefaultModel();
+  m.dt = 1e-7;
+  ExpectRejected(m, "dt: the dynamic plant needs dt >= 1e-06 s");
   m = WithFreeBoxAt({2, 0}, Eigen::Vector2d::Zero());
   m.obstacles[0].mass = -1.0;
-  ExpectRejected(m, "obstacle 'crate' mass must be 0 (immovable) or positive and finite (got -1)");
+  ExpectRejected(m, "obstacles[0].mass: must be >= 0 kg, found -1 kg");
+  m = WithFreeBoxAt({2, 0}, Eigen::Vector2d::Zero());
+  m.obstacles[0].motion = CircularMotion{{2, 0}, {2, 1}, 1.0, 0.0};
+  ExpectRejected(m, "obstacles[0].mass: a free body (mass > 0) takes only its start and initial velocity");
 }
 
 TEST(DynamicPlant, SetObstaclesRejectsAWrongCount) {

@@ -65,16 +65,26 @@ TEST(KinematicPlant, SteeringStopsAtTheLimitAndCanLeaveIt) {
   EXPECT_NEAR(st.s[4], m.max_steer - 0.1, 1e-9);
 }
 
+// The scene's bounds of robot.wheelbase, robot.max_steer and dt, with their keys.
 TEST(KinematicPlant, BadModelIsRejectedWithTheValue) {
+  const auto rejected = [](const KinematicPlantModel& m) {
+    try {
+      KinematicPlant plant(m, StateVector::Zero());
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
   KinematicPlantModel m;
   m.dt = -0.001;
-  try {
-    KinematicPlant plant(m, StateVector::Zero());
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("KinematicPlant: dt must be > 0 (got -0.001)"),
-              std::string::npos) << e.what();
-  }
+  EXPECT_EQ(rejected(m), "KinematicPlant: dt: must be > 0 s, found -0.001 s");
+  m = {};
+  m.max_steer = 1.6;
+  EXPECT_EQ(rejected(m),
+            "KinematicPlant: robot.max_steer: must be < pi/2 rad (tan phi is singular there), found 1.6 rad");
+  m = {};
+  m.wheelbase = 0;
+  EXPECT_EQ(rejected(m), "KinematicPlant: robot.wheelbase: must be > 0 m, found 0 m");
 }
 
 TEST(KinematicPlant, StateCanBeCopiedAndReplayed) {

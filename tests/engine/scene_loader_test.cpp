@@ -9,19 +9,23 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "engine/canonical_scene.h"
 
 namespace testbed::engine {
 namespace {
 
-using controllers::ControllerType;
-using controllers::CostVariant;
+using controllers::Mohammadi2016Cost;
 
 // The smallest valid scene; bad-input cases append to it, so their lines start at 4.
 constexpr const char* kHead =
     "name: t\n"
     "start: {x: 0, y: 0}\n"
     "goal: {x: 1, y: 1}\n";
+
+std::string H(const std::string& tail) { return std::string(kHead) + tail; }
 
 constexpr const char* kFullScene = R"(name: full_scene-1.0
 description: "every key set"
@@ -66,16 +70,18 @@ obstacles:
       waypoints: [[1, 0], [1, 1]]
       speed: 0.5
       loop: true
+  - name: recorded
+    mass: 0
+    motion: {type: waypoints_timed, waypoints: [[0, 2, 2], [1.5, 2.5, 2], [4, 2.5, 3]]}
 controller:
-  type: lqr
-  cost: mohammadi2016
+  type: sdre
+  cost: rostami2018
   Q: [40, 41, 2, 3, 20]
   R: [10, 6]
   alpha: [0.2, 0.8, 0.4]
   epsilon: 0.002
   v_floor: 0.02
-  apf: {w: 500, s: 2, r_ob: 0.4, m: 6, z: 3, offset: 0.2}
-  working_point: {theta: 0.6, v: 1.2, phi: 0.3}
+  apf: {m: 6, z: 3, offset: 0.2}
   riccati: {residual_tolerance: 1e-8, stability_margin: 1e-7, max_newton_iterations: 20,
             max_sign_iterations: 80}
 output:
@@ -111,10 +117,10 @@ TEST(SceneLoader, FullSceneLandsInEveryField) {
   EXPECT_DOUBLE_EQ(r.max_accel, 4);
   EXPECT_DOUBLE_EQ(r.max_steer_rate, 3);
   EXPECT_TRUE(r.saturate_inputs);
-  EXPECT_DOUBLE_EQ(r.body_length, 0.8);
-  EXPECT_DOUBLE_EQ(r.body_width, 0.5);
-  EXPECT_DOUBLE_EQ(r.body_height, 0.25);
-  EXPECT_DOUBLE_EQ(r.body_rear_overhang, 0.15);
+  EXPECT_DOUBLE_EQ(r.body.length, 0.8);
+  EXPECT_DOUBLE_EQ(r.body.width, 0.5);
+  EXPECT_DOUBLE_EQ(r.body.height, 0.25);
+  EXPECT_DOUBLE_EQ(r.body.rear_overhang, 0.15);
 
   controllers::StateVector start;
   start << -3, 3, 0.2, 0.1, -0.4;
@@ -122,71 +128,68 @@ TEST(SceneLoader, FullSceneLandsInEveryField) {
   EXPECT_EQ(s.goal.position, Eigen::Vector2d(3, 1));
   EXPECT_DOUBLE_EQ(s.goal.tolerance, 0.05);
 
-  ASSERT_EQ(s.obstacles.size(), 5u);
+  ASSERT_EQ(s.obstacles.size(), 6u);
   const ObstacleConfig& still = s.obstacles[0];
   EXPECT_EQ(still.name, "still");
   EXPECT_EQ(still.shape.type, ShapeType::kBox);
   EXPECT_EQ(still.shape.size, Eigen::Vector3d(0.4, 0.6, 0.8));
   EXPECT_DOUBLE_EQ(still.shape.yaw, 0.3);
-  EXPECT_EQ(still.motion.type, MotionType::kFixed);
-  EXPECT_EQ(still.motion.start, Eigen::Vector2d(4.5, 5));
+  ASSERT_TRUE(std::holds_alternative<FixedMotion>(still.motion));
+  EXPECT_EQ(std::get<FixedMotion>(still.motion).start, Eigen::Vector2d(4.5, 5));
 
   const ObstacleConfig& sphere = s.obstacles[1];
   EXPECT_EQ(sphere.name, "obstacle2");  // default names count from 1 by position
   EXPECT_EQ(sphere.shape.type, ShapeType::kSphere);
   EXPECT_DOUBLE_EQ(sphere.shape.radius, 0.3);
-  EXPECT_EQ(sphere.motion.type, MotionType::kConstantVelocity);
-  EXPECT_EQ(sphere.motion.start, Eigen::Vector2d(0, 2));
-  EXPECT_EQ(sphere.motion.velocity, Eigen::Vector2d(-0.2, -0.2));
+  const auto& cv = std::get<ConstantVelocityMotion>(sphere.motion);
+  EXPECT_EQ(cv.start, Eigen::Vector2d(0, 2));
+  EXPECT_EQ(cv.velocity, Eigen::Vector2d(-0.2, -0.2));
 
   const ObstacleConfig& accel = s.obstacles[2];
   EXPECT_EQ(accel.name, "obstacle3");
   EXPECT_EQ(accel.shape.type, ShapeType::kCylinder);
   EXPECT_DOUBLE_EQ(accel.shape.radius, 0.2);
   EXPECT_DOUBLE_EQ(accel.shape.height, 1.5);
-  EXPECT_EQ(accel.motion.type, MotionType::kConstantAcceleration);
-  EXPECT_EQ(accel.motion.start, Eigen::Vector2d(-1, 1));
-  EXPECT_EQ(accel.motion.velocity, Eigen::Vector2d(0.1, 0.1));
-  EXPECT_EQ(accel.motion.acceleration, Eigen::Vector2d(0.3, -0.2));
+  const auto& ca = std::get<ConstantAccelerationMotion>(accel.motion);
+  EXPECT_EQ(ca.start, Eigen::Vector2d(-1, 1));
+  EXPECT_EQ(ca.velocity, Eigen::Vector2d(0.1, 0.1));
+  EXPECT_EQ(ca.acceleration, Eigen::Vector2d(0.3, -0.2));
 
   const ObstacleConfig& spinner = s.obstacles[3];
   EXPECT_EQ(spinner.name, "spinner");
-  EXPECT_EQ(spinner.motion.type, MotionType::kCircular);
-  EXPECT_EQ(spinner.motion.start, Eigen::Vector2d(-3, 2));
-  EXPECT_EQ(spinner.motion.centre, Eigen::Vector2d(-3, 1));
-  EXPECT_DOUBLE_EQ(spinner.motion.angular_rate, 2);
-  EXPECT_DOUBLE_EQ(spinner.motion.angular_acceleration, 0.1);
+  const auto& circle = std::get<CircularMotion>(spinner.motion);
+  EXPECT_EQ(circle.start, Eigen::Vector2d(-3, 2));
+  EXPECT_EQ(circle.centre, Eigen::Vector2d(-3, 1));
+  EXPECT_DOUBLE_EQ(circle.angular_rate, 2);
+  EXPECT_DOUBLE_EQ(circle.angular_acceleration, 0.1);
 
-  const ObstacleConfig& patrol = s.obstacles[4];
-  EXPECT_EQ(patrol.motion.type, MotionType::kWaypoints);
-  ASSERT_EQ(patrol.motion.waypoints.size(), 2u);
-  EXPECT_EQ(patrol.motion.waypoints[0], Eigen::Vector2d(1, 0));
-  EXPECT_EQ(patrol.motion.waypoints[1], Eigen::Vector2d(1, 1));
-  EXPECT_DOUBLE_EQ(patrol.motion.speed, 0.5);
-  EXPECT_TRUE(patrol.motion.loop);
+  const auto& patrol = std::get<WaypointsMotion>(s.obstacles[4].motion);
+  ASSERT_EQ(patrol.waypoints.size(), 2u);
+  EXPECT_EQ(patrol.waypoints[0], Eigen::Vector2d(1, 0));
+  EXPECT_EQ(patrol.waypoints[1], Eigen::Vector2d(1, 1));
+  EXPECT_DOUBLE_EQ(patrol.speed, 0.5);
+  EXPECT_TRUE(patrol.loop);
+
+  const auto& recorded = std::get<TimedWaypointsMotion>(s.obstacles[5].motion);
+  ASSERT_EQ(recorded.waypoints.size(), 3u);
+  EXPECT_EQ(recorded.waypoints[1], Eigen::Vector3d(1.5, 2.5, 2));
+  EXPECT_EQ(s.obstacles[5].mass, 0.0);
 
   const controllers::ControllerConfig& c = s.controller;
-  EXPECT_EQ(c.type, ControllerType::kLqr);
-  EXPECT_EQ(c.cost, CostVariant::kMohammadi2016);
-  EXPECT_EQ(c.cost_params.q_base, (Eigen::Matrix<double, 5, 1>() << 40, 41, 2, 3, 20).finished());
+  EXPECT_EQ(c.q_base, (Eigen::Matrix<double, 5, 1>() << 40, 41, 2, 3, 20).finished());
   EXPECT_EQ(c.r_diag, Eigen::Vector2d(10, 6));
-  EXPECT_EQ(c.sdc.alpha, Eigen::Vector3d(0.2, 0.8, 0.4));
-  EXPECT_DOUBLE_EQ(c.sdc.wheelbase, 0.6);  // copied from robot.wheelbase
-  EXPECT_DOUBLE_EQ(c.sdc.v_floor, 0.02);
-  EXPECT_DOUBLE_EQ(c.cost_params.epsilon, 0.002);
-  EXPECT_DOUBLE_EQ(c.cost_params.w, 500);
-  EXPECT_DOUBLE_EQ(c.cost_params.s, 2);
-  EXPECT_DOUBLE_EQ(c.cost_params.r_ob, 0.4);
-  EXPECT_DOUBLE_EQ(c.cost_params.m, 6);
-  EXPECT_DOUBLE_EQ(c.cost_params.z, 3);
-  EXPECT_DOUBLE_EQ(c.cost_params.rostami_offset, 0.2);
-  EXPECT_DOUBLE_EQ(c.working_point.theta, 0.6);
-  EXPECT_DOUBLE_EQ(c.working_point.v, 1.2);
-  EXPECT_DOUBLE_EQ(c.working_point.phi, 0.3);
-  EXPECT_DOUBLE_EQ(c.care.residual_tolerance, 1e-8);
-  EXPECT_DOUBLE_EQ(c.care.stability_margin, 1e-7);
-  EXPECT_EQ(c.care.max_newton_iterations, 20);
-  EXPECT_EQ(c.care.max_sign_iterations, 80);
+  const auto& sdre = std::get<controllers::SdreConfig>(c.law);
+  EXPECT_EQ(sdre.alpha, Eigen::Vector3d(0.2, 0.8, 0.4));
+  EXPECT_DOUBLE_EQ(sdre.v_floor, 0.02);
+  EXPECT_DOUBLE_EQ(sdre.epsilon, 0.002);
+  const auto& rostami = std::get<controllers::Rostami2018Cost>(sdre.cost);
+  EXPECT_DOUBLE_EQ(rostami.m, 6);
+  EXPECT_DOUBLE_EQ(rostami.z, 3);
+  EXPECT_DOUBLE_EQ(rostami.offset, 0.2);
+  EXPECT_DOUBLE_EQ(c.riccati.residual_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(c.riccati.stability_margin, 1e-7);
+  EXPECT_EQ(c.riccati.max_newton_iterations, 20);
+  EXPECT_EQ(c.riccati.max_sign_iterations, 80);
 
   EXPECT_FALSE(s.output.trajectory);
   EXPECT_EQ(s.expect.collision, false);
@@ -213,10 +216,10 @@ TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
   EXPECT_EQ(s.robot.track, r.track);
   EXPECT_EQ(s.robot.wheel_radius, r.wheel_radius);
   EXPECT_EQ(s.robot.wheel_width, r.wheel_width);
-  EXPECT_EQ(s.robot.body_length, r.body_length);
-  EXPECT_EQ(s.robot.body_width, r.body_width);
-  EXPECT_EQ(s.robot.body_height, r.body_height);
-  EXPECT_EQ(s.robot.body_rear_overhang, r.body_rear_overhang);
+  EXPECT_EQ(s.robot.body.length, r.body.length);
+  EXPECT_EQ(s.robot.body.width, r.body.width);
+  EXPECT_EQ(s.robot.body.height, r.body.height);
+  EXPECT_EQ(s.robot.body.rear_overhang, r.body.rear_overhang);
   EXPECT_EQ(s.robot.mass, r.mass);
   EXPECT_EQ(s.robot.max_steer, r.max_steer);
   EXPECT_EQ(s.robot.max_speed, r.max_speed);
@@ -230,20 +233,18 @@ TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
   EXPECT_TRUE(s.obstacles.empty());
 
   const controllers::ControllerConfig c;
-  EXPECT_EQ(s.controller.type, ControllerType::kSdre);
-  EXPECT_EQ(s.controller.cost, CostVariant::kPpf);
-  EXPECT_EQ(s.controller.cost_params.q_base, c.cost_params.q_base);
-  EXPECT_EQ(s.controller.cost_params.w, 1.0);
-  EXPECT_EQ(s.controller.cost_params.epsilon, c.cost_params.epsilon);
+  const controllers::SdreConfig sdre;
+  ASSERT_TRUE(std::holds_alternative<controllers::SdreConfig>(s.controller.law));
+  const auto& law = std::get<controllers::SdreConfig>(s.controller.law);
+  ASSERT_TRUE(std::holds_alternative<controllers::PpfCost>(law.cost));
+  EXPECT_EQ(std::get<controllers::PpfCost>(law.cost).w, 1.0);
+  EXPECT_EQ(s.controller.q_base, c.q_base);
+  EXPECT_EQ(law.epsilon, sdre.epsilon);
   EXPECT_EQ(s.controller.r_diag, c.r_diag);
-  EXPECT_EQ(s.controller.sdc.alpha, c.sdc.alpha);
-  EXPECT_EQ(s.controller.sdc.v_floor, c.sdc.v_floor);
-  EXPECT_EQ(s.controller.sdc.wheelbase, r.wheelbase);
-  EXPECT_EQ(s.controller.working_point.theta, c.working_point.theta);
-  EXPECT_EQ(s.controller.working_point.v, c.working_point.v);
-  EXPECT_EQ(s.controller.working_point.phi, c.working_point.phi);
-  EXPECT_EQ(s.controller.care.residual_tolerance, c.care.residual_tolerance);
-  EXPECT_EQ(s.controller.care.max_sign_iterations, c.care.max_sign_iterations);
+  EXPECT_EQ(law.alpha, sdre.alpha);
+  EXPECT_EQ(law.v_floor, sdre.v_floor);
+  EXPECT_EQ(s.controller.riccati.residual_tolerance, c.riccati.residual_tolerance);
+  EXPECT_EQ(s.controller.riccati.max_sign_iterations, c.riccati.max_sign_iterations);
 
   EXPECT_TRUE(s.output.trajectory);
   EXPECT_TRUE(s.expect.empty());
@@ -297,17 +298,31 @@ TEST(SceneLoader, DefaultObstacleShapeIsTheSpecCylinder) {
   EXPECT_EQ(s.obstacles[0].shape.type, ShapeType::kCylinder);
   EXPECT_EQ(s.obstacles[0].shape.radius, 0.25);
   EXPECT_EQ(s.obstacles[0].shape.height, 1.0);
-  EXPECT_EQ(s.obstacles[0].motion.velocity, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(std::holds_alternative<FixedMotion>(s.obstacles[0].motion));
 }
 
-TEST(SceneLoader, CostVariantDefaultsApplyBeforeOverrides) {
-  const Scene quoted = LoadSceneFromString(
-      std::string(kHead) + "controller: {cost: mohammadi2016}\n", "m.yaml");
-  EXPECT_EQ(quoted.controller.cost_params.w, 1000.0);  // the paper's quoted w
+TEST(SceneLoader, LqrTakesItsWorkingPoint) {
+  const Scene s = LoadSceneFromString(
+      H("controller:\n  type: lqr\n  working_point: {theta: 0.6, v: 1.2, phi: 0.3}\n"), "l.yaml");
+  const auto& lqr = std::get<controllers::LqrConfig>(s.controller.law);
+  EXPECT_DOUBLE_EQ(lqr.working_point.theta, 0.6);
+  EXPECT_DOUBLE_EQ(lqr.working_point.v, 1.2);
+  EXPECT_DOUBLE_EQ(lqr.working_point.phi, 0.3);
+  EXPECT_EQ(LawName(s.controller.law), "lqr");
+}
+
+Mohammadi2016Cost MohammadiOf(const Scene& s) {
+  return std::get<Mohammadi2016Cost>(std::get<controllers::SdreConfig>(s.controller.law).cost);
+}
+
+TEST(SceneLoader, CostDefaultsApplyBeforeOverrides) {
+  const Scene quoted = LoadSceneFromString(H("controller: {cost: mohammadi2016}\n"), "m.yaml");
+  EXPECT_EQ(MohammadiOf(quoted).w, 1000.0);  // the paper's quoted w
   // Key order in the file does not matter: apf before cost still overrides.
-  const Scene overridden = LoadSceneFromString(
-      std::string(kHead) + "controller: {apf: {w: 7}, cost: mohammadi2016}\n", "m.yaml");
-  EXPECT_EQ(overridden.controller.cost_params.w, 7.0);
+  const Scene overridden =
+      LoadSceneFromString(H("controller: {apf: {w: 7}, cost: mohammadi2016}\n"), "m.yaml");
+  EXPECT_EQ(MohammadiOf(overridden).w, 7.0);
+  EXPECT_EQ(MohammadiOf(overridden).r_ob, 0.5);
 }
 
 TEST(SceneLoader, EmptyOptionalSectionsAreEmpty) {
@@ -317,12 +332,23 @@ TEST(SceneLoader, EmptyOptionalSectionsAreEmpty) {
   EXPECT_EQ(s.robot.wheelbase, RobotConfig().wheelbase);
 }
 
-TEST(SceneLoader, SourceHashIsFnv1a64OfTheBytes) {
+TEST(SceneLoader, Fnv1a64MatchesAReferenceImplementation) {
   // FNV-1a 64 of kHead, computed independently (Python reference implementation).
+  EXPECT_EQ(Fnv1a64Hex(kHead), "5270315552f6984d");
+  EXPECT_EQ(Fnv1a64Hex(""), "cbf29ce484222325");
+}
+
+TEST(SceneLoader, SceneHashIsOfTheEffectiveSceneNotOfTheBytes) {
   const Scene s = LoadSceneFromString(kHead, "h.yaml");
-  EXPECT_EQ(s.source_hash, "5270315552f6984d");
-  const Scene other = LoadSceneFromString(std::string(kHead) + "\n", "h.yaml");
-  EXPECT_NE(other.source_hash, s.source_hash);
+  EXPECT_EQ(SceneHash(s), Fnv1a64Hex(CanonicalSceneYaml(s)));
+  // Comments, key order, spelled-out defaults and the file's name change no hash.
+  const Scene same = LoadSceneFromString(
+      "# the same scene\ngoal: {y: 1, x: 1}\nstart: {x: 0, y: 0, theta: 0}\nname: t\nduration: 10\n",
+      "other.yaml");
+  EXPECT_EQ(SceneHash(same), SceneHash(s));
+  const Scene other = LoadSceneFromString(H("duration: 11\n"), "h.yaml");
+  EXPECT_NE(SceneHash(other), SceneHash(s));
+  EXPECT_EQ(SceneHash(LoadSceneFromString(kHead, "h.yaml", {config::Set("duration=11")})), SceneHash(other));
 }
 
 class TempFile {
@@ -345,7 +371,7 @@ TEST(SceneLoader, LoadsFromFileWithPathAndHash) {
   const TempFile file("ok.yaml", kHead);
   const Scene s = LoadScene(file.path());
   EXPECT_EQ(s.source_path, file.path());
-  EXPECT_EQ(s.source_hash, LoadSceneFromString(kHead, "x").source_hash);
+  EXPECT_EQ(SceneHash(s), SceneHash(LoadSceneFromString(kHead, "x")));
 }
 
 TEST(SceneLoader, ErrorsCarryFileLineColumnAndKeyInWhat) {
@@ -397,8 +423,6 @@ struct BadCase {
 // Names the case in failure output instead of dumping its bytes.
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.id; }
 
-std::string H(const std::string& tail) { return std::string(kHead) + tail; }
-
 std::vector<BadCase> BadCases() {
   return {
       {"SyntaxError", H("controller: {R: [1, 2}\n"), 4, 22, "<yaml>",
@@ -428,7 +452,7 @@ std::vector<BadCase> BadCases() {
       {"NaN", H("duration: .nan\n"), 4, 11, "duration",
        "expected a finite number (s), found '.nan'"},
       {"InfInVector", H("controller:\n  Q: [1, 1, .inf, 1, 1]\n"), 5, 13, "controller.Q[2]",
-       "expected a finite number, found '.inf'"},
+       "expected a finite number (1/rad²), found '.inf'"},
       {"NegativeDt", H("dt: -0.001\n"), 4, 5, "dt", "must be > 0 s, found -0.001 s"},
       {"ZeroDuration", H("duration: 0\n"), 4, 11, "duration", "must be > 0 s, found 0 s"},
       {"ControlPeriodNotMultiple", H("dt: 0.001\ncontrol_period: 0.0105\n"), 5, 17,
@@ -436,7 +460,7 @@ std::vector<BadCase> BadCases() {
       {"ControlPeriodBelowDt", H("dt: 0.01\ncontrol_period: 0.005\n"), 5, 17,
        "control_period", "is shorter than dt = 0.01 s"},
       {"DefaultControlPeriodVsDt", H("dt: 0.003\n"), 4, 5, "dt",
-       "control_period = 0.01 s (default) is not a whole multiple of dt = 0.003 s"},
+       "control_period = 0.01 s is not a whole multiple of dt = 0.003 s"},
       {"YesIsNotABool", H("stop_on_collision: yes\n"), 4, 20, "stop_on_collision",
        "expected a boolean (true or false), found 'yes'"},
       {"UnknownPlant", H("plant: dynamc\n"), 4, 8, "plant",
@@ -446,18 +470,18 @@ std::vector<BadCase> BadCases() {
       {"UnknownFramesChoice", H("output:\n  render: {frames: some}\n"), 5, 20,
        "output.render.frames", "unknown frames choice 'some'; expected one of: none, all, every, last"},
       {"TooFastFps", H("output:\n  render: {fps: 1000}\n"), 5, 17, "output.render.fps",
-       "must be <= 240 frames per second, found 1000"},
+       "must be <= 240 1/s, found 1000 1/s"},
       {"UnknownCamera", H("output:\n  render: {camera: drone}\n"), 5, 20, "output.render.camera",
        "unknown camera 'drone'; expected one of: top_down, chase, perspective"},
-      {"EyeWithoutPerspective", H("output:\n  render: {eye: [0, 0, 5], target: [1, 1, 0]}\n"), 5, 17,
-       "output.render.eye", "only used with camera: perspective"},
+      {"EyeWithoutPerspective", H("output:\n  render: {eye: [0, 0, 5], target: [1, 1, 0]}\n"), 5, 12,
+       "output.render.eye", "'eye' is not used by camera 'top_down'"},
       {"EyeWithoutTarget", H("output:\n  render: {camera: perspective, eye: [0, 0, 5]}\n"), 5, 38,
        "output.render.eye", "eye and target go together"},
       {"MissingChassisMesh", H("robot:\n  chassis_mesh: nope.obj\n"), 5, 17, "robot.chassis_mesh",
-       "mesh file 'nope.obj' does not exist"},
+       "nope.obj' does not exist"},
       {"MissingObstacleMesh",
        H("obstacles:\n  - shape: {type: box, mesh: /nonexistent/crate.glb}\n"), 5, 30,
-       "obstacles[0].shape.mesh", "mesh file '/nonexistent/crate.glb' does not exist"},
+       "obstacles[0].shape.mesh", "file '/nonexistent/crate.glb' does not exist"},
       {"ZeroWheelMass", H("dynamics:\n  wheel_mass: 0\n"), 5, 15, "dynamics.wheel_mass",
        "must be > 0 kg, found 0 kg"},
       {"InnerWheelPast90Degrees", H("robot:\n  track: 1.2\n  max_steer: 1.2\n"), 6, 14,
@@ -500,20 +524,38 @@ std::vector<BadCase> BadCases() {
       {"RNotPositiveDefinite", H("controller:\n  R: [5, 0]\n"), 5, 10, "controller.R[1]",
        "R must be positive definite"},
       {"RWrongLength", H("controller:\n  R: [5]\n"), 5, 6, "controller.R",
-       "expected a sequence of 2 numbers [Ra, Romega], found a sequence of 1 element"},
+       "expected a sequence of 2 numbers [Ra, Romega] (s⁴/m², s²/rad²), found a sequence of 1 element"},
       {"QNegative", H("controller:\n  Q: [1, 1, 1, -1, 1]\n"), 5, 16, "controller.Q[3]",
-       "must be >= 0, found -1"},
+       "must be >= 0 s²/m², found -1 s²/m²"},
       {"AlphaEqual", H("controller:\n  alpha: [0.5, 0.5, 0.5]\n"), 5, 10, "controller.alpha",
        "uncontrollable; choose alpha1 != alpha2"},
       {"AlphaThreeZero", H("controller:\n  alpha: [0.3, 0.7, 0]\n"), 5, 21,
        "controller.alpha[2]", "alpha3 = 0 makes the SDC pair (A, B) uncontrollable"},
       {"UnknownCost", H("controller:\n  cost: ppff\n"), 5, 9, "controller.cost",
-       "unknown cost variant 'ppff'; expected one of: ppf, mohammadi2016, rostami2018, none "
+       "unknown cost 'ppff'; expected one of: ppf, mohammadi2016, rostami2018, none "
        "(did you mean 'ppf'?)"},
       {"ZeroRobForMohammadi", H("controller: {cost: mohammadi2016, apf: {r_ob: 0}}\n"), 4, 47,
-       "controller.apf.r_ob", "must be > 0 m for cost mohammadi2016"},
-      {"WorkingPointPhi", H("controller:\n  working_point: {phi: 1.6}\n"), 5, 24,
-       "controller.working_point.phi", "must be < pi/2 rad"},
+       "controller.apf.r_ob", "must be > 0 m, found 0 m (it divides by r_ob + d"},
+      {"WorkingPointPhi", H("controller:\n  type: lqr\n  working_point: {phi: 1.6}\n"), 6, 24,
+       "controller.working_point.phi", "must be < pi/2 rad (tan phi is singular there), found 1.6 rad"},
+      // Keys the chosen controller type or cost does not use are errors (no paper scene sets one).
+      {"LqrWithCost", H("controller: {type: lqr, cost: ppf}\n"), 4, 25, "controller.cost",
+       "'cost' is not used by controller type 'lqr' (it uses: working_point, Q, R, riccati)"},
+      {"LqrWithApf", H("controller: {type: lqr, apf: {w: 3}}\n"), 4, 25, "controller.apf",
+       "'apf' is not used by controller type 'lqr'"},
+      {"LqrWithAlpha", H("controller: {type: lqr, alpha: [0.3, 0.7, 0.5]}\n"), 4, 25,
+       "controller.alpha", "'alpha' is not used by controller type 'lqr'"},
+      {"SdreWithWorkingPoint", H("controller: {type: sdre, working_point: {v: 1}}\n"), 4, 26,
+       "controller.working_point", "'working_point' is not used by controller type 'sdre'"},
+      {"MohammadiWithRostamiGain", H("controller: {cost: mohammadi2016, apf: {m: 3}}\n"), 4, 41,
+       "controller.apf.m", "'m' is not used by cost 'mohammadi2016' (it uses: w, r_ob)"},
+      {"NoneWithApfKey", H("controller: {cost: none, apf: {w: 3}}\n"), 4, 32, "controller.apf.w",
+       "'w' is not used by cost 'none' (it uses: nothing)"},
+      {"ApfNotAMap", H("controller: {apf: 3}\n"), 4, 19, "controller.apf",
+       "expected a map of keys (w, s, r_ob), found '3'"},
+      {"LqrWithoutStabilisingSolution",
+       H("controller: {type: lqr, working_point: {theta: 0.7, v: 0, phi: 0}}\n"), 4, 40,
+       "controller.working_point", "no stabilising Riccati solution at the working point"},
       {"ZeroNewtonIterations", H("controller:\n  riccati: {max_newton_iterations: 0}\n"), 5,
        36, "controller.riccati.max_newton_iterations", "must be a positive integer, found 0"},
       {"ObstaclesNotASequence", H("obstacles: {a: 1}\n"), 4, 12, "obstacles",
@@ -561,7 +603,9 @@ std::vector<BadCase> BadCases() {
       {"DuplicateObstacleNames",
        H("obstacles:\n  - {name: a, motion: {type: fixed, start: [0, 0]}}\n"
          "  - {name: a, motion: {type: fixed, start: [1, 1]}}\n"),
-       6, 12, "obstacles[1].name", "duplicate obstacle name 'a' (already used by obstacles[0])"},
+       6, 12, "obstacles[1].name", "obstacle name 'a' is already used by obstacles[0]; names must be unique"},
+      {"EmptyObstacleName", H("obstacles:\n  - {name: '', motion: {type: fixed, start: [0, 0]}}\n"),
+       5, 12, "obstacles[0].name", "name '' must be non-empty"},
       {"ObstacleNameWithComma",
        H("obstacles:\n  - {name: 'a,b', motion: {type: fixed, start: [0, 0]}}\n"),
        5, 12, "obstacles[0].name", "name 'a,b' must be non-empty and use only letters"},
@@ -569,11 +613,29 @@ std::vector<BadCase> BadCases() {
        H("obstacles:\n  - {name: obstacle2, motion: {type: fixed, start: [0, 0]}}\n"
          "  - {motion: {type: fixed, start: [1, 1]}}\n"),
        6, 5, "obstacles[1]",
-       "its default name 'obstacle2' is already used by obstacles[0]"},
+       "obstacle name 'obstacle2' is already used by obstacles[0]; names must be unique (an "
+       "obstacle without a name is named obstacle<N>"},
       {"ObstacleNotAMap", H("obstacles: [3]\n"), 4, 13, "obstacles[0]",
-       "expected an obstacle (a map with name, shape, motion, mass), found"},
-      {"ObstacleMassZero", H("obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n    mass: 0\n"),
-       6, 11, "obstacles[0].mass", "must be > 0 kg, found 0 kg"},
+       "expected a map of keys (name, shape, motion, mass), found '3'"},
+      {"ObstacleMassNegative", H("obstacles:\n  - motion: {type: fixed, start: [1, 1]}\n    mass: -1\n"),
+       6, 11, "obstacles[0].mass", "must be >= 0 kg, found -1 kg"},
+      {"TimedWaypointsNotIncreasing",
+       H("obstacles:\n  - motion: {type: waypoints_timed, waypoints: [[0, 0, 0], [1, 1, 0], [1, 2, 0]]}\n"),
+       5, 72, "obstacles[0].motion.waypoints[2][0]",
+       "time 1 s is not after the previous point's 1 s; times must increase strictly"},
+      {"TimedWaypointsBeforeTimeZero",
+       H("obstacles:\n  - motion: {type: waypoints_timed, waypoints: [[-1, 0, 0]]}\n"), 5, 50,
+       "obstacles[0].motion.waypoints[0][0]", "the first time must be >= 0 s, found -1 s"},
+      {"TimedWaypointsEmpty", H("obstacles:\n  - motion: {type: waypoints_timed, waypoints: []}\n"),
+       5, 48, "obstacles[0].motion.waypoints", "expected at least one [t, x, y] point"},
+      {"TimedWaypointsWithoutTime",
+       H("obstacles:\n  - motion: {type: waypoints_timed, waypoints: [[0, 1]]}\n"), 5, 49,
+       "obstacles[0].motion.waypoints[0]", "expected a sequence of 3 numbers [t, x, y] (s, m, m)"},
+      {"TimedWaypointsTakeNoStart",
+       H("obstacles:\n  - motion: {type: waypoints_timed, start: [0, 0], waypoints: [[0, 0, 0]]}\n"),
+       5, 37, "obstacles[0].motion.start", "'start' is not used by motion type 'waypoints_timed'"},
+      {"TinyBodyOnTheDynamicPlant", H("plant: dynamic\nrobot:\n  body: {height: 0.005}\n"), 6, 18,
+       "robot.body.height", "the dynamic plant's chassis needs a body larger than 0.008 m"},
       {"ObstacleMassWithCircularMotion",
        H("obstacles:\n  - motion: {type: circular, start: [1, 0], centre: [0, 0], angular_rate: 1}\n"
          "    mass: 3\n"),
@@ -628,7 +690,7 @@ TEST(SceneLoader, EveryRepositorySceneLoads) {
   for (const auto& file : files) {
     try {
       const Scene s = LoadScene(file.string());
-      EXPECT_EQ(s.source_hash.size(), 16u) << file;
+      EXPECT_EQ(SceneHash(s).size(), 16u) << file;
     } catch (const SceneError& e) {
       ADD_FAILURE() << e.what();
     }

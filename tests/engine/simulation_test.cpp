@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "engine/expectations.h"
 #include "engine/run_outputs.h"
@@ -14,21 +15,21 @@
 namespace testbed::engine {
 namespace {
 
-Scene StraightRun(double obstacle_y, controllers::CostVariant cost) {
+Scene StraightRun(double obstacle_y, const controllers::CostConfig& cost) {
   Scene scene;
   scene.name = "straight";
   scene.duration = 12.0;
   scene.goal.position = {6, 0};
   ObstacleConfig ob;
   ob.name = "ob";
-  ob.motion.start = {3, obstacle_y};
+  ob.motion = FixedMotion{{3, obstacle_y}};
   scene.obstacles.push_back(ob);
-  scene.controller.cost = cost;
+  scene.controller.law = controllers::SdreConfig{cost};
   return scene;
 }
 
 TEST(Simulation, PlainSdreReachesTheGoalStably) {
-  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.goal.position = {3, 1};
   scene.start = controllers::StateVector(-3, 3, 0, 0, 0);
   const RunResult r = RunScene(scene);
@@ -42,12 +43,12 @@ TEST(Simulation, PlainSdreReachesTheGoalStably) {
 }
 
 TEST(Simulation, ObstacleOnTheLineCollidesAndOffTheLineDoesNot) {
-  const RunResult on = RunScene(StraightRun(0.0, controllers::CostVariant::kNone));
+  const RunResult on = RunScene(StraightRun(0.0, controllers::NoCost{}));
   ASSERT_TRUE(on.metrics.collision);
   EXPECT_EQ(on.metrics.collisions.front().name, "ob");
   EXPECT_LE(on.metrics.min_clearance, 0.0);
   // Body front reaches the cylinder when the rear axle is at 3 − 0.25 − 0.6.
-  const RunResult off = RunScene(StraightRun(1.5, controllers::CostVariant::kNone));
+  const RunResult off = RunScene(StraightRun(1.5, controllers::NoCost{}));
   EXPECT_FALSE(off.metrics.collision);
   EXPECT_NEAR(off.metrics.min_clearance, 1.5 - 0.25 - 0.225, 0.02);
 }
@@ -56,7 +57,7 @@ TEST(Simulation, ObstacleOnTheLineCollidesAndOffTheLineDoesNot) {
 // the trajectory see is where Bullet has pushed it; the kinematic plant cannot push, so
 // there it stays on its (fixed) motion.
 TEST(Simulation, FreeObstacleIsSeenWhereThePlantHasIt) {
-  Scene scene = StraightRun(0.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(0.0, controllers::NoCost{});
   scene.duration = 6.0;
   scene.obstacles[0].shape.type = ShapeType::kBox;
   scene.obstacles[0].shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
@@ -73,7 +74,7 @@ TEST(Simulation, FreeObstacleIsSeenWhereThePlantHasIt) {
 }
 
 TEST(Simulation, StopOnCollisionEndsTheRun) {
-  Scene scene = StraightRun(0.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(0.0, controllers::NoCost{});
   scene.stop_on_collision = true;
   const RunResult r = RunScene(scene);
   ASSERT_TRUE(r.metrics.collision);
@@ -82,7 +83,7 @@ TEST(Simulation, StopOnCollisionEndsTheRun) {
 }
 
 TEST(Simulation, InputIsHeldBetweenControlSteps) {
-  Scene scene = StraightRun(5.0, controllers::CostVariant::kPpf);
+  Scene scene = StraightRun(5.0, controllers::PpfCost{});
   scene.duration = 1.0;
   scene.control_period = 0.05;
   struct Recorder : RunObserver {
@@ -99,7 +100,7 @@ TEST(Simulation, InputIsHeldBetweenControlSteps) {
 }
 
 TEST(Simulation, PathLengthOfAStraightRunIsTheTotalVariationOfX) {
-  const RunResult r = RunScene(StraightRun(5.0, controllers::CostVariant::kNone));
+  const RunResult r = RunScene(StraightRun(5.0, controllers::NoCost{}));
   double max_abs_y = 0.0, variation = 0.0;
   for (size_t k = 1; k < r.trajectory.size(); ++k) {
     variation += std::abs(r.trajectory[k].state[0] - r.trajectory[k - 1].state[0]);
@@ -112,7 +113,7 @@ TEST(Simulation, PathLengthOfAStraightRunIsTheTotalVariationOfX) {
 }
 
 TEST(Simulation, SaturationClipsAndIsCounted) {
-  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.robot.saturate_inputs = true;
   scene.robot.max_accel = 0.2;
   const RunResult r = RunScene(scene);
@@ -122,7 +123,7 @@ TEST(Simulation, SaturationClipsAndIsCounted) {
 }
 
 TEST(Simulation, InadmissibleInputsAreReported) {
-  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.robot.max_accel = 0.01;  // far below what the controller commands
   const RunResult r = RunScene(scene);
   EXPECT_FALSE(r.metrics.admissible);
@@ -135,21 +136,72 @@ TEST(Simulation, InadmissibleInputsAreReported) {
 }
 
 TEST(Simulation, SameSceneGivesIdenticalOutputs) {
-  const Scene scene = StraightRun(0.8, controllers::CostVariant::kPpf);
+  const Scene scene = StraightRun(0.8, controllers::PpfCost{});
   const RunResult a = RunScene(scene), b = RunScene(scene);
   EXPECT_EQ(TrajectoryCsv(scene, a.trajectory), TrajectoryCsv(scene, b.trajectory));
   EXPECT_EQ(MetricsJson(scene, a.metrics).dump(), MetricsJson(scene, b.metrics).dump());
 }
 
 TEST(Simulation, BadTimingIsRejectedWithTheValues) {
-  Scene scene = StraightRun(5.0, controllers::CostVariant::kNone);
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.control_period = 0.0105;
   try {
     RunScene(scene);
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("RunScene: control_period (0.0105 s)"), std::string::npos)
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.issue().key(), "control_period");
+    EXPECT_NE(std::string(e.what()).find("RunScene: control_period: control_period = 0.0105 s is not "
+                                         "a whole multiple of dt = 0.001 s (ratio 10.5)"),
+              std::string::npos)
         << e.what();
+  }
+}
+
+// The runner validates a scene built in code with the loader's rules.
+TEST(Simulation, InvalidSceneIsRejectedBeforeAnythingRuns) {
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene.obstacles.push_back(scene.obstacles.front());  // a second "ob"
+  EXPECT_THROW(RunScene(scene), config::ConfigError);
+  scene = StraightRun(5.0, controllers::NoCost{});
+  scene.start[controllers::kPhi] = 0.7;  // beyond robot.max_steer = 0.6
+  try {
+    RunScene(scene);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.issue().key(), "start.phi");
+  }
+}
+
+// Controllers see each obstacle's centre, velocity and footprint, and the robot's size.
+TEST(Simulation, ObservationCarriesObstacleVelocityAndShape) {
+  struct Recorder final : RunObserver {
+    std::vector<controllers::Observation> seen;
+    void OnObservation(const controllers::Observation& o) override { seen.push_back(o); }
+  } recorder;
+  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene.obstacles[0].motion = ConstantVelocityMotion{{3, 5}, {0.1, -0.2}};
+  scene.obstacles[0].shape.type = ShapeType::kBox;
+  scene.obstacles[0].shape.size = {0.4, 0.6, 1.0};
+  scene.obstacles[0].shape.yaw = 0.3;
+  scene.robot.body.length = 0.8;
+  scene.duration = 0.05;
+  const RunResult r = RunScene(scene, &recorder);
+  ASSERT_EQ(recorder.seen.size(), r.trajectory.size());
+  for (size_t k = 0; k < r.trajectory.size(); ++k) {
+    const controllers::Observation& o = recorder.seen[k];
+    EXPECT_EQ(o.time, r.trajectory[k].time);
+    EXPECT_EQ(o.state, r.trajectory[k].state);
+    EXPECT_EQ(o.goal, scene.goal.position);
+    ASSERT_EQ(o.obstacles.size(), 1u);
+    EXPECT_EQ(o.obstacles[0].centre, r.trajectory[k].obstacles[0]);
+    EXPECT_EQ(o.obstacles[0].velocity, Eigen::Vector2d(0.1, -0.2));
+    EXPECT_EQ(o.obstacles[0].footprint.kind, controllers::ObstacleFootprint::Kind::kBox);
+    EXPECT_EQ(o.obstacles[0].footprint.half_extents, Eigen::Vector2d(0.2, 0.3));
+    EXPECT_EQ(o.obstacles[0].footprint.yaw, 0.3);
+    EXPECT_TRUE(o.obstacles[0].seen);
+    EXPECT_EQ(o.obstacles[0].age, 0.0);
+    EXPECT_EQ(o.robot.wheelbase, scene.robot.wheelbase);
+    EXPECT_EQ(o.robot.body_length, 0.8);
   }
 }
 

@@ -26,7 +26,7 @@ engine::Scene KnownScene() {
   s.goal.tolerance = 0.3;
   engine::ObstacleConfig o;
   o.name = "post";
-  o.motion.start = {0.0, 2.0};
+  o.motion = engine::FixedMotion{{0.0, 2.0}};
   s.obstacles.push_back(o);
   return s;
 }
@@ -110,7 +110,7 @@ TEST(Renderer, PerspectiveCameraLooksAtItsTarget) {
   engine::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config = top.config;
-  config.camera = engine::CameraMode::kPerspective;
+  config.camera = config::CameraMode::kPerspective;
   config.eye = {-6, -6, 5};
   config.target = {0, 2, 0.5};
   Renderer r(config, scene, context.get());
@@ -128,7 +128,7 @@ TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
   const engine::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config = top.config;
-  config.camera = engine::CameraMode::kChase;
+  config.camera = config::CameraMode::kChase;
   Renderer r(config, scene, context.get());
   for (const Eigen::Vector3d& pose : {Eigen::Vector3d(-2, 1, 0.3), Eigen::Vector3d(3, -2, 2.5)}) {
     const WorldSnapshot w = UprightSnapshot(scene.robot, pose.x(), pose.y(), pose.z(), 0.0);

@@ -17,9 +17,7 @@ engine::Scene ShortScene(engine::PlantType plant) {
   s.goal.position = {2.0, 0.5};
   engine::ObstacleConfig o;
   o.name = "walker";
-  o.motion.type = engine::MotionType::kConstantVelocity;
-  o.motion.start = {1.0, 2.0};
-  o.motion.velocity = {0.0, -0.5};
+  o.motion = engine::ConstantVelocityMotion{{1.0, 2.0}, {0.0, -0.5}};
   s.obstacles.push_back(o);
   return s;
 }
