@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/exit_code.h"
 #include "config/overrides.h"
 #include "engine/atomic_file.h"
 #include "engine/canonical_scene.h"
@@ -33,9 +34,8 @@ using testbed::engine::RunMetrics;
 using testbed::engine::Scene;
 using Overrides = std::vector<Override>;
 
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitBug = 3;
+using testbed::app::kExitBadInput;
+using testbed::app::kExitFailed;
 
 std::string Seconds(const std::optional<double>& t) {
   if (!t) return "never";
@@ -376,17 +376,9 @@ int main(int argc, char** argv) {
     if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, assets);
     if (*exporter) return ExportCommand(export_scene, overrides);
     return CheckCommand(check_scenes, overrides, check_out);
-  } catch (const testbed::config::InputError& e) {  // a scene, an option or a file it names
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::logic_error& e) {  // a violated contract: the loader lets no bad input through
-    std::fprintf(stderr, "internal error (a bug in the testbed; please report it): %s\n", e.what());
-    return kExitBug;
-  } catch (const std::exception& e) {  // the run failed: I/O, a tool, resources
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitFailed;
   } catch (...) {
-    std::fprintf(stderr, "internal error (a bug in the testbed; please report it): unknown exception\n");
-    return kExitBug;
+    const testbed::app::ExitReport report = testbed::app::ReportCurrentException();
+    std::fprintf(stderr, "%s\n", report.message.c_str());
+    return report.code;
   }
 }

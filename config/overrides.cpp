@@ -36,14 +36,14 @@ KeyPath ParsePath(const Application& app, std::string_view key_text) {
   return path;
 }
 
-void CheckDeclared(const Application& app, const KeyPath& path,
-                   const std::function<bool(const KeyPath&)>& declared,
-                   const std::vector<std::string>& top_level_keys) {
-  if (declared(path)) return;
+KeyPath Prefix(const KeyPath& path, size_t n) { return KeyPath(path.begin(), path.begin() + static_cast<long>(n)); }
+
+void CheckDeclared(const Application& app, const KeyPath& path, const OverrideSchema& schema) {
+  if (schema.declared(path)) return;
   size_t known = 0;  // the longest declared prefix
-  while (known < path.size() && declared(KeyPath(path.begin(), path.begin() + static_cast<long>(known) + 1))) ++known;
+  while (known < path.size() && schema.declared(Prefix(path, known + 1))) ++known;
   const std::string key = FormatKeyPath(path, path.size());
-  const std::string suggestion = known == 0 ? DidYouMean(path[0].key, top_level_keys) : "";
+  const std::string suggestion = known == 0 ? DidYouMean(path[0].key, schema.top_level_keys) : "";
   app.Fail(path[known].column, key,
            "the scene format has no key '" + FormatKeyPath(path, known + 1) + "'" + suggestion);
 }
@@ -52,8 +52,10 @@ std::string KindOf(const Node& n) {
   return n.IsMap() ? "a map" : n.IsSequence() ? "a sequence" : n.Describe();
 }
 
-// The node at segment i of the path, created when absent (maps) or appended (index = size).
-Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at) {
+// The node at segment i of the path, created when absent (maps) or appended (index = size);
+// a sequence the document leaves at its default starts from `before`'s effective value.
+Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at, const Node& before,
+           const OverrideSchema& schema) {
   const KeySegment& seg = path[i];
   const std::string parent = FormatKeyPath(path, i);
   if (!seg.is_index()) {
@@ -68,7 +70,13 @@ Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at) {
     at->entries.push_back({seg.key, app.At(seg.column), std::move(value)});
     return &at->entries.back().value;
   }
-  if (at->IsNull()) *at = Node::Sequence(app.At(seg.column));
+  if (at->IsNull()) {
+    const std::optional<Node> effective = schema.effective(before, Prefix(path, i));
+    const Source here = app.At(seg.column);
+    *at = effective && effective->IsSequence() ? *effective : Node::Sequence(here);
+    at->source = here;
+    for (Node& item : at->items) item.source = here;  // defaults are blamed on the option
+  }
   if (!at->IsSequence()) {
     app.Fail(seg.column, FormatKeyPath(path, i + 1),
              "cannot index '" + parent + "': it is " + KindOf(*at) + ", not a sequence");
@@ -86,8 +94,7 @@ Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at) {
   return &at->items.back();
 }
 
-void ApplySet(const Override& o, Node* root, const std::function<bool(const KeyPath&)>& declared,
-              const std::vector<std::string>& top_level_keys) {
+void ApplySet(const Override& o, Node* root, const OverrideSchema& schema) {
   const Application app(o);
   const size_t eq = o.text.find('=');
   if (eq == std::string::npos) {
@@ -96,21 +103,21 @@ void ApplySet(const Override& o, Node* root, const std::function<bool(const KeyP
   const KeyPath path = ParsePath(app, std::string_view(o.text).substr(0, eq));
   // Unknown keys are left to the reader, which knows the variants and suggests spellings;
   // the first segment is checked here so that a typo there names the option.
-  if (!declared(KeyPath(path.begin(), path.begin() + 1))) CheckDeclared(app, path, declared, top_level_keys);
+  if (!schema.declared(Prefix(path, 1))) CheckDeclared(app, path, schema);
   Node value = ParseOptionValue(std::string_view(o.text).substr(eq + 1), app.label(), app.Column(eq + 1),
                                 FormatKeyPath(path, path.size()));
+  const Node before = *root;
   Node* at = root;
-  for (size_t i = 0; i < path.size(); ++i) at = Step(app, path, i, at);
+  for (size_t i = 0; i < path.size(); ++i) at = Step(app, path, i, at, before, schema);
   const Source key_place = at->source;
   *at = std::move(value);
   if (at->IsNull()) at->source = key_place;  // an empty value is blamed on its key
 }
 
-void ApplyUnset(const Override& o, Node* root, const std::function<bool(const KeyPath&)>& declared,
-                const std::vector<std::string>& top_level_keys) {
+void ApplyUnset(const Override& o, Node* root, const OverrideSchema& schema) {
   const Application app(o);
   const KeyPath path = ParsePath(app, o.text);
-  CheckDeclared(app, path, declared, top_level_keys);
+  CheckDeclared(app, path, schema);
   Node* at = root;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const KeySegment& seg = path[i];
@@ -143,14 +150,26 @@ Override Unset(std::string text, std::string label) {
   return {Override::Kind::kUnset, std::move(text), std::move(label)};
 }
 
-void ApplyOverrides(const std::vector<Override>& overrides, Node* root,
-                    const std::function<bool(const KeyPath&)>& declared,
-                    const std::vector<std::string>& top_level_keys) {
+std::optional<Node> FindNode(const Node& root, const KeyPath& path) {
+  const Node* at = &root;
+  for (const KeySegment& seg : path) {
+    if (seg.is_index()) {
+      if (!at->IsSequence() || seg.index >= at->items.size()) return std::nullopt;
+      at = &at->items[seg.index];
+    } else {
+      at = at->IsMap() ? at->Find(seg.key) : nullptr;
+      if (!at) return std::nullopt;
+    }
+  }
+  return *at;
+}
+
+void ApplyOverrides(const std::vector<Override>& overrides, Node* root, const OverrideSchema& schema) {
   for (const Override& o : overrides) {
     if (o.kind == Override::Kind::kSet) {
-      ApplySet(o, root, declared, top_level_keys);
+      ApplySet(o, root, schema);
     } else {
-      ApplyUnset(o, root, declared, top_level_keys);
+      ApplyUnset(o, root, schema);
     }
   }
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@
 #include "config/schema.h"
 
 namespace testbed::config {
+
+// The node at `path` below `root`, if there is one.
+std::optional<Node> FindNode(const Node& root, const KeyPath& path);
 
 struct Override {
   enum class Kind { kSet, kUnset };
@@ -23,18 +27,32 @@ struct Override {
 Override Set(std::string text, std::string label = "");
 Override Unset(std::string text, std::string label = "");
 
+// What ApplyOverrides asks of the schema.
+struct OverrideSchema {
+  std::function<bool(const KeyPath&)> declared;  // the schema has this key path
+  std::vector<std::string> top_level_keys;       // for "did you mean" on a first key
+  // The effective value at a path of the document (defaults filled in), for an index
+  // into a sequence the document leaves at its default (`--set controller.Q[2]=7`).
+  std::function<std::optional<Node>(const Node& document, const KeyPath& path)> effective;
+};
+
 // Set: KEY's value becomes VALUE (one YAML value, a whole subtree for a map or sequence);
-// missing maps on the way are created, and `seq[N]` with N = its length appends. Unset:
-// KEY is removed if present (a declared key the scene does not set is no error).
-// `declared` says whether the schema has a key path, so that `--unset` rejects a typo.
-void ApplyOverrides(const std::vector<Override>& overrides, Node* root,
-                    const std::function<bool(const KeyPath&)>& declared,
-                    const std::vector<std::string>& top_level_keys);
+// missing maps on the way are created, an index into a sequence left at its default
+// starts from that default, and `seq[N]` with N = its length appends. Unset: KEY is
+// removed if present (a declared key the scene does not set is no error; an undeclared one is).
+void ApplyOverrides(const std::vector<Override>& overrides, Node* root, const OverrideSchema& schema);
 
 template <class T>
 void ApplyOverrides(const std::vector<Override>& overrides, const MapSchema<T>& schema, Node* root) {
-  ApplyOverrides(
-      overrides, root, [&schema](const KeyPath& p) { return schema.Declares(p, 0); }, schema.AllKeys());
+  OverrideSchema s;
+  s.declared = [&schema](const KeyPath& p) { return schema.Declares(p, 0); };
+  s.top_level_keys = schema.AllKeys();
+  s.effective = [&schema](const Node& document, const KeyPath& path) -> std::optional<Node> {
+    T value{};
+    ReadMap(schema, document, "", &value);
+    return FindNode(WriteMap(schema, value), path);
+  };
+  ApplyOverrides(overrides, root, s);
 }
 
 }  // namespace testbed::config

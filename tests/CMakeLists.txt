@@ -6,7 +6,7 @@ file(GLOB_RECURSE TESTBED_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(testbed_tests ${TESTBED_TEST_SOURCES})
 target_include_directories(testbed_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_tests PRIVATE testbed_engine testbed_render GTest::gtest GTest::gtest_main)
+target_link_libraries(testbed_tests PRIVATE testbed_app testbed_engine testbed_render GTest::gtest GTest::gtest_main)
 target_compile_definitions(testbed_tests PRIVATE
   TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESTBED_CLI="$<TARGET_FILE:testbed>")

@@ -46,12 +46,15 @@ fs::path WriteScene(const fs::path& dir, const std::string& text) {
 const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml";
 
 TEST(Cli, HelpOnEveryCommand) {
-  for (const std::string args : {"--help", "run --help", "check --help", "compare --help"}) {
+  for (const std::string args : {"--help", "run --help", "check --help", "compare --help", "export --help"}) {
     const Result r = RunCli(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+    if (args != "--help") EXPECT_NE(r.out.find("--set"), std::string::npos) << args;
   }
-  EXPECT_NE(RunCli("--help").out.find("check"), std::string::npos);
+  const std::string top = RunCli("--help").out;
+  EXPECT_NE(top.find("check"), std::string::npos);
+  EXPECT_NE(top.find("3 a bug"), std::string::npos) << top;
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
@@ -235,6 +238,74 @@ TEST(Cli, CheckReportsEachFailedExpectation) {
   EXPECT_NE(r.out.find("expected reach_within: 0.2 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 scene(s), 1 failed"), std::string::npos) << r.out;
   fs::remove_all(dir);
+}
+
+// --set and --unset: the effective scene is what runs, and scene_hash is its hash.
+TEST(Cli, SetChangesTheRunAndItsSceneHash) {
+  const fs::path a = TempDir("set_a"), b = TempDir("set_b");
+  ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --out " + a.string()).code, 0);
+  const Result r = RunCli("run -q --no-plots " + kScene + " --set duration=2 --set 'controller={type: lqr}' --out " +
+                          b.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string ma = Slurp(a / "metrics.json"), mb = Slurp(b / "metrics.json");
+  EXPECT_NE(mb.find("\"controller\": \"lqr\""), std::string::npos) << mb;
+  EXPECT_NE(mb.find("\"simulated_time\": 2"), std::string::npos) << mb;
+  const auto hash = [](const std::string& m) { return m.substr(m.find("\"scene_hash\""), 32); };
+  EXPECT_NE(hash(ma), hash(mb));
+  // --no-plots is `--set output.plots=false`: part of the effective scene.
+  const std::string exported =
+      RunCli("export " + kScene + " --set output.plots=false --set duration=2 --set 'controller={type: lqr}'").out;
+  EXPECT_NE(exported.find(hash(mb).substr(15, 16)), std::string::npos) << exported;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// The exported scene runs to the same bytes, scene_hash included.
+TEST(Cli, ExportedSceneReproducesTheRun) {
+  const fs::path dir = TempDir("export");
+  const Result e = RunCli("export " + kScene + " --plant dynamic --set obstacles[0].motion.velocity=[-0.1,-0.3]");
+  ASSERT_EQ(e.code, 0) << e.out;
+  std::ofstream(dir / "effective.yaml") << e.out;
+  ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --plant dynamic --set obstacles[0].motion.velocity=[-0.1,-0.3]"
+                   " --out " + (dir / "a").string()).code, 0);
+  ASSERT_EQ(RunCli("run -q --no-plots " + (dir / "effective.yaml").string() + " --out " + (dir / "b").string()).code, 0);
+  for (const char* f : {"metrics.json", "trajectory.csv"}) {
+    const std::string x = Slurp(dir / "a" / f);
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_TRUE(x == Slurp(dir / "b" / f)) << f << " differs between the run and its exported scene";
+  }
+  // Exporting the export changes nothing but the comment line naming the file.
+  const Result again = RunCli("export " + (dir / "effective.yaml").string());
+  EXPECT_EQ(again.out.substr(again.out.find('\n')), e.out.substr(e.out.find('\n')));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BadOverrideNamesTheOptionAndWritesNothing) {
+  const fs::path dir = TempDir("bad_set");
+  const Result r = RunCli("run " + kScene + " --set controller.R=[5,0] --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: --set controller.R=[5,0] (column 23): controller.R[1]: must be > 0"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const Result u = RunCli("run " + kScene + " --unset controler --out " + (dir / "out").string());
+  EXPECT_EQ(u.code, 2) << u.out;
+  EXPECT_NE(u.out.find("--unset controler (column 9): controler: the scene format has no key 'controler' "
+                       "(did you mean 'controller'?)"),
+            std::string::npos) << u.out;
+  const Result p = RunCli("compare " + kScene + " --set dynamics.wheel_mass=5 --out " + (dir / "out").string());
+  EXPECT_EQ(p.code, 2) << p.out;  // compare checks the dynamic plant's rules before running
+  EXPECT_NE(p.out.find("dynamics.wheel_mass: four wheels of 5 kg"), std::string::npos) << p.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CheckAppliesOverridesToEveryScene) {
+  const std::string dir = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/";
+  const Result r = RunCli("check " + dir + "head-on-none.yaml " + dir + "offset-obstacle-none.yaml"
+                          " --set duration=0.5 --set 'expect={reach_within: 0.4}'");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("2 scene(s), 2 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("head-on-none.yaml: expected reach_within: 0.4 s"), std::string::npos) << r.out;
 }
 
 }  // namespace

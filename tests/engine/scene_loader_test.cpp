@@ -674,6 +674,142 @@ INSTANTIATE_TEST_SUITE_P(SceneLoader, BadSceneTest, ::testing::ValuesIn(BadCases
                          });
 
 // ---------------------------------------------------------------------------------------
+// Overrides (--set, --unset): applied to the document, validated exactly like the file,
+// errors naming the option.
+
+Scene WithOverrides(const std::string& yaml, std::vector<config::Override> overrides) {
+  return LoadSceneFromString(yaml, "o.yaml", overrides);
+}
+
+const std::string kWithObstacle =
+    H("obstacles:\n  - motion: {type: constant_velocity, start: [0, 2], velocity: [-0.2, -0.2]}\n"
+      "controller: {cost: mohammadi2016, apf: {w: 500}}\n");
+
+TEST(SceneOverrides, SetChangesOneValueAndCreatesMissingMaps) {
+  const Scene s = WithOverrides(kHead, {config::Set("duration=5"), config::Set("robot.body.length=0.8"),
+                                        config::Set("goal.tolerance=0.05")});
+  EXPECT_EQ(s.duration, 5.0);
+  EXPECT_EQ(s.robot.body.length, 0.8);
+  EXPECT_EQ(s.robot.body.width, BodyConfig{}.width);
+  EXPECT_EQ(s.goal.tolerance, 0.05);
+  EXPECT_EQ(s.goal.position, Eigen::Vector2d(1, 1));  // the rest of goal stays
+}
+
+TEST(SceneOverrides, SetReplacesAWholeSubtree) {
+  const Scene lqr = WithOverrides(kWithObstacle, {config::Set("controller={type: lqr}")});
+  ASSERT_TRUE(std::holds_alternative<controllers::LqrConfig>(lqr.controller.law));
+  EXPECT_EQ(lqr.controller.r_diag, controllers::ControllerConfig{}.r_diag);  // defaults, not the file's
+  const Scene fixed =
+      WithOverrides(kWithObstacle, {config::Set("obstacles[0].motion={type: fixed, start: [1, 2]}")});
+  ASSERT_TRUE(std::holds_alternative<FixedMotion>(fixed.obstacles[0].motion));
+  EXPECT_EQ(std::get<FixedMotion>(fixed.obstacles[0].motion).start, Eigen::Vector2d(1, 2));
+  // An element of a vector the file leaves at its default: the rest keeps the default.
+  const Scene element = WithOverrides(kWithObstacle, {config::Set("controller.Q[2]=7")});
+  EXPECT_EQ(element.controller.q_base, (Eigen::Matrix<double, 5, 1>() << 50, 50, 7, 1, 30).finished());
+  const Scene waypoint = WithOverrides(
+      H("obstacles:\n  - motion: {type: waypoints, start: [0, 0], waypoints: [[1, 0], [1, 1]], speed: 1}\n"),
+      {config::Set("obstacles[0].motion.waypoints[1][1]=3")});
+  EXPECT_EQ(std::get<WaypointsMotion>(waypoint.obstacles[0].motion).waypoints[1], Eigen::Vector2d(1, 3));
+}
+
+TEST(SceneOverrides, IndexOneBeyondTheEndAppends) {
+  const Scene s = WithOverrides(kWithObstacle, {config::Set("obstacles[1]={motion: {type: fixed, start: [4, 4]}}")});
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[1].name, "obstacle2");
+  const Scene first = WithOverrides(kHead, {config::Set("obstacles[0].motion={type: fixed, start: [4, 4]}")});
+  ASSERT_EQ(first.obstacles.size(), 1u);
+}
+
+TEST(SceneOverrides, UnsetRemovesAKeySoItsDefaultApplies) {
+  const Scene s = WithOverrides(kWithObstacle, {config::Unset("controller.apf")});
+  EXPECT_EQ(MohammadiOf(s).w, 1000.0);  // the cost's own default again
+  const Scene none = WithOverrides(kWithObstacle, {config::Unset("obstacles[0]")});
+  EXPECT_TRUE(none.obstacles.empty());
+  // A declared key the scene does not set is no error; overrides apply in order.
+  EXPECT_EQ(WithOverrides(kHead, {config::Unset("robot.body.length")}).robot.body.length, 0.7);
+  EXPECT_EQ(WithOverrides(kHead, {config::Set("duration=5"), config::Unset("duration")}).duration, 10.0);
+  EXPECT_EQ(WithOverrides(kHead, {config::Unset("duration"), config::Set("duration=5")}).duration, 5.0);
+}
+
+struct OptionCase {
+  const char* id;
+  std::string yaml;
+  config::Override override_;
+  int column;
+  const char* key;
+  const char* message;  // substring of SceneError::message()
+};
+
+void PrintTo(const OptionCase& c, std::ostream* os) { *os << c.id; }
+
+std::vector<OptionCase> OptionCases() {
+  using config::Set;
+  using config::Unset;
+  return {
+      {"BadValue", kHead, Set("controller.R=[5, 0]"), 24, "controller.R[1]", "must be > 0 s²/rad², found 0"},
+      {"UnknownKey", kHead, Set("controller.coss=ppf"), 18, "controller.coss",
+       "unknown key 'coss' (did you mean 'cost'?)"},
+      {"IndexPastAVectorsEnd", kHead, Set("controller.Q[5]=1"), 19, "controller.Q",
+       "expected a sequence of 5 numbers"},
+      {"UnknownTopLevelKey", kHead, Set("duraton=5"), 7, "duraton",
+       "the scene format has no key 'duraton' (did you mean 'duration'?)"},
+      {"KeyOfAnotherType", kHead, Set("controller.working_point={v: 1}"), 18, "controller.working_point",
+       "'working_point' is not used by controller type 'sdre'"},
+      {"CrossBlockRule", H("plant: dynamic\n"), Set("dynamics.wheel_mass=5"), 27, "dynamics.wheel_mass",
+       "four wheels of 5 kg weigh 20 kg"},
+      {"NoEquals", kHead, Set("duration"), 7, "<option>", "expected KEY=VALUE"},
+      {"BadKeySyntax", kHead, Set("robot..mass=3"), 7, "<option>", "bad key 'robot..mass'"},
+      {"YamlSyntax", kHead, Set("controller.R=[5,"), 20, "controller.R", "YAML syntax error in the value"},
+      {"EmptyValue", kHead, Set("description="), 7, "description", "expected a string, found an empty value"},
+      {"IntoAScalar", H("duration: 10\n"), Set("duration.x=1"), 16, "duration.x",
+       "cannot set a key in 'duration': it is '10', not a map"},
+      {"IndexOutOfRange", kHead, Set("obstacles[3]={motion: {type: fixed, start: [0, 0]}}"), 16, "obstacles[3]",
+       "index 3 is out of range: 'obstacles' has 0 entries (obstacles[0] appends one)"},
+      {"UnsetUnknownKey", kHead, Unset("controler"), 9, "controler",
+       "the scene format has no key 'controler' (did you mean 'controller'?)"},
+      {"UnsetUnknownNestedKey", kHead, Unset("controller.aph"), 20, "controller.aph",
+       "the scene format has no key 'controller.aph'"},
+      {"PlantOption", kHead, Set("plant=quantum", "--plant quantum"), 9, "plant", "unknown plant 'quantum'"},
+  };
+}
+
+class OptionErrorTest : public ::testing::TestWithParam<OptionCase> {};
+
+TEST_P(OptionErrorTest, NamesTheOptionItsColumnAndTheKey) {
+  const OptionCase& c = GetParam();
+  try {
+    WithOverrides(c.yaml, {c.override_});
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    const std::string label = !c.override_.label.empty() ? c.override_.label
+                              : c.override_.kind == config::Override::Kind::kSet ? "--set " + c.override_.text
+                                                                                 : "--unset " + c.override_.text;
+    EXPECT_TRUE(e.from_option()) << e.what();
+    EXPECT_EQ(e.file(), label) << e.what();
+    EXPECT_EQ(e.column(), c.column) << e.what();
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(e.message().find(c.message), std::string::npos)
+        << "message: " << e.message() << "\nwanted:  " << c.message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneOverrides, OptionErrorTest, ::testing::ValuesIn(OptionCases()),
+                         [](const ::testing::TestParamInfo<OptionCase>& info) {
+                           return std::string(info.param.id);
+                         });
+
+TEST(SceneOverrides, WhatNamesTheOptionAndColumn) {
+  try {
+    WithOverrides(kHead, {config::Set("controller.R=[5, 0]")});
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--set controller.R=[5, 0] (column 24): controller.R[1]: must be > 0 s²/rad², found 0 "
+                 "s²/rad² (R must be positive definite)");
+  }
+}
+
+// ---------------------------------------------------------------------------------------
 // The scene files in the repository.
 
 TEST(SceneLoader, EveryRepositorySceneLoads) {
