@@ -18,12 +18,14 @@
 #include "app/exit_code.h"
 #include "config/overrides.h"
 #include "engine/atomic_file.h"
+#include "config/schema_docs.h"
 #include "engine/canonical_scene.h"
 #include "engine/expectations.h"
 #include "engine/plant_comparison.h"
 #include "engine/run_plots.h"
 #include "render/run_recorder.h"
 #include "engine/run_outputs.h"
+#include "engine/scene_schema.h"
 #include "engine/scene_loader.h"
 #include "engine/simulation.h"
 
@@ -265,6 +267,14 @@ int ExportCommand(const std::string& scene_path, const Overrides& overrides) {
   return 0;
 }
 
+// Every key of the scene format as Markdown tables (docs/scene-format.md holds them).
+int SchemaCommand() {
+  testbed::config::DocTables tables;
+  SchemaOf(testbed::config::Tag<Scene>{}).Document("", "", &tables);
+  std::printf("%s", testbed::config::MarkdownTables(tables).c_str());
+  return 0;
+}
+
 // --set, --unset and the options that are shorthands for them, in the order given.
 void AddOverrideOptions(CLI::App* command, Overrides* overrides) {
   command
@@ -364,6 +374,9 @@ int main(int argc, char** argv) {
   AddPlantOption(exporter, &overrides);
   AddOverrideOptions(exporter, &overrides);
 
+  CLI::App* schema = app.add_subcommand(
+      "schema", "Print every key of the scene format (type, unit, default, constraints) as Markdown tables");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -375,6 +388,7 @@ int main(int argc, char** argv) {
     if (*run) return RunCommand(scene_path, overrides, out_dir, quiet, assets);
     if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, assets);
     if (*exporter) return ExportCommand(export_scene, overrides);
+    if (*schema) return SchemaCommand();
     return CheckCommand(check_scenes, overrides, check_out);
   } catch (...) {
     const testbed::app::ExitReport report = testbed::app::ReportCurrentException();

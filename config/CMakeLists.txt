@@ -11,6 +11,7 @@ add_library(testbed_config
   scalars.cpp
   scene_error.cpp
   schema.cpp
+  schema_docs.cpp
   yaml_document.cpp
   yaml_writer.cpp)
 target_include_directories(testbed_config PUBLIC ${PROJECT_SOURCE_DIR})

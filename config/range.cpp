@@ -44,7 +44,7 @@ MaybeIssue CheckRange(double v, const Range& r, std::string_view unit, const std
     return Issue(key, "must lie in " + Short(r.lo) + ".." + Short(r.hi) + u + found + why);
   }
   if (low) {
-    return Issue(key, std::string("must be ") + (r.lo_open ? "> " : ">= ") + Bound(r.lo, {}) + u +
+    return Issue(key, std::string("must be ") + (r.lo_open ? "> " : ">= ") + Bound(r.lo, r.lo_name) + u +
                           found + why);
   }
   return Issue(key, std::string("must be ") + (r.hi_open ? "< " : "<= ") + Bound(r.hi, r.hi_name) +
@@ -55,12 +55,12 @@ std::string RangeText(const Range& r, bool integer) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const auto name = [](double v, std::string_view n) {
     std::string s = Bound(v, n);
-    if (s == "pi/2") s = "π/2";
+    if (const size_t pi = s.find("pi"); pi != std::string::npos) s.replace(pi, 2, "π");
     return s;
   };
   if (integer && r.lo != -kInf && r.hi != kInf) return Short(r.lo) + " … " + Short(r.hi);
   std::string lo, hi;
-  if (r.lo != -kInf) lo = std::string(r.lo_open ? "> " : "≥ ") + name(r.lo, {});
+  if (r.lo != -kInf) lo = std::string(r.lo_open ? "> " : "≥ ") + name(r.lo, r.lo_name);
   if (r.hi != kInf) hi = std::string(r.hi_open ? "< " : "≤ ") + name(r.hi, r.hi_name);
   if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
   return lo + hi;

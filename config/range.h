@@ -18,6 +18,7 @@ struct Range {
   bool hi_open = false;     // v < hi instead of v <= hi
   std::string_view hi_name;  // how messages write hi ("pi/2"); "" = the number
   std::string_view why;      // the reason, added to a violation's message
+  std::string_view lo_name;  // how messages write lo ("-pi/2"); "" = the number
 
   constexpr bool Contains(double v) const {
     return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);

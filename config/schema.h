@@ -74,7 +74,7 @@ void CheckKeys(const Node& map, const std::string& path, const KeySets& keys);
 // The docs of one map: a row per key (docs/scene-format.md).
 struct DocRow {
   std::string key;
-  std::string type;          // "number", "integer", "`a` \| `b`", "[x, y]", "map", ...
+  std::string type;          // "number", "integer", "`a` | `b`", "[x, y]", "map", ...
   std::string unit;
   std::string default_text;  // "`0.5`", "**required**", "—"
   std::string constraints;   // range and documentation
@@ -257,7 +257,7 @@ struct Codec<E> {
   std::string Type(const FieldInfo&) const {
     std::string out;
     for (const std::string& name : NamesOf(Tag<E>{}).Names()) {
-      out += (out.empty() ? "`" : " \\| `") + name + "`";
+      out += (out.empty() ? "`" : " | `") + name + "`";
     }
     return out;
   }
@@ -330,7 +330,10 @@ struct Codec<std::vector<T>> {
     }
     return std::nullopt;
   }
-  std::string Type(const FieldInfo& info) const { return "sequence of " + element.Type(info); }
+  std::string Type(const FieldInfo& info) const {
+    const std::string each = element.Type(info);
+    return "sequence of " + (each == "map" ? std::string("maps") : each);
+  }
   std::string Constraints(const FieldInfo& info) const { return element.Constraints(info); }
   void Document(const std::string& path, const FieldInfo& info, DocTables* t) const {
     element.Document(path + "[]", info, t);
@@ -625,7 +628,7 @@ class MapSchema {
     void Document(const std::string& path, const S& defaults, size_t table,
                   DocTables* tables) const override {
       std::string names;
-      for (const Alternative& a : alts_) names += (names.empty() ? "`" : " \\| `") + std::string(a.name) + "`";
+      for (const Alternative& a : alts_) names += (names.empty() ? "`" : " | `") + std::string(a.name) + "`";
       const std::string default_text =
           info_.required ? "**required**" : "`" + std::string(alts_[Value(defaults).index()].name) + "`";
       (*tables)[table].rows.push_back({this->key, names, "", default_text, std::string(info_.doc)});

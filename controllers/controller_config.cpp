@@ -117,7 +117,7 @@ const MapSchema<WorkingPoint>& SchemaOf(Tag<WorkingPoint>) {
         .Field("phi", &WorkingPoint::phi,
                {.unit = "rad",
                 .range = {-std::numbers::pi / 2, true, std::numbers::pi / 2, true, "pi/2",
-                          "tan phi is singular there"},
+                          "tan phi is singular there", "-pi/2"},
                 .doc = "steering angle"});
     return s;
   }();

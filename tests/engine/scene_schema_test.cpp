@@ -1,0 +1,80 @@
+// The scene's schema: docs/scene-format.md holds every table generated from it, every key
+// the canonical scene writes is documented, and the key paths `--unset` accepts are the
+// declared ones.
+#include "engine/scene_schema.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "config/schema_docs.h"
+#include "engine/canonical_scene.h"
+#include "engine/scene_loader.h"
+#include "tests/test_files.h"
+
+namespace testbed::engine {
+namespace {
+
+const config::MapSchema<Scene>& TheSchema() { return SchemaOf(config::Tag<Scene>{}); }
+
+config::DocTables Tables() {
+  config::DocTables tables;
+  TheSchema().Document("", "", &tables);
+  return tables;
+}
+
+TEST(SceneSchema, DocsPageHoldsEveryGeneratedTable) {
+  const std::string page =
+      testing_files::Slurp(std::filesystem::path(TESTBED_SOURCE_DIR) / "docs" / "scene-format.md");
+  ASSERT_FALSE(page.empty());
+  for (const config::DocTable& t : Tables()) {
+    const std::string block = config::DocMarker(t) + "\n" + config::MarkdownTable(t) + config::kDocEndMarker;
+    EXPECT_NE(page.find(block), std::string::npos)
+        << "docs/scene-format.md does not hold the schema's table of " << config::DocMarker(t)
+        << " as declared; run tools/update_scene_docs.sh. Expected:\n" << block;
+  }
+}
+
+// Every key a scene can have appears as a row of some table.
+TEST(SceneSchema, EveryKeyOfTheCanonicalSceneIsDocumented) {
+  std::set<std::string> documented;
+  for (const config::DocTable& t : Tables()) {
+    for (const config::DocRow& r : t.rows) documented.insert(r.key);
+  }
+  const Scene s = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/fixed-near-goal-rostami2018.yaml");
+  std::string text = CanonicalSceneYaml(s);
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t end = text.find('\n', at);
+    std::string line = text.substr(at, end - at);
+    at = end + 1;
+    line.erase(0, line.find_first_not_of(" -"));
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    EXPECT_TRUE(documented.count(line.substr(0, colon))) << line;
+  }
+}
+
+TEST(SceneSchema, DeclaresTheKeyPathsOfEveryVariant) {
+  const auto declared = [](const std::string& text) {
+    std::string error;
+    const config::KeyPath path = config::ParseKeyPath(text, 1, &error);
+    EXPECT_TRUE(error.empty()) << error;
+    return TheSchema().Declares(path, 0);
+  };
+  for (const char* yes : {"duration", "robot.body.length", "controller.apf", "controller.apf.w",
+                          "controller.apf.offset", "controller.working_point.phi", "controller.Q[4]",
+                          "obstacles[3]", "obstacles[0].motion.velocity", "obstacles[2].motion.waypoints[1]",
+                          "output.render.eye"}) {
+    EXPECT_TRUE(declared(yes)) << yes;
+  }
+  for (const char* no : {"durations", "robot.body.mass", "controller.apf.q", "controller.Q[5]",
+                         "obstacles.motion", "obstacles[0].motion.speeed", "duration.x"}) {
+    EXPECT_FALSE(declared(no)) << no;
+  }
+}
+
+}  // namespace
+}  // namespace testbed::engine
