@@ -152,7 +152,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   std::optional<testbed::render::RunRecorder> recorder;
   if (scene.output.render.enabled) {
     testbed::render::ValidateSceneMeshes(scene);  // a bad mesh is bad input: exit 2, nothing run
-    recorder.emplace(scene, scene.output.render.fps);
+    recorder.emplace(scene);
   }
   const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
@@ -202,8 +202,8 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   std::optional<testbed::render::RunRecorder> kin_rec, dyn_rec;
   if (scene.output.render.enabled) {
     testbed::render::ValidateSceneMeshes(scene);  // bad mesh: exit 2 before anything runs
-    kin_rec.emplace(kin, scene.output.render.fps);
-    dyn_rec.emplace(dyn, scene.output.render.fps);
+    kin_rec.emplace(kin);
+    dyn_rec.emplace(dyn);
   }
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
   const Timed k = RunTimed(kin, kin_rec ? &*kin_rec : nullptr);

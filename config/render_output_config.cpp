@@ -1,5 +1,7 @@
 #include "config/render_output_config.h"
 
+#include "config/schema.h"
+
 namespace testbed::config {
 
 const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
@@ -31,6 +33,16 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
     return s;
   }();
   return schema;
+}
+
+MaybeIssue ValidateImageSize(int width, int height) {
+  RenderOutputConfig size;
+  size.width = width;
+  size.height = height;
+  for (const char* key : {"width", "height"}) {
+    if (MaybeIssue issue = SchemaOf(Tag<RenderOutputConfig>{}).CheckKey(key, size)) return issue;
+  }
+  return std::nullopt;
 }
 
 MaybeIssue ValidateRenderOutput(const RenderOutputConfig& r) {

@@ -9,7 +9,7 @@
 
 #include "config/config_issue.h"
 #include "config/enum_names.h"
-#include "config/schema.h"
+#include "config/schema_fwd.h"
 
 namespace testbed::config {
 
@@ -51,5 +51,8 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>);
 // Bounds of every field, even width and height (H.264 with yuv420p), eye and target
 // together and apart. Keys relative to output.render.
 MaybeIssue ValidateRenderOutput(const RenderOutputConfig& config);
+
+// The declared bounds of width and height alone (pixels), for a renderer of any size.
+MaybeIssue ValidateImageSize(int width, int height);
 
 }  // namespace testbed::config

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "config/schema.h"
 #include "controllers/lqr_controller.h"
 
 namespace testbed::controllers {

@@ -10,7 +10,7 @@
 #include <variant>
 
 #include "config/config_issue.h"
-#include "config/schema.h"
+#include "config/schema_fwd.h"
 #include "math/care_options.h"
 
 namespace testbed::controllers {

@@ -300,12 +300,7 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
 
 Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
     : impl_(std::make_unique<Impl>()) {
-  config::RenderOutputConfig size;  // the scene's bounds of output.render.width and height
-  size.width = config.width;
-  size.height = config.height;
-  for (const char* key : {"width", "height"}) {
-    config::ThrowIfIssue("Renderer", SchemaOf(config::Tag<config::RenderOutputConfig>{}).CheckKey(key, size));
-  }
+  config::ThrowIfIssue("Renderer", config::ValidateImageSize(config.width, config.height));
   if (!config.bounds.allFinite() || !(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1]) ||
       (config.bounds.tail<2>() - config.bounds.head<2>()).maxCoeff() > 1e5) {
     throw std::invalid_argument("Renderer: bounds must be finite, at most 1e5 m wide, with xmax > xmin and ymax > ymin");

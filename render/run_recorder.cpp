@@ -35,9 +35,15 @@ bool Keep(const config::RenderOutputConfig& r, size_t k, size_t last) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const engine::Scene& scene, double fps) : fps_(fps), dt_(scene.dt) {
-  if (!(fps > 0)) throw std::invalid_argument("RunRecorder: fps must be > 0");
-  max_frames_ = static_cast<size_t>(std::floor(scene.duration * fps + 1e-9)) + 1;
+namespace {
+double ValidatedFps(const engine::Scene& scene) {
+  config::ThrowIfIssue("RunRecorder", config::Prefixed("output.render", ValidateRenderOutput(scene.output.render)));
+  return scene.output.render.fps;
+}
+}  // namespace
+
+RunRecorder::RunRecorder(const engine::Scene& scene) : fps_(ValidatedFps(scene)), dt_(scene.dt) {
+  max_frames_ = static_cast<size_t>(std::floor(scene.duration * fps_ + 1e-9)) + 1;
   Frame start;
   start.state = scene.start;
   for (const engine::ObstacleConfig& o : scene.obstacles) {

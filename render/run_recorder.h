@@ -25,8 +25,9 @@ class RunRecorder final : public engine::RunObserver {
     controllers::InputVector input = controllers::InputVector::Zero();  // applied (a, ω) in force
   };
 
-  // Frame 0 is the scene's start. Throws std::invalid_argument for fps <= 0.
-  RunRecorder(const engine::Scene& scene, double fps);
+  // Frames at the scene's output.render.fps; frame 0 is the scene's start. Throws
+  // config::ConfigError for a render configuration ValidateRenderOutput rejects.
+  explicit RunRecorder(const engine::Scene& scene);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
   void OnControlStep(const engine::ControlSample& sample) override { input_ = sample.applied; }

@@ -23,3 +23,18 @@ foreach(scene ${TESTBED_SCENES})
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
+
+# Configuration headers are plain structs: engine/scene.h, included by every engine and
+# render file, pulls in neither the Riccati solver, Eigen/Dense, the schema machinery,
+# yaml-cpp nor Bullet.
+get_target_property(TESTBED_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(TESTBED_HEADER_INCLUDES -I${PROJECT_SOURCE_DIR})
+foreach(dir ${TESTBED_EIGEN_INCLUDES})
+  list(APPEND TESTBED_HEADER_INCLUDES -I${dir})
+endforeach()
+add_test(NAME "headers:engine/scene.h is plain configuration"
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DHEADER=${PROJECT_SOURCE_DIR}/engine/scene.h
+                 "-DINCLUDES=${TESTBED_HEADER_INCLUDES}"
+                 "-DFORBIDDEN=care_solver\\.h|Eigen/Dense|config/schema\\.h|yaml-cpp|Bullet"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)

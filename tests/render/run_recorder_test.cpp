@@ -10,9 +10,10 @@
 namespace testbed::render {
 namespace {
 
-engine::Scene ShortScene(engine::PlantType plant) {
+engine::Scene ShortScene(engine::PlantType plant, double fps = 10.0) {
   engine::Scene s;
   s.duration = 1.0;
+  s.output.render.fps = fps;
   s.plant = plant;
   s.goal.position = {2.0, 0.5};
   engine::ObstacleConfig o;
@@ -24,7 +25,7 @@ engine::Scene ShortScene(engine::PlantType plant) {
 
 TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
   const engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
-  RunRecorder rec(scene, 10.0);
+  RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   ASSERT_EQ(rec.frames().size(), 11u);  // t = 0, 0.1, ..., 1.0
   for (size_t k = 0; k < rec.frames().size(); ++k) {
@@ -44,7 +45,7 @@ TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
 
 TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
   const engine::Scene scene = ShortScene(engine::PlantType::kDynamic);
-  RunRecorder rec(scene, 10.0);
+  RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   ASSERT_EQ(rec.frames().size(), 11u);
   EXPECT_FALSE(rec.frames()[0].bodies.has_value());  // the start is drawn from the scene
@@ -60,10 +61,10 @@ TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
 
 // Frames faster than physics steps: every frame time still gets a frame (the step's).
 TEST(RunRecorder, FramesFasterThanStepsKeepTheClock) {
-  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  engine::Scene scene = ShortScene(engine::PlantType::kKinematic, 240.0);
   scene.dt = 0.01;
   scene.control_period = 0.01;
-  RunRecorder rec(scene, 240.0);
+  RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   EXPECT_EQ(rec.frames().size(), 241u);
   for (size_t k = 0; k < rec.frames().size(); ++k) {
@@ -85,8 +86,15 @@ TEST(RunRecorder, BoundsIgnoreDivergedSamplesAndHoldObstacleBodies) {
   EXPECT_LT(b[2], 20.0);
 }
 
-TEST(RunRecorder, RejectsNonPositiveFps) {
-  EXPECT_THROW(RunRecorder(ShortScene(engine::PlantType::kKinematic), 0.0), std::invalid_argument);
+// The scene's own rules for output.render.
+TEST(RunRecorder, RejectsWhatTheSceneRulesReject) {
+  try {
+    RunRecorder rec(ShortScene(engine::PlantType::kKinematic, 0.0));
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.issue().key(), "output.render.fps");
+  }
+  EXPECT_THROW(RunRecorder(ShortScene(engine::PlantType::kKinematic, 300.0)), config::ConfigError);
 }
 
 }  // namespace
