@@ -29,7 +29,8 @@ const Recorded& Run() {
   static const Recorded r = [] {
     Recorded out;
     out.scene = engine::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml");
-    out.recorder = std::make_unique<render::RunRecorder>(out.scene, 30.0);
+    out.scene.output.render.fps = 30.0;
+    out.recorder = std::make_unique<render::RunRecorder>(out.scene);
     engine::RunScene(out.scene, out.recorder.get());
     return out;
   }();
