@@ -17,17 +17,17 @@
 
 #include "app/exit_code.h"
 #include "config/overrides.h"
-#include "engine/atomic_file.h"
 #include "config/schema_docs.h"
+#include "engine/atomic_file.h"
 #include "engine/canonical_scene.h"
 #include "engine/expectations.h"
 #include "engine/plant_comparison.h"
-#include "engine/run_plots.h"
-#include "render/run_recorder.h"
 #include "engine/run_outputs.h"
-#include "engine/scene_schema.h"
+#include "engine/run_plots.h"
 #include "engine/scene_loader.h"
+#include "engine/scene_schema.h"
 #include "engine/simulation.h"
+#include "render/run_recorder.h"
 
 namespace {
 

@@ -3,35 +3,36 @@
 #include "config/schema.h"
 
 namespace testbed::config {
+namespace {
+
+constexpr Range kPixels{16, false, 8192, false};
+
+}  // namespace
 
 const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
   using R = RenderOutputConfig;
-  static const MapSchema<R> schema = [] {
-    MapSchema<R> s;
-    constexpr Range kPixels{16, false, 8192, false};
-    s.Field("enabled", &R::enabled,
-            {.doc = "render at all; `testbed run --render` / `compare --render` turn it on"})
-        .Field("width", &R::width, {.unit = "pixels", .range = kPixels, .doc = "even (H.264 with yuv420p)"})
-        .Field("height", &R::height, {.unit = "pixels", .range = kPixels, .doc = "even (H.264 with yuv420p)"})
-        .Field("fps", &R::fps,
-               {.unit = "1/s", .range = {0, true, 240, false}, .doc = "frames per simulated second"})
-        .Field("frames", &R::frames, {.doc = "which frames are kept as `frames/frame_NNNNNN.png`"})
-        .Field("every", &R::every, {.range = kAtLeastOne, .doc = "with `frames: every`, keep every n-th frame"})
-        .Field("video", &R::video, {.doc = "write `video.mp4` through ffmpeg"})
-        .Field("camera", &R::camera,
-               {.doc = "orthographic from above over the whole run (the paper's view); behind and "
-                       "above the robot, following it; or a fixed perspective view"})
-        .Field("overlay", &R::overlay,
-               {.doc = "print t, v and the applied a, ω in the top-left corner (FreeType, DejaVu "
-                       "Sans Mono)"})
-        .Field("eye", &R::eye,
-               {.unit = "m", .doc = "camera position; with `target`, both or neither (default: from the run's extent)",
-                .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}})
-        .Field("target", &R::target,
-               {.unit = "m", .doc = "the point looked at; with `eye`, both or neither, `eye ≠ target`",
-                .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}});
-    return s;
-  }();
+  static const MapSchema<R> schema = MapSchema<R>()
+      .Field("enabled", &R::enabled,
+             {.doc = "render at all; `testbed run --render` / `compare --render` turn it on"})
+      .Field("width", &R::width, {.unit = "pixels", .range = kPixels, .doc = "even (H.264 with yuv420p)"})
+      .Field("height", &R::height, {.unit = "pixels", .range = kPixels, .doc = "even (H.264 with yuv420p)"})
+      .Field("fps", &R::fps,
+             {.unit = "1/s", .range = {0, true, 240, false}, .doc = "frames per simulated second"})
+      .Field("frames", &R::frames, {.doc = "which frames are kept as `frames/frame_NNNNNN.png`"})
+      .Field("every", &R::every, {.range = kAtLeastOne, .doc = "with `frames: every`, keep every n-th frame"})
+      .Field("video", &R::video, {.doc = "write `video.mp4` through ffmpeg"})
+      .Field("camera", &R::camera,
+             {.doc = "orthographic from above over the whole run (the paper's view); behind and "
+                     "above the robot, following it; or a fixed perspective view"})
+      .Field("overlay", &R::overlay,
+             {.doc = "print t, v and the applied a, ω in the top-left corner (FreeType, DejaVu "
+                     "Sans Mono)"})
+      .Field("eye", &R::eye,
+             {.unit = "m", .doc = "camera position; with `target`, both or neither (default: from the run's extent)",
+              .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}})
+      .Field("target", &R::target,
+             {.unit = "m", .doc = "the point looked at; with `eye`, both or neither, `eye ≠ target`",
+              .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}});
   return schema;
 }
 

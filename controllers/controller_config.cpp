@@ -18,19 +18,16 @@ using config::Tag;
 
 const MapSchema<math::CareOptions>& RiccatiSchema() {
   using O = math::CareOptions;
-  static const MapSchema<O> schema = [] {
-    MapSchema<O> s;
-    s.Field("residual_tolerance", &O::residual_tolerance,
-            {.range = kPositive, .doc = "accept P when its relative residual is at most this"})
-        .Field("stability_margin", &O::stability_margin,
-               {.range = kPositive,
-                .doc = "required closed-loop margin (dimensionless, see `math/care_options.h`)"})
-        .Field("max_newton_iterations", &O::max_newton_iterations,
-               {.range = kAtLeastOne, .doc = "warm-start (Newton–Kleinman) budget"})
-        .Field("max_sign_iterations", &O::max_sign_iterations,
-               {.range = kAtLeastOne, .doc = "cold-start (matrix sign) budget"});
-    return s;
-  }();
+  static const MapSchema<O> schema = MapSchema<O>()
+      .Field("residual_tolerance", &O::residual_tolerance,
+             {.range = kPositive, .doc = "accept P when its relative residual is at most this"})
+      .Field("stability_margin", &O::stability_margin,
+             {.range = kPositive,
+              .doc = "required closed-loop margin (dimensionless, see `math/care_options.h`)"})
+      .Field("max_newton_iterations", &O::max_newton_iterations,
+             {.range = kAtLeastOne, .doc = "warm-start (Newton–Kleinman) budget"})
+      .Field("max_sign_iterations", &O::max_sign_iterations,
+             {.range = kAtLeastOne, .doc = "cold-start (matrix sign) budget"});
   return schema;
 }
 
@@ -69,39 +66,30 @@ std::optional<std::string_view> CostNameOf(const ControllerConfig& config) {
 }
 
 const MapSchema<PpfCost>& SchemaOf(Tag<PpfCost>) {
-  static const MapSchema<PpfCost> schema = [] {
-    MapSchema<PpfCost> s;
-    s.Field("w", &PpfCost::w, {.range = kPositive, .doc = "weight w"})
-        .Field("s", &PpfCost::s, {.range = kNonNegative, .doc = "reliability coefficient s"})
-        .Field("r_ob", &PpfCost::r_ob, {.unit = "m²", .range = kNonNegative, .doc = "added to s·d²"});
-    return s;
-  }();
+  static const MapSchema<PpfCost> schema = MapSchema<PpfCost>()
+      .Field("w", &PpfCost::w, {.range = kPositive, .doc = "weight w"})
+      .Field("s", &PpfCost::s, {.range = kNonNegative, .doc = "reliability coefficient s"})
+      .Field("r_ob", &PpfCost::r_ob, {.unit = "m²", .range = kNonNegative, .doc = "added to s·d²"});
   return schema;
 }
 
 const MapSchema<Mohammadi2016Cost>& SchemaOf(Tag<Mohammadi2016Cost>) {
-  static const MapSchema<Mohammadi2016Cost> schema = [] {
-    MapSchema<Mohammadi2016Cost> s;
-    s.Field("w", &Mohammadi2016Cost::w, {.range = kPositive, .doc = "weight w (the paper quotes 1000)"})
-        .Field("r_ob", &Mohammadi2016Cost::r_ob,
-               {.unit = "m",
-                .range = {0.0, true, config::kPositive.hi, false, {},
-                          "it divides by r_ob + d, and d = 0 at an obstacle centre"},
-                .doc = "added to the distance d"});
-    return s;
-  }();
+  static const MapSchema<Mohammadi2016Cost> schema = MapSchema<Mohammadi2016Cost>()
+      .Field("w", &Mohammadi2016Cost::w, {.range = kPositive, .doc = "weight w (the paper quotes 1000)"})
+      .Field("r_ob", &Mohammadi2016Cost::r_ob,
+             {.unit = "m",
+              .range = {0.0, true, config::kPositive.hi, false, {},
+                        "it divides by r_ob + d, and d = 0 at an obstacle centre"},
+              .doc = "added to the distance d"});
   return schema;
 }
 
 const MapSchema<Rostami2018Cost>& SchemaOf(Tag<Rostami2018Cost>) {
-  static const MapSchema<Rostami2018Cost> schema = [] {
-    MapSchema<Rostami2018Cost> s;
-    s.Field("m", &Rostami2018Cost::m, {.range = kNonNegative, .doc = "gain m"})
-        .Field("z", &Rostami2018Cost::z, {.range = kPositive, .doc = "exponent z"})
-        .Field("offset", &Rostami2018Cost::offset,
-               {.unit = "m^z", .range = kPositive, .doc = "the `+ 0.1` of the denominator"});
-    return s;
-  }();
+  static const MapSchema<Rostami2018Cost> schema = MapSchema<Rostami2018Cost>()
+      .Field("m", &Rostami2018Cost::m, {.range = kNonNegative, .doc = "gain m"})
+      .Field("z", &Rostami2018Cost::z, {.range = kPositive, .doc = "exponent z"})
+      .Field("offset", &Rostami2018Cost::offset,
+             {.unit = "m^z", .range = kPositive, .doc = "the `+ 0.1` of the denominator"});
   return schema;
 }
 
@@ -111,63 +99,51 @@ const MapSchema<NoCost>& SchemaOf(Tag<NoCost>) {
 }
 
 const MapSchema<WorkingPoint>& SchemaOf(Tag<WorkingPoint>) {
-  static const MapSchema<WorkingPoint> schema = [] {
-    MapSchema<WorkingPoint> s;
-    s.Field("theta", &WorkingPoint::theta, {.unit = "rad", .doc = "heading"})
-        .Field("v", &WorkingPoint::v, {.unit = "m/s", .doc = "speed"})
-        .Field("phi", &WorkingPoint::phi,
-               {.unit = "rad",
-                .range = {-std::numbers::pi / 2, true, std::numbers::pi / 2, true, "pi/2",
-                          "tan phi is singular there", "-pi/2"},
-                .doc = "steering angle"});
-    return s;
-  }();
+  static const MapSchema<WorkingPoint> schema = MapSchema<WorkingPoint>()
+      .Field("theta", &WorkingPoint::theta, {.unit = "rad", .doc = "heading"})
+      .Field("v", &WorkingPoint::v, {.unit = "m/s", .doc = "speed"})
+      .Field("phi", &WorkingPoint::phi,
+             {.unit = "rad",
+              .range = {-std::numbers::pi / 2, true, std::numbers::pi / 2, true, "pi/2",
+                        "tan phi is singular there", "-pi/2"},
+              .doc = "steering angle"});
   return schema;
 }
 
 const MapSchema<SdreConfig>& SchemaOf(Tag<SdreConfig>) {
-  static const MapSchema<SdreConfig> schema = [] {
-    MapSchema<SdreConfig> s;
-    s.Variant("cost", &SdreConfig::cost,
-              {.what = "cost", .doc = "the shaping of Q(e), see \"Cost shaping\" below", .fields_in = "apf"})
-        .Field("alpha", &SdreConfig::alpha,
-               {.doc = "`alpha1 ≠ alpha2` and `alpha3 ≠ 0`, otherwise the SDC pair (A, B) is not controllable",
-                .shape = "[alpha1, alpha2, alpha3]"})
-        .Field("epsilon", &SdreConfig::epsilon,
-               {.unit = "m²", .range = kPositive, .doc = "ε of `reg(z) = max(z, ε)`"})
-        .Field("v_floor", &SdreConfig::v_floor,
-               {.unit = "m/s", .range = kPositive, .doc = "floor of `|v|` inside A(s) only"});
-    return s;
-  }();
+  static const MapSchema<SdreConfig> schema = MapSchema<SdreConfig>()
+      .Variant("cost", &SdreConfig::cost,
+               {.what = "cost", .doc = "the shaping of Q(e), see \"Cost shaping\" below", .fields_in = "apf"})
+      .Field("alpha", &SdreConfig::alpha,
+             {.doc = "`alpha1 ≠ alpha2` and `alpha3 ≠ 0`, otherwise the SDC pair (A, B) is not controllable",
+              .shape = "[alpha1, alpha2, alpha3]"})
+      .Field("epsilon", &SdreConfig::epsilon,
+             {.unit = "m²", .range = kPositive, .doc = "ε of `reg(z) = max(z, ε)`"})
+      .Field("v_floor", &SdreConfig::v_floor,
+             {.unit = "m/s", .range = kPositive, .doc = "floor of `|v|` inside A(s) only"});
   return schema;
 }
 
 const MapSchema<LqrConfig>& SchemaOf(Tag<LqrConfig>) {
-  static const MapSchema<LqrConfig> schema = [] {
-    MapSchema<LqrConfig> s;
-    s.Field("working_point", &LqrConfig::working_point, {.doc = "the linearisation point"});
-    return s;
-  }();
+  static const MapSchema<LqrConfig> schema = MapSchema<LqrConfig>()
+      .Field("working_point", &LqrConfig::working_point, {.doc = "the linearisation point"});
   return schema;
 }
 
 const MapSchema<ControllerConfig>& SchemaOf(Tag<ControllerConfig>) {
   using C = ControllerConfig;
-  static const MapSchema<C> schema = [] {
-    MapSchema<C> s;
-    s.Variant("type", &C::law,
-              {.what = "controller type",
-               .doc = "SDRE with a shaped cost, or the paper's LQR baseline linearised at `working_point`"})
-        .Field("Q", &C::q_base,
-               {.unit = "1/m², 1/m², 1/rad², s²/m², 1/rad²", .range = kNonNegative,
-                .doc = "the base state weights, in state order", .shape = "[Qx, Qy, Qtheta, Qv, Qphi]"})
-        .Field("R", &C::r_diag,
-               {.unit = "s⁴/m², s²/rad²",
-                .range = {0.0, true, config::kPositive.hi, false, {}, "R must be positive definite"},
-                .doc = "input weights", .shape = "[Ra, Romega]"})
-        .Map("riccati", &C::riccati, RiccatiSchema(), {.doc = "acceptance thresholds of the Riccati solver"});
-    return s;
-  }();
+  static const MapSchema<C> schema = MapSchema<C>()
+      .Variant("type", &C::law,
+               {.what = "controller type",
+                .doc = "SDRE with a shaped cost, or the paper's LQR baseline linearised at `working_point`"})
+      .Field("Q", &C::q_base,
+             {.unit = "1/m², 1/m², 1/rad², s²/m², 1/rad²", .range = kNonNegative,
+              .doc = "the base state weights, in state order", .shape = "[Qx, Qy, Qtheta, Qv, Qphi]"})
+      .Field("R", &C::r_diag,
+             {.unit = "s⁴/m², s²/rad²",
+              .range = {0.0, true, config::kPositive.hi, false, {}, "R must be positive definite"},
+              .doc = "input weights", .shape = "[Ra, Romega]"})
+      .Map("riccati", &C::riccati, RiccatiSchema(), {.doc = "acceptance thresholds of the Riccati solver"});
   return schema;
 }
 

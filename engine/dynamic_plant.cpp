@@ -574,32 +574,33 @@ BodyPose DynamicPlant::wheel_pose(int wheel) const {
   return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
 }
 
+namespace {
+// Overwrites (*out)[i] with value(body i) for every free obstacle body; `what` names the
+// caller in the error for a list of the wrong length.
+template <class Value>
+void OverwriteFree(const std::vector<std::unique_ptr<btRigidBody>>& bodies, const char* what,
+                   std::vector<Eigen::Vector2d>* out, Value value) {
+  if (out->size() != bodies.size()) {
+    throw std::invalid_argument(std::string("DynamicPlant::") + what + ": expected " +
+                                std::to_string(bodies.size()) + " obstacles, got " +
+                                std::to_string(out->size()));
+  }
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i]->isKinematicObject()) continue;
+    const btVector3 v = value(*bodies[i]);
+    (*out)[i] = Eigen::Vector2d(v.x(), v.y());
+  }
+}
+}  // namespace
+
 void DynamicPlant::FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) const {
-  const Impl& m = *impl_;
-  if (centres->size() != m.obstacles.size()) {
-    throw std::invalid_argument("DynamicPlant::FreeObstacleCentres: expected " +
-                                std::to_string(m.obstacles.size()) + " obstacles, got " +
-                                std::to_string(centres->size()));
-  }
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
-    if (m.obstacles[i]->isKinematicObject()) continue;
-    const btVector3& p = m.obstacles[i]->getWorldTransform().getOrigin();
-    (*centres)[i] = Eigen::Vector2d(p.x(), p.y());
-  }
+  OverwriteFree(impl_->obstacles, "FreeObstacleCentres", centres,
+                [](const btRigidBody& b) { return b.getWorldTransform().getOrigin(); });
 }
 
 void DynamicPlant::FreeObstacleVelocities(std::vector<Eigen::Vector2d>* velocities) const {
-  const Impl& m = *impl_;
-  if (velocities->size() != m.obstacles.size()) {
-    throw std::invalid_argument("DynamicPlant::FreeObstacleVelocities: expected " +
-                                std::to_string(m.obstacles.size()) + " obstacles, got " +
-                                std::to_string(velocities->size()));
-  }
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
-    if (m.obstacles[i]->isKinematicObject()) continue;
-    const btVector3& v = m.obstacles[i]->getLinearVelocity();
-    (*velocities)[i] = Eigen::Vector2d(v.x(), v.y());
-  }
+  OverwriteFree(impl_->obstacles, "FreeObstacleVelocities", velocities,
+                [](const btRigidBody& b) { return b.getLinearVelocity(); });
 }
 
 std::optional<RobotBodyPoses> DynamicPlant::BodyPoses() const {

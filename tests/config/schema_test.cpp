@@ -59,36 +59,24 @@ struct Toy {
 };
 
 const MapSchema<Leaf>& SchemaOf(Tag<Leaf>) {
-  static const MapSchema<Leaf> s = [] {
-    MapSchema<Leaf> m;
-    m.Field("size", &Leaf::size, {.unit = "m", .range = kPositive, .doc = "how big"})
-        .Field("count", &Leaf::count, {.range = kAtLeastOne});
-    return m;
-  }();
+  static const MapSchema<Leaf> s = MapSchema<Leaf>()
+      .Field("size", &Leaf::size, {.unit = "m", .range = kPositive, .doc = "how big"})
+      .Field("count", &Leaf::count, {.range = kAtLeastOne});
   return s;
 }
 const MapSchema<Apple>& SchemaOf(Tag<Apple>) {
-  static const MapSchema<Apple> s = [] {
-    MapSchema<Apple> m;
-    m.Field("sweetness", &Apple::sweetness, {.range = {0, false, 1, false}});
-    return m;
-  }();
+  static const MapSchema<Apple> s = MapSchema<Apple>()
+      .Field("sweetness", &Apple::sweetness, {.range = {0, false, 1, false}});
   return s;
 }
 const MapSchema<Lemon>& SchemaOf(Tag<Lemon>) {
-  static const MapSchema<Lemon> s = [] {
-    MapSchema<Lemon> m;
-    m.Field("sourness", &Lemon::sourness, {.range = kNonNegative}).Field("peeled", &Lemon::peeled);
-    return m;
-  }();
+  static const MapSchema<Lemon> s = MapSchema<Lemon>()
+      .Field("sourness", &Lemon::sourness, {.range = kNonNegative}).Field("peeled", &Lemon::peeled);
   return s;
 }
 const MapSchema<Gear>& SchemaOf(Tag<Gear>) {
-  static const MapSchema<Gear> s = [] {
-    MapSchema<Gear> m;
-    m.Field("teeth", &Gear::teeth, {.range = {6, false, 200, false}});
-    return m;
-  }();
+  static const MapSchema<Gear> s = MapSchema<Gear>()
+      .Field("teeth", &Gear::teeth, {.range = {6, false, 200, false}});
   return s;
 }
 const MapSchema<Belt>& SchemaOf(Tag<Belt>) {
@@ -96,19 +84,16 @@ const MapSchema<Belt>& SchemaOf(Tag<Belt>) {
   return s;
 }
 const MapSchema<Toy>& SchemaOf(Tag<Toy>) {
-  static const MapSchema<Toy> s = [] {
-    MapSchema<Toy> m;
-    m.Field("label", &Toy::label, {.doc = "a name", .required = true})
-        .Field("kind", &Toy::kind)
-        .Field("radius", &Toy::radius, {.unit = "m", .range = kPositive, .when_key = "kind", .when = {"round"}})
-        .Field("corner", &Toy::corner, {.unit = "m", .shape = "[x, y]", .when_key = "kind", .when = {"square"}})
-        .Field("leaf", &Toy::leaf)
-        .Field("points", &Toy::points, {.unit = "m", .shape = "[x, y]", .items = "points"})
-        .Field("flag", &Toy::flag)
-        .Variant("fruit", &Toy::fruit, {.what = "fruit"})
-        .Variant("drive", &Toy::drive, {.what = "drive", .fields_in = "parts"});
-    return m;
-  }();
+  static const MapSchema<Toy> s = MapSchema<Toy>()
+      .Field("label", &Toy::label, {.doc = "a name", .required = true})
+      .Field("kind", &Toy::kind)
+      .Field("radius", &Toy::radius, {.unit = "m", .range = kPositive, .when_key = "kind", .when = {"round"}})
+      .Field("corner", &Toy::corner, {.unit = "m", .shape = "[x, y]", .when_key = "kind", .when = {"square"}})
+      .Field("leaf", &Toy::leaf)
+      .Field("points", &Toy::points, {.unit = "m", .shape = "[x, y]", .items = "points"})
+      .Field("flag", &Toy::flag)
+      .Variant("fruit", &Toy::fruit, {.what = "fruit"})
+      .Variant("drive", &Toy::drive, {.what = "drive", .fields_in = "parts"});
   return s;
 }
 
