@@ -809,6 +809,31 @@ TEST(SceneOverrides, WhatNamesTheOptionAndColumn) {
   }
 }
 
+// Every spelling the name tables hold loads and prints back as itself.
+TEST(SceneLoader, EnumSpellingsComeFromTheirNameTables) {
+  for (const std::string& name : kPlantTypeNames.Names()) {
+    EXPECT_EQ(ToString(LoadSceneFromString(H("plant: " + name + "\n"), "e.yaml").plant), name);
+  }
+  for (const std::string& name : kDriveTypeNames.Names()) {
+    EXPECT_EQ(ToString(LoadSceneFromString(H("dynamics: {drive: " + name + "}\n"), "e.yaml").dynamics.drive), name);
+  }
+  for (const std::string& name : kShapeTypeNames.Names()) {
+    const Scene s = LoadSceneFromString(
+        H("obstacles:\n  - {shape: {type: " + name + "}, motion: {type: fixed, start: [3, 3]}}\n"), "e.yaml");
+    EXPECT_EQ(ToString(s.obstacles[0].shape.type), name);
+  }
+  for (const std::string& name : config::kCameraModeNames.Names()) {
+    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {camera: " + name + "}}\n"), "e.yaml").output.render.camera),
+              name);
+  }
+  for (const std::string& name : config::kFrameOutputNames.Names()) {
+    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {frames: " + name + "}}\n"), "e.yaml").output.render.frames),
+              name);
+  }
+  EXPECT_EQ(kPlantTypeNames.Find("dynamic"), PlantType::kDynamic);
+  EXPECT_FALSE(kPlantTypeNames.Find("Dynamic").has_value());
+}
+
 // ---------------------------------------------------------------------------------------
 // The scene files in the repository.
 
