@@ -2,6 +2,7 @@
 # reads, writes, checks and documents configuration structs, enum name tables, and the
 # render configuration shared by the engine and render/. Below every other layer.
 add_library(testbed_config
+  codec.cpp
   config_issue.cpp
   key_path.cpp
   node.cpp

@@ -1,9 +1,6 @@
 #include "config/schema.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
 
 #include "config/yaml_writer.h"
 
@@ -45,24 +42,6 @@ void FailMissing(const Node& map, const std::string& path, std::string_view key,
   Fail(map, ChildKey(path, key),
        "missing required key '" + std::string(key) + "' in " + where +
            (hint.empty() ? "" : " (" + hint + ")"));
-}
-
-std::string ReadPathString(const Node& n, const std::string& path) {
-  namespace fs = std::filesystem;
-  const std::string text = ReadString(n, path);
-  if (text.empty()) Fail(n, path, "expected a file name, found an empty string");
-  fs::path p(text);
-  if (p.is_relative() && !n.source.option && n.source.label) {
-    p = fs::path(*n.source.label).parent_path() / p;
-  }
-  std::error_code ec;
-  p = fs::absolute(p, ec).lexically_normal();
-  if (!fs::is_regular_file(p, ec)) Fail(n, path, "file '" + p.string() + "' does not exist");
-  std::ifstream in(p, std::ios::binary);
-  if (!in || in.peek() == std::ifstream::traits_type::eof()) {
-    Fail(n, path, "file '" + p.string() + "' cannot be read or is empty");
-  }
-  return p.string();
 }
 
 std::string FlowText(const Node& node) { return WriteFlow(node); }
