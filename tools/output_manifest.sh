@@ -71,12 +71,21 @@ run_one() {
 export -f run_one
 export out root
 
+# The working tree's scenes that BASE_REV has too (a scene added since has nothing to
+# compare with: BASE_REV may not even read it).
 mapfile -t scenes < <(cd "$root/scenes" && find . -name '*.yaml' | sed 's|^\./||' | sort)
 selected=()
+added=()
 for s in "${scenes[@]}"; do
   # shellcheck disable=SC2053
-  [[ $s == $glob ]] && selected+=("$root/scenes/$s")
+  [[ $s == $glob ]] || continue
+  if git -C "$root" cat-file -e "$base:scenes/$s" 2>/dev/null; then
+    selected+=("$root/scenes/$s")
+  else
+    added+=("$s")
+  fi
 done
+if ((${#added[@]})); then echo "output_manifest: not in $base, not compared: ${added[*]}"; fi
 if ((${#selected[@]} == 0)); then echo "output_manifest: no scene matches '$glob'" >&2; exit 2; fi
 echo "output_manifest: ${#selected[@]} scenes x (run --render on 2 plants + compare) x 2 builds, $jobs at a time"
 
@@ -106,8 +115,8 @@ if diff -u "$out/base.manifest" "$out/new.manifest" >"$out/manifest.diff"; then
        "($hash_diffs JSON files differ in scene_hash only)"
   status=0
 else
-  echo "output_manifest: DIFFERENT: $(grep -c '^[-+]\.' "$out/manifest.diff" || true) manifest lines differ:"
-  grep '^[-+]\.' "$out/manifest.diff" | head -40
+  echo "output_manifest: DIFFERENT: $(grep -c '^[-+][0-9a-f]' "$out/manifest.diff" || true) manifest lines differ:"
+  grep '^[-+][0-9a-f]' "$out/manifest.diff" | head -40 || true
   keep=1
   status=1
 fi
