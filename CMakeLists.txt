@@ -20,10 +20,18 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic
+option(TESTBED_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-declarations
   # Designated initialisers (the schema's FieldInfo{.unit = ..., .doc = ...}) leave the
   # other members at their defaults on purpose; GCC before 14 warns about them anyway.
   -Wno-missing-field-initializers)
+if(TESTBED_WERROR)
+  add_compile_options(-Werror
+    # GCC 12 false positive (bug 105651): -Wrestrict on std::string concatenation inlined
+    # at -O3, in code that copies nothing onto itself.
+    -Wno-error=restrict)
+endif()
 
 add_subdirectory(config)
 add_subdirectory(math)

@@ -96,7 +96,8 @@ void WarmBody(benchmark::State& state, Solve solve) {
   state.counters["warm_steps_le2"] = steps_le2;
   state.counters["warm_steps_3"] = steps3;
   state.counters["warm_steps_ge4"] = steps_ge4;
-  state.counters["mean_iterations"] = iterations / std::max<size_t>(1, cases.size() - failures);
+  state.counters["mean_iterations"] =
+      static_cast<double>(iterations) / static_cast<double>(std::max<size_t>(1, cases.size() - failures));
 }
 
 // What the SDRE controller calls: the previous step's warm start (P and its operator).

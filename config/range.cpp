@@ -31,9 +31,11 @@ MaybeIssue CheckRange(double v, const Range& r, std::string_view unit, const std
                       bool integer) {
   if (!std::isfinite(v)) return Issue(key, "must be a finite number, found " + Short(v));
   if (r.Contains(v)) return std::nullopt;
-  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  std::string u;
+  if (!unit.empty()) u.append(" ").append(unit);
   const std::string found = ", found " + (integer ? Short(v) : Short(v) + u);
-  const std::string why = r.why.empty() ? "" : " (" + std::string(r.why) + ")";
+  std::string why;
+  if (!r.why.empty()) why.append(" (").append(r.why).append(")");
   const bool low = r.lo_open ? !(v > r.lo) : !(v >= r.lo);
   if (integer && low && r.hi == std::numeric_limits<double>::infinity()) {
     if (r.lo == 1 && !r.lo_open) return Issue(key, "must be a positive integer" + found);

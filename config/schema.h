@@ -146,7 +146,7 @@ class MapSchema {
  private:
   class Entry {
    public:
-    explicit Entry(std::string_view key) : key(key) {}
+    explicit Entry(std::string_view name) : key(name) {}
     virtual ~Entry() = default;
     const std::string key;
 
@@ -170,8 +170,8 @@ class MapSchema {
   template <class T, class C>
   class FieldEntry final : public Entry {
    public:
-    FieldEntry(std::string_view key, Getter<T> get, FieldInfo info, C codec)
-        : Entry(key), get_(std::move(get)), info_(std::move(info)), codec_(std::move(codec)) {}
+    FieldEntry(std::string_view name, Getter<T> get, FieldInfo info, C codec)
+        : Entry(name), get_(std::move(get)), info_(std::move(info)), codec_(std::move(codec)) {}
 
     std::string Text(const S& s) const override {
       if constexpr (NamedEnum<T>) return std::string(NamesOf(Tag<T>{}).Name(Value(s)));
@@ -263,8 +263,8 @@ class MapSchema {
   template <class V>
   class VariantEntry final : public Entry {
    public:
-    VariantEntry(std::string_view key, Getter<V> get, VariantInfo info)
-        : Entry(key), get_(std::move(get)), info_(info),
+    VariantEntry(std::string_view name, Getter<V> get, VariantInfo info)
+        : Entry(name), get_(std::move(get)), info_(info),
           alts_(MakeAlternatives(std::make_index_sequence<std::variant_size_v<V>>{})) {}
 
     void Collect(const Node& map, const std::string& path, const S&, const MapSchema&,

@@ -19,7 +19,9 @@ add_library(testbed_engine
   run_outputs.cpp
   plant_comparison.cpp
   run_plots.cpp)
-target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
+target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# Bullet's headers are not ours to keep warning-free.
+target_include_directories(testbed_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
 target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config nlohmann_json::nlohmann_json
   ${BULLET_LIBRARIES})

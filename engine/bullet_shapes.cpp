@@ -13,13 +13,13 @@ btScalar MarginFor(const btVector3& half_extents) {
 std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape) {
   switch (shape.type) {
     case ShapeType::kCylinder: {
-      const btVector3 half(shape.radius, shape.radius, shape.height / 2);
+      const btVector3 half = BtVector(shape.radius, shape.radius, shape.height / 2);
       auto cylinder = std::make_unique<btCylinderShapeZ>(half);
       cylinder->setMargin(MarginFor(half));
       return cylinder;
     }
     case ShapeType::kBox: {
-      const btVector3 half(shape.size.x() / 2, shape.size.y() / 2, shape.size.z() / 2);
+      const btVector3 half = BtVector(shape.size.x() / 2, shape.size.y() / 2, shape.size.z() / 2);
       auto box = std::make_unique<btBoxShape>(half);
       box->setMargin(MarginFor(half));
       return box;

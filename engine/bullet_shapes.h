@@ -17,6 +17,11 @@ namespace testbed::engine {
 // corners by 4 cm and miss corner contacts by up to 1.7 cm.
 inline constexpr double kShapeMargin = 1e-4;
 
+// A Bullet vector (single precision here) from double components (m).
+inline btVector3 BtVector(double x, double y, double z) {
+  return btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z));
+}
+
 // kShapeMargin, or 10% of the smallest half extent (m) for tiny shapes, so that the core
 // stays non-degenerate.
 btScalar MarginFor(const btVector3& half_extents);

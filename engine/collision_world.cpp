@@ -163,7 +163,7 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs)
     : configuration(PoolsFor(configs.size())),
-      body_shape(btVector3(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
+      body_shape(BtVector(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
   half_footprint = {robot.body.length / 2, robot.body.width / 2};
   body_forward = robot.body.length / 2 - robot.body.rear_overhang;
   body_bottom = robot.wheel_radius;
@@ -210,14 +210,14 @@ void CollisionWorld::Impl::PlaceRobot(const Eigen::Vector3d& pose) {
   const auto s = static_cast<btScalar>(heading_sin);
   const btMatrix3x3 basis(c, -s, 0, s, c, 0, 0, 0, 1);
   const double centre_z = 0.5 * (body_bottom + body_top);
-  body.setWorldTransform(btTransform(basis, btVector3(body_centre.x(), body_centre.y(), centre_z)));
+  body.setWorldTransform(btTransform(basis, BtVector(body_centre.x(), body_centre.y(), centre_z)));
 }
 
 // Place the robot first: the bound is relative to it.
 void CollisionWorld::Impl::PlaceObstacle(Obstacle& o, const Eigen::Vector2d& xy) {
   o.xy = xy;
   btTransform transform = o.object->getWorldTransform();
-  transform.setOrigin(btVector3(xy.x(), xy.y(), 0.5 * o.top));
+  transform.setOrigin(BtVector(xy.x(), xy.y(), 0.5 * o.top));
   o.object->setWorldTransform(transform);
   o.lower_bound = LowerBound(o);
 }

@@ -133,6 +133,7 @@ double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, doubl
   return 0.5 * (from_left + from_right);
 }
 
+namespace {
 // Bullet's default pools (4096 manifolds and algorithms) cost more to set up than a whole
 // second of simulation; size them for the pairs this world can have (the ground and every
 // obstacle against the five robot bodies). A full pool falls back to the heap.
@@ -143,6 +144,7 @@ btDefaultCollisionConstructionInfo PoolsFor(std::size_t obstacle_count) {
   info.m_defaultMaxCollisionAlgorithmPoolSize = 2 * pairs;
   return info;
 }
+}  // namespace
 
 struct DynamicPlant::Impl {
   DynamicPlantModel model;

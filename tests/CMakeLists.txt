@@ -1,17 +1,33 @@
-# Unit and property tests (GoogleTest), mirroring the source tree, plus one CTest
-# entry per scene under scenes/ that carries an `expect:` block.
+# Unit and property tests (GoogleTest), mirroring the source tree: one executable per
+# layer, linking that layer alone (the math tests link no GL), plus one CTest entry per
+# scene under scenes/ that carries an `expect:` block, and the layering checks.
 include(GoogleTest)
 
-file(GLOB_RECURSE TESTBED_TEST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(testbed_tests ${TESTBED_TEST_SOURCES})
-target_include_directories(testbed_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_tests PRIVATE testbed_app testbed_engine testbed_render GTest::gtest GTest::gtest_main)
-target_compile_definitions(testbed_tests PRIVATE
-  TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TESTBED_CLI="$<TARGET_FILE:testbed>")
-add_dependencies(testbed_tests testbed)
-gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60)
+# testbed_<layer>_tests from tests/<folder>/*_test.cpp for each folder, linking `libs`.
+function(testbed_layer_tests layer)
+  cmake_parse_arguments(ARG "" "" "FOLDERS;LIBS" ${ARGN})
+  set(sources "")
+  foreach(folder ${ARG_FOLDERS})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  set(target testbed_${layer}_tests)
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+testbed_layer_tests(config FOLDERS config LIBS testbed_config)
+testbed_layer_tests(math FOLDERS math LIBS testbed_math)
+testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
+testbed_layer_tests(engine FOLDERS engine scenes LIBS testbed_engine)
+testbed_layer_tests(render FOLDERS render LIBS testbed_render)
+testbed_layer_tests(app FOLDERS app LIBS testbed_app)
+# The command line's tests run the `testbed` binary.
+target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>")
+add_dependencies(testbed_app_tests testbed)
 
 # Scene regression checks: every scene with expectations is one CTest test.
 file(GLOB_RECURSE TESTBED_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)

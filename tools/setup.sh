@@ -20,6 +20,7 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# TESTBED_WERROR=ON in the environment (as .ci/run sets it) turns warnings into errors.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_WERROR="${TESTBED_WERROR:-OFF}"
 cmake --build build -j"$(nproc)"
 echo "setup: built ./build/testbed"

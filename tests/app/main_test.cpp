@@ -50,7 +50,9 @@ TEST(Cli, HelpOnEveryCommand) {
     const Result r = RunCli(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
-    if (args != "--help") EXPECT_NE(r.out.find("--set"), std::string::npos) << args;
+    if (args != "--help") {
+      EXPECT_NE(r.out.find("--set"), std::string::npos) << args;
+    }
   }
   const std::string top = RunCli("--help").out;
   EXPECT_NE(top.find("check"), std::string::npos);

@@ -58,6 +58,13 @@ struct Toy {
   Drive drive;  // its keys under `parts`
 };
 
+const MapSchema<Leaf>& SchemaOf(Tag<Leaf>);
+const MapSchema<Apple>& SchemaOf(Tag<Apple>);
+const MapSchema<Lemon>& SchemaOf(Tag<Lemon>);
+const MapSchema<Gear>& SchemaOf(Tag<Gear>);
+const MapSchema<Belt>& SchemaOf(Tag<Belt>);
+const MapSchema<Toy>& SchemaOf(Tag<Toy>);
+
 const MapSchema<Leaf>& SchemaOf(Tag<Leaf>) {
   static const MapSchema<Leaf> s = MapSchema<Leaf>()
       .Field("size", &Leaf::size, {.unit = "m", .range = kPositive, .doc = "how big"})

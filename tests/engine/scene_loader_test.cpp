@@ -669,8 +669,8 @@ TEST_P(BadSceneTest, ReportsPlaceKeyAndMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SceneLoader, BadSceneTest, ::testing::ValuesIn(BadCases()),
-                         [](const ::testing::TestParamInfo<BadCase>& info) {
-                           return std::string(info.param.id);
+                         [](const ::testing::TestParamInfo<BadCase>& param_info) {
+                           return std::string(param_info.param.id);
                          });
 
 // ---------------------------------------------------------------------------------------
@@ -794,8 +794,8 @@ TEST_P(OptionErrorTest, NamesTheOptionItsColumnAndTheKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SceneOverrides, OptionErrorTest, ::testing::ValuesIn(OptionCases()),
-                         [](const ::testing::TestParamInfo<OptionCase>& info) {
-                           return std::string(info.param.id);
+                         [](const ::testing::TestParamInfo<OptionCase>& param_info) {
+                           return std::string(param_info.param.id);
                          });
 
 TEST(SceneOverrides, WhatNamesTheOptionAndColumn) {

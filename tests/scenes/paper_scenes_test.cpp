@@ -54,8 +54,8 @@ TEST_P(PaperScenesOnPlant, EveryOneRunsToTheEndWithFiniteMetrics) {
 
 INSTANTIATE_TEST_SUITE_P(PaperScenes, PaperScenesOnPlant,
                          testing::Values(PlantType::kKinematic, PlantType::kDynamic),
-                         [](const testing::TestParamInfo<PlantType>& info) {
-                           return std::string(ToString(info.param));
+                         [](const testing::TestParamInfo<PlantType>& param_info) {
+                           return std::string(ToString(param_info.param));
                          });
 
 }  // namespace
