@@ -27,6 +27,7 @@
 #include "engine/scene_loader.h"
 #include "engine/scene_schema.h"
 #include "engine/simulation.h"
+#include "render/mesh_library.h"
 #include "render/run_recorder.h"
 
 namespace {
@@ -115,10 +116,11 @@ void ShowProgress(const char* what, int done, int total) {
 
 // Renders frames and video when the scene (or --render) asks; returns the lines to print.
 std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* recorder,
-                        const std::filesystem::path& out, const std::string& assets, bool quiet) {
+                        const std::optional<testbed::render::MeshLibrary>& meshes,
+                        const std::filesystem::path& out, bool quiet) {
   if (!recorder) return "";
   const testbed::render::RenderReport r = testbed::render::RenderRun(
-      scene, *recorder, out, assets,
+      scene, *recorder, *meshes, out,
       [quiet, &scene](int done, int total) {
         if (quiet) return;
         ShowProgress("rendering", done, total);
@@ -149,16 +151,17 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
+  std::optional<testbed::render::MeshLibrary> meshes;
   std::optional<testbed::render::RunRecorder> recorder;
   if (scene.output.render.enabled) {
-    testbed::render::ValidateSceneMeshes(scene);  // a bad mesh is bad input: exit 2, nothing run
+    meshes = testbed::render::LoadMeshes(scene, assets);  // a bad mesh: exit 2, nothing run
     recorder.emplace(scene);
   }
   const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
   testbed::engine::WriteRunOutputs(scene, run.result, out);
   const std::string plots = MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out);
   if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
-  const std::string rendered = MaybeRender(scene, recorder ? &*recorder : nullptr, out, assets, quiet);
+  const std::string rendered = MaybeRender(scene, recorder ? &*recorder : nullptr, meshes, out, quiet);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
                 scene.output.trajectory ? ",trajectory.csv" : "", plots.c_str(), rendered.c_str());
@@ -199,9 +202,10 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
                                         : std::filesystem::path(out_dir);
   const Scene kin = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kKinematic);
   const Scene dyn = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kDynamic);
+  std::optional<testbed::render::MeshLibrary> meshes;  // one for both plants' renderers
   std::optional<testbed::render::RunRecorder> kin_rec, dyn_rec;
   if (scene.output.render.enabled) {
-    testbed::render::ValidateSceneMeshes(scene);  // bad mesh: exit 2 before anything runs
+    meshes = testbed::render::LoadMeshes(scene, assets);  // a bad mesh: exit 2, nothing run
     kin_rec.emplace(kin);
     dyn_rec.emplace(dyn);
   }
@@ -221,8 +225,8 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
     PrintComparison(c);
   }
   const std::string rendered =
-      MaybeRender(kin, kin_rec ? &*kin_rec : nullptr, out / "kinematic", assets, quiet) +
-      MaybeRender(dyn, dyn_rec ? &*dyn_rec : nullptr, out / "dynamic", assets, quiet);
+      MaybeRender(kin, kin_rec ? &*kin_rec : nullptr, meshes, out / "kinematic", quiet) +
+      MaybeRender(dyn, dyn_rec ? &*dyn_rec : nullptr, meshes, out / "dynamic", quiet);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
                 plots.c_str(), rendered.c_str());

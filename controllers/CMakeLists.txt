@@ -5,6 +5,7 @@ add_library(testbed_controllers
   bicycle_model.cpp
   sdc_factorization.cpp
   cost_shaping.cpp
+  robot_geometry.cpp
   controller_config.cpp
   observation.cpp
   controller.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/robot_geometry.h"
 
 namespace testbed::controllers {
 
@@ -27,15 +28,6 @@ struct ObstacleObservation {
   ObstacleFootprint footprint;
   bool seen = true;   // false: centre and velocity are the last ones seen
   double age = 0.0;   // time since the measurement was taken (s)
-};
-
-// The robot's size: the bicycle's wheelbase and the body box around the rear axle.
-struct RobotGeometry {
-  double wheelbase = 0.5;           // L (m)
-  double track = 0.4;               // between left and right wheels (m)
-  double body_length = 0.7;         // along the heading (m)
-  double body_width = 0.45;         // m
-  double body_rear_overhang = 0.1;  // rear face behind the rear axle (m)
 };
 
 struct Observation {

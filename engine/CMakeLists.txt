@@ -2,6 +2,7 @@
 # obstacle motions, Bullet collision world, runs, metrics, outputs, plots.
 add_library(testbed_engine
   obstacle_config.cpp
+  robot_config.cpp
   scene_schema.cpp
   scene_validation.cpp
   scene_loader.cpp

@@ -155,6 +155,7 @@ struct CollisionWorld::Impl {
   double body_forward = 0.0;       // body centre ahead of the rear axle (m)
   double body_bottom = 0.0;        // (m)
   double body_top = 0.0;           // (m)
+  double body_centre_z = 0.0;      // (m)
   double contact_skip = 0.0;       // Contacts() skips Bullet when all are farther (m)
   Eigen::Vector2d body_centre = Eigen::Vector2d::Zero();  // (m)
   double heading_cos = 1.0;
@@ -164,10 +165,13 @@ struct CollisionWorld::Impl {
 CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs)
     : configuration(PoolsFor(configs.size())),
       body_shape(BtVector(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
-  half_footprint = {robot.body.length / 2, robot.body.width / 2};
-  body_forward = robot.body.length / 2 - robot.body.rear_overhang;
-  body_bottom = robot.wheel_radius;
-  body_top = robot.wheel_radius + robot.body.height;
+  const controllers::RobotGeometry g = GeometryOf(robot);
+  const Eigen::Vector3d centre = controllers::BodyCentreInAxleFrame(g);  // axle frame
+  half_footprint = {g.body_length / 2, g.body_width / 2};
+  body_forward = centre.x();
+  body_bottom = g.wheel_radius;
+  body_top = g.wheel_radius + g.body_height;
+  body_centre_z = g.wheel_radius + centre.z();
   body_shape.setMargin(MarginFor(body_shape.getHalfExtentsWithMargin()));
   body.setCollisionShape(&body_shape);
   body.setUserIndex(-1);
@@ -209,8 +213,7 @@ void CollisionWorld::Impl::PlaceRobot(const Eigen::Vector3d& pose) {
   const auto c = static_cast<btScalar>(heading_cos);
   const auto s = static_cast<btScalar>(heading_sin);
   const btMatrix3x3 basis(c, -s, 0, s, c, 0, 0, 0, 1);
-  const double centre_z = 0.5 * (body_bottom + body_top);
-  body.setWorldTransform(btTransform(basis, BtVector(body_centre.x(), body_centre.y(), centre_z)));
+  body.setWorldTransform(btTransform(basis, BtVector(body_centre.x(), body_centre.y(), body_centre_z)));
 }
 
 // Place the robot first: the bound is relative to it.

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "controllers/robot_geometry.h"
 #include "engine/bullet_shapes.h"
 #include "engine/obstacle_motion.h"
 #include "engine/scene_validation.h"
@@ -20,6 +21,8 @@
 namespace testbed::engine {
 namespace {
 
+using controllers::AckermannAngles;
+using controllers::BicycleAngle;
 using controllers::InputVector;
 using controllers::StateVector;
 
@@ -116,21 +119,6 @@ config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& m) {
   if (config::MaybeIssue issue = ValidateRobot(m.robot)) return issue;
   if (config::MaybeIssue issue = ValidateDynamics(m.dynamics, m.robot, m.dt)) return issue;
   return ValidateObstacles(m.obstacles);
-}
-
-Eigen::Vector2d AckermannAngles(double phi, double wheelbase, double track) {
-  const double s = std::sin(phi), c = std::cos(phi), h = 0.5 * track;
-  return {std::atan2(wheelbase * s, wheelbase * c - h * s),
-          std::atan2(wheelbase * s, wheelbase * c + h * s)};
-}
-
-double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, double track) {
-  const double h = 0.5 * track;
-  const double sl = std::sin(wheel_angles[0]), cl = std::cos(wheel_angles[0]);
-  const double sr = std::sin(wheel_angles[1]), cr = std::cos(wheel_angles[1]);
-  const double from_left = std::atan2(wheelbase * sl, wheelbase * cl + h * sl);
-  const double from_right = std::atan2(wheelbase * sr, wheelbase * cr - h * sr);
-  return 0.5 * (from_left + from_right);
 }
 
 namespace {
@@ -244,8 +232,8 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
 
   // Chassis: the body box, bottom at axle height.
-  const Eigen::Vector3d chassis_centre(0.5 * r.body.length - r.body.rear_overhang, 0,
-                                       0.5 * r.body.height);
+  const controllers::RobotGeometry geometry = GeometryOf(r);
+  const Eigen::Vector3d chassis_centre = controllers::BodyCentreInAxleFrame(geometry);
   axle_in_chassis = -chassis_centre;
   const btVector3 half(static_cast<btScalar>(r.body.length / 2),
                        static_cast<btScalar>(r.body.width / 2),
@@ -262,16 +250,13 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
 
   // Wheels: axle along their local y, centres on the axles.
   wheel_shape = std::make_unique<WheelShape>(r.wheel_radius, r.wheel_width);
-  const double h = 0.5 * r.track;
-  const std::array<Eigen::Vector3d, kWheelCount> centres = {
-      Eigen::Vector3d(r.wheelbase, h, 0), Eigen::Vector3d(r.wheelbase, -h, 0),
-      Eigen::Vector3d(0, h, 0), Eigen::Vector3d(0, -h, 0)};
+  const std::array<Eigen::Vector3d, kWheelCount> centres = controllers::WheelCentresInAxleFrame(geometry);
   const Eigen::Vector2d lo = AckermannAngles(-r.max_steer, r.wheelbase, r.track);
   const Eigen::Vector2d hi = AckermannAngles(r.max_steer, r.wheelbase, r.track);
   const Eigen::Vector2d start_angles =
       AckermannAngles(s0[controllers::kPhi], r.wheelbase, r.track);
   for (int i = 0; i < kWheelCount; ++i) {
-    const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[i]));
+    const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[static_cast<size_t>(i)]));
     wheels[i] = MakeBody(d.wheel_mass, wheel_shape.get(), pose, kRobotGroup,
                          kGroundGroup | kAnyObstacle);
     wheels[i]->setUserIndex(kRobotPart);
@@ -558,19 +543,19 @@ double DynamicPlant::wheel_torque(int wheel) const {
 }
 
 namespace {
-BodyPose PoseOf(const btRigidBody& body) {
+controllers::BodyPose PoseOf(const btRigidBody& body) {
   const btTransform& t = body.getWorldTransform();
   const btQuaternion q = t.getRotation();
-  BodyPose pose;
+  controllers::BodyPose pose;
   pose.position = Eig(t.getOrigin());
   pose.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
   return pose;
 }
 }  // namespace
 
-BodyPose DynamicPlant::chassis_pose() const { return PoseOf(*impl_->chassis); }
+controllers::BodyPose DynamicPlant::chassis_pose() const { return PoseOf(*impl_->chassis); }
 
-BodyPose DynamicPlant::wheel_pose(int wheel) const {
+controllers::BodyPose DynamicPlant::wheel_pose(int wheel) const {
   if (wheel < 0 || wheel >= kWheelCount)
     throw std::out_of_range("DynamicPlant::wheel_pose: wheel " + std::to_string(wheel));
   return PoseOf(*impl_->wheels[static_cast<size_t>(wheel)]);
@@ -605,10 +590,10 @@ void DynamicPlant::FreeObstacleVelocities(std::vector<Eigen::Vector2d>* velociti
                 [](const btRigidBody& b) { return b.getLinearVelocity(); });
 }
 
-std::optional<RobotBodyPoses> DynamicPlant::BodyPoses() const {
-  RobotBodyPoses poses;
+std::optional<controllers::RobotBodyPoses> DynamicPlant::BodyPoses() const {
+  controllers::RobotBodyPoses poses;
   poses.chassis = chassis_pose();
-  for (int i = 0; i < kWheelCount; ++i) poses.wheels[i] = wheel_pose(i);
+  for (int i = 0; i < kWheelCount; ++i) poses.wheels[static_cast<size_t>(i)] = wheel_pose(i);
   return poses;
 }
 

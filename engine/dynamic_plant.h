@@ -43,22 +43,13 @@ config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& model);
 // robot pushed by an obstacle run EPA). The body must be larger than twice the rounding.
 inline constexpr double kChassisMargin = 2e-3;
 
-// Steering angles (rad) of the left and right front wheels for the bicycle angle φ (rad):
-// both wheel axes pass through the turning centre on the rear-axle line (Ackermann).
-Eigen::Vector2d AckermannAngles(double phi, double wheelbase, double track);
-
-// The bicycle-equivalent angle (rad) of measured wheel angles (left, right): the mean of
-// the angle each wheel implies by inverting AckermannAngles.
-double BicycleAngle(const Eigen::Vector2d& wheel_angles, double wheelbase, double track);
-
 // What the drive electronics integrate from the controller's (a, ω) (see Step).
 struct DriveState {
   double speed_ref = 0.0;  // integrated a (m/s)
   double steer_ref = 0.0;  // integrated ω, clamped to ±φ_max (rad)
 };
 
-// Wheel order everywhere: front left, front right, rear left, rear right.
-inline constexpr int kWheelCount = 4;
+using controllers::kWheelCount;  // wheel order: front left, front right, rear left, rear right
 
 class DynamicPlant final : public Plant {
  public:
@@ -85,15 +76,15 @@ class DynamicPlant final : public Plant {
   double tilt() const override;
   bool DetectsContacts() const override { return true; }
   const std::vector<PlantContact>& StepContacts() const override;
-  std::optional<RobotBodyPoses> BodyPoses() const override;
+  std::optional<controllers::RobotBodyPoses> BodyPoses() const override;
   void FreeObstacleCentres(std::vector<Eigen::Vector2d>* centres) const override;
   void FreeObstacleVelocities(std::vector<Eigen::Vector2d>* velocities) const override;
 
   const DriveState& drive() const;
   // Drive torque applied to wheel i during the last step (N·m, + drives forward).
   double wheel_torque(int wheel) const;
-  BodyPose chassis_pose() const;
-  BodyPose wheel_pose(int wheel) const;  // std::out_of_range for a bad index
+  controllers::BodyPose chassis_pose() const;
+  controllers::BodyPose wheel_pose(int wheel) const;  // std::out_of_range for a bad index
   // Current steering joint angles of the front wheels (left, right) (rad).
   Eigen::Vector2d steering_angles() const;
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/robot_geometry.h"
 
 namespace testbed::engine {
 
@@ -18,18 +19,6 @@ struct PlantContact {
   int robot_part = -1;                                 // -1 chassis, 0..3 wheel (FL, FR, RL, RR)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();     // on the obstacle, world frame (m)
   double impulse = 0.0;                                // normal impulse of the step (N·s)
-};
-
-// Pose of one body: centre of mass (m) and orientation, world frame.
-struct BodyPose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-};
-
-// The robot's bodies as a plant with real bodies has them (for rendering).
-struct RobotBodyPoses {
-  BodyPose chassis;   // centre of the body box
-  BodyPose wheels[4]; // FL, FR, RL, RR
 };
 
 class Plant {
@@ -64,7 +53,7 @@ class Plant {
   // The same for their velocities (m/s).
   virtual void FreeObstacleVelocities(std::vector<Eigen::Vector2d>* /*velocities*/) const {}
   // The bodies' poses when the plant has bodies (the dynamic plant); none otherwise.
-  virtual std::optional<RobotBodyPoses> BodyPoses() const { return std::nullopt; }
+  virtual std::optional<controllers::RobotBodyPoses> BodyPoses() const { return std::nullopt; }
 };
 
 }  // namespace testbed::engine

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "config/enum_names.h"
+#include "controllers/robot_geometry.h"
 
 namespace testbed::engine {
 
@@ -35,6 +36,10 @@ struct RobotConfig {
   std::string chassis_mesh;
   std::string wheel_mesh;
 };
+
+// The robot's geometry as the plants, the collision world, the renderer and the
+// controllers' observation use it.
+controllers::RobotGeometry GeometryOf(const RobotConfig& robot);
 
 // Which wheels the dynamic plant drives.
 enum class DriveType { kRear, kFront, kAll };

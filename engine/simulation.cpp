@@ -60,8 +60,7 @@ controllers::ObstacleFootprint FootprintOf(const ShapeConfig& shape) {
 controllers::Observation ObservationTemplate(const Scene& scene) {
   controllers::Observation obs;
   obs.goal = scene.goal.position;
-  const RobotConfig& r = scene.robot;
-  obs.robot = {r.wheelbase, r.track, r.body.length, r.body.width, r.body.rear_overhang};
+  obs.robot = GeometryOf(scene.robot);
   for (const ObstacleConfig& o : scene.obstacles) {
     controllers::ObstacleObservation ob;
     ob.footprint = FootprintOf(o.shape);
@@ -158,6 +157,15 @@ void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observ
   rs->result.trajectory.push_back(std::move(sample));
 }
 
+// The state at time t (after a physics step, or the start) to the observer.
+void Show(RunObserver* observer, double t, const StateVector& s, const RunState& rs) {
+  if (!observer) return;
+  observer->OnPhysicsStep(t, s, rs.obstacles);
+  if (observer->WantsBodyPoses()) {
+    if (const auto poses = rs.plant->BodyPoses()) observer->OnBodyPoses(t, *poses);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Plant> MakePlant(const Scene& scene) {
@@ -183,6 +191,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
 
   bool hit = SenseContacts(scene, 0.0, 0.0, &rs);
   rs.metrics.OnState(0.0, rs.plant->Measured(), rs.applied);
+  Show(observer, 0.0, rs.plant->Measured(), rs);
   for (long k = 0; k < total_steps; ++k) {
     if (hit && scene.stop_on_collision) {
       rs.metrics.OnCollisionStop();
@@ -202,12 +211,7 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
     hit = SenseContacts(scene, t_next, t, &rs);
     rs.metrics.OnState(t_next, s, rs.applied);
     rs.metrics.OnTilt(t_next, rs.plant->tilt());
-    if (observer) {
-      observer->OnPhysicsStep(t_next, s, rs.obstacles);
-      if (observer->WantsBodyPoses()) {
-        if (const auto poses = rs.plant->BodyPoses()) observer->OnBodyPoses(t_next, *poses);
-      }
-    }
+    Show(observer, t_next, s, rs);
   }
   rs.result.metrics = rs.metrics.Finish();
   return std::move(rs.result);

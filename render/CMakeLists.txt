@@ -9,6 +9,7 @@ find_package(Freetype REQUIRED)
 add_library(testbed_render
   gl_context.cpp
   mesh.cpp
+  mesh_library.cpp
   image.cpp
   world_snapshot.cpp
   renderer.cpp

@@ -14,6 +14,7 @@
 
 #include "config/render_output_config.h"
 #include "render/mesh.h"
+#include "render/mesh_library.h"
 
 namespace testbed::render {
 namespace {
@@ -91,17 +92,10 @@ GpuMesh Upload(const Mesh& m) {
   return g;
 }
 
-// A scene-named mesh; errors name the scene key that asked for it.
-GpuMesh UploadNamed(const std::string& key, const std::string& path) {
-  if (path.empty()) return {};
-  try {
-    return Upload(LoadMesh(path));
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(key + ": " + e.what());
-  }
-}
+// A scene-named mesh, or none (vao == 0: the project's is drawn).
+GpuMesh UploadIf(const std::optional<Mesh>& mesh) { return mesh ? Upload(*mesh) : GpuMesh{}; }
 
-Mat4 Model(const BodyInstance& b, const Eigen::Vector3d& scale) {
+Mat4 Model(const controllers::BodyPose& b, const Eigen::Vector3d& scale) {
   Eigen::Affine3d t = Eigen::Translation3d(b.position) * b.orientation * Eigen::Scaling(scale);
   return t.matrix().cast<float>();
 }
@@ -249,10 +243,10 @@ Mat4 Renderer::Impl::LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& t
 
 // Behind the robot and above it, looking a little ahead of it.
 void Renderer::Impl::FollowRobot(const WorldSnapshot& world) {
-  const Eigen::Vector3d heading = world.chassis.orientation * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d heading = world.robot.chassis.orientation * Eigen::Vector3d::UnitX();
   Eigen::Vector3d flat(heading.x(), heading.y(), 0);
   flat = flat.norm() > 1e-6 ? Eigen::Vector3d(flat.normalized()) : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d at(world.chassis.position.x(), world.chassis.position.y(), 0.2);
+  const Eigen::Vector3d at(world.robot.chassis.position.x(), world.robot.chassis.position.y(), 0.2);
   view_proj = Perspective(60.0) * LookAt(at - 3.0 * flat + Eigen::Vector3d(0, 0, 1.8), at + 1.5 * flat);
 }
 
@@ -299,6 +293,10 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
 }
 
 Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
+    : Renderer(config, scene, LoadMeshes(scene, config.assets), context) {}
+
+Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, const MeshLibrary& meshes,
+                   GlContext* context)
     : impl_(std::make_unique<Impl>()) {
   config::ThrowIfIssue("Renderer", config::ValidateImageSize(config.width, config.height));
   if (!config.bounds.allFinite() || !(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1]) ||
@@ -314,17 +312,14 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlCon
   m.MakeFramebuffers();
   m.MakeCamera();
   m.MakeGrid();
-  m.chassis = Upload(LoadMesh(config.assets / "chassis.obj"));
-  m.wheel = Upload(LoadMesh(config.assets / "wheel.obj"));
-  m.person = Upload(LoadMesh(config.assets / "person.obj"));
-  m.box = Upload(LoadMesh(config.assets / "box.obj"));
-  m.goal = Upload(LoadMesh(config.assets / "goal.obj"));
-  m.chassis_custom = UploadNamed("robot.chassis_mesh", scene.robot.chassis_mesh);
-  m.wheel_custom = UploadNamed("robot.wheel_mesh", scene.robot.wheel_mesh);
-  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
-    m.obstacle_custom.push_back(UploadNamed("obstacles[" + std::to_string(i) + "].shape.mesh",
-                                            scene.obstacles[i].shape.mesh));
-  }
+  m.chassis = Upload(meshes.chassis);
+  m.wheel = Upload(meshes.wheel);
+  m.person = Upload(meshes.person);
+  m.box = Upload(meshes.box);
+  m.goal = Upload(meshes.goal);
+  m.chassis_custom = UploadIf(meshes.chassis_custom);
+  m.wheel_custom = UploadIf(meshes.wheel_custom);
+  for (const std::optional<Mesh>& mesh : meshes.obstacle_custom) m.obstacle_custom.push_back(UploadIf(mesh));
   glGenVertexArrays(1, &m.lines_vao);
   glGenBuffers(1, &m.lines_vbo);
   glBindVertexArray(m.lines_vao);
@@ -384,7 +379,7 @@ Image Renderer::Render(const WorldSnapshot& world) {
   const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
   glUniform3fv(m.u_light, 1, light.data());
   if (!top_down) {
-    BodyInstance ground;
+    controllers::BodyPose ground;
     const Eigen::Vector4d& b = m.config.bounds;
     const double span = 4 * std::max(b[2] - b[0], b[3] - b[1]) + 40;
     ground.position = Eigen::Vector3d(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), -0.005);
@@ -401,14 +396,14 @@ Image Renderer::Render(const WorldSnapshot& world) {
   for (const auto& path : world.obstacle_trails) m.DrawLines(strip(path, 0.008f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
   m.DrawLines(strip(world.trail, 0.01f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
 
-  BodyInstance goal;
+  controllers::BodyPose goal;
   goal.position = Eigen::Vector3d(m.scene.goal.position.x(), m.scene.goal.position.y(), 0);
   const double ring = std::max(m.scene.goal.tolerance, 0.1);
   m.Draw(m.goal, Model(goal, {ring, ring, 1}), {0.0f, 0.62f, 0.45f});
 
   for (size_t i = 0; i < world.obstacles.size() && i < m.scene.obstacles.size(); ++i) {
     const engine::ShapeConfig& s = m.scene.obstacles[i].shape;
-    BodyInstance b = world.obstacles[i];
+    controllers::BodyPose b = world.obstacles[i];
     const Eigen::Vector3f colour(0.84f, 0.37f, 0.0f);
     if (m.obstacle_custom[i].vao) {
       if (s.type == engine::ShapeType::kBox) {
@@ -424,11 +419,11 @@ Image Renderer::Render(const WorldSnapshot& world) {
   }
   const Eigen::Vector3f body_colour(0.0f, 0.45f, 0.70f), tyre_colour(0.15f, 0.15f, 0.15f);
   if (m.chassis_custom.vao) {
-    m.Draw(m.chassis_custom, Model(world.chassis, {1, 1, 1}), body_colour);
+    m.Draw(m.chassis_custom, Model(world.robot.chassis, {1, 1, 1}), body_colour);
   } else {
-    m.Draw(m.chassis, Model(world.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
+    m.Draw(m.chassis, Model(world.robot.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
   }
-  for (const BodyInstance& w : world.wheels) {
+  for (const controllers::BodyPose& w : world.robot.wheels) {
     if (m.wheel_custom.vao) {
       m.Draw(m.wheel_custom, Model(w, {1, 1, 1}), tyre_colour);
     } else {

@@ -12,6 +12,7 @@
 #include "engine/scene.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "render/mesh_library.h"
 #include "render/world_snapshot.h"
 
 namespace testbed::render {
@@ -37,6 +38,9 @@ class Renderer {
   // meshes. Throws std::invalid_argument for a bad size and std::runtime_error for a
   // mesh that cannot be loaded or a framebuffer that cannot be made.
   Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context);
+  // Same, with meshes already loaded (config.assets is then not read).
+  Renderer(const RenderConfig& config, const engine::Scene& scene, const MeshLibrary& meshes,
+           GlContext* context);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "engine/obstacle_motion.h"
 #include "render/gl_context.h"
 #include "render/mesh.h"
 #include "render/renderer.h"
@@ -42,15 +41,10 @@ double ValidatedFps(const engine::Scene& scene) {
 }
 }  // namespace
 
-RunRecorder::RunRecorder(const engine::Scene& scene) : fps_(ValidatedFps(scene)), dt_(scene.dt) {
-  max_frames_ = static_cast<size_t>(std::floor(scene.duration * fps_ + 1e-9)) + 1;
-  Frame start;
-  start.state = scene.start;
-  for (const engine::ObstacleConfig& o : scene.obstacles) {
-    start.obstacles.push_back(engine::ObstaclePosition(o.motion, 0.0));
-  }
-  frames_.push_back(start);
-}
+RunRecorder::RunRecorder(const engine::Scene& scene)
+    : fps_(ValidatedFps(scene)),
+      dt_(scene.dt),
+      max_frames_(static_cast<size_t>(std::floor(scene.duration * fps_ + 1e-9)) + 1) {}
 
 // Frame k is taken at the first physics step with t ≥ k / fps − dt/2; when frames come
 // faster than physics steps, a step fills every frame time it reaches (so the video
@@ -64,8 +58,8 @@ void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
 }
 
 // Poses belong to the frame just taken at the same physics step.
-void RunRecorder::OnBodyPoses(double t, const engine::RobotBodyPoses& poses) {
-  for (size_t k = frames_.size(); k-- > 1 && frames_[k].time == t;) frames_[k].bodies = poses;
+void RunRecorder::OnBodyPoses(double t, const controllers::RobotBodyPoses& poses) {
+  for (size_t k = frames_.size(); k-- > 0 && frames_[k].time == t;) frames_[k].bodies = poses;
 }
 
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
@@ -73,13 +67,9 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   const RunRecorder::Frame& f = frames.at(k);
   WorldSnapshot w = UprightSnapshot(scene.robot, f.state[0], f.state[1], f.state[2], f.state[4]);
   w.time = f.time;
-  if (f.bodies) {
-    const auto as_instance = [](const engine::BodyPose& p) { return BodyInstance{p.position, p.orientation}; };
-    w.chassis = as_instance(f.bodies->chassis);
-    for (int i = 0; i < 4; ++i) w.wheels[i] = as_instance(f.bodies->wheels[i]);
-  }
+  if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
-    BodyInstance b;
+    controllers::BodyPose b;
     const double z = 0.5 * engine::TopHeight(scene.obstacles[j].shape);  // centre height
     b.position = Eigen::Vector3d(f.obstacles[j].x(), f.obstacles[j].y(), z);
     w.obstacles.push_back(b);
@@ -126,25 +116,8 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
   return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
 }
 
-void ValidateSceneMeshes(const engine::Scene& scene) {
-  std::vector<std::pair<std::string, std::string>> named = {
-      {"robot.chassis_mesh", scene.robot.chassis_mesh}, {"robot.wheel_mesh", scene.robot.wheel_mesh}};
-  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
-    named.emplace_back("obstacles[" + std::to_string(i) + "].shape.mesh", scene.obstacles[i].shape.mesh);
-  }
-  for (const auto& [key, path] : named) {
-    if (path.empty()) continue;
-    try {
-      LoadMesh(path);
-    } catch (const std::runtime_error& e) {
-      throw config::InputError(scene.source_path + ": " + key + ": " + e.what());
-    }
-  }
-}
-
-RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
-                       const fs::path& out_dir, const fs::path& assets,
-                       const std::function<void(int, int)>& progress) {
+RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
+                       const fs::path& out_dir, const std::function<void(int, int)>& progress) {
   const config::RenderOutputConfig& rc = scene.output.render;
   const std::vector<RunRecorder::Frame>& frames = recorder.frames();
   RenderReport report;
@@ -163,13 +136,12 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
   config.width = rc.width;
   config.height = rc.height;
   config.bounds = RunBounds(scene, frames);
-  config.assets = assets;
   config.camera = rc.camera;
   if (rc.eye && rc.target) {
     config.eye = *rc.eye;
     config.target = *rc.target;
   }
-  Renderer renderer(config, scene, context.get());
+  Renderer renderer(config, scene, meshes, context.get());
   std::optional<TextOverlay> overlay;
   if (rc.overlay) overlay.emplace();
   std::optional<VideoEncoder> video;

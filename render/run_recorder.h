@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "engine/scene.h"
-#include "engine/simulation.h"
+#include "engine/run_observer.h"
+#include "render/mesh_library.h"
 #include "render/world_snapshot.h"
 
 namespace testbed::render {
@@ -21,24 +22,25 @@ class RunRecorder final : public engine::RunObserver {
     double time = 0.0;  // s: the physics step that served frame time k / fps (within dt)
     controllers::StateVector state;                  // measured (x, y, θ, v, φ)
     std::vector<Eigen::Vector2d> obstacles;          // centres (m)
-    std::optional<engine::RobotBodyPoses> bodies;    // from plants with real bodies
+    std::optional<controllers::RobotBodyPoses> bodies;  // from plants with real bodies
     controllers::InputVector input = controllers::InputVector::Zero();  // applied (a, ω) in force
   };
 
-  // Frames at the scene's output.render.fps; frame 0 is the scene's start. Throws
+  // Frames at the scene's output.render.fps, frame 0 the run's start (the runner shows
+  // it as t = 0: the recorder evaluates no motion of its own). Throws
   // config::ConfigError for a render configuration ValidateRenderOutput rejects.
   explicit RunRecorder(const engine::Scene& scene);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
   void OnControlStep(const engine::ControlSample& sample) override { input_ = sample.applied; }
   bool WantsBodyPoses() const override { return true; }
-  void OnBodyPoses(double t, const engine::RobotBodyPoses& poses) override;
+  void OnBodyPoses(double t, const controllers::RobotBodyPoses& poses) override;
   const std::vector<Frame>& frames() const { return frames_; }
 
  private:
   double fps_;
   double dt_;
-  size_t max_frames_ = 1;  // ⌊duration · fps⌋ + 1
+  size_t max_frames_;  // ⌊duration · fps⌋ + 1
   std::vector<Frame> frames_;
   controllers::InputVector input_ = controllers::InputVector::Zero();
 };
@@ -60,17 +62,12 @@ struct RenderReport {
   double render_seconds = 0, encode_seconds = 0;  // wall time
 };
 
-// Parses every mesh the scene names (robot.chassis_mesh, robot.wheel_mesh,
-// obstacles[i].shape.mesh) with assimp, so that a bad one stops the run before it starts.
-// Throws config::InputError "FILE: KEY: mesh 'PATH': reason" (bad input: exit code 2).
-void ValidateSceneMeshes(const engine::Scene& scene);
-
 // Renders every recorded frame with the scene's output.render settings into out_dir:
 // frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
 // (optional) is called after each frame with (done, total). Throws std::runtime_error
 // when the context, a mesh, a file or ffmpeg fails.
-RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder,
-                       const std::filesystem::path& out_dir, const std::filesystem::path& assets,
+RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
+                       const std::filesystem::path& out_dir,
                        const std::function<void(int, int)>& progress = nullptr);
 
 }  // namespace testbed::render

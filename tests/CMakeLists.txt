@@ -54,3 +54,7 @@ add_test(NAME "headers:engine/scene.h is plain configuration"
                  "-DINCLUDES=${TESTBED_HEADER_INCLUDES}"
                  "-DFORBIDDEN=care_solver\\.h|Eigen/Dense|config/schema\\.h|yaml-cpp|Bullet"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+
+# No #include crosses the layers (tests/check_layers.cmake says which may include which).
+add_test(NAME "headers:includes respect the layers"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)

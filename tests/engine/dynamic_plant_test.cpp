@@ -1,6 +1,6 @@
 // The Bullet dynamic plant against physical properties (not golden numbers): speed under
 // a constant acceleration command, the turning radius at constant steering, rest without
-// creep, Ackermann geometry, the measured start state, contacts, free obstacles that
+// creep, the measured start state, contacts, free obstacles that
 // slide and are pushed, determinism, and the validation of impossible models.
 #include "engine/dynamic_plant.h"
 
@@ -29,29 +29,6 @@ DynamicPlantModel DefaultModel() {
 // Steps the plant n times under u with no obstacles.
 void StepFor(DynamicPlant* plant, const InputVector& u, long n) {
   for (long i = 0; i < n; ++i) plant->Step(u);
-}
-
-TEST(Ackermann, RoundTripsAndTurnsTheInnerWheelMore) {
-  const double L = 0.5, W = 0.4;
-  for (double phi : {-0.6, -0.3, -1e-4, 0.0, 1e-4, 0.2, 0.6}) {
-    const Eigen::Vector2d lr = AckermannAngles(phi, L, W);
-    EXPECT_NEAR(BicycleAngle(lr, L, W), phi, 1e-14) << phi;
-    // The inner wheel (left in a left turn, right in a right turn) turns more.
-    if (phi > 0) {
-      EXPECT_GT(std::abs(lr[0]), std::abs(lr[1]));
-    } else if (phi < 0) {
-      EXPECT_LT(std::abs(lr[0]), std::abs(lr[1]));
-    }
-  }
-}
-
-TEST(Ackermann, WheelAxesMeetOnTheRearAxleAtTheBicycleTurningCentre) {
-  const double L = 0.5, W = 0.4, phi = 0.35;
-  const Eigen::Vector2d lr = AckermannAngles(phi, L, W);
-  const double R = L / std::tan(phi);  // centre (0, R) in the rear-axle frame
-  // A front wheel at (L, ±W/2) steered by δ points at the centre when tan δ = L / (R ∓ W/2).
-  EXPECT_NEAR(std::tan(lr[0]), L / (R - W / 2), 1e-12);
-  EXPECT_NEAR(std::tan(lr[1]), L / (R + W / 2), 1e-12);
 }
 
 TEST(DynamicPlant, MeasuresTheStartState) {

@@ -88,15 +88,18 @@ TEST(Simulation, InputIsHeldBetweenControlSteps) {
   scene.control_period = 0.05;
   struct Recorder : RunObserver {
     std::vector<double> control_times;
-    long physics_steps = 0;
+    std::vector<double> state_times;
     void OnControlStep(const ControlSample& s) override { control_times.push_back(s.time); }
-    void OnPhysicsStep(double, const controllers::StateVector&,
-                       const std::vector<Eigen::Vector2d>&) override { ++physics_steps; }
+    void OnPhysicsStep(double t, const controllers::StateVector&,
+                       const std::vector<Eigen::Vector2d>&) override { state_times.push_back(t); }
   } rec;
   RunScene(scene, &rec);
   ASSERT_EQ(rec.control_times.size(), 20u);
   EXPECT_NEAR(rec.control_times[1], 0.05, 1e-12);
-  EXPECT_EQ(rec.physics_steps, 1000);
+  // The start (t = 0), then every one of the 1000 physics steps.
+  ASSERT_EQ(rec.state_times.size(), 1001u);
+  EXPECT_EQ(rec.state_times.front(), 0.0);
+  EXPECT_NEAR(rec.state_times.back(), 1.0, 1e-12);
 }
 
 TEST(Simulation, PathLengthOfAStraightRunIsTheTotalVariationOfX) {

@@ -44,7 +44,7 @@ struct Fixture {
     config.assets = kAssets;
     renderer = std::make_unique<Renderer>(config, scene, context.get());
     world = UprightSnapshot(scene.robot, -2.0, 1.0, 0.3, 0.2);
-    BodyInstance post;
+    controllers::BodyPose post;
     post.position = {0.0, 2.0, 0.5};
     world.obstacles.push_back(post);
     world.trail = {{-3, 1}, {-2.5, 1}, {-2, 1}};
@@ -79,7 +79,7 @@ TEST(Renderer, FrameIsNotBlankAndBodiesAreWhereTheyProject) {
   };
   // Top of the chassis at its centre; the goal ring at its radius (0.9 of the tolerance
   // ring, i.e. inside the band from 0.8 to 1); the obstacle's top.
-  const Eigen::Vector3d chassis_top = f.world.chassis.position + Eigen::Vector3d(0, 0, 0.1);
+  const Eigen::Vector3d chassis_top = f.world.robot.chassis.position + Eigen::Vector3d(0, 0, 0.1);
   EXPECT_TRUE(Bluish(pixel(chassis_top))) << "robot not at its projected position";
   EXPECT_TRUE(Greenish(pixel({3.0 + 0.9 * 0.3, 1.0, 0.02}))) << "goal ring not where it projects";
   EXPECT_TRUE(Orange(pixel({0.0, 2.0, 1.0}))) << "obstacle not where it projects";
@@ -133,7 +133,7 @@ TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
   for (const Eigen::Vector3d& pose : {Eigen::Vector3d(-2, 1, 0.3), Eigen::Vector3d(3, -2, 2.5)}) {
     const WorldSnapshot w = UprightSnapshot(scene.robot, pose.x(), pose.y(), pose.z(), 0.0);
     const Image img = r.Render(w);
-    const Eigen::Vector2d p = r.Project(w.chassis.position + Eigen::Vector3d(0, 0, 0.1));
+    const Eigen::Vector2d p = r.Project(w.robot.chassis.position + Eigen::Vector3d(0, 0, 0.1));
     EXPECT_NEAR(p.x(), 320, 40) << "robot not centred left-right";
     ASSERT_GT(p.y(), 0);
     ASSERT_LT(p.y(), 480);

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "engine/simulation.h"
+
 namespace testbed::render {
 namespace {
 
@@ -48,15 +50,17 @@ TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
   RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   ASSERT_EQ(rec.frames().size(), 11u);
-  EXPECT_FALSE(rec.frames()[0].bodies.has_value());  // the start is drawn from the scene
-  for (size_t k = 1; k < rec.frames().size(); ++k) ASSERT_TRUE(rec.frames()[k].bodies.has_value()) << k;
+  // Every frame, the start included (the runner shows t = 0 too), has the plant's bodies.
+  for (size_t k = 0; k < rec.frames().size(); ++k) ASSERT_TRUE(rec.frames()[k].bodies.has_value()) << k;
+  EXPECT_EQ(rec.frames()[0].time, 0.0);
+  EXPECT_NEAR(rec.frames()[0].bodies->wheels[0].position.z(), scene.robot.wheel_radius, 1e-3);
   const RunRecorder::Frame& last = rec.frames().back();
   const WorldSnapshot w = SnapshotAt(scene, rec.frames(), rec.frames().size() - 1);
-  EXPECT_TRUE(w.chassis.position.isApprox(last.bodies->chassis.position));
-  EXPECT_TRUE(w.wheels[2].position.isApprox(last.bodies->wheels[2].position));
+  EXPECT_TRUE(w.robot.chassis.position.isApprox(last.bodies->chassis.position));
+  EXPECT_TRUE(w.robot.wheels[2].position.isApprox(last.bodies->wheels[2].position));
   // The rear-left wheel sits half a track left of the measured rear-axle point.
   const Eigen::Vector2d axle = last.state.head<2>();
-  EXPECT_NEAR((w.wheels[2].position.head<2>() - axle).norm(), 0.5 * scene.robot.track, 0.01);
+  EXPECT_NEAR((w.robot.wheels[2].position.head<2>() - axle).norm(), 0.5 * scene.robot.track, 0.01);
 }
 
 // Frames faster than physics steps: every frame time still gets a frame (the step's).

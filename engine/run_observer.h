@@ -1,0 +1,47 @@
+// What a run shows while it happens: one ControlSample per control step and, to a
+// RunObserver (the renderer's recorder, live plots), every physics step's state, the
+// controller's observation and, from plants with bodies, their poses. Plain data: an
+// observer needs no plant or motion header.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "controllers/bicycle_model.h"
+#include "controllers/observation.h"
+#include "controllers/robot_geometry.h"
+#include "math/care_options.h"
+
+namespace testbed::engine {
+
+// One row of the trajectory, recorded at every control step.
+struct ControlSample {
+  double time = 0.0;                                             // s
+  controllers::StateVector state = controllers::StateVector::Zero();  // measured s
+  controllers::InputVector commanded = controllers::InputVector::Zero();  // controller's u
+  controllers::InputVector applied = controllers::InputVector::Zero();    // after saturation
+  std::vector<Eigen::Vector2d> obstacles;                        // centres (m)
+  Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e)
+  math::CareStatus status = math::CareStatus::kOk;
+  double relative_residual = 0.0;
+  bool fallback = false;
+};
+
+// Receives the run as it happens (renderers, live plots). Default: ignore everything.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void OnControlStep(const ControlSample& /*sample*/) {}
+  // What the controller is given at that control step, just before it computes.
+  virtual void OnObservation(const controllers::Observation& /*observation*/) {}
+  // Once at t = 0 (the start), then after every physics step: the measured state and the
+  // obstacle centres (m).
+  virtual void OnPhysicsStep(double /*t*/, const controllers::StateVector& /*s*/,
+                             const std::vector<Eigen::Vector2d>& /*obstacles*/) {}
+  // Right after OnPhysicsStep, from plants with real bodies (the dynamic plant), when
+  // WantsBodyPoses() (reading them costs a little every step).
+  virtual bool WantsBodyPoses() const { return false; }
+  virtual void OnBodyPoses(double /*t*/, const controllers::RobotBodyPoses& /*poses*/) {}
+};
+
+}  // namespace testbed::engine

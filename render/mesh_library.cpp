@@ -1,0 +1,39 @@
+#include "render/mesh_library.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "config/config_issue.h"
+
+namespace testbed::render {
+namespace {
+
+// A scene-named mesh, or none when the scene names none; errors name the scene key.
+std::optional<Mesh> SceneMesh(const engine::Scene& scene, const std::string& key, const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  try {
+    return LoadMesh(path);
+  } catch (const std::runtime_error& e) {
+    throw config::InputError(scene.source_path + ": " + key + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets) {
+  MeshLibrary m;
+  m.chassis_custom = SceneMesh(scene, "robot.chassis_mesh", scene.robot.chassis_mesh);
+  m.wheel_custom = SceneMesh(scene, "robot.wheel_mesh", scene.robot.wheel_mesh);
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    m.obstacle_custom.push_back(
+        SceneMesh(scene, "obstacles[" + std::to_string(i) + "].shape.mesh", scene.obstacles[i].shape.mesh));
+  }
+  m.chassis = LoadMesh(assets / "chassis.obj");
+  m.wheel = LoadMesh(assets / "wheel.obj");
+  m.person = LoadMesh(assets / "person.obj");
+  m.box = LoadMesh(assets / "box.obj");
+  m.goal = LoadMesh(assets / "goal.obj");
+  return m;
+}
+
+}  // namespace testbed::render

@@ -1,0 +1,42 @@
+# The layers, enforced: each source folder may include only the project headers of the
+# layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
+#   config  <-  math  <-  controllers  <-  engine  <-  render  <-  app
+# (config and math are independent bottom layers; controllers use both.) Tests may include
+# what the layer they test may, plus tests/; bench/ and tools/ anything. Run with
+# cmake -DROOT=<repository> -P check_layers.cmake; it lists every forbidden #include.
+cmake_minimum_required(VERSION 3.25)
+set(allowed_config config)
+set(allowed_math math)
+set(allowed_controllers controllers math config)
+set(allowed_engine engine controllers math config)
+set(allowed_render render engine controllers math config)
+set(allowed_app app render engine controllers math config)
+set(forbidden_render "engine/(dynamic_plant|kinematic_plant|plant|obstacle_motion|collision_world|bullet_shapes)\\.h")
+
+set(problems "")
+foreach(layer config math controllers engine render app)
+  foreach(tree "${layer}" "tests/${layer}")
+    file(GLOB_RECURSE sources "${ROOT}/${tree}/*.h" "${ROOT}/${tree}/*.cpp")
+    set(allowed ${allowed_${layer}})
+    if(tree MATCHES "^tests/")
+      list(APPEND allowed tests)
+    endif()
+    foreach(source ${sources})
+      file(STRINGS "${source}" includes REGEX "^#include \"[^\"]+\"")
+      file(RELATIVE_PATH rel "${ROOT}" "${source}")
+      foreach(line ${includes})
+        string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" header "${line}")
+        string(REGEX MATCH "^[^/]+" top "${header}")
+        if(NOT top IN_LIST allowed)
+          string(APPEND problems "  ${rel}: #include \"${header}\" (${layer} may include: ${allowed})\n")
+        elseif(DEFINED forbidden_${layer} AND header MATCHES "${forbidden_${layer}}")
+          string(APPEND problems "  ${rel}: #include \"${header}\" (${layer} reads snapshots, not plants or motions)\n")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "includes that cross the layers:\n${problems}")
+endif()
+message(STATUS "every #include respects the layers")
