@@ -33,10 +33,12 @@ if(TESTBED_WERROR)
     -Wno-error=restrict)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(math)
 add_subdirectory(controllers)
 add_subdirectory(engine)
+add_subdirectory(outputs)
 add_subdirectory(render)
 add_subdirectory(app)
 

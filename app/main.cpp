@@ -18,15 +18,12 @@
 #include "app/exit_code.h"
 #include "config/overrides.h"
 #include "config/schema_docs.h"
-#include "engine/atomic_file.h"
 #include "engine/canonical_scene.h"
-#include "engine/expectations.h"
-#include "engine/plant_comparison.h"
-#include "engine/run_outputs.h"
-#include "engine/run_plots.h"
 #include "engine/scene_loader.h"
 #include "engine/scene_schema.h"
 #include "engine/simulation.h"
+#include "outputs/expectations.h"
+#include "outputs/output_stage.h"
 #include "render/mesh_library.h"
 #include "render/run_recorder.h"
 
@@ -95,12 +92,9 @@ Timed RunTimed(const Scene& scene, testbed::engine::RunObserver* observer = null
   return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
 }
 
-// Draws the plots into out/plots when the scene asks for them (--no-plots has set
-// output.plots to false); returns the line to print about them ("" when none were drawn).
-std::string MaybePlots(const Scene& scene, const std::vector<testbed::engine::PlotRun>& runs,
-                       const std::filesystem::path& out) {
-  if (!scene.output.plots) return "";
-  testbed::engine::WritePlots(scene, runs, out / "plots");
+// The line about the plots, when they were drawn into out/plots.
+std::string PlotsLine(const testbed::outputs::OutputReport& report, const std::filesystem::path& out) {
+  if (!report.plots) return "";
   return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
 }
 
@@ -114,13 +108,14 @@ void ShowProgress(const char* what, int done, int total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
-// Renders frames and video when the scene (or --render) asks; returns the lines to print.
-std::string MaybeRender(const Scene& scene, const testbed::render::RunRecorder* recorder,
-                        const std::optional<testbed::render::MeshLibrary>& meshes,
-                        const std::filesystem::path& out, bool quiet) {
-  if (!recorder) return "";
+// Renders a run's frames and video (as its scene's output.render says) into its directory;
+// returns the lines to print.
+std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::render::RunRecorder& recorder,
+                   const testbed::render::MeshLibrary& meshes, bool quiet) {
+  const Scene& scene = *run.scene;
+  const std::filesystem::path& out = run.dir;
   const testbed::render::RenderReport r = testbed::render::RenderRun(
-      scene, *recorder, *meshes, out,
+      scene, recorder, meshes, out,
       [quiet, &scene](int done, int total) {
         if (quiet) return;
         ShowProgress("rendering", done, total);
@@ -158,21 +153,28 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     recorder.emplace(scene);
   }
   const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
-  testbed::engine::WriteRunOutputs(scene, run.result, out);
-  const std::string plots = MaybePlots(scene, {{std::string(ToString(scene.plant)), &run.result}}, out);
-  if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
-  const std::string rendered = MaybeRender(scene, recorder ? &*recorder : nullptr, meshes, out, quiet);
+  testbed::outputs::OutputRequest request;
+  request.runs.push_back({out, &scene, &run.result, std::string(ToString(scene.plant))});
+  request.plots_dir = out / "plots";
+  request.written = [&](const testbed::outputs::OutputReport&) {
+    if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
+  };
+  if (recorder) {
+    request.render = [&](const testbed::outputs::RunArtefacts& r) { return Render(r, *recorder, *meshes, quiet); };
+  }
+  const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "", plots.c_str(), rendered.c_str());
+                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(report, out).c_str(),
+                report.rendered.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
 }
 
 std::string OrNever(const std::optional<double>& t) { return Seconds(t); }
 
-void PrintComparison(const testbed::engine::PlantComparison& c) {
-  using testbed::engine::PlantSummary;
+void PrintComparison(const testbed::outputs::PlantComparison& c) {
+  using testbed::outputs::PlantSummary;
   const PlantSummary& k = c.kinematic;
   const PlantSummary& d = c.dynamic;
   std::printf("                  %-14s %-14s\n", "kinematic", "dynamic");
@@ -213,23 +215,26 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   const Timed k = RunTimed(kin, kin_rec ? &*kin_rec : nullptr);
   if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
   const Timed d = RunTimed(dyn, dyn_rec ? &*dyn_rec : nullptr);
-  const testbed::engine::PlantComparison c = testbed::engine::ComparePlants(k.result, d.result);
-  testbed::engine::WriteRunOutputs(kin, k.result, out / "kinematic");
-  testbed::engine::WriteRunOutputs(dyn, d.result, out / "dynamic");
-  testbed::engine::WriteFileAtomically(out / "comparison.json",
-                                       testbed::engine::ComparisonJson(scene, c).dump(2) + "\n");
-  const std::string plots = MaybePlots(scene, {{"kinematic", &k.result}, {"dynamic", &d.result}}, out);
-  if (!quiet) {
+  testbed::outputs::OutputRequest request;
+  request.runs = {{out / "kinematic", &kin, &k.result, "kinematic"}, {out / "dynamic", &dyn, &d.result, "dynamic"}};
+  request.comparison_file = out / "comparison.json";
+  request.comparison_scene = &scene;
+  request.plots_dir = out / "plots";
+  request.written = [&](const testbed::outputs::OutputReport& written) {
+    if (quiet) return;
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
                 k.wall_s * 1e3, d.wall_s * 1e3);
-    PrintComparison(c);
+    PrintComparison(*written.comparison);
+  };
+  if (kin_rec) {
+    request.render = [&](const testbed::outputs::RunArtefacts& r) {
+      return Render(r, r.scene == &kin ? *kin_rec : *dyn_rec, *meshes, quiet);
+    };
   }
-  const std::string rendered =
-      MaybeRender(kin, kin_rec ? &*kin_rec : nullptr, meshes, out / "kinematic", quiet) +
-      MaybeRender(dyn, dyn_rec ? &*dyn_rec : nullptr, meshes, out / "dynamic", quiet);
+  const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
-                plots.c_str(), rendered.c_str());
+                PlotsLine(report, out).c_str(), report.rendered.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
@@ -245,11 +250,11 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
       continue;
     }
     const Timed run = RunTimed(scene);
-    if (!out_dir.empty()) {
-      testbed::engine::WriteRunOutputs(scene, run.result, std::filesystem::path(out_dir) / scene.name);
+    if (!out_dir.empty()) {  // no plots: check never draws
+      testbed::outputs::WriteOutputs({{{std::filesystem::path(out_dir) / scene.name, &scene, &run.result, ""}}});
     }
     const std::vector<std::string> failures =
-        testbed::engine::CheckExpectations(scene.expect, run.result.metrics);
+        testbed::outputs::CheckExpectations(scene.expect, run.result.metrics);
     if (failures.empty()) {
       std::printf("PASS %s\n", path.c_str());
       continue;

@@ -1,5 +1,5 @@
 # Engine: the scene (configuration, schema, rules, loader, canonical form), plants,
-# obstacle motions, Bullet collision world, runs, metrics, outputs, plots.
+# obstacle motions, Bullet collision world, runs and their metrics.
 add_library(testbed_engine
   obstacle_config.cpp
   robot_config.cpp
@@ -13,16 +13,9 @@ add_library(testbed_engine
   collision_world.cpp
   dynamic_plant.cpp
   metrics.cpp
-  simulation.cpp
-  trajectory_writer.cpp
-  expectations.cpp
-  atomic_file.cpp
-  run_outputs.cpp
-  plant_comparison.cpp
-  run_plots.cpp)
+  simulation.cpp)
 target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR})
 # Bullet's headers are not ours to keep warning-free.
 target_include_directories(testbed_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
-target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config nlohmann_json::nlohmann_json
-  ${BULLET_LIBRARIES})
+target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config ${BULLET_LIBRARIES})

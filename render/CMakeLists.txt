@@ -17,4 +17,4 @@ add_library(testbed_render
   run_recorder.cpp
   text_overlay.cpp)
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_render PUBLIC testbed_engine PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG Freetype::Freetype)
+target_link_libraries(testbed_render PUBLIC testbed_engine testbed_common PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG Freetype::Freetype)

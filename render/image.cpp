@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace testbed::render {
 namespace {
@@ -43,7 +43,7 @@ void WritePng(const Image& image, const std::filesystem::path& path) {
   const bool ok = png && info && Encode(png, info, &bytes, image);
   png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
   if (!ok) throw std::runtime_error("cannot encode PNG '" + path.string() + "'");
-  engine::WriteFileAtomically(path, bytes);  // NAME.partial, then rename
+  common::WriteFileAtomically(path, bytes);  // NAME.partial, then rename
 }
 
 }  // namespace testbed::render

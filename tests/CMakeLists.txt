@@ -23,8 +23,10 @@ testbed_layer_tests(config FOLDERS config LIBS testbed_config)
 testbed_layer_tests(math FOLDERS math LIBS testbed_math)
 testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
 testbed_layer_tests(engine FOLDERS engine scenes LIBS testbed_engine)
+testbed_layer_tests(outputs FOLDERS outputs LIBS testbed_outputs)
 testbed_layer_tests(render FOLDERS render LIBS testbed_render)
 testbed_layer_tests(app FOLDERS app LIBS testbed_app)
+# outputs/ and render/ are siblings above the engine; gnuplot runs in the outputs tests.
 # The command line's tests run the `testbed` binary.
 target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>")
 add_dependencies(testbed_app_tests testbed)

@@ -1,20 +1,23 @@
 # The layers, enforced: each source folder may include only the project headers of the
 # layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
-#   config  <-  math  <-  controllers  <-  engine  <-  render  <-  app
-# (config and math are independent bottom layers; controllers use both.) Tests may include
+#   common, config, math  <-  controllers  <-  engine  <-  outputs, render  <-  app
+# (common, config and math are independent bottom layers; outputs and render are siblings.)
+# Tests may include
 # what the layer they test may, plus tests/; bench/ and tools/ anything. Run with
 # cmake -DROOT=<repository> -P check_layers.cmake; it lists every forbidden #include.
 cmake_minimum_required(VERSION 3.25)
+set(allowed_common common)
 set(allowed_config config)
 set(allowed_math math)
 set(allowed_controllers controllers math config)
 set(allowed_engine engine controllers math config)
-set(allowed_render render engine controllers math config)
-set(allowed_app app render engine controllers math config)
+set(allowed_outputs outputs engine controllers math config common)
+set(allowed_render render engine controllers math config common)
+set(allowed_app app outputs render engine controllers math config common)
 set(forbidden_render "engine/(dynamic_plant|kinematic_plant|plant|obstacle_motion|collision_world|bullet_shapes)\\.h")
 
 set(problems "")
-foreach(layer config math controllers engine render app)
+foreach(layer common config math controllers engine outputs render app)
   foreach(tree "${layer}" "tests/${layer}")
     file(GLOB_RECURSE sources "${ROOT}/${tree}/*.h" "${ROOT}/${tree}/*.cpp")
     set(allowed ${allowed_${layer}})

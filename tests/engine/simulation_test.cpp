@@ -8,9 +8,6 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/expectations.h"
-#include "engine/run_outputs.h"
-#include "engine/trajectory_writer.h"
 
 namespace testbed::engine {
 namespace {
@@ -131,18 +128,18 @@ TEST(Simulation, InadmissibleInputsAreReported) {
   const RunResult r = RunScene(scene);
   EXPECT_FALSE(r.metrics.admissible);
   EXPECT_GT(r.metrics.inadmissible_steps, 0);
-  ExpectConfig expect;
-  expect.admissible = true;
-  const auto failures = CheckExpectations(expect, r.metrics);
-  ASSERT_EQ(failures.size(), 1u);
-  EXPECT_NE(failures[0].find("expected admissible: true, got false"), std::string::npos);
 }
 
-TEST(Simulation, SameSceneGivesIdenticalOutputs) {
+TEST(Simulation, SameSceneGivesIdenticalRuns) {
   const Scene scene = StraightRun(0.8, controllers::PpfCost{});
   const RunResult a = RunScene(scene), b = RunScene(scene);
-  EXPECT_EQ(TrajectoryCsv(scene, a.trajectory), TrajectoryCsv(scene, b.trajectory));
-  EXPECT_EQ(MetricsJson(scene, a.metrics).dump(), MetricsJson(scene, b.metrics).dump());
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t k = 0; k < a.trajectory.size(); ++k) {
+    EXPECT_EQ(a.trajectory[k].state, b.trajectory[k].state) << k;
+    EXPECT_EQ(a.trajectory[k].commanded, b.trajectory[k].commanded) << k;
+  }
+  EXPECT_EQ(a.metrics.min_clearance, b.metrics.min_clearance);
+  EXPECT_EQ(a.metrics.path_length, b.metrics.path_length);
 }
 
 TEST(Simulation, BadTimingIsRejectedWithTheValues) {
@@ -206,24 +203,6 @@ TEST(Simulation, ObservationCarriesObstacleVelocityAndShape) {
     EXPECT_EQ(o.robot.wheelbase, scene.robot.wheelbase);
     EXPECT_EQ(o.robot.body_length, 0.8);
   }
-}
-
-TEST(Expectations, EachFailureIsOneReadableLine) {
-  RunMetrics m;
-  m.collision = true;
-  m.collisions.push_back({2.5, 0, "parked", std::nullopt});
-  m.final_error = 1.25;
-  m.min_clearance = -0.1;
-  ExpectConfig e;
-  e.collision = false;
-  e.reach_within = 6.0;
-  e.min_clearance_above = 0.2;
-  const auto failures = CheckExpectations(e, m);
-  ASSERT_EQ(failures.size(), 3u);
-  EXPECT_EQ(failures[0], "expected collision: false, got collided with 'parked' at t=2.5 s");
-  EXPECT_EQ(failures[1], "expected reach_within: 6 s, got goal never reached (final_error 1.25 m)");
-  EXPECT_NE(failures[2].find("expected min_clearance_above: 0.2 m, got -0.1 m"), std::string::npos);
-  EXPECT_TRUE(CheckExpectations(ExpectConfig{}, RunMetrics{}).empty());
 }
 
 }  // namespace

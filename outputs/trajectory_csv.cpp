@@ -1,8 +1,13 @@
-#include "engine/trajectory_writer.h"
+#include "outputs/trajectory_csv.h"
 
 #include <cstdio>
 
-namespace testbed::engine {
+namespace testbed::outputs {
+
+using engine::ControlSample;
+using engine::ObstacleConfig;
+using engine::Scene;
+
 namespace {
 
 void Append(std::string* out, double value) {
@@ -45,4 +50,4 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
   return out;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

@@ -1,8 +1,12 @@
-#include "engine/expectations.h"
+#include "outputs/expectations.h"
 
 #include <sstream>
 
-namespace testbed::engine {
+namespace testbed::outputs {
+
+using engine::ExpectConfig;
+using engine::RunMetrics;
+
 namespace {
 
 std::string Describe(const RunMetrics& m) {
@@ -59,4 +63,4 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
   return failures;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

@@ -8,8 +8,8 @@
 #include "engine/metrics.h"
 #include "engine/scene.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
 
-std::vector<std::string> CheckExpectations(const ExpectConfig& expect, const RunMetrics& metrics);
+std::vector<std::string> CheckExpectations(const engine::ExpectConfig& expect, const engine::RunMetrics& metrics);
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

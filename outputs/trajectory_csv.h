@@ -8,9 +8,9 @@
 #include "engine/scene.h"
 #include "engine/simulation.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
 
 // The CSV text (header + rows). Numbers use a fixed %.10g format: same run, same bytes.
-std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& trajectory);
+std::string TrajectoryCsv(const engine::Scene& scene, const std::vector<engine::ControlSample>& trajectory);
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

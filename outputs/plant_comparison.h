@@ -9,7 +9,7 @@
 #include "engine/scene.h"
 #include "engine/simulation.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
 
 // Per-plant figures that enter the comparison.
 struct PlantSummary {
@@ -38,9 +38,9 @@ struct PlantComparison {
 };
 
 // Throws std::invalid_argument when the two trajectories' sample times disagree.
-PlantComparison ComparePlants(const RunResult& kinematic, const RunResult& dynamic);
+PlantComparison ComparePlants(const engine::RunResult& kinematic, const engine::RunResult& dynamic);
 
 // comparison.json: the scene's name and hash, then the comparison; fixed key order.
-nlohmann::ordered_json ComparisonJson(const Scene& scene, const PlantComparison& c);
+nlohmann::ordered_json ComparisonJson(const engine::Scene& scene, const PlantComparison& c);
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

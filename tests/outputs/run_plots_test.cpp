@@ -1,7 +1,7 @@
 // Plots: every paper scene gives valid PNG and SVG figures of the size asked for; the
 // gnuplot program names what it draws; a missing gnuplot is a clear error and leaves no
 // figure behind; bad calls are refused.
-#include "engine/run_plots.h"
+#include "outputs/run_plots.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,14 @@
 #include "engine/scene_loader.h"
 #include "tests/test_files.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
 namespace {
+
+using engine::ControlSample;
+using engine::LoadScene;
+using engine::RunResult;
+using engine::RunScene;
+using engine::Scene;
 
 namespace fs = std::filesystem;
 
@@ -107,4 +113,4 @@ TEST(RunPlots, RefusesNoRunsAndEmptyRuns) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

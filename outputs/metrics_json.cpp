@@ -1,13 +1,15 @@
-#include "engine/run_outputs.h"
+#include "outputs/metrics_json.h"
 
 #include <cmath>
-#include <system_error>
 
-#include "engine/atomic_file.h"
 #include "engine/canonical_scene.h"
-#include "engine/trajectory_writer.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
+
+using engine::CollisionEvent;
+using engine::RunMetrics;
+using engine::Scene;
+
 namespace {
 
 nlohmann::ordered_json Optional(const std::optional<double>& v) {
@@ -75,15 +77,4 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   return j;
 }
 
-void WriteRunOutputs(const Scene& scene, const RunResult& result,
-                     const std::filesystem::path& out_dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error("cannot create output directory '" + out_dir.string() + "'");
-  if (scene.output.trajectory) {
-    WriteFileAtomically(out_dir / "trajectory.csv", TrajectoryCsv(scene, result.trajectory));
-  }
-  WriteFileAtomically(out_dir / "metrics.json", MetricsJson(scene, result.metrics).dump(2) + "\n");
-}
-
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

@@ -1,13 +1,17 @@
 // The kinematic-vs-dynamic comparison on hand-made runs with known deviations.
-#include "engine/plant_comparison.h"
+#include "outputs/plant_comparison.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-namespace testbed::engine {
+namespace testbed::outputs {
 namespace {
+
+using engine::ControlSample;
+using engine::RunResult;
+using engine::Scene;
 
 // A run along the x axis: sample i at t = 0.01·i, x = i·dx, y = y0, θ = th.
 RunResult Line(int n, double dx, double y0, double th) {
@@ -88,4 +92,4 @@ TEST(PlantComparison, JsonNamesTheSceneAndBothOutcomes) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

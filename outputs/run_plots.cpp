@@ -1,5 +1,5 @@
 // gnuplot figures of runs. See run_plots.h.
-#include "engine/run_plots.h"
+#include "outputs/run_plots.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -21,7 +21,16 @@ extern char** environ;
 
 #include "engine/obstacle_motion.h"
 
-namespace testbed::engine {
+namespace testbed::outputs {
+
+using engine::CollisionEvent;
+using engine::ControlSample;
+using engine::MotionStart;
+using engine::RunResult;
+using engine::Scene;
+using engine::ShapeConfig;
+using engine::ShapeType;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -313,4 +322,4 @@ std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>&
   }
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

@@ -1,13 +1,19 @@
-#include "engine/plant_comparison.h"
-
-#include "engine/canonical_scene.h"
+#include "outputs/plant_comparison.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-namespace testbed::engine {
+#include "engine/canonical_scene.h"
+
+namespace testbed::outputs {
+
+using engine::ControlSample;
+using engine::RunMetrics;
+using engine::RunResult;
+using engine::Scene;
+
 namespace {
 
 PlantSummary Summarise(const RunMetrics& m) {
@@ -102,4 +108,4 @@ nlohmann::ordered_json ComparisonJson(const Scene& scene, const PlantComparison&
   return j;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::outputs

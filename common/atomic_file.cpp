@@ -1,11 +1,11 @@
-#include "engine/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
-namespace testbed::engine {
+namespace testbed::common {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path tmp = path.string() + ".partial";
@@ -25,4 +25,4 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   }
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::common

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <string_view>
 
-namespace testbed::engine {
+namespace testbed::common {
 
 // Throws std::runtime_error naming the path when the write or the rename fails; the
 // target is then left as it was.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
-}  // namespace testbed::engine
+}  // namespace testbed::common

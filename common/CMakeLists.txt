@@ -1,0 +1,3 @@
+# Small pieces every layer above may use: whole-or-nothing files, child processes.
+add_library(testbed_common atomic_file.cpp)
+target_include_directories(testbed_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,48 @@
+// The expectations of `check`: one readable line per failed expectation, none when all
+// hold, on a run's metrics as they are.
+#include "outputs/expectations.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/simulation.h"
+
+namespace testbed::outputs {
+namespace {
+
+using engine::ExpectConfig;
+using engine::RunMetrics;
+
+TEST(Expectations, EachFailureIsOneReadableLine) {
+  RunMetrics m;
+  m.collision = true;
+  m.collisions.push_back({2.5, 0, "parked", std::nullopt});
+  m.final_error = 1.25;
+  m.min_clearance = -0.1;
+  ExpectConfig e;
+  e.collision = false;
+  e.reach_within = 6.0;
+  e.min_clearance_above = 0.2;
+  const auto failures = CheckExpectations(e, m);
+  ASSERT_EQ(failures.size(), 3u);
+  EXPECT_EQ(failures[0], "expected collision: false, got collided with 'parked' at t=2.5 s");
+  EXPECT_EQ(failures[1], "expected reach_within: 6 s, got goal never reached (final_error 1.25 m)");
+  EXPECT_NE(failures[2].find("expected min_clearance_above: 0.2 m, got -0.1 m"), std::string::npos);
+  EXPECT_TRUE(CheckExpectations(ExpectConfig{}, RunMetrics{}).empty());
+}
+
+TEST(Expectations, AnInadmissibleRunFailsAdmissibleTrue) {
+  engine::Scene scene;
+  scene.name = "t";
+  scene.duration = 2.0;
+  scene.goal.position = {6, 0};
+  scene.robot.max_accel = 0.01;  // far below what the controller commands
+  const engine::RunResult r = engine::RunScene(scene);
+  ExpectConfig expect;
+  expect.admissible = true;
+  const auto failures = CheckExpectations(expect, r.metrics);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].find("expected admissible: true, got false"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace testbed::outputs

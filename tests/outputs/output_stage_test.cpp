@@ -1,0 +1,88 @@
+// The output stage: what a request names is written (and nothing else), the same run
+// gives the same bytes, comparison.json for two plants, the hooks in their order.
+#include "outputs/output_stage.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "outputs/metrics_json.h"
+#include "outputs/trajectory_csv.h"
+#include "tests/test_files.h"
+
+namespace testbed::outputs {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_files::Slurp;
+
+engine::Scene ShortScene() {
+  engine::Scene scene;
+  scene.name = "stage";
+  scene.duration = 1.0;
+  scene.goal.position = {2, 0};
+  engine::ObstacleConfig ob;
+  ob.name = "ob";
+  ob.motion = engine::FixedMotion{{1, 1}};
+  scene.obstacles.push_back(ob);
+  return scene;
+}
+
+TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
+  const fs::path dir = testing_files::FreshDir("stage", "files", true);
+  engine::Scene with = ShortScene(), without = ShortScene();
+  without.output.trajectory = false;
+  const engine::RunResult a = engine::RunScene(with), b = engine::RunScene(without);
+  const OutputReport report = WriteOutputs({{{dir / "a", &with, &a, "a"}, {dir / "b", &without, &b, "b"}}});
+  EXPECT_EQ(report.files, (std::vector<fs::path>{dir / "a" / "trajectory.csv", dir / "a" / "metrics.json",
+                                                 dir / "b" / "metrics.json"}));
+  EXPECT_FALSE(fs::exists(dir / "b" / "trajectory.csv"));
+  EXPECT_FALSE(report.plots);
+  EXPECT_FALSE(report.comparison.has_value());
+  EXPECT_EQ(Slurp(dir / "a" / "metrics.json"), MetricsJson(with, a.metrics).dump(2) + "\n");
+  EXPECT_EQ(Slurp(dir / "a" / "trajectory.csv"), TrajectoryCsv(with, a.trajectory));
+  fs::remove_all(dir);
+}
+
+TEST(OutputStage, SameRunSameBytes) {
+  const fs::path dir = testing_files::FreshDir("stage", "bytes", true);
+  const engine::Scene scene = ShortScene();
+  const engine::RunResult a = engine::RunScene(scene), b = engine::RunScene(scene);
+  WriteOutputs({{{dir / "a", &scene, &a, ""}}});
+  WriteOutputs({{{dir / "b", &scene, &b, ""}}});
+  for (const char* f : {"metrics.json", "trajectory.csv"}) EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+  fs::remove_all(dir);
+}
+
+TEST(OutputStage, ComparisonAndHooksInOrder) {
+  const fs::path dir = testing_files::FreshDir("stage", "compare", true);
+  engine::Scene kin = ShortScene(), dyn = ShortScene();
+  dyn.plant = engine::PlantType::kDynamic;
+  const engine::RunResult k = engine::RunScene(kin), d = engine::RunScene(dyn);
+  std::vector<std::string> calls;
+  OutputRequest request;
+  request.runs = {{dir / "kinematic", &kin, &k, "kinematic"}, {dir / "dynamic", &dyn, &d, "dynamic"}};
+  request.comparison_file = dir / "comparison.json";
+  request.comparison_scene = &kin;
+  request.written = [&](const OutputReport& r) {
+    calls.push_back("written");
+    EXPECT_TRUE(r.comparison.has_value());
+    EXPECT_TRUE(fs::exists(dir / "comparison.json"));
+  };
+  request.render = [&](const RunArtefacts& run) {
+    calls.push_back("render " + run.label);
+    return run.label + "\n";
+  };
+  const OutputReport report = WriteOutputs(request);
+  EXPECT_EQ(calls, (std::vector<std::string>{"written", "render kinematic", "render dynamic"}));
+  EXPECT_EQ(report.rendered, "kinematic\ndynamic\n");
+  EXPECT_EQ(Slurp(dir / "comparison.json"), ComparisonJson(kin, *report.comparison).dump(2) + "\n");
+  request.runs.pop_back();
+  EXPECT_THROW(WriteOutputs(request), std::invalid_argument);  // a comparison needs two runs
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace testbed::outputs
