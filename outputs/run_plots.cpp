@@ -1,15 +1,8 @@
 // gnuplot figures of runs. See run_plots.h.
 #include "outputs/run_plots.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
@@ -17,8 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
-extern char** environ;
-
+#include "common/subprocess.h"
 #include "engine/obstacle_motion.h"
 
 namespace testbed::outputs {
@@ -215,36 +207,24 @@ std::string TimePlots(const std::string& title, double duration, const std::vect
   return p.str();
 }
 
-// Runs gnuplot on `script` in `dir`; stderr goes to dir/gnuplot.log.
+// Runs gnuplot on `script`; its stderr goes to dir/gnuplot.log.
 void RunGnuplot(const fs::path& dir, const fs::path& script) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string log = (dir / "gnuplot.log").string();
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const std::string script_path = script.string();
-  char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(script_path.c_str()), nullptr};
-  pid_t pid = 0;
-  const int err = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) {
-    throw std::runtime_error(
-        "plots need gnuplot, which could not be started (" + std::string(std::strerror(err)) +
-        "); install it (Debian: apt-get install gnuplot-nox) or run without plots (--no-plots)");
+  const fs::path log = dir / "gnuplot.log";
+  int code = 0;
+  try {
+    common::Subprocess gnuplot({{"gnuplot", script.string()}, false, fs::path("/dev/null"), log});
+    code = gnuplot.Wait();
+  } catch (const common::ProgramNotFound& e) {
+    throw std::runtime_error(std::string("plots need gnuplot: ") + e.what() +
+                             "; install it (Debian: apt-get install gnuplot-nox) or run without plots (--no-plots)");
   }
-  int status = 0;
-  pid_t waited;
-  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
-  }
-  if (waited < 0) throw std::runtime_error("gnuplot: cannot wait for it (" + std::string(std::strerror(errno)) + ")");
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (code == 0) return;
   // gnuplot echoes the offending command first; its message is the last line.
   std::ifstream f(log);
   std::string line, first;
   while (std::getline(f, line))
     if (!line.empty()) first = line;
-  throw std::runtime_error("gnuplot " + script_path + " failed (exit status " +
-                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+  throw std::runtime_error("gnuplot " + script.string() + " failed (exit status " + std::to_string(code) +
                            "): " + first);
 }
 

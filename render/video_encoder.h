@@ -2,8 +2,10 @@
 // file appears whole or not at all: ffmpeg writes NAME.partial, renamed by Finish().
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
+#include <memory>
+
+#include "common/subprocess.h"
 
 #include "render/image.h"
 
@@ -11,8 +13,8 @@ namespace testbed::render {
 
 class VideoEncoder {
  public:
-  // Starts ffmpeg. Throws std::invalid_argument for odd sizes (yuv420p needs even ones) or
-  // fps <= 0, std::runtime_error when ffmpeg cannot be started.
+  // Starts ffmpeg (no shell). Throws std::invalid_argument for odd sizes (yuv420p needs
+  // even ones) or fps <= 0, std::runtime_error when ffmpeg cannot be started.
   VideoEncoder(const std::filesystem::path& path, int width, int height, double fps);
   ~VideoEncoder();  // abandons an unfinished video (the partial file is removed)
   VideoEncoder(const VideoEncoder&) = delete;
@@ -28,7 +30,7 @@ class VideoEncoder {
  private:
   std::filesystem::path path_, partial_;
   int width_, height_;
-  std::FILE* pipe_ = nullptr;
+  std::unique_ptr<common::Subprocess> ffmpeg_;  // null once finished
   int frames_ = 0;
 };
 

@@ -19,6 +19,7 @@ function(testbed_layer_tests layer)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+testbed_layer_tests(common FOLDERS common LIBS testbed_common)
 testbed_layer_tests(config FOLDERS config LIBS testbed_config)
 testbed_layer_tests(math FOLDERS math LIBS testbed_math)
 testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
