@@ -1,32 +1,42 @@
 # Google Benchmark targets (Release builds only make sense here).
 
-# --- riccati_bench: the CARE solver (warm and cold paths) against SLICOT SB02MD -------
+# --- the SDRE problems the Riccati benchmarks solve (recorded from the product's runner) --
 # SLICOT is optional: without it (or without LAPACK/BLAS) only our solver is measured.
 find_library(SLICOT_LIBRARY slicot)
 find_package(LAPACK QUIET)
 
-add_executable(riccati_bench riccati_bench.cpp)
-target_link_libraries(riccati_bench PRIVATE testbed_controllers testbed_math
-  benchmark::benchmark)
+add_library(testbed_bench_problems STATIC sdre_problems.cpp)
+target_link_libraries(testbed_bench_problems PUBLIC testbed_engine)
+target_compile_definitions(testbed_bench_problems PRIVATE
+  TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SLICOT_LIBRARY AND LAPACK_FOUND)
   message(STATUS "riccati_bench: comparing against SLICOT SB02MD (${SLICOT_LIBRARY})")
-  target_compile_definitions(riccati_bench PRIVATE TESTBED_HAVE_SLICOT=1)
+  target_compile_definitions(testbed_bench_problems PUBLIC TESTBED_HAVE_SLICOT=1)
   # SLICOT is Fortran: gfortran's runtime is needed when linking from C++.
   find_library(GFORTRAN_LIBRARY NAMES gfortran libgfortran.so.5)
-  target_link_libraries(riccati_bench PRIVATE ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES})
+  target_link_libraries(testbed_bench_problems PUBLIC ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES})
   if(GFORTRAN_LIBRARY)
-    target_link_libraries(riccati_bench PRIVATE ${GFORTRAN_LIBRARY})
+    target_link_libraries(testbed_bench_problems PUBLIC ${GFORTRAN_LIBRARY})
   endif()
 else()
   message(STATUS "riccati_bench: SLICOT or LAPACK not found, SB02MD comparison disabled")
 endif()
 
-# --- scene_bench: added by engine work ------------------------------------------------
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene_bench.cpp)
-  add_executable(scene_bench scene_bench.cpp)
-  target_link_libraries(scene_bench PRIVATE testbed_engine benchmark::benchmark)
-  target_compile_definitions(scene_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+# --- riccati_bench: the CARE solver (warm and cold paths) against SLICOT SB02MD -------
+add_executable(riccati_bench riccati_bench.cpp)
+target_link_libraries(riccati_bench PRIVATE testbed_bench_problems testbed_math
+  benchmark::benchmark)
+
+# --- care_ab: two builds of the solver in one process (tools/care_ab.sh) ----------------
+# The builds themselves are shared libraries that the script compiles from two source
+# trees with care_ab_adapter.cpp; they are not targets of this tree.
+add_executable(care_ab care_ab.cpp)
+target_link_libraries(care_ab PRIVATE testbed_bench_problems ${CMAKE_DL_LIBS})
+
+# --- scene_bench: whole scenes on both plants ---------------------------------------------
+add_executable(scene_bench scene_bench.cpp)
+target_link_libraries(scene_bench PRIVATE testbed_engine benchmark::benchmark)
+target_compile_definitions(scene_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # --- render_bench: frames per second of render/ (OSMesa), with and without encoding ------
 add_executable(render_bench render_bench.cpp)

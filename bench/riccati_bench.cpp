@@ -1,8 +1,9 @@
 // Riccati (CARE) solver benchmarks: our warm (Newton–Kleinman) and cold (matrix sign)
 // paths against SLICOT SB02MD (Laub's Schur method) on the SDRE controller's 5×2
-// problems: (a) the (A, Q) sequence of a closed-loop SDRE run of the paper's
-// "constant-velocity" scene, (b) random states. Counters report the worst relative
-// residual (CareRelativeResidual) of every answer the solver itself reports as a success.
+// problems: (a) the sequence of a closed-loop run of the paper's "constant-velocity"
+// scene recorded from the product's runner, (b) random states. Counters report the worst
+// relative residual (CareRelativeResidual) of every answer the solver itself reports as a
+// success.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -14,69 +15,106 @@
 
 namespace {
 
-using namespace testbed::bench;  // problem sets, SB02MD, BatchNs
+using namespace testbed::bench;
+namespace tmath = testbed::math;
 
-// ---- benchmark bodies --------------------------------------------------------------
-
-// The benchmark's own time is the mean over the cycled sequence. Its median over the
-// problems is measured here: each problem solved kReps times back to back (one clock
-// read per batch), the per-problem mean taken, then the median (and 90th percentile)
-// over problems, in ns. Reported as counters next to the benchmark's own timing.
-template <class Solve>
-void PerProblemTimes(benchmark::State& state, size_t count, Solve solve) {
-  std::vector<double> ns(count);
-  for (size_t i = 0; i < count; ++i) ns[i] = BatchNs([&] { solve(i); });
-  std::sort(ns.begin(), ns.end());
-  state.counters["median_ns"] = ns[ns.size() / 2];
-  state.counters["p90_ns"] = ns[ns.size() * 9 / 10];
+// Every problem's stabilising P from the product's own warm sequence (the previous
+// step's P is problem k's warm start "from P0").
+const std::vector<Mat5>& SequenceAnswers() {
+  static const std::vector<Mat5> answers = [] {
+    const SdreProblems& s = PaperRun();
+    std::vector<Mat5> out;
+    tmath::CareWarmStart5x2 warm;
+    for (const SdreProblem& p : s.problems) {
+      tmath::SolveCareWarm5x2(p.A, s.B, p.Q, s.R, &warm);
+      out.push_back(warm.P());  // the last good P when this step failed
+    }
+    return out;
+  }();
+  return answers;
 }
 
-#ifdef TESTBED_HAVE_SLICOT
-// The same per-problem timing, alternating with SB02MD problem by problem, so that both
-// medians come from the same minutes of this machine (its speed drifts by ±20% between
-// benchmarks). Reports SB02MD's median and the ratio of the two medians.
-template <class Solve>
-void InterleavedWithSb02md(benchmark::State& state, const std::vector<Case>& cases,
-                           Solve solve) {
-  const Setup& s = TheSetup();
-  Sb02md sb;
-  std::vector<double> ours(cases.size()), theirs(cases.size());
-  for (size_t i = 0; i < cases.size(); ++i) {
-    ours[i] = BatchNs([&] { solve(i); });
-    theirs[i] = BatchNs([&] { benchmark::DoNotOptimize(sb.Solve(cases[i].A, s.G, cases[i].Q)); });
-  }
-  std::sort(ours.begin(), ours.end());
-  std::sort(theirs.begin(), theirs.end());
-  const double median_ours = ours[ours.size() / 2], median_theirs = theirs[theirs.size() / 2];
-  state.counters["interleaved_median_ns"] = median_ours;
-  state.counters["interleaved_sb02md_median_ns"] = median_theirs;
-  state.counters["interleaved_ratio_to_sb02md"] = median_ours / median_theirs;
-}
-#endif
-
-void SetCounters(benchmark::State& state, double worst, int failures, int n) {
+void SetCounters(benchmark::State& state, double worst, int failures, size_t n) {
   state.SetItemsProcessed(state.iterations());
   state.counters["worst_residual"] = worst;
   state.counters["failures"] = failures;
-  state.counters["problems"] = n;
+  state.counters["problems"] = static_cast<double>(n);
 }
 
-// The warm path on the trajectory; solve(case) returns its CareResult5x2.
-template <class Solve>
-void WarmBody(benchmark::State& state, Solve solve) {
-  const std::vector<Case>& cases = WarmCases();
-  size_t i = 0;
-  for (auto _ : state) {
-    tmath::CareResult5x2 r = solve(cases[i]);
-    benchmark::DoNotOptimize(r);
-    if (++i == cases.size()) i = 0;
+// Per-problem times (ns) → median and 90th percentile counters.
+void TimeCounters(benchmark::State& state, const std::vector<double>& ns,
+                  const std::string& prefix = "") {
+  state.counters[prefix + "median_ns"] = Quantile(ns, 0.5);
+  state.counters[prefix + "p90_ns"] = Quantile(ns, 0.9);
+}
+
+// ---- the warm path as the controller calls it: in sequence, in place ----------------
+
+// One pass over the sequence from a fresh warm start: problem 0 (cold) untimed, each
+// later solve timed once (OnceNs); with SB02MD interleaved problem by problem when
+// `sb` is set, so that both come from the same minutes of this drifting machine.
+struct Pass {
+  std::vector<double> ours, sb02md;
+};
+Pass WarmPass(bool with_sb02md) {
+  const SdreProblems& s = PaperRun();
+  tmath::CareWarmStart5x2 warm;
+  Pass pass;
+  tmath::SolveCareWarm5x2(s.problems[0].A, s.B, s.problems[0].Q, s.R, &warm);
+#ifdef TESTBED_HAVE_SLICOT
+  Sb02md sb;
+#endif
+  for (size_t k = 1; k < s.problems.size(); ++k) {
+    const SdreProblem& p = s.problems[k];
+    pass.ours.push_back(OnceNs([&] {
+      benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(p.A, s.B, p.Q, s.R, &warm));
+    }));
+#ifdef TESTBED_HAVE_SLICOT
+    if (with_sb02md)
+      pass.sb02md.push_back(OnceNs([&] { benchmark::DoNotOptimize(sb.Solve(p.A, s.G, p.Q)); }));
+#else
+    (void)with_sb02md;
+#endif
   }
+  return pass;
+}
+
+// Each problem's time is its median over kPasses passes.
+std::vector<double> PerProblem(const std::vector<std::vector<double>>& passes) {
+  std::vector<double> out(passes[0].size());
+  std::vector<double> column(passes.size());
+  for (size_t k = 0; k < out.size(); ++k) {
+    for (size_t r = 0; r < passes.size(); ++r) column[r] = passes[r][k];
+    out[k] = Median(column);
+  }
+  return out;
+}
+
+void BM_OursWarm_Trajectory(benchmark::State& state) {
+  const SdreProblems& s = PaperRun();
+  tmath::CareWarmStart5x2 after_first;
+  tmath::SolveCareWarm5x2(s.problems[0].A, s.B, s.problems[0].Q, s.R, &after_first);
+  tmath::CareWarmStart5x2 warm = after_first;
+  size_t k = 1;
+  for (auto _ : state) {
+    const SdreProblem& p = s.problems[k];
+    benchmark::DoNotOptimize(tmath::SolveCareWarm5x2(p.A, s.B, p.Q, s.R, &warm));
+    if (++k == s.problems.size()) {
+      k = 1;
+      state.PauseTiming();
+      warm = after_first;
+      state.ResumeTiming();
+    }
+  }
+  // Accuracy and the path the solves took, over one pass.
+  warm = after_first;
   double worst = 0, iterations = 0;
   int failures = 0, cold = 0, steps_le2 = 0, steps3 = 0, steps_ge4 = 0;
-  for (const Case& c : cases) {
-    const tmath::CareResult5x2 r = solve(c);
+  for (size_t j = 1; j < s.problems.size(); ++j) {
+    const SdreProblem& p = s.problems[j];
+    const tmath::CareResult5x2 r = tmath::SolveCareWarm5x2(p.A, s.B, p.Q, s.R, &warm);
     if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
-    worst = std::max(worst, Residual(c.A, c.Q, r.P));
+    worst = std::max(worst, Residual(s, p, r.P));
     iterations += r.iterations;
     if (!r.used_warm_start) {
       ++cold;
@@ -84,48 +122,75 @@ void WarmBody(benchmark::State& state, Solve solve) {
       (r.iterations <= 2 ? steps_le2 : r.iterations == 3 ? steps3 : steps_ge4) += 1;
     }
   }
-  SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  const auto warm = [&](size_t k) { benchmark::DoNotOptimize(solve(cases[k])); };
-  PerProblemTimes(state, cases.size(), warm);
-#ifdef TESTBED_HAVE_SLICOT
-  InterleavedWithSb02md(state, cases, warm);
-#endif
+  const size_t n = s.problems.size() - 1;
+  SetCounters(state, worst, failures, n);
+  constexpr int kPasses = 11;
+  std::vector<std::vector<double>> ours, theirs;
+  for (int r = 0; r < kPasses; ++r) {
+    Pass pass = WarmPass(/*with_sb02md=*/r % 2 == 0);
+    ours.push_back(std::move(pass.ours));
+    if (!pass.sb02md.empty()) theirs.push_back(std::move(pass.sb02md));
+  }
+  TimeCounters(state, PerProblem(ours));
+  if (!theirs.empty()) {
+    const std::vector<double> sb = PerProblem(theirs);
+    TimeCounters(state, sb, "interleaved_sb02md_");
+    state.counters["ratio_to_sb02md"] = Quantile(PerProblem(ours), 0.5) / Quantile(sb, 0.5);
+  }
   state.counters["fell_back_to_cold"] = cold;
   // Steps of the solves the warm path kept: Newton steps (a Lyapunov solve each) and
   // chord steps (a back substitution each).
   state.counters["warm_steps_le2"] = steps_le2;
   state.counters["warm_steps_3"] = steps3;
   state.counters["warm_steps_ge4"] = steps_ge4;
-  state.counters["mean_iterations"] =
-      static_cast<double>(iterations) / static_cast<double>(std::max<size_t>(1, cases.size() - failures));
-}
-
-// What the SDRE controller calls: the previous step's warm start (P and its operator).
-void BM_OursWarm_Trajectory(benchmark::State& state) {
-  const Setup& s = TheSetup();
-  tmath::CareWarmStart5x2 next;
-  WarmBody(state, [&](const Case& c) {
-    return tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.start, &next);
-  });
+  state.counters["mean_iterations"] = iterations / static_cast<double>(std::max<size_t>(1, n - static_cast<size_t>(failures)));
 }
 BENCHMARK(BM_OursWarm_Trajectory);
 
-// The same from the previous P alone (SolveCareWarm5x2 with P0, no operator).
+// ---- stateless solves, timed per problem (BatchNs) -----------------------------------
+
+template <class Solve>
+void PerProblemTimes(benchmark::State& state, size_t count, Solve solve) {
+  std::vector<double> ns(count);
+  for (size_t i = 0; i < count; ++i) ns[i] = BatchNs([&] { solve(i); });
+  TimeCounters(state, ns);
+}
+
+// The warm path from the previous P alone (no operator).
 void BM_OursWarmFromP0_Trajectory(benchmark::State& state) {
-  const Setup& s = TheSetup();
-  WarmBody(state, [&](const Case& c) { return tmath::SolveCareWarm5x2(c.A, s.B, c.Q, s.R, c.P0); });
+  const SdreProblems& s = PaperRun();
+  const std::vector<Mat5>& P = SequenceAnswers();
+  const auto solve = [&](size_t k) {  // k ≥ 1
+    const SdreProblem& p = s.problems[k];
+    return tmath::SolveCareWarm5x2(p.A, s.B, p.Q, s.R, P[k - 1]);
+  };
+  size_t k = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solve(k));
+    if (++k == s.problems.size()) k = 1;
+  }
+  double worst = 0;
+  int failures = 0;
+  for (size_t j = 1; j < s.problems.size(); ++j) {
+    const tmath::CareResult5x2 r = solve(j);
+    if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
+    worst = std::max(worst, Residual(s, s.problems[j], r.P));
+  }
+  SetCounters(state, worst, failures, s.problems.size() - 1);
+  PerProblemTimes(state, s.problems.size() - 1,
+                  [&](size_t i) { benchmark::DoNotOptimize(solve(i + 1)); });
 }
 BENCHMARK(BM_OursWarmFromP0_Trajectory);
 
 // The same through the MatrixXd API (what a caller holding dynamic matrices pays).
 void BM_OursWarmDynamicApi_Trajectory(benchmark::State& state) {
-  const Setup& s = TheSetup();
+  const SdreProblems& s = PaperRun();
   const Eigen::MatrixXd B = s.B, R = s.R;
   std::vector<Eigen::MatrixXd> A, Q, P0;
-  for (const Case& c : WarmCases()) {
-    A.emplace_back(c.A);
-    Q.emplace_back(c.Q);
-    P0.emplace_back(c.P0);
+  for (size_t k = 1; k < s.problems.size(); ++k) {
+    A.emplace_back(s.problems[k].A);
+    Q.emplace_back(s.problems[k].Q);
+    P0.emplace_back(SequenceAnswers()[k - 1]);
   }
   size_t i = 0;
   for (auto _ : state) {
@@ -140,76 +205,93 @@ void BM_OursWarmDynamicApi_Trajectory(benchmark::State& state) {
     if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
     worst = std::max(worst, tmath::CareRelativeResidual(A[k], B, Q[k], R, r.P));
   }
-  SetCounters(state, worst, failures, static_cast<int>(A.size()));
+  SetCounters(state, worst, failures, A.size());
   PerProblemTimes(state, A.size(), [&](size_t k) {
     benchmark::DoNotOptimize(tmath::SolveCareWarm(A[k], B, Q[k], R, P0[k]));
   });
 }
 BENCHMARK(BM_OursWarmDynamicApi_Trajectory);
 
-void ColdBody(benchmark::State& state, const std::vector<Case>& cases) {
-  const Setup& s = TheSetup();
-  size_t i = 0;
+#ifdef TESTBED_HAVE_SLICOT
+// The same per-problem timing, alternating with SB02MD problem by problem.
+template <class Solve>
+void InterleavedWithSb02md(benchmark::State& state, const SdreProblems& s, size_t first,
+                           Solve solve) {
+  Sb02md sb;
+  std::vector<double> ours, theirs;
+  for (size_t i = first; i < s.problems.size(); ++i) {
+    const SdreProblem& p = s.problems[i];
+    ours.push_back(BatchNs([&] { solve(i); }));
+    theirs.push_back(BatchNs([&] { benchmark::DoNotOptimize(sb.Solve(p.A, s.G, p.Q)); }));
+  }
+  TimeCounters(state, ours, "interleaved_");
+  TimeCounters(state, theirs, "interleaved_sb02md_");
+  state.counters["ratio_to_sb02md"] = Quantile(ours, 0.5) / Quantile(theirs, 0.5);
+}
+#endif
+
+// first = 1 on the run's sequence: the problems the warm path solves.
+void ColdBody(benchmark::State& state, const SdreProblems& s, size_t first) {
+  const auto solve = [&](size_t k) {
+    const SdreProblem& p = s.problems[k];
+    return tmath::SolveCare5x2(p.A, s.B, p.Q, s.R);
+  };
+  size_t i = first;
   for (auto _ : state) {
-    const Case& c = cases[i];
-    tmath::CareResult5x2 r = tmath::SolveCare5x2(c.A, s.B, c.Q, s.R);
-    benchmark::DoNotOptimize(r);
-    if (++i == cases.size()) i = 0;
+    benchmark::DoNotOptimize(solve(i));
+    if (++i == s.problems.size()) i = first;
   }
   double worst = 0;
   int failures = 0;
-  for (const Case& c : cases) {
-    const tmath::CareResult5x2 r = tmath::SolveCare5x2(c.A, s.B, c.Q, s.R);
+  for (size_t k = first; k < s.problems.size(); ++k) {
+    const tmath::CareResult5x2 r = solve(k);
     if (r.status != tmath::CareStatus::kOk) { ++failures; continue; }
-    worst = std::max(worst, Residual(c.A, c.Q, r.P));
+    worst = std::max(worst, Residual(s, s.problems[k], r.P));
   }
-  SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  const auto cold = [&](size_t k) {
-    const Case& c = cases[k];
-    benchmark::DoNotOptimize(tmath::SolveCare5x2(c.A, s.B, c.Q, s.R));
-  };
-  PerProblemTimes(state, cases.size(), cold);
+  SetCounters(state, worst, failures, s.problems.size() - first);
+  PerProblemTimes(state, s.problems.size() - first,
+                  [&](size_t k) { benchmark::DoNotOptimize(solve(k + first)); });
 #ifdef TESTBED_HAVE_SLICOT
-  InterleavedWithSb02md(state, cases, cold);
+  InterleavedWithSb02md(state, s, first, [&](size_t k) { benchmark::DoNotOptimize(solve(k)); });
 #endif
 }
 
-void BM_OursCold_Trajectory(benchmark::State& state) { ColdBody(state, WarmCases()); }
+void BM_OursCold_Trajectory(benchmark::State& state) { ColdBody(state, PaperRun(), 1); }
 BENCHMARK(BM_OursCold_Trajectory);
 
-void BM_OursCold_RandomStates(benchmark::State& state) { ColdBody(state, RandomCases()); }
+void BM_OursCold_RandomStates(benchmark::State& state) { ColdBody(state, RandomStates(), 0); }
 BENCHMARK(BM_OursCold_RandomStates);
 
 #ifdef TESTBED_HAVE_SLICOT
 // SB02MD reports success with INFO = 0; it has no check of its own answer, so its worst
 // residual is over every INFO = 0 answer (including near-singular states).
-void Sb02mdBody(benchmark::State& state, const std::vector<Case>& cases) {
-  const Setup& s = TheSetup();
+void Sb02mdBody(benchmark::State& state, const SdreProblems& s, size_t first) {
   Sb02md solver;
-  size_t i = 0;
+  size_t i = first;
   for (auto _ : state) {
-    const Case& c = cases[i];
-    benchmark::DoNotOptimize(solver.Solve(c.A, s.G, c.Q));
+    const SdreProblem& p = s.problems[i];
+    benchmark::DoNotOptimize(solver.Solve(p.A, s.G, p.Q));
     benchmark::DoNotOptimize(solver.x);
-    if (++i == cases.size()) i = 0;
+    if (++i == s.problems.size()) i = first;
   }
   double worst = 0;
   int failures = 0;
-  for (const Case& c : cases) {
-    if (solver.Solve(c.A, s.G, c.Q) != 0) { ++failures; continue; }
-    worst = std::max(worst, Residual(c.A, c.Q, solver.x));
+  for (size_t k = first; k < s.problems.size(); ++k) {
+    const SdreProblem& p = s.problems[k];
+    if (solver.Solve(p.A, s.G, p.Q) != 0) { ++failures; continue; }
+    worst = std::max(worst, Residual(s, p, solver.x));
   }
-  SetCounters(state, worst, failures, static_cast<int>(cases.size()));
-  PerProblemTimes(state, cases.size(), [&](size_t k) {
-    const Case& c = cases[k];
-    benchmark::DoNotOptimize(solver.Solve(c.A, s.G, c.Q));
+  SetCounters(state, worst, failures, s.problems.size() - first);
+  PerProblemTimes(state, s.problems.size() - first, [&](size_t k) {
+    const SdreProblem& p = s.problems[k + first];
+    benchmark::DoNotOptimize(solver.Solve(p.A, s.G, p.Q));
   });
 }
 
-void BM_Sb02md_Trajectory(benchmark::State& state) { Sb02mdBody(state, WarmCases()); }
+void BM_Sb02md_Trajectory(benchmark::State& state) { Sb02mdBody(state, PaperRun(), 1); }
 BENCHMARK(BM_Sb02md_Trajectory);
 
-void BM_Sb02md_RandomStates(benchmark::State& state) { Sb02mdBody(state, RandomCases()); }
+void BM_Sb02md_RandomStates(benchmark::State& state) { Sb02mdBody(state, RandomStates(), 0); }
 BENCHMARK(BM_Sb02md_RandomStates);
 #endif
 

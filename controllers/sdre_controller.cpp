@@ -37,14 +37,13 @@ ControlOutput SdreController::DoCompute(const Observation& obs, ControllerState*
   const Eigen::Matrix<double, 5, 5> Q = out.q_diag.asDiagonal();
   const Eigen::Matrix2d R = config_.r_diag.asDiagonal();
   const SdcMatrixA A = SdcA(obs.state, sdc_);
-  const int next = 1 - memory.current;  // the cold path while the start is empty
-  const math::CareResult5x2 result = math::SolveCareWarm5x2(
-      A, SdcB(), Q, R, memory.care[memory.current], &memory.care[next], config_.riccati);
+  // The cold path while the warm start is empty; a failed solve leaves it as it was.
+  const math::CareResult5x2 result =
+      math::SolveCareWarm5x2(A, SdcB(), Q, R, &memory.care, config_.riccati);
   out.status = result.status;
   out.relative_residual = result.relative_residual;
 
   if (result.status == math::CareStatus::kOk) {
-    memory.current = next;
     memory.last_k = result.K;
     out.warm_solve = result.used_warm_start;
     out.u = -result.K * e;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <memory>
 #include <optional>
 
@@ -14,13 +13,10 @@
 namespace testbed::controllers {
 
 struct SdreState final : ControllerState {
-  // The Riccati warm starts: care[current] is the last stabilising solve's (its P and
-  // Newton operator, empty before the first), the other receives the next solve's.
-  std::array<math::CareWarmStart5x2, 2> care;
-  int current = 0;
+  // The Riccati warm start: the last stabilising solve's P and Newton operator (empty
+  // before the first), updated in place by each solve.
+  math::CareWarmStart5x2 care;
   std::optional<Eigen::Matrix<double, 2, 5>> last_k;  // last good gain (fallback)
-
-  const math::CareWarmStart5x2& warm_start() const { return care[current]; }
 };
 
 class SdreController final : public Controller {

@@ -4,13 +4,11 @@
 // reports a status instead of returning a garbage P near non-stabilisable pairs.
 #pragma once
 
-#include <Eigen/Dense>
-#include <cstddef>
-#include <new>
-#include <string_view>
-#include <type_traits>
+#include <Eigen/Core>
+#include <array>
 
 #include "math/care_options.h"
+#include "math/lyapunov_solver.h"
 
 namespace testbed::math {
 
@@ -81,17 +79,14 @@ CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
                                const Eigen::Matrix<double, 5, 5>& P0,
                                const CareOptions& options = {});
 
-namespace detail {
-template <class Operator>
-struct WarmStartAccess;  // the solver's access to the operator (below)
-}
-
-// What one 5×2 solve of a sequence (successive SDRE steps) leaves for the next: its P and
-// the factored Lyapunov operator of its last Newton step. The next warm solve takes one
-// chord step with that operator first (a back substitution instead of an elimination)
-// and keeps it only when it lowers the residual, so a stale or unrelated start is safe.
-// A plain copyable value, valid in the process that made it (the operator refers to the
-// solver's static tables); default-constructed it is empty.
+// What the solves of one sequence (successive SDRE steps) hand on: the last accepted P
+// and the factored Lyapunov operator of its last Newton step. A warm solve takes one chord
+// step with that operator first (a back substitution instead of an elimination) and keeps
+// it only when it lowers the residual, so a stale or unrelated start is safe. Updated in
+// place by SolveCareWarm5x2: it holds two operators, the last solve's and the room for the
+// next one's, so that no solve copies one. A plain copyable value, valid in the process
+// that made it (an operator refers to the solver's static tables); default-constructed it
+// is empty (the first solve takes the cold path).
 class CareWarmStart5x2 {
  public:
   CareWarmStart5x2() = default;
@@ -101,54 +96,27 @@ class CareWarmStart5x2 {
   const Eigen::Matrix<double, 5, 5>& P() const { return p_; }  // zero unless has_p()
   bool has_operator() const { return has_operator_; }
 
-  static constexpr std::size_t kOperatorBytes = 13120;  // the operator's storage (bytes)
-
  private:
-  template <class Operator>
-  friend struct detail::WarmStartAccess;
+  friend CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
+                                        const Eigen::Matrix<double, 5, 2>& B,
+                                        const Eigen::Matrix<double, 5, 5>& Q,
+                                        const Eigen::Matrix<double, 2, 2>& R,
+                                        CareWarmStart5x2* warm, const CareOptions& options);
   Eigen::Matrix<double, 5, 5> p_ = Eigen::Matrix<double, 5, 5>::Zero();
   bool has_p_ = false;
-  bool has_operator_ = false;
-  alignas(16) unsigned char operator_[kOperatorBytes] = {};  // the solver's own type
+  bool has_operator_ = false;  // operators_[current_] is factored
+  int current_ = 0;            // operators_[1 − current_] receives the next solve's
+  std::array<LyapunovSolver<5>, 2> operators_;
 };
 
-namespace detail {
-// How the solver keeps its operator (a trivially copyable type) in a CareWarmStart5x2.
-template <class Operator>
-struct WarmStartAccess {
-  static_assert(std::is_trivially_copyable_v<Operator>);
-  static_assert(sizeof(Operator) <= CareWarmStart5x2::kOperatorBytes);
-  static_assert(alignof(Operator) <= 16);
-
-  static const Operator* Get(const CareWarmStart5x2& w) {
-    if (!w.has_operator_) return nullptr;
-    return std::launder(reinterpret_cast<const Operator*>(w.operator_));
-  }
-  static Operator* Make(CareWarmStart5x2* w, const Eigen::Matrix<bool, 5, 1>& fixed) {
-    w->has_operator_ = false;
-    return new (w->operator_) Operator(5, fixed);
-  }
-  // *op is w's operator; when this solve factored none (its start was already accurate
-  // enough), the previous one (may be null) is handed on instead.
-  static void Keep(CareWarmStart5x2* w, const Eigen::Matrix<double, 5, 5>& P, Operator* op,
-                   const Operator* previous) {
-    if (!op->factored() && previous != nullptr) *op = *previous;
-    w->p_ = P;
-    w->has_p_ = true;
-    w->has_operator_ = op->factored();
-  }
-};
-}  // namespace detail
-
-// Sequence form of SolveCareWarm5x2: starts from start.P() (the cold path when start has
-// no P) and also uses start's operator; on kOk *next receives this solve's P and operator,
-// otherwise a copy of start (so that the next step retries from the last good P).
-// Throws std::invalid_argument when next is null or is &start.
+// Sequence form of SolveCareWarm5x2: starts from warm->P() (the cold path when it has no
+// P) and also uses its operator; on kOk *warm then holds this solve's P and operator,
+// otherwise it is left as it was (the next step retries from the last good P).
+// Throws std::invalid_argument when warm is null.
 CareResult5x2 SolveCareWarm5x2(const Eigen::Matrix<double, 5, 5>& A,
                                const Eigen::Matrix<double, 5, 2>& B,
                                const Eigen::Matrix<double, 5, 5>& Q,
-                               const Eigen::Matrix<double, 2, 2>& R,
-                               const CareWarmStart5x2& start, CareWarmStart5x2* next,
+                               const Eigen::Matrix<double, 2, 2>& R, CareWarmStart5x2* warm,
                                const CareOptions& options = {});
 
 }  // namespace testbed::math

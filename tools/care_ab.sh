@@ -1,18 +1,17 @@
 #!/usr/bin/env bash
-# In-process A/B of two versions of math/care_solver.cpp (bench/care_ab.cpp): both are
-# compiled into one program and timed alternately on the warm SDRE trajectory. Each
-# order (A as variant_a, then as variant_b) is built and run, and the two medians of
-# b/a are combined as sqrt(forward / reverse), which cancels the few-percent bias that
-# the code placement of either variant alone can give (an A/A run shows it).
+# In-process A/B of two versions of the Riccati solver: each version's math/ sources are
+# built, with bench/care_ab_adapter.cpp, into a shared library (hidden symbols, so the two
+# never mix), and build/bench/care_ab loads both and times them problem by problem, in
+# lockstep and both orders, on the warm path of the SDRE run it records with the product.
 #
 # usage: tools/care_ab.sh [-r ROUNDS] BASE [NEW]
-#   BASE, NEW: a git revision (its math/care_solver.cpp) or a path to a .cpp file;
-#   NEW defaults to the working tree's math/care_solver.cpp. Both must implement the
-#   current math/care_solver.h. Needs a configured Release build in build/ (tools/setup.sh).
+#   BASE, NEW: a git revision, or a directory holding a source tree (its math/);
+#   NEW defaults to this working tree. Needs a configured Release build in build/
+#   (bash tools/setup.sh) with Google Benchmark, for build/bench/care_ab.
 set -euo pipefail
 
-usage() { sed -n '8,11p' "$0" | sed 's/^# \{0,1\}//'; }
-rounds=9
+usage() { sed -n '7,10p' "$0" | sed 's/^# \{0,1\}//'; }
+rounds=200
 while getopts "r:h" opt; do
   case $opt in
     r) rounds=$OPTARG ;;
@@ -22,66 +21,58 @@ while getopts "r:h" opt; do
 done
 shift $((OPTIND - 1))
 if [[ $# -lt 1 || $# -gt 2 ]]; then usage >&2; exit 2; fi
-if ! [[ $rounds =~ ^[1-9][0-9]*$ ]]; then echo "care_ab: -r needs a positive integer, got '$rounds'" >&2; exit 2; fi
+if ! [[ $rounds =~ ^[0-9]+$ ]] || ((rounds < 2)); then
+  echo "care_ab: -r needs an integer of at least 2, got '$rounds'" >&2
+  exit 2
+fi
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build
-for lib in controllers/libtestbed_controllers.a math/libtestbed_math.a; do
-  if [[ ! -f $build/$lib ]]; then
-    echo "care_ab: $build/$lib not found; build first (bash tools/setup.sh)" >&2
-    exit 2
-  fi
-done
+harness=$build/bench/care_ab
+if [[ ! -x $harness ]]; then
+  echo "care_ab: $harness not found; build first (bash tools/setup.sh)" >&2
+  exit 2
+fi
 work=$build/care_ab
 mkdir -p "$work"
 
-# Writes version $1 of care_solver.cpp, wrapped in namespace testbed::math::$2, to $3.
-variant() {
-  local src=$1 name=$2 out=$3 text
-  if [[ -f $src ]]; then
-    text=$(cat "$src")
-  elif text=$(git -C "$root" show "$src:math/care_solver.cpp" 2>/dev/null); then
-    :
-  else
-    echo "care_ab: '$src' is neither a file nor a git revision with math/care_solver.cpp" >&2
+# Prints the source tree of version $1: a directory as it is, a revision's math/ from git
+# (extracted under $work, which this script owns).
+tree_of() {
+  local version=$1
+  if [[ -d $version ]]; then
+    [[ -d $version/math ]] || { echo "care_ab: '$version' has no math/" >&2; exit 2; }
+    (cd "$version" && pwd)
+    return
+  fi
+  local sha
+  if ! sha=$(git -C "$root" rev-parse --verify --quiet "$version^{commit}"); then
+    echo "care_ab: '$version' is neither a directory nor a git revision" >&2
     exit 2
   fi
-  printf '%s\n' "$text" |
-    sed -e "0,/^namespace testbed::math {\$/s//namespace testbed::math {\nnamespace $name {/" \
-        -e "s|^}  // namespace testbed::math\$|}  // namespace $name\n}  // namespace testbed::math|" \
-        >"$out.tmp"
-  if [[ $(grep -c "^namespace $name {\$\|^}  // namespace $name\$" "$out.tmp") -ne 2 ]]; then
-    echo "care_ab: could not find the namespace testbed::math block in '$src'" >&2
-    exit 2
+  local dir=$work/src-$sha
+  if [[ ! -d $dir/math ]]; then
+    rm -rf "$dir.tmp"
+    mkdir -p "$dir.tmp"
+    git -C "$root" archive "$sha" math | tar -x -C "$dir.tmp"
+    mv "$dir.tmp" "$dir"
   fi
-  mv "$out.tmp" "$out"
+  printf '%s\n' "$dir"
 }
 
-# SLICOT as in bench/CMakeLists.txt: SB02MD's median is printed when it is there.
-extra=()
-if [[ $(c++ -print-file-name=libslicot.so) == /* ]]; then
-  extra=(-DTESTBED_HAVE_SLICOT=1 -lslicot -llapack -lblas -lgfortran)
-fi
-
-# Builds and runs one order; prints its output and leaves the median b/a in $ratio.
-run() {
-  variant "$1" variant_a "$work/variant_a.cpp"
-  variant "$2" variant_b "$work/variant_b.cpp"
-  echo "== variant_a: $1, variant_b: $2" >&2
-  c++ -O3 -DNDEBUG -std=c++20 -I"$root" -I"$work" -isystem /usr/include/eigen3 \
-    "$root/bench/care_ab.cpp" -o "$work/care_ab" \
-    "$build/controllers/libtestbed_controllers.a" "$build/math/libtestbed_math.a" "${extra[@]}"
-  local out
-  out=$("$work/care_ab" "$rounds")
-  printf '%s\n' "$out" >&2
-  ratio=$(printf '%s\n' "$out" | awk '/^median b\/a/ {print $3}')
+# Builds version $1 into the library $2: the same optimisation as the Release build.
+build_lib() {
+  local tree=$1 out=$2
+  echo "care_ab: building $out from $tree/math" >&2
+  c++ -O3 -DNDEBUG -std=c++20 -fPIC -shared -fvisibility=hidden -fvisibility-inlines-hidden \
+    -Wl,--no-undefined -I"$tree" -isystem /usr/include/eigen3 \
+    "$root/bench/care_ab_adapter.cpp" "$tree"/math/*.cpp -o "$out"
 }
 
-base=$1
-new=${2:-$root/math/care_solver.cpp}
-run "$base" "$new"
-forward=$ratio
-run "$new" "$base"
-reverse=$ratio
-awk -v f="$forward" -v r="$reverse" 'BEGIN {
-  printf "NEW/BASE time ratio %.4f (forward b/a %.4f, reverse b/a %.4f)\n", sqrt(f / r), f, r }'
+base=$(tree_of "$1")
+new=$(tree_of "${2:-$root}")
+build_lib "$base" "$work/libcare_base.so" & base_build=$!
+build_lib "$new" "$work/libcare_new.so" & new_build=$!
+wait $base_build && wait $new_build || { echo "care_ab: a build failed" >&2; exit 2; }
+echo "== a: $1 ($base), b: ${2:-working tree} ($new)"
+"$harness" "$work/libcare_base.so" "$work/libcare_new.so" "$rounds"

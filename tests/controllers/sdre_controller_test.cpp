@@ -52,7 +52,7 @@ TEST(SdreController, LawIsMinusRInverseBTransposePE) {
   EXPECT_TRUE(out.u.isApprox(expected, 1e-8)) << out.u.transpose() << " vs " << expected.transpose();
   EXPECT_EQ(out.q_diag, q);
   EXPECT_FALSE(out.fallback);
-  EXPECT_TRUE(sdre.memory().warm_start().has_p());
+  EXPECT_TRUE(sdre.memory().care.has_p());
 }
 
 TEST(SdreController, UsesTheRobotsWheelbaseAndTheConfiguredAlpha) {

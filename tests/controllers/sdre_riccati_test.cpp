@@ -138,22 +138,38 @@ TEST(CareSolver, FixedSizePathMatchesDynamicApi) {
 // leaving a factored operator for the next (the cold path's sign iterate can be accurate
 // enough to need no Newton step, hence no operator, at k = 0).
 TEST(CareSolver, SequenceOfWarmStartsAlongAPath) {
-  CareWarmStart5x2 a, b;
-  CareWarmStart5x2* start = &a;
-  CareWarmStart5x2* next = &b;
+  CareWarmStart5x2 warm;
   for (int k = 0; k < 200; ++k) {
     const double t = 0.01 * k;
     const SdreProblem p = AtState(0.8 * std::sin(t), 1.0 - 0.3 * t, 0.4 * std::cos(3 * t));
-    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, *start, next);
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, &warm);
     const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
     ASSERT_EQ(r.status, CareStatus::kOk) << "k=" << k;
     ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
     EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm()) << "k=" << k;
     EXPECT_EQ(r.used_warm_start, k > 0) << "k=" << k;
-    EXPECT_TRUE(next->has_p());
-    EXPECT_TRUE(next->has_operator() || k == 0) << "k=" << k;
-    EXPECT_EQ(next->P(), r.P);
-    std::swap(start, next);
+    EXPECT_TRUE(warm.has_p());
+    EXPECT_TRUE(warm.has_operator() || k == 0) << "k=" << k;
+    EXPECT_EQ(warm.P(), r.P);
+  }
+}
+
+// A copy of a warm start is a whole, independent one (its operators included): the same
+// problem solved from the original in place and from a copy gives the same bits and
+// leaves equal warm starts, step after step of a sequence.
+TEST(CareSolver, InPlaceWarmStartMatchesItsCopy) {
+  CareWarmStart5x2 warm;
+  for (int k = 0; k < 50; ++k) {
+    const SdreProblem p = AtState(0.5 * std::sin(0.05 * k), 1.0, 0.2 * std::cos(0.1 * k));
+    const CareWarmStart5x2 copy = warm;
+    const CareResult5x2 a = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, &warm);
+    CareWarmStart5x2 again = copy;
+    const CareResult5x2 b = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, &again);
+    ASSERT_EQ(a.status, CareStatus::kOk) << "k=" << k;
+    EXPECT_EQ(a.P, b.P) << "k=" << k;
+    EXPECT_EQ(a.iterations, b.iterations) << "k=" << k;
+    EXPECT_EQ(warm.P(), again.P());
+    EXPECT_EQ(warm.has_operator(), again.has_operator());
   }
 }
 
@@ -168,15 +184,14 @@ TEST(CareSolver, UnrelatedWarmStartOperatorIsHarmless) {
   const Eigen::Matrix<double, 5, 5> far_q = 1e3 * far.Q;
   for (const Eigen::Matrix<double, 5, 2>& b : {Eigen::Matrix<double, 5, 2>(far.B), dense_b}) {
     // A warm solve of a nearby problem factors an operator for `far`.
-    CareWarmStart5x2 nearby, unrelated, scratch;
-    ASSERT_EQ(SolveCareWarm5x2(far.A, b, 1.1 * far_q, far.R, CareWarmStart5x2(), &nearby).status,
+    CareWarmStart5x2 unrelated;
+    ASSERT_EQ(SolveCareWarm5x2(far.A, b, 1.1 * far_q, far.R, &unrelated).status,
               CareStatus::kOk);
-    ASSERT_EQ(SolveCareWarm5x2(far.A, b, far_q, far.R, nearby, &unrelated).status,
-              CareStatus::kOk);
+    ASSERT_EQ(SolveCareWarm5x2(far.A, b, far_q, far.R, &unrelated).status, CareStatus::kOk);
     ASSERT_TRUE(unrelated.has_operator());
     const SdreProblem p = AtState(0.6, 0.8, -0.2);
     const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
-    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, unrelated, &scratch);
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, &unrelated);
     ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
     EXPECT_LE((MatrixXd(r.P) - cold.P).norm(), 1e-8 * cold.P.norm());
   }
@@ -192,15 +207,14 @@ TEST(CareSolver, RandomUnrelatedWarmStartsGiveTheColdAnswer) {
   for (int i = 0; i < 300; ++i) {
     const SdreProblem far = AtState(th(rng), vel(rng), st(rng));
     const Eigen::Matrix<double, 5, 5> far_q = std::pow(10.0, scale(rng)) * far.Q;
-    CareWarmStart5x2 nearby, start, out;
-    if (SolveCareWarm5x2(1.01 * far.A, far.B, far_q, far.R, CareWarmStart5x2(), &nearby).status !=
-            CareStatus::kOk ||
-        SolveCareWarm5x2(far.A, far.B, far_q, far.R, nearby, &start).status != CareStatus::kOk) {
+    CareWarmStart5x2 start;
+    if (SolveCareWarm5x2(1.01 * far.A, far.B, far_q, far.R, &start).status != CareStatus::kOk ||
+        SolveCareWarm5x2(far.A, far.B, far_q, far.R, &start).status != CareStatus::kOk) {
       continue;
     }
     const SdreProblem p = AtState(th(rng), vel(rng), st(rng));
     const CareResult cold = SolveCare(p.A, p.B, p.Q, p.R);
-    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, start, &out);
+    const CareResult5x2 r = SolveCareWarm5x2(p.A, p.B, p.Q, p.R, &start);
     ASSERT_EQ(r.status, cold.status) << "i=" << i;
     if (cold.status != CareStatus::kOk) continue;
     ExpectValidSolution(r, p.A, p.B, p.Q, p.R);
@@ -210,38 +224,39 @@ TEST(CareSolver, RandomUnrelatedWarmStartsGiveTheColdAnswer) {
   EXPECT_GT(compared, 250);
 }
 
-// No stabilising solution: the start is handed on unchanged, so that the next step
+// No stabilising solution: the warm start is left as it was, so that the next step
 // retries from the last good P.
-TEST(CareSolver, SequenceFailureHandsTheStartOn) {
+TEST(CareSolver, SequenceFailureLeavesTheWarmStart) {
   const SdreProblem good = AtState(0.3, 1.0, 0.1);
-  CareWarmStart5x2 start, next;
-  ASSERT_EQ(SolveCareWarm5x2(good.A, good.B, good.Q, good.R, CareWarmStart5x2(), &start).status,
+  CareWarmStart5x2 warm;
+  ASSERT_EQ(SolveCareWarm5x2(good.A, good.B, good.Q, good.R, &warm).status, CareStatus::kOk);
+  ASSERT_EQ(SolveCareWarm5x2(good.A, good.B, 2.0 * good.Q, good.R, &warm).status,
             CareStatus::kOk);
+  const CareWarmStart5x2 before = warm;
   const SdreProblem singular = AtState(std::numbers::pi, 1.0, 0.1);
-  const CareResult5x2 r = SolveCareWarm5x2(singular.A, singular.B, singular.Q, singular.R, start,
-                                           &next);
+  const CareResult5x2 r = SolveCareWarm5x2(singular.A, singular.B, singular.Q, singular.R, &warm);
   EXPECT_NE(r.status, CareStatus::kOk);
   EXPECT_FALSE(r.P.allFinite());
-  EXPECT_TRUE(next.has_p());
-  EXPECT_EQ(next.P(), start.P());
-  EXPECT_EQ(next.has_operator(), start.has_operator());
+  EXPECT_TRUE(warm.has_p());
+  EXPECT_EQ(warm.P(), before.P());
+  EXPECT_EQ(warm.has_operator(), before.has_operator());
+  // Its operator still serves: the next solve gives what the saved copy gives.
+  CareWarmStart5x2 copy = before;
+  const CareResult5x2 next = SolveCareWarm5x2(good.A, good.B, 1.5 * good.Q, good.R, &warm);
+  const CareResult5x2 from_copy = SolveCareWarm5x2(good.A, good.B, 1.5 * good.Q, good.R, &copy);
+  ASSERT_EQ(next.status, CareStatus::kOk);
+  EXPECT_EQ(next.P, from_copy.P);
+  EXPECT_EQ(next.iterations, from_copy.iterations);
 }
 
-TEST(CareSolver, SequenceNeedsASeparateNext) {
+TEST(CareSolver, SequenceNeedsAWarmStart) {
   const SdreProblem p = AtState(0.3, 1.0, 0.1);
-  CareWarmStart5x2 start;
-  const auto message = [&](CareWarmStart5x2* next) {
-    try {
-      SolveCareWarm5x2(p.A, p.B, p.Q, p.R, start, next);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
-  EXPECT_EQ(message(nullptr),
-            "SolveCareWarm5x2: next must be a warm start other than start (got null)");
-  EXPECT_EQ(message(&start),
-            "SolveCareWarm5x2: next must be a warm start other than start (got &start)");
+  try {
+    SolveCareWarm5x2(p.A, p.B, p.Q, p.R, nullptr);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "SolveCareWarm5x2: the warm start is null");
+  }
 }
 
 TEST(CareSolver, WarmFallsBackToColdWhenP0DoesNotStabilise) {
