@@ -33,6 +33,37 @@ if(TESTBED_WERROR)
     -Wno-error=restrict)
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Every library of the project is a shared library in <build>/lib, found through $ORIGIN
+# run paths: render/ can then be a module the command line opens on demand (a run without
+# rendering never loads OSMesa, LLVM or assimp) that shares the one engine in the
+# process, and the installed package is relocatable.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+# testbed_add_library(<layer> <sources>...): the shared library testbed_<layer>, alias and
+# exported name testbed::<layer>, headers from the repository root (build) or
+# <prefix>/include/testbed (installed).
+function(testbed_add_library layer)
+  set(target testbed_${layer})
+  add_library(${target} SHARED ${ARGN})
+  add_library(testbed::${layer} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES
+    EXPORT_NAME ${layer}
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}
+    INSTALL_RPATH "$ORIGIN")
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/testbed>)
+  # Calls within one library stay direct (and inlinable), as in a static build.
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  install(TARGETS ${target} EXPORT testbedTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(math)
@@ -41,6 +72,23 @@ add_subdirectory(engine)
 add_subdirectory(outputs)
 add_subdirectory(render)
 add_subdirectory(app)
+
+# --- installation: libraries, public headers, the command line, assets, CMake package ---
+# A header that needs a private dependency (Bullet) is not installed.
+install(DIRECTORY common config math controllers engine outputs render app
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/testbed
+  FILES_MATCHING PATTERN "*.h"
+  PATTERN "bullet_shapes.h" EXCLUDE)
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/assets)
+install(EXPORT testbedTargets NAMESPACE testbed:: FILE testbedTargets.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/testbed)
+configure_package_config_file(testbedConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/testbedConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/testbed)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/testbedConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/testbedConfig.cmake ${CMAKE_BINARY_DIR}/testbedConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/testbed)
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

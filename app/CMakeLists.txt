@@ -1,10 +1,20 @@
-# The `testbed` command line: engine runs, render/ frames and video. It lives outside
-# engine/ because engine/ never includes render/.
-add_library(testbed_app exit_code.cpp)
-target_include_directories(testbed_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_app PUBLIC testbed_config)
+# The `testbed` command line. It lives outside engine/ because engine/ never includes
+# render/; and it does not link render/: the render module is opened on demand
+# (app/render_loader.cpp), so that only rendered runs load OSMesa, LLVM and assimp.
+testbed_add_library(app exit_code.cpp install_layout.cpp render_loader.cpp)
+target_link_libraries(testbed_app PUBLIC testbed_engine testbed_config PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(testbed_app PRIVATE
+  TESTBED_RENDER_LIBRARY="$<TARGET_SONAME_FILE_NAME:testbed_render>")
 add_executable(testbed main.cpp)
-target_link_libraries(testbed PRIVATE testbed_app testbed_outputs testbed_render CLI11::CLI11)
-target_compile_definitions(testbed PRIVATE TESTBED_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-# The README's commands call ./build/testbed.
-set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(testbed PRIVATE testbed_app testbed_outputs CLI11::CLI11)
+# The module is not linked, but a `testbed` without it cannot render: build it too.
+add_dependencies(testbed testbed_render)
+set_target_properties(testbed PROPERTIES
+  # The README's commands call ./build/testbed; its libraries are in build/lib.
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  BUILD_RPATH "$ORIGIN/lib"
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS testbed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# assets/ beside the build tree's executable, as share/testbed/assets is beside the
+# installed one (app/install_layout.h).
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/assets SYMBOLIC)

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "app/exit_code.h"
+#include "app/install_layout.h"
+#include "app/render_loader.h"
 #include "config/overrides.h"
 #include "config/schema_docs.h"
 #include "engine/canonical_scene.h"
@@ -24,8 +26,6 @@
 #include "engine/simulation.h"
 #include "outputs/expectations.h"
 #include "outputs/output_stage.h"
-#include "render/mesh_library.h"
-#include "render/run_recorder.h"
 
 namespace {
 
@@ -110,12 +110,12 @@ void ShowProgress(const char* what, int done, int total) {
 
 // Renders a run's frames and video (as its scene's output.render says) into its directory;
 // returns the lines to print.
-std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::render::RunRecorder& recorder,
-                   const testbed::render::MeshLibrary& meshes, bool quiet) {
+std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::render::RenderSession& session,
+                   const testbed::engine::RunObserver& recorder, bool quiet) {
   const Scene& scene = *run.scene;
   const std::filesystem::path& out = run.dir;
-  const testbed::render::RenderReport r = testbed::render::RenderRun(
-      scene, recorder, meshes, out,
+  const testbed::render::RenderReport r = session.Render(
+      scene, recorder, out,
       [quiet, &scene](int done, int total) {
         if (quiet) return;
         ShowProgress("rendering", done, total);
@@ -146,13 +146,13 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
-  std::optional<testbed::render::MeshLibrary> meshes;
-  std::optional<testbed::render::RunRecorder> recorder;
+  std::unique_ptr<testbed::render::RenderSession> session;
+  std::unique_ptr<testbed::engine::RunObserver> recorder;
   if (scene.output.render.enabled) {
-    meshes = testbed::render::LoadMeshes(scene, assets);  // a bad mesh: exit 2, nothing run
-    recorder.emplace(scene);
+    session = testbed::app::OpenRenderSession(scene, assets);  // a bad mesh: exit 2, nothing run
+    recorder = session->MakeRecorder(scene);
   }
-  const Timed run = RunTimed(scene, recorder ? &*recorder : nullptr);
+  const Timed run = RunTimed(scene, recorder.get());
   testbed::outputs::OutputRequest request;
   request.runs.push_back({out, &scene, &run.result, std::string(ToString(scene.plant))});
   request.plots_dir = out / "plots";
@@ -160,7 +160,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
   };
   if (recorder) {
-    request.render = [&](const testbed::outputs::RunArtefacts& r) { return Render(r, *recorder, *meshes, quiet); };
+    request.render = [&](const testbed::outputs::RunArtefacts& r) { return Render(r, *session, *recorder, quiet); };
   }
   const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
   if (!quiet) {
@@ -204,17 +204,17 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
                                         : std::filesystem::path(out_dir);
   const Scene kin = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kKinematic);
   const Scene dyn = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kDynamic);
-  std::optional<testbed::render::MeshLibrary> meshes;  // one for both plants' renderers
-  std::optional<testbed::render::RunRecorder> kin_rec, dyn_rec;
+  std::unique_ptr<testbed::render::RenderSession> session;  // one mesh set for both plants
+  std::unique_ptr<testbed::engine::RunObserver> kin_rec, dyn_rec;
   if (scene.output.render.enabled) {
-    meshes = testbed::render::LoadMeshes(scene, assets);  // a bad mesh: exit 2, nothing run
-    kin_rec.emplace(kin);
-    dyn_rec.emplace(dyn);
+    session = testbed::app::OpenRenderSession(scene, assets);  // a bad mesh: exit 2, nothing run
+    kin_rec = session->MakeRecorder(kin);
+    dyn_rec = session->MakeRecorder(dyn);
   }
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
-  const Timed k = RunTimed(kin, kin_rec ? &*kin_rec : nullptr);
+  const Timed k = RunTimed(kin, kin_rec.get());
   if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
-  const Timed d = RunTimed(dyn, dyn_rec ? &*dyn_rec : nullptr);
+  const Timed d = RunTimed(dyn, dyn_rec.get());
   testbed::outputs::OutputRequest request;
   request.runs = {{out / "kinematic", &kin, &k.result, "kinematic"}, {out / "dynamic", &dyn, &d.result, "dynamic"}};
   request.comparison_file = out / "comparison.json";
@@ -228,7 +228,7 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   };
   if (kin_rec) {
     request.render = [&](const testbed::outputs::RunArtefacts& r) {
-      return Render(r, r.scene == &kin ? *kin_rec : *dyn_rec, *meshes, quiet);
+      return Render(r, *session, r.scene == &kin ? *kin_rec : *dyn_rec, quiet);
     };
   }
   const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
@@ -334,9 +334,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "testbed 0.1.0");
   app.require_subcommand(1);
   Overrides overrides;  // one command runs, so its options can share the list
-  std::string assets = TESTBED_ASSET_DIR;
+  std::string assets = testbed::app::DefaultAssetDir().string();
   const auto add_assets = [&assets](CLI::App* command) {
-    command->add_option("--assets", assets, "Mesh directory (default: the repository's assets/)")
+    command
+        ->add_option("--assets", assets,
+                     "Mesh directory (default: $TESTBED_ASSETS, else the installation's "
+                     "share/testbed/assets, else assets/ beside the executable)")
         ->check(CLI::ExistingDirectory);
   };
 

@@ -1,7 +1,7 @@
 # Configuration: the scene document (nodes with their places), the schema machinery that
 # reads, writes, checks and documents configuration structs, enum name tables, and the
 # render configuration shared by the engine and render/. Below every other layer.
-add_library(testbed_config
+testbed_add_library(config
   codec.cpp
   config_issue.cpp
   key_path.cpp
@@ -15,5 +15,4 @@ add_library(testbed_config
   schema_docs.cpp
   yaml_document.cpp
   yaml_writer.cpp)
-target_include_directories(testbed_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_config PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

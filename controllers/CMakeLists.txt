@@ -1,7 +1,7 @@
 # Controllers: the bicycle model, the SDC factorisation, cost shaping, the SDRE and LQR
 # laws behind one interface, and their configuration (schema and rules). Math and the
 # configuration layer only.
-add_library(testbed_controllers
+testbed_add_library(controllers
   bicycle_model.cpp
   sdc_factorization.cpp
   cost_shaping.cpp
@@ -12,5 +12,4 @@ add_library(testbed_controllers
   sdre_controller.cpp
   lqr_controller.cpp
   control_stack.cpp)
-target_include_directories(testbed_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_controllers PUBLIC testbed_math testbed_config)

@@ -1,6 +1,6 @@
 # Engine: the scene (configuration, schema, rules, loader, canonical form), plants,
 # obstacle motions, Bullet collision world, runs and their metrics.
-add_library(testbed_engine
+testbed_add_library(engine
   obstacle_config.cpp
   robot_config.cpp
   scene_schema.cpp
@@ -14,8 +14,9 @@ add_library(testbed_engine
   dynamic_plant.cpp
   metrics.cpp
   simulation.cpp)
-target_include_directories(testbed_engine PUBLIC ${PROJECT_SOURCE_DIR})
-# Bullet's headers are not ours to keep warning-free.
-target_include_directories(testbed_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
-target_compile_definitions(testbed_engine PUBLIC ${BULLET_DEFINITIONS})
-target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config ${BULLET_LIBRARIES})
+# Bullet is private (only the .cpp files and engine/bullet_shapes.h, which is not
+# installed, include it); its headers are not ours to keep warning-free.
+target_include_directories(testbed_engine SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_compile_definitions(testbed_engine PRIVATE ${BULLET_DEFINITIONS})
+target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config
+  PRIVATE ${BULLET_LIBRARIES})

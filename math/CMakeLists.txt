@@ -1,12 +1,11 @@
 # Linear-algebra kernels: Eigen only, no I/O. The Riccati solver in one file per stage:
 # the shared problem data, the Lyapunov solver, Newton, the sign function, acceptance,
 # and the entry points (care_solver.cpp).
-add_library(testbed_math
+testbed_add_library(math
   care_acceptance.cpp
   care_newton.cpp
   care_problem.cpp
   care_sign_function.cpp
   care_solver.cpp
   lyapunov_solver.cpp)
-target_include_directories(testbed_math PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_math PUBLIC Eigen3::Eigen)

@@ -1,11 +1,10 @@
 # What runs leave on disk: metrics.json, trajectory.csv, plots (gnuplot), comparison.json,
 # the expectations of `check`, all written through one output stage.
-add_library(testbed_outputs
+testbed_add_library(outputs
   metrics_json.cpp
   trajectory_csv.cpp
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp
   output_stage.cpp)
-target_include_directories(testbed_outputs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_outputs PUBLIC testbed_engine testbed_common nlohmann_json::nlohmann_json)

@@ -6,7 +6,7 @@ find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
-add_library(testbed_render
+testbed_add_library(render
   gl_context.cpp
   mesh.cpp
   mesh_library.cpp
@@ -15,6 +15,6 @@ add_library(testbed_render
   renderer.cpp
   video_encoder.cpp
   run_recorder.cpp
-  text_overlay.cpp)
-target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
+  text_overlay.cpp
+  render_module.cpp)
 target_link_libraries(testbed_render PUBLIC testbed_engine testbed_common PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG Freetype::Freetype)

@@ -18,6 +18,16 @@ std::optional<Mesh> SceneMesh(const engine::Scene& scene, const std::string& key
   }
 }
 
+// One of the project's meshes: missing, the installation (or --assets) is at fault.
+Mesh ProjectMesh(const std::filesystem::path& assets, const char* name) {
+  try {
+    return LoadMesh(assets / name);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) +
+                             " (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)");
+  }
+}
+
 }  // namespace
 
 MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets) {
@@ -28,11 +38,11 @@ MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& 
     m.obstacle_custom.push_back(
         SceneMesh(scene, "obstacles[" + std::to_string(i) + "].shape.mesh", scene.obstacles[i].shape.mesh));
   }
-  m.chassis = LoadMesh(assets / "chassis.obj");
-  m.wheel = LoadMesh(assets / "wheel.obj");
-  m.person = LoadMesh(assets / "person.obj");
-  m.box = LoadMesh(assets / "box.obj");
-  m.goal = LoadMesh(assets / "goal.obj");
+  m.chassis = ProjectMesh(assets, "chassis.obj");
+  m.wheel = ProjectMesh(assets, "wheel.obj");
+  m.person = ProjectMesh(assets, "person.obj");
+  m.box = ProjectMesh(assets, "box.obj");
+  m.goal = ProjectMesh(assets, "goal.obj");
   return m;
 }
 

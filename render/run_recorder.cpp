@@ -117,7 +117,7 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
 }
 
 RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
-                       const fs::path& out_dir, const std::function<void(int, int)>& progress) {
+                       const fs::path& out_dir, const RenderProgress& progress) {
   const config::RenderOutputConfig& rc = scene.output.render;
   const std::vector<RunRecorder::Frame>& frames = recorder.frames();
   RenderReport report;

@@ -12,6 +12,7 @@
 #include "engine/scene.h"
 #include "engine/run_observer.h"
 #include "render/mesh_library.h"
+#include "render/render_module.h"
 #include "render/world_snapshot.h"
 
 namespace testbed::render {
@@ -55,19 +56,12 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
 // robot and obstacle position, with a margin for the bodies.
 Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
 
-struct RenderReport {
-  int frames = 0;                          // rendered
-  std::vector<std::filesystem::path> pngs; // frames/ kept
-  std::optional<std::filesystem::path> video;
-  double render_seconds = 0, encode_seconds = 0;  // wall time
-};
-
 // Renders every recorded frame with the scene's output.render settings into out_dir:
 // frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
 // (optional) is called after each frame with (done, total). Throws std::runtime_error
 // when the context, a mesh, a file or ffmpeg fails.
 RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
                        const std::filesystem::path& out_dir,
-                       const std::function<void(int, int)>& progress = nullptr);
+                       const RenderProgress& progress = nullptr);
 
 }  // namespace testbed::render

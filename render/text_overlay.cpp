@@ -1,5 +1,7 @@
 #include "render/text_overlay.h"
 
+#include <cstdlib>
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
@@ -14,6 +16,11 @@ struct TextOverlay::Impl {
   FT_Face face = nullptr;
   int size = 18;
 };
+
+std::filesystem::path DefaultOverlayFont() {
+  if (const char* env = std::getenv("TESTBED_FONT"); env != nullptr && *env != '\0') return env;
+  return "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+}
 
 TextOverlay::TextOverlay(const std::filesystem::path& font, int pixel_size)
     : impl_(std::make_unique<Impl>()) {

@@ -1,5 +1,5 @@
 // Text drawn onto a rendered image (the time, v, a, ω overlay), rasterised by FreeType
-// from a TrueType font (Debian's fonts-dejavu-core by default).
+// from a TrueType font (Debian's fonts-dejavu-core unless $TESTBED_FONT names another).
 #pragma once
 
 #include <filesystem>
@@ -10,11 +10,13 @@
 
 namespace testbed::render {
 
+// $TESTBED_FONT when set and not empty, else Debian's DejaVu Sans Mono at its system path.
+std::filesystem::path DefaultOverlayFont();
+
 class TextOverlay {
  public:
   // Throws std::runtime_error naming the font file when it cannot be loaded.
-  explicit TextOverlay(const std::filesystem::path& font =
-                           "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf",
+  explicit TextOverlay(const std::filesystem::path& font = DefaultOverlayFont(),
                        int pixel_size = 18);
   ~TextOverlay();
   TextOverlay(const TextOverlay&) = delete;

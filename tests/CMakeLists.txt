@@ -61,3 +61,29 @@ add_test(NAME "headers:engine/scene.h is plain configuration"
 # No #include crosses the layers (tests/check_layers.cmake says which may include which).
 add_test(NAME "headers:includes respect the layers"
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+
+# Start-up without rendering: --version, check and a run without --render load no
+# rendering library (render/ is dlopen()ed when a frame is drawn); a rendered run does.
+set(TESTBED_RENDER_LIBS "OSMesa|LLVM|assimp|testbed_render")
+set(TESTBED_SHORT_SCENE ${PROJECT_SOURCE_DIR}/scenes/regression/head-on-none.yaml)
+foreach(case "version|NO|--version"
+             "check|NO|check;${TESTBED_SHORT_SCENE}"
+             "run|NO|run;-q;${TESTBED_SHORT_SCENE};--out;out"
+             "run --render|YES|run;-q;${TESTBED_SHORT_SCENE};--render;--set;output.render.fps=1;--set;output.render.width=64;--set;output.render.height=64;--out;out")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name loaded)
+  string(MAKE_C_IDENTIFIER "${name}" dir)
+  add_test(NAME "startup:${name} loads rendering libraries: ${loaded}"
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:testbed> "-DARGS=${fields}"
+                   "-DPATTERN=${TESTBED_RENDER_LIBS}" -DLOADED=${loaded}
+                   -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/startup/${dir}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/check_loaded_libraries.cmake)
+endforeach()
+
+# The installed package: cmake --install into a scratch prefix, a project outside the tree
+# built against it with find_package(testbed), and the installed command line.
+add_test(NAME "install:find_package(testbed) builds and runs a scene"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -DSCENE=${TESTBED_SHORT_SCENE}
+                 "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)

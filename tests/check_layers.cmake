@@ -2,7 +2,8 @@
 # layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
 #   common, config, math  <-  controllers  <-  engine  <-  outputs, render  <-  app
 # (common, config and math are independent bottom layers; outputs and render are siblings.)
-# Tests may include
+# app reaches render only through render/render_module.h, the boundary it dlopen()s, so
+# commands that draw nothing never load OpenGL. Tests may include
 # what the layer they test may, plus tests/; bench/ and tools/ anything. Run with
 # cmake -DROOT=<repository> -P check_layers.cmake; it lists every forbidden #include.
 cmake_minimum_required(VERSION 3.25)
@@ -14,6 +15,7 @@ set(allowed_engine engine controllers math config)
 set(allowed_outputs outputs engine controllers math config common)
 set(allowed_render render engine controllers math config common)
 set(allowed_app app outputs render engine controllers math config common)
+set(only_render_app "render/render_module.h")
 set(forbidden_render "engine/(dynamic_plant|kinematic_plant|plant|obstacle_motion|collision_world|bullet_shapes)\\.h")
 
 set(problems "")
@@ -34,6 +36,9 @@ foreach(layer common config math controllers engine outputs render app)
           string(APPEND problems "  ${rel}: #include \"${header}\" (${layer} may include: ${allowed})\n")
         elseif(DEFINED forbidden_${layer} AND header MATCHES "${forbidden_${layer}}")
           string(APPEND problems "  ${rel}: #include \"${header}\" (${layer} reads snapshots, not plants or motions)\n")
+        elseif(top STREQUAL "render" AND DEFINED only_render_${layer} AND NOT tree MATCHES "^tests/"
+               AND NOT header STREQUAL "${only_render_${layer}}")
+          string(APPEND problems "  ${rel}: #include \"${header}\" (${layer} loads render at run time: only ${only_render_${layer}})\n")
         endif()
       endforeach()
     endforeach()

@@ -1,0 +1,43 @@
+#include "app/render_loader.h"
+
+#include <dlfcn.h>
+
+#include <stdexcept>
+#include <string>
+
+#ifndef TESTBED_RENDER_LIBRARY
+#error "TESTBED_RENDER_LIBRARY must name the render module's file (its soname)"
+#endif
+
+namespace testbed::app {
+namespace {
+
+using OpenFn = decltype(&testbed_render_open_session);
+
+OpenFn LoadEntryPoint() {
+  // RTLD_GLOBAL is not needed: the module finds the engine through its own dependencies.
+  void* handle = dlopen(TESTBED_RENDER_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    throw std::runtime_error(std::string("rendering needs the render module " TESTBED_RENDER_LIBRARY
+                                         ", which cannot be loaded: ") +
+                             (why != nullptr ? why : "unknown reason") +
+                             " (a broken installation, or run without --render)");
+  }
+  void* entry = dlsym(handle, render::kRenderEntryPoint);
+  if (entry == nullptr) {
+    throw std::runtime_error(std::string("the render module " TESTBED_RENDER_LIBRARY " has no ") +
+                             render::kRenderEntryPoint + " (a mismatched installation)");
+  }
+  return reinterpret_cast<OpenFn>(entry);
+}
+
+}  // namespace
+
+std::unique_ptr<render::RenderSession> OpenRenderSession(const engine::Scene& scene,
+                                                         const std::filesystem::path& assets) {
+  static const OpenFn open = LoadEntryPoint();
+  return std::unique_ptr<render::RenderSession>(open(scene, assets));
+}
+
+}  // namespace testbed::app

@@ -1,0 +1,41 @@
+// The render module's entry point: RenderSession over MeshLibrary, RunRecorder, RenderRun.
+#include "render/render_module.h"
+
+#include <stdexcept>
+
+#include "render/mesh_library.h"
+#include "render/run_recorder.h"
+
+namespace testbed::render {
+namespace {
+
+class Session final : public RenderSession {
+ public:
+  Session(const engine::Scene& scene, const std::filesystem::path& assets)
+      : meshes_(LoadMeshes(scene, assets)) {}
+
+  std::unique_ptr<engine::RunObserver> MakeRecorder(const engine::Scene& scene) const override {
+    return std::make_unique<RunRecorder>(scene);
+  }
+
+  RenderReport Render(const engine::Scene& scene, const engine::RunObserver& recorder,
+                      const std::filesystem::path& out_dir,
+                      const RenderProgress& progress) const override {
+    const auto* frames = dynamic_cast<const RunRecorder*>(&recorder);
+    if (frames == nullptr) {
+      throw std::logic_error("RenderSession::Render: the recorder was not made by MakeRecorder");
+    }
+    return RenderRun(scene, *frames, meshes_, out_dir, progress);
+  }
+
+ private:
+  MeshLibrary meshes_;
+};
+
+}  // namespace
+}  // namespace testbed::render
+
+extern "C" testbed::render::RenderSession* testbed_render_open_session(
+    const testbed::engine::Scene& scene, const std::filesystem::path& assets) {
+  return new testbed::render::Session(scene, assets);
+}

@@ -1,0 +1,52 @@
+// What the command line asks of render/, behind an interface, so that render/ (OSMesa,
+// LLVM, assimp) is a module opened on demand and a run without rendering never loads it:
+// a RenderSession holds one scene's meshes (loaded once), makes a recorder per run and
+// renders each run's frames and video. This header needs nothing from libtestbed_render.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/run_observer.h"
+#include "engine/scene.h"
+
+namespace testbed::render {
+
+struct RenderReport {
+  int frames = 0;                           // rendered
+  std::vector<std::filesystem::path> pngs;  // frames/ kept
+  std::optional<std::filesystem::path> video;
+  double render_seconds = 0, encode_seconds = 0;  // wall time (s)
+};
+
+// Called after each frame with (done, total); may be empty.
+using RenderProgress = std::function<void(int done, int total)>;
+
+class RenderSession {
+ public:
+  virtual ~RenderSession() = default;
+  // An observer for one run of `scene` (what RunScene is given) that records its frames.
+  // Throws config::ConfigError for a render configuration ValidateRenderOutput rejects.
+  virtual std::unique_ptr<engine::RunObserver> MakeRecorder(const engine::Scene& scene) const = 0;
+  // Renders the run `recorder` (made by this session) recorded into out_dir, as the
+  // scene's output.render says. Throws std::runtime_error when the context, a file or
+  // ffmpeg fails.
+  virtual RenderReport Render(const engine::Scene& scene, const engine::RunObserver& recorder,
+                              const std::filesystem::path& out_dir,
+                              const RenderProgress& progress) const = 0;
+};
+
+// The name of the module's entry point (below), for dlsym.
+inline constexpr const char* kRenderEntryPoint = "testbed_render_open_session";
+
+}  // namespace testbed::render
+
+// The module's entry point, with C linkage so that a caller finds it by name: a new
+// session (the caller owns it) with the scene's meshes and the project's from `assets`.
+// Throws as render::LoadMeshes does (config::InputError for a scene's unreadable mesh,
+// std::runtime_error for a missing project mesh).
+extern "C" testbed::render::RenderSession* testbed_render_open_session(
+    const testbed::engine::Scene& scene, const std::filesystem::path& assets);
