@@ -168,6 +168,16 @@ struct DynamicPlant::Impl {
   explicit Impl(const DynamicPlantModel& m) : model(m) {}
   ~Impl();
   void Build(const StateVector& s0);
+  void SetUpWorld();
+  void BuildChassis(const btTransform& robot_frame);
+  void BuildWheels(const btTransform& robot_frame, double steer);
+  void AddRearJoint(int wheel, const btVector3& anchor, const btVector3& axle);
+  void AddFrontJoint(int wheel, const btVector3& anchor, const btVector3& axle,
+                     std::array<double, 2> limits, double start);
+  void SetStartMotion(const btTransform& robot_frame, const StateVector& s0);
+  void SetUpDrive(const StateVector& s0);
+  void BuildObstacles();
+  void InstallTickCallbacks();
   std::unique_ptr<btRigidBody> MakeBody(double mass, btCollisionShape* shape,
                                         const btTransform& pose, int group, int mask,
                                         bool kinematic = false);
@@ -209,9 +219,30 @@ std::unique_ptr<btRigidBody> DynamicPlant::Impl::MakeBody(double mass, btCollisi
   return body;
 }
 
+namespace {
 // Robot frame: origin at the rear-axle midpoint at axle height, x forward, z up.
+btTransform RobotFrame(const StateVector& s0, double wheel_radius) {
+  const btQuaternion heading(btVector3(0, 0, 1), static_cast<btScalar>(s0[controllers::kTheta]));
+  return btTransform(heading, btVector3(static_cast<btScalar>(s0[controllers::kX]),
+                                        static_cast<btScalar>(s0[controllers::kY]),
+                                        static_cast<btScalar>(wheel_radius)));
+}
+}  // namespace
+
+// In this order (bodies and constraints are added to the world as they are made, and
+// Bullet's results depend on that order).
 void DynamicPlant::Impl::Build(const StateVector& s0) {
-  const RobotConfig& r = model.robot;
+  SetUpWorld();
+  const btTransform robot_frame = RobotFrame(s0, model.robot.wheel_radius);
+  BuildChassis(robot_frame);
+  BuildWheels(robot_frame, s0[controllers::kPhi]);
+  SetStartMotion(robot_frame, s0);
+  SetUpDrive(s0);
+  BuildObstacles();
+  InstallTickCallbacks();
+}
+
+void DynamicPlant::Impl::SetUpWorld() {
   const DynamicsConfig& d = model.dynamics;
   world.setGravity(btVector3(0, 0, static_cast<btScalar>(-d.gravity)));
   world.getSolverInfo().m_numIterations = d.solver_iterations;
@@ -220,18 +251,12 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   ground.setFriction(static_cast<btScalar>(d.ground_friction));
   ground.setUserIndex(kGround);
   world.addRigidBody(&ground, kGroundGroup, kRobotGroup | kFreeObstacleGroup);
+}
 
-  const double yaw = s0[controllers::kTheta];
-  const btQuaternion heading(btVector3(0, 0, 1), static_cast<btScalar>(yaw));
-  const btTransform robot_frame(
-      heading, btVector3(static_cast<btScalar>(s0[controllers::kX]),
-                         static_cast<btScalar>(s0[controllers::kY]),
-                         static_cast<btScalar>(r.wheel_radius)));
-  const btVector3 forward = btMatrix3x3(heading) * btVector3(1, 0, 0);
-  const btVector3 left = btMatrix3x3(heading) * btVector3(0, 1, 0);
-  const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
-
-  // Chassis: the body box, bottom at axle height.
+// The chassis: the body box, bottom at axle height.
+void DynamicPlant::Impl::BuildChassis(const btTransform& robot_frame) {
+  const RobotConfig& r = model.robot;
+  const DynamicsConfig& d = model.dynamics;
   const controllers::RobotGeometry geometry = GeometryOf(r);
   const Eigen::Vector3d chassis_centre = controllers::BodyCentreInAxleFrame(geometry);
   axle_in_chassis = -chassis_centre;
@@ -247,14 +272,20 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
   chassis->setUserIndex(kRobotPart);
   chassis->setUserIndex2(kChassisPart);
   chassis->setFriction(static_cast<btScalar>(d.wheel_friction));
+}
 
-  // Wheels: axle along their local y, centres on the axles.
+// The wheels, axle along their local y, centres on the axles, jointed to the chassis
+// (front: steering and spin; rear: spin), the front pair turned to `steer` (rad).
+void DynamicPlant::Impl::BuildWheels(const btTransform& robot_frame, double steer) {
+  const RobotConfig& r = model.robot;
+  const DynamicsConfig& d = model.dynamics;
+  const controllers::RobotGeometry geometry = GeometryOf(r);
+  const btVector3 left = robot_frame.getBasis() * btVector3(0, 1, 0);
   wheel_shape = std::make_unique<WheelShape>(r.wheel_radius, r.wheel_width);
   const std::array<Eigen::Vector3d, kWheelCount> centres = controllers::WheelCentresInAxleFrame(geometry);
   const Eigen::Vector2d lo = AckermannAngles(-r.max_steer, r.wheelbase, r.track);
   const Eigen::Vector2d hi = AckermannAngles(r.max_steer, r.wheelbase, r.track);
-  const Eigen::Vector2d start_angles =
-      AckermannAngles(s0[controllers::kPhi], r.wheelbase, r.track);
+  const Eigen::Vector2d start_angles = AckermannAngles(steer, r.wheelbase, r.track);
   for (int i = 0; i < kWheelCount; ++i) {
     const btTransform pose = robot_frame * btTransform(btQuaternion::getIdentity(), Bt(centres[static_cast<size_t>(i)]));
     wheels[i] = MakeBody(d.wheel_mass, wheel_shape.get(), pose, kRobotGroup,
@@ -263,30 +294,11 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     wheels[i]->setUserIndex2(i);
     wheels[i]->setFriction(static_cast<btScalar>(d.wheel_friction));
 
-    btVector3 anchor = pose.getOrigin(), up(0, 0, 1), axle = left;
     if (i >= 2) {
-      // Rear: a plain hinge about the axle (lighter for the solver than a Hinge2 with its
-      // steering locked).
-      const btTransform to_chassis = chassis->getCenterOfMassTransform().inverse();
-      rear_joints[i - 2] = std::make_unique<btHingeConstraint>(
-          *chassis, *wheels[i], to_chassis * anchor, btVector3(0, 0, 0),
-          to_chassis.getBasis() * axle, btVector3(0, 1, 0));
-      world.addConstraint(rear_joints[i - 2].get(), /*disableCollisionsBetweenLinkedBodies=*/true);
-      continue;
+      AddRearJoint(i, pose.getOrigin(), left);
+    } else {
+      AddFrontJoint(i, pose.getOrigin(), left, {lo[i], hi[i]}, start_angles[i]);
     }
-    joints[i] = std::make_unique<btHinge2Constraint>(*chassis, *wheels[i], anchor, up, axle);
-    btHinge2Constraint& j = *joints[i];
-    j.setLinearLowerLimit(btVector3(0, 0, 0));  // suspension travel locked
-    j.setLinearUpperLimit(btVector3(0, 0, 0));
-    j.enableSpring(2, false);
-    j.setLowerLimit(ToJoint(hi[i]));
-    j.setUpperLimit(ToJoint(lo[i]));
-    j.enableMotor(kSteerAxis, true);
-    j.setServo(kSteerAxis, true);
-    j.setTargetVelocity(kSteerAxis, static_cast<btScalar>(d.steer_rate));
-    j.setMaxMotorForce(kSteerAxis, static_cast<btScalar>(d.steer_torque));
-    j.setServoTarget(kSteerAxis, ToJoint(start_angles[i]));
-    world.addConstraint(&j, /*disableCollisionsBetweenLinkedBodies=*/true);
   }
   // Start steered: the joint frames were fixed at zero steering, so turning the front
   // wheel bodies about the vertical now sets the joints' angles.
@@ -296,9 +308,50 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
                      pose.getRotation());
     wheels[i]->setCenterOfMassTransform(pose);  // also updates the world inertia
   }
-  // Start moving as one rigid body turning about the bicycle's centre: yaw rate
+}
+
+// Rear: a plain hinge about the axle (lighter for the solver than a Hinge2 with its
+// steering locked).
+void DynamicPlant::Impl::AddRearJoint(int wheel, const btVector3& anchor, const btVector3& axle) {
+  const btTransform to_chassis = chassis->getCenterOfMassTransform().inverse();
+  auto& joint = rear_joints[static_cast<size_t>(wheel - 2)];
+  joint = std::make_unique<btHingeConstraint>(*chassis, *wheels[static_cast<size_t>(wheel)],
+                                              to_chassis * anchor, btVector3(0, 0, 0),
+                                              to_chassis.getBasis() * axle, btVector3(0, 1, 0));
+  world.addConstraint(joint.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+}
+
+// Front: a Hinge2 (spin about the axle, steering about the vertical) with the suspension
+// locked, its steering between `limits` (rad, at the wheel; {for −max_steer, for
+// +max_steer}) driven by a servo, starting at `start` (rad).
+void DynamicPlant::Impl::AddFrontJoint(int wheel, const btVector3& anchor, const btVector3& axle,
+                                       std::array<double, 2> limits, double start) {
+  const DynamicsConfig& d = model.dynamics;
+  btVector3 hub = anchor, up(0, 0, 1), spin_axis = axle;
+  auto& joint = joints[static_cast<size_t>(wheel)];
+  joint = std::make_unique<btHinge2Constraint>(*chassis, *wheels[static_cast<size_t>(wheel)], hub,
+                                               up, spin_axis);
+  btHinge2Constraint& j = *joint;
+  j.setLinearLowerLimit(btVector3(0, 0, 0));  // suspension travel locked
+  j.setLinearUpperLimit(btVector3(0, 0, 0));
+  j.enableSpring(2, false);
+  j.setLowerLimit(ToJoint(limits[1]));
+  j.setUpperLimit(ToJoint(limits[0]));
+  j.enableMotor(kSteerAxis, true);
+  j.setServo(kSteerAxis, true);
+  j.setTargetVelocity(kSteerAxis, static_cast<btScalar>(d.steer_rate));
+  j.setMaxMotorForce(kSteerAxis, static_cast<btScalar>(d.steer_torque));
+  j.setServoTarget(kSteerAxis, ToJoint(start));
+  world.addConstraint(&j, /*disableCollisionsBetweenLinkedBodies=*/true);
+}
+
+// Start moving as one rigid body turning about the bicycle's centre: yaw rate
   // v·tan φ / L, each body at v_axle + ω × r, each wheel rolling (v_hub / r about its axle)
-  // and turning with the chassis. Otherwise a steered start would slip its tyres at t = 0.
+// and turning with the chassis. Otherwise a steered start would slip its tyres at t = 0.
+void DynamicPlant::Impl::SetStartMotion(const btTransform& robot_frame, const StateVector& s0) {
+  const RobotConfig& r = model.robot;
+  const btVector3 forward = robot_frame.getBasis() * btVector3(1, 0, 0);
+  const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
   const double yaw_rate = s0[controllers::kV] * std::tan(s0[controllers::kPhi]) / r.wheelbase;
   const btVector3 omega(0, 0, static_cast<btScalar>(yaw_rate));
   const btVector3 axle_point = robot_frame.getOrigin();
@@ -315,19 +368,24 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     wheels[i]->setLinearVelocity(hub_velocity);
     wheels[i]->setAngularVelocity(axle_dir * rolling + omega);
   }
+}
 
-  // Effective mass for the drive feedforward: translation of every body plus the spin of
-  // the four wheels (I_axle / r² each).
+// Effective mass for the drive feedforward: translation of every body plus the spin of
+// the four wheels (I_axle / r² each); the driven wheels; the drive's references.
+void DynamicPlant::Impl::SetUpDrive(const StateVector& s0) {
+  const RobotConfig& r = model.robot;
   const btVector3 wheel_inertia = wheels[0]->getLocalInertia();
   effective_mass = r.mass + kWheelCount * wheel_inertia.y() / (r.wheel_radius * r.wheel_radius);
-  driven_mask = DrivenWheelMask(d.drive);
+  driven_mask = DrivenWheelMask(model.dynamics.drive);
   for (int i = 0; i < kWheelCount; ++i) driven_count += (driven_mask >> i) & 1;
   drive.speed_ref = s0[controllers::kV];
   drive.steer_ref = s0[controllers::kPhi];
+}
 
-  // Obstacles: kinematic bodies, whose poses are set by SetObstacles and velocities just
-  // before every solve (see the pre-tick callback); or, with a mass, free upright bodies
-  // that start on their motions.
+// Obstacles: kinematic bodies, whose poses are set by SetObstacles and velocities just
+// before every solve (see the pre-tick callback); or, with a mass, free upright bodies
+// that start on their motions.
+void DynamicPlant::Impl::BuildObstacles() {
   for (size_t i = 0; i < model.obstacles.size(); ++i) {
     const ShapeConfig& shape = model.obstacles[i].shape;
     const double mass = model.obstacles[i].mass;
@@ -353,7 +411,11 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
     obstacles.push_back(std::move(body));
     obstacle_velocity.emplace_back(0, 0, 0);
   }
+}
 
+// Before each solve the kinematic obstacles get their velocities; after it the contacts
+// are collected.
+void DynamicPlant::Impl::InstallTickCallbacks() {
   world.setInternalTickCallback(
       [](btDynamicsWorld* w, btScalar) {
         auto* self = static_cast<Impl*>(w->getWorldUserInfo());
@@ -490,13 +552,13 @@ void DynamicPlant::Step(const InputVector& u) {
   const DynamicsConfig& d = m.model.dynamics;
   const double dt = m.model.dt;
 
-  m.drive.steer_ref = std::clamp(m.drive.steer_ref + u[1] * dt, -r.max_steer, r.max_steer);
+  m.drive.steer_ref = std::clamp(m.drive.steer_ref + u[controllers::kSteerRate] * dt, -r.max_steer, r.max_steer);
   const Eigen::Vector2d targets = AckermannAngles(m.drive.steer_ref, r.wheelbase, r.track);
   for (int i = 0; i < 2; ++i) m.joints[i]->setServoTarget(kSteerAxis, ToJoint(targets[i]));
 
-  m.drive.speed_ref += u[0] * dt;
+  m.drive.speed_ref += u[controllers::kAccel] * dt;
   const double v = m.measured[controllers::kV];
-  const double force = m.effective_mass * (u[0] + d.speed_gain * (m.drive.speed_ref - v));
+  const double force = m.effective_mass * (u[controllers::kAccel] + d.speed_gain * (m.drive.speed_ref - v));
   const double wanted = force * r.wheel_radius / m.driven_count;
   const double per_wheel = std::clamp(wanted, -d.max_wheel_torque, d.max_wheel_torque);
   // Anti-windup (back-calculation): at the torque limit the reference is pulled back to
@@ -505,7 +567,7 @@ void DynamicPlant::Step(const InputVector& u) {
   // otherwise leave the reference lagging, and the robot would brake once it eased off.
   if (per_wheel != wanted && d.speed_gain > 0) {
     const double force_limited = per_wheel * m.driven_count / r.wheel_radius;
-    const double back = (force_limited / m.effective_mass - u[0]) / d.speed_gain;
+    const double back = (force_limited / m.effective_mass - u[controllers::kAccel]) / d.speed_gain;
     m.drive.speed_ref = v + (per_wheel > 0 ? std::max(0.0, back) : std::min(0.0, back));
   }
   for (int i = 0; i < kWheelCount; ++i) {

@@ -22,8 +22,8 @@ void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool ri
   m_.max_abs_a = std::max(m_.max_abs_a, std::abs(u[controllers::kAccel]));
   m_.max_abs_omega = std::max(m_.max_abs_omega, std::abs(u[controllers::kSteerRate]));
   if (last_u_) {
-    m_.total_variation_a += std::abs(u[0] - (*last_u_)[0]);
-    m_.total_variation_omega += std::abs(u[1] - (*last_u_)[1]);
+    m_.total_variation_a += std::abs(u[controllers::kAccel] - (*last_u_)[controllers::kAccel]);
+    m_.total_variation_omega += std::abs(u[controllers::kSteerRate] - (*last_u_)[controllers::kSteerRate]);
   }
   last_u_ = u;
 }

@@ -100,7 +100,7 @@ bool SenseContacts(const Scene& scene, double t, double t_contacts, RunState* rs
   ObstaclePositions(scene, t, &rs->obstacles);
   rs->plant->FreeObstacleCentres(&rs->obstacles);
   const StateVector s = rs->plant->Measured();
-  rs->world.SetPoses(Eigen::Vector3d(s[0], s[1], s[2]), rs->obstacles);
+  rs->world.SetPoses(Eigen::Vector3d(s[controllers::kX], s[controllers::kY], s[controllers::kTheta]), rs->obstacles);
   bool hit = false;
   if (rs->plant->DetectsContacts()) {
     for (const PlantContact& c : rs->plant->StepContacts()) rs->metrics.OnContact(t_contacts, c);

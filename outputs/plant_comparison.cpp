@@ -66,7 +66,7 @@ PlantComparison ComparePlants(const RunResult& kinematic, const RunResult& dynam
       throw std::invalid_argument(msg.str());
     }
     const double dp = (d.state.head<2>() - k.state.head<2>()).norm();
-    const double dh = std::abs(controllers::WrapAngle(d.state[2] - k.state[2]));
+    const double dh = std::abs(controllers::WrapAngle(d.state[controllers::kTheta] - k.state[controllers::kTheta]));
     if (dp > c.max_position_deviation) {
       c.max_position_deviation = dp;
       c.max_position_deviation_time = k.time;

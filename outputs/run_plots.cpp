@@ -79,8 +79,9 @@ void AppendRow(std::string* out, std::initializer_list<double> values) {
 std::string RouteData(const RunResult& r) {
   std::string out;
   for (const ControlSample& s : r.trajectory) {
-    AppendRow(&out, {s.time, s.state[0], s.state[1], s.state[2], s.state[3], s.state[4],
-                     s.commanded[0], s.commanded[1]});
+    AppendRow(&out, {s.time, s.state[controllers::kX], s.state[controllers::kY], s.state[controllers::kTheta],
+                     s.state[controllers::kV], s.state[controllers::kPhi],
+                     s.commanded[controllers::kAccel], s.commanded[controllers::kSteerRate]});
   }
   return out;
 }

@@ -126,6 +126,14 @@ struct Renderer::Impl {
   void MakeGrid();
   void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour, bool lit = true);
   void DrawLines(const std::vector<float>& v, GLenum mode, const Eigen::Vector3f& colour);
+  // The steps of a frame, in this order.
+  void BeginFrame(const WorldSnapshot& world);
+  void DrawGround();
+  void DrawTrails(const WorldSnapshot& world);
+  void DrawGoal();
+  void DrawObstacles(const WorldSnapshot& world);
+  void DrawRobot(const WorldSnapshot& world);
+  Image ReadFrame();
 };
 
 void Renderer::Impl::MakeProgram() {
@@ -357,88 +365,101 @@ Eigen::Vector2d Renderer::Project(const Eigen::Vector3d& world) const {
   return {(x + 1) * 0.5 * impl_->config.width, (1 - y) * 0.5 * impl_->config.height};
 }
 
-Image Renderer::Render(const WorldSnapshot& world) {
-  Impl& m = *impl_;
-  const engine::RobotConfig& r = m.scene.robot;
-  m.context->MakeCurrent();
-  glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
-  glViewport(0, 0, m.config.width, m.config.height);
+// The ground's colour (the clear colour from above), the sky's and the grid's.
+constexpr float kGround[3] = {0.93f, 0.93f, 0.90f};
+constexpr float kSky[3] = {0.80f, 0.88f, 0.96f};
+
+void Renderer::Impl::BeginFrame(const WorldSnapshot& world) {
+  context->MakeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glViewport(0, 0, config.width, config.height);
   glEnable(GL_DEPTH_TEST);
-  if (m.config.camera == config::CameraMode::kChase) m.FollowRobot(world);
+  if (config.camera == config::CameraMode::kChase) FollowRobot(world);
   // From above the ground fills the frame: clearing to its colour is the ground. The
   // perspective cameras see the horizon: sky, and a ground plane drawn to it.
-  const bool top_down = m.config.camera == config::CameraMode::kTopDown;
-  const Eigen::Vector3f ground_colour(0.93f, 0.93f, 0.90f);
-  if (top_down) {
-    glClearColor(ground_colour.x(), ground_colour.y(), ground_colour.z(), 1.0f);
-  } else {
-    glClearColor(0.80f, 0.88f, 0.96f, 1.0f);
-  }
+  const float* clear = config.camera == config::CameraMode::kTopDown ? kGround : kSky;
+  glClearColor(clear[0], clear[1], clear[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(m.program);
+  glUseProgram(program);
   const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
-  glUniform3fv(m.u_light, 1, light.data());
-  if (!top_down) {
+  glUniform3fv(u_light, 1, light.data());
+}
+
+void Renderer::Impl::DrawGround() {
+  if (config.camera != config::CameraMode::kTopDown) {
     controllers::BodyPose ground;
-    const Eigen::Vector4d& b = m.config.bounds;
+    const Eigen::Vector4d& b = config.bounds;
     const double span = 4 * std::max(b[2] - b[0], b[3] - b[1]) + 40;
     ground.position = Eigen::Vector3d(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), -0.005);
-    m.Draw(m.box, Model(ground, {span, span, 0.01}), ground_colour, /*lit=*/false);
+    Draw(box, Model(ground, {span, span, 0.01}), {kGround[0], kGround[1], kGround[2]}, /*lit=*/false);
   }
+  DrawLines(grid, GL_LINES, {0.78f, 0.78f, 0.76f});
+}
 
-  m.DrawLines(m.grid, GL_LINES, {0.78f, 0.78f, 0.76f});
+void Renderer::Impl::DrawTrails(const WorldSnapshot& world) {
   const auto strip = [](const std::vector<Eigen::Vector2d>& pts, float z) {
     std::vector<float> v;
     for (const Eigen::Vector2d& p : pts)
       v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), z, 0, 0, 1});
     return v;
   };
-  for (const auto& path : world.obstacle_trails) m.DrawLines(strip(path, 0.008f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
-  m.DrawLines(strip(world.trail, 0.01f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
+  for (const auto& path : world.obstacle_trails) DrawLines(strip(path, 0.008f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
+  DrawLines(strip(world.trail, 0.01f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
+}
 
-  controllers::BodyPose goal;
-  goal.position = Eigen::Vector3d(m.scene.goal.position.x(), m.scene.goal.position.y(), 0);
-  const double ring = std::max(m.scene.goal.tolerance, 0.1);
-  m.Draw(m.goal, Model(goal, {ring, ring, 1}), {0.0f, 0.62f, 0.45f});
+void Renderer::Impl::DrawGoal() {
+  controllers::BodyPose pose;
+  pose.position = Eigen::Vector3d(scene.goal.position.x(), scene.goal.position.y(), 0);
+  const double ring = std::max(scene.goal.tolerance, 0.1);
+  Draw(goal, Model(pose, {ring, ring, 1}), {0.0f, 0.62f, 0.45f});
+}
 
-  for (size_t i = 0; i < world.obstacles.size() && i < m.scene.obstacles.size(); ++i) {
-    const engine::ShapeConfig& s = m.scene.obstacles[i].shape;
+void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
+  for (size_t i = 0; i < world.obstacles.size() && i < scene.obstacles.size(); ++i) {
+    const engine::ShapeConfig& s = scene.obstacles[i].shape;
     controllers::BodyPose b = world.obstacles[i];
     const Eigen::Vector3f colour(0.84f, 0.37f, 0.0f);
-    if (m.obstacle_custom[i].vao) {
+    if (obstacle_custom[i].vao) {
       if (s.type == engine::ShapeType::kBox) {
         b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       }
-      m.Draw(m.obstacle_custom[i], Model(b, {1, 1, 1}), colour);
+      Draw(obstacle_custom[i], Model(b, {1, 1, 1}), colour);
     } else if (s.type == engine::ShapeType::kBox) {
       b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
-      m.Draw(m.box, Model(b, s.size), colour);
+      Draw(box, Model(b, s.size), colour);
     } else {
-      m.Draw(m.person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
+      Draw(person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
     }
   }
+}
+
+void Renderer::Impl::DrawRobot(const WorldSnapshot& world) {
+  const engine::RobotConfig& r = scene.robot;
   const Eigen::Vector3f body_colour(0.0f, 0.45f, 0.70f), tyre_colour(0.15f, 0.15f, 0.15f);
-  if (m.chassis_custom.vao) {
-    m.Draw(m.chassis_custom, Model(world.robot.chassis, {1, 1, 1}), body_colour);
+  if (chassis_custom.vao) {
+    Draw(chassis_custom, Model(world.robot.chassis, {1, 1, 1}), body_colour);
   } else {
-    m.Draw(m.chassis, Model(world.robot.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
+    Draw(chassis, Model(world.robot.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
   }
   for (const controllers::BodyPose& w : world.robot.wheels) {
-    if (m.wheel_custom.vao) {
-      m.Draw(m.wheel_custom, Model(w, {1, 1, 1}), tyre_colour);
+    if (wheel_custom.vao) {
+      Draw(wheel_custom, Model(w, {1, 1, 1}), tyre_colour);
     } else {
-      m.Draw(m.wheel, Model(w, {2 * r.wheel_radius, r.wheel_width, 2 * r.wheel_radius}), tyre_colour);
+      Draw(wheel, Model(w, {2 * r.wheel_radius, r.wheel_width, 2 * r.wheel_radius}), tyre_colour);
     }
   }
+}
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
-  glBlitFramebuffer(0, 0, m.config.width, m.config.height, 0, 0, m.config.width, m.config.height,
+// Resolves the multisampled frame and reads it back, top row first.
+Image Renderer::Impl::ReadFrame() {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+  glBlitFramebuffer(0, 0, config.width, config.height, 0, 0, config.width, config.height,
                     GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
   Image img;
-  img.width = m.config.width;
-  img.height = m.config.height;
+  img.width = config.width;
+  img.height = config.height;
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
   std::vector<std::uint8_t> bottom_up(img.rgb.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -449,6 +470,17 @@ Image Renderer::Render(const WorldSnapshot& world) {
     std::copy_n(&bottom_up[(img.height - 1 - y) * row], row, &img.rgb[y * row]);
   }
   return img;
+}
+
+Image Renderer::Render(const WorldSnapshot& world) {
+  Impl& m = *impl_;
+  m.BeginFrame(world);
+  m.DrawGround();
+  m.DrawTrails(world);
+  m.DrawGoal();
+  m.DrawObstacles(world);
+  m.DrawRobot(world);
+  return m.ReadFrame();
 }
 
 }  // namespace testbed::render

@@ -65,7 +65,8 @@ void RunRecorder::OnBodyPoses(double t, const controllers::RobotBodyPoses& poses
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
                          size_t k) {
   const RunRecorder::Frame& f = frames.at(k);
-  WorldSnapshot w = UprightSnapshot(scene.robot, f.state[0], f.state[1], f.state[2], f.state[4]);
+  WorldSnapshot w = UprightSnapshot(scene.robot, f.state[controllers::kX], f.state[controllers::kY],
+                                    f.state[controllers::kTheta], f.state[controllers::kPhi]);
   w.time = f.time;
   if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
@@ -76,7 +77,7 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   }
   w.obstacle_trails.resize(scene.obstacles.size());
   for (size_t i = 0; i <= k; ++i) {
-    w.trail.push_back(frames[i].state.head<2>());
+    w.trail.push_back(frames[i].state.head<2>());  // x, y
     for (size_t j = 0; j < frames[i].obstacles.size() && j < w.obstacle_trails.size(); ++j) {
       w.obstacle_trails[j].push_back(frames[i].obstacles[j]);
     }
@@ -116,22 +117,23 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
   return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
 }
 
-RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
-                       const fs::path& out_dir, const RenderProgress& progress) {
-  const config::RenderOutputConfig& rc = scene.output.render;
-  const std::vector<RunRecorder::Frame>& frames = recorder.frames();
-  RenderReport report;
+namespace {
+
+// A previous run's frames and video must not pass for this run's.
+void PrepareOutputDir(const config::RenderOutputConfig& rc, const fs::path& out_dir) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir.string() + "'");
-  // A previous run's frames and video must not pass for this run's.
   fs::remove_all(out_dir / "frames", ec);
   fs::remove(out_dir / "video.mp4", ec);
   if (rc.frames != config::FrameOutput::kNone) {
     fs::create_directories(out_dir / "frames", ec);
     if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");
   }
-  const std::unique_ptr<GlContext> context = CreateOsMesaContext();
+}
+
+RenderConfig RenderConfigFor(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
+  const config::RenderOutputConfig& rc = scene.output.render;
   RenderConfig config;
   config.width = rc.width;
   config.height = rc.height;
@@ -141,40 +143,57 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
     config.eye = *rc.eye;
     config.target = *rc.target;
   }
-  Renderer renderer(config, scene, meshes, context.get());
+  return config;
+}
+
+void DrawOverlay(const TextOverlay& overlay, const RunRecorder::Frame& f, Image* image) {
+  char text[160];
+  std::snprintf(text, sizeof text, "t %6.2f s   v %6.2f m/s   a %7.2f m/s^2   omega %7.2f rad/s",
+                f.time, f.state[controllers::kV], f.input[controllers::kAccel],
+                f.input[controllers::kSteerRate]);
+  overlay.Draw(image, 12, 10, text);
+}
+
+fs::path FramePath(const fs::path& out_dir, size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06zu.png", k);
+  return out_dir / "frames" / name;
+}
+
+}  // namespace
+
+RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
+                       const fs::path& out_dir, const RenderProgress& progress) {
+  const config::RenderOutputConfig& rc = scene.output.render;
+  const std::vector<RunRecorder::Frame>& frames = recorder.frames();
+  PrepareOutputDir(rc, out_dir);
+  const std::unique_ptr<GlContext> context = CreateOsMesaContext();
+  Renderer renderer(RenderConfigFor(scene, frames), scene, meshes, context.get());
   std::optional<TextOverlay> overlay;
   if (rc.overlay) overlay.emplace();
   std::optional<VideoEncoder> video;
   if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
+  RenderReport report;
   const auto t0 = std::chrono::steady_clock::now();
-  double encode = 0;
+  double encode = 0;  // s
+  const auto timed = [&encode](auto&& encode_step) {
+    const auto e0 = std::chrono::steady_clock::now();
+    encode_step();
+    encode += Seconds(e0);
+  };
   for (size_t k = 0; k < frames.size(); ++k) {
     Image image = renderer.Render(SnapshotAt(scene, frames, k));
-    if (overlay) {
-      const RunRecorder::Frame& f = frames[k];
-      char text[160];
-      std::snprintf(text, sizeof text, "t %6.2f s   v %6.2f m/s   a %7.2f m/s^2   omega %7.2f rad/s",
-                    f.time, f.state[controllers::kV], f.input[0], f.input[1]);
-      overlay->Draw(&image, 12, 10, text);
-    }
+    if (overlay) DrawOverlay(*overlay, frames[k], &image);
     if (Keep(rc, k, frames.size() - 1)) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06zu.png", k);
-      WritePng(image, out_dir / "frames" / name);
-      report.pngs.push_back(out_dir / "frames" / name);
+      WritePng(image, FramePath(out_dir, k));
+      report.pngs.push_back(FramePath(out_dir, k));
     }
-    if (video) {
-      const auto e0 = std::chrono::steady_clock::now();
-      video->Add(image);
-      encode += Seconds(e0);
-    }
+    if (video) timed([&] { video->Add(image); });
     ++report.frames;
     if (progress) progress(report.frames, static_cast<int>(frames.size()));
   }
   if (video) {
-    const auto e0 = std::chrono::steady_clock::now();
-    video->Finish();
-    encode += Seconds(e0);
+    timed([&] { video->Finish(); });
     report.video = out_dir / "video.mp4";
   }
   report.encode_seconds = encode;

@@ -69,6 +69,7 @@ set(TESTBED_SHORT_SCENE ${PROJECT_SOURCE_DIR}/scenes/regression/head-on-none.yam
 foreach(case "version|NO|--version"
              "check|NO|check;${TESTBED_SHORT_SCENE}"
              "run|NO|run;-q;${TESTBED_SHORT_SCENE};--out;out"
+             "run --no-plots|NO|run;-q;${TESTBED_SHORT_SCENE};--no-plots;--out;out"
              "run --render|YES|run;-q;${TESTBED_SHORT_SCENE};--render;--set;output.render.fps=1;--set;output.render.width=64;--set;output.render.height=64;--out;out")
   string(REPLACE "|" ";" fields "${case}")
   list(POP_FRONT fields name loaded)
