@@ -25,6 +25,7 @@
 #include "engine/scene_schema.h"
 #include "engine/simulation.h"
 #include "outputs/expectations.h"
+#include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
 
 namespace {
@@ -36,6 +37,7 @@ using Overrides = std::vector<Override>;
 
 using testbed::app::kExitBadInput;
 using testbed::app::kExitFailed;
+using testbed::outputs::OutputDirectory;
 
 std::string Seconds(const std::optional<double>& t) {
   if (!t) return "never";
@@ -98,6 +100,13 @@ std::string PlotsLine(const testbed::outputs::OutputReport& report, const std::f
   return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
 }
 
+// Puts a run's outputs in place; says so when an earlier run's directory kept files the
+// testbed did not write.
+void Commit(OutputDirectory& dir) {
+  const std::string warning = dir.Commit();
+  if (!warning.empty()) std::fprintf(stderr, "testbed: warning: %s\n", warning.c_str());
+}
+
 // A one-line progress bar on stderr, redrawn in place; only on a terminal.
 void ShowProgress(const char* what, int done, int total) {
   if (!isatty(fileno(stderr)) || total <= 0) return;
@@ -108,10 +117,11 @@ void ShowProgress(const char* what, int done, int total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
-// Renders a run's frames and video (as its scene's output.render says) into its directory;
-// returns the lines to print.
-std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::render::RenderSession& session,
-                   const testbed::engine::RunObserver& recorder, bool quiet) {
+// Renders a run's frames and video (as its scene's output.render says) into its directory
+// (inside `dir`'s staging); returns the lines to print.
+std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::outputs::OutputDirectory& dir,
+                   const testbed::render::RenderSession& session, const testbed::engine::RunObserver& recorder,
+                   bool quiet) {
   const Scene& scene = *run.scene;
   const std::filesystem::path& out = run.dir;
   const testbed::render::RenderReport r = session.Render(
@@ -127,13 +137,13 @@ std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::ren
   std::string text;
   if (r.video) {
     std::snprintf(line, sizeof line, "  video           %s (%d frames at %g fps, %dx%d)\n",
-                  r.video->string().c_str(), r.frames, scene.output.render.fps,
+                  dir.Shown(*r.video).string().c_str(), r.frames, scene.output.render.fps,
                   scene.output.render.width, scene.output.render.height);
     text += line;
   }
   if (!r.pngs.empty()) {
     std::snprintf(line, sizeof line, "  frames          %zu PNG in %s/frames/\n", r.pngs.size(),
-                  out.string().c_str());
+                  dir.Shown(out).string().c_str());
     text += line;
   }
   std::snprintf(line, sizeof line, "  render wall     %.2f s rendering, %.2f s encoding\n",
@@ -152,17 +162,21 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     session = testbed::app::OpenRenderSession(scene, assets);  // a bad mesh: exit 2, nothing run
     recorder = session->MakeRecorder(scene);
   }
+  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
   const Timed run = RunTimed(scene, recorder.get());
   testbed::outputs::OutputRequest request;
-  request.runs.push_back({out, &scene, &run.result, std::string(ToString(scene.plant))});
-  request.plots_dir = out / "plots";
+  request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
+  request.plots_dir = dir.staging() / "plots";
   request.written = [&](const testbed::outputs::OutputReport&) {
     if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
   };
   if (recorder) {
-    request.render = [&](const testbed::outputs::RunArtefacts& r) { return Render(r, *session, *recorder, quiet); };
+    request.render = [&](const testbed::outputs::RunArtefacts& r) {
+      return Render(r, dir, *session, *recorder, quiet);
+    };
   }
   const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
+  Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
                 scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(report, out).c_str(),
@@ -211,15 +225,18 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
     kin_rec = session->MakeRecorder(kin);
     dyn_rec = session->MakeRecorder(dyn);
   }
+  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
+  const std::filesystem::path& staging = dir.staging();
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
   const Timed k = RunTimed(kin, kin_rec.get());
   if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
   const Timed d = RunTimed(dyn, dyn_rec.get());
   testbed::outputs::OutputRequest request;
-  request.runs = {{out / "kinematic", &kin, &k.result, "kinematic"}, {out / "dynamic", &dyn, &d.result, "dynamic"}};
-  request.comparison_file = out / "comparison.json";
+  request.runs = {{staging / "kinematic", &kin, &k.result, "kinematic"},
+                  {staging / "dynamic", &dyn, &d.result, "dynamic"}};
+  request.comparison_file = staging / "comparison.json";
   request.comparison_scene = &scene;
-  request.plots_dir = out / "plots";
+  request.plots_dir = staging / "plots";
   request.written = [&](const testbed::outputs::OutputReport& written) {
     if (quiet) return;
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
@@ -228,10 +245,11 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   };
   if (kin_rec) {
     request.render = [&](const testbed::outputs::RunArtefacts& r) {
-      return Render(r, *session, r.scene == &kin ? *kin_rec : *dyn_rec, quiet);
+      return Render(r, dir, *session, r.scene == &kin ? *kin_rec : *dyn_rec, quiet);
     };
   }
   const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
+  Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
                 PlotsLine(report, out).c_str(), report.rendered.c_str());
@@ -242,16 +260,36 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
 
 int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overrides,
                  const std::string& out_dir) {
-  int failed = 0;
+  // Every scene is loaded and checked before any runs: a bad one is exit 2 with nothing
+  // written.
+  std::vector<Scene> loaded;
   for (const std::string& path : scenes) {
-    const Scene scene = testbed::engine::LoadScene(path, overrides);
+    loaded.push_back(testbed::engine::LoadScene(path, overrides));
+    if (out_dir.empty()) continue;
+    for (size_t k = 0; k + 1 < loaded.size(); ++k) {
+      if (loaded[k].name != loaded.back().name) continue;
+      throw testbed::config::SceneError(path, 1, 1, "name",
+                                        "scene name '" + loaded.back().name + "' is also the name of " +
+                                            scenes[k] + "; with --out each scene writes to DIR/<name>");
+    }
+  }
+  std::vector<OutputDirectory> dirs;  // claimed before any run: a refusal is exit 2
+  if (!out_dir.empty()) {
+    for (const Scene& scene : loaded) dirs.push_back(OutputDirectory::Claim(std::filesystem::path(out_dir) / scene.name));
+  }
+  int failed = 0;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const std::string& path = scenes[i];
+    const Scene& scene = loaded[i];
     if (scene.expect.empty()) {
       std::printf("SKIP %s: no expect: block\n", path.c_str());
       continue;
     }
     const Timed run = RunTimed(scene);
     if (!out_dir.empty()) {  // no plots: check never draws
-      testbed::outputs::WriteOutputs({{{std::filesystem::path(out_dir) / scene.name, &scene, &run.result, ""}}});
+      OutputDirectory& dir = dirs[i];
+      testbed::outputs::WriteOutputs({{{dir.staging(), &scene, &run.result, ""}}});
+      Commit(dir);
     }
     const std::vector<std::string> failures =
         testbed::outputs::CheckExpectations(scene.expect, run.result.metrics);
@@ -347,8 +385,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   CLI::App* run = app.add_subcommand(
       "run", "Run one scene; write metrics.json, trajectory.csv, plots/ and, with --render, video.mp4 and frames/");
-  run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md)")
-      ->required()->check(CLI::ExistingFile);
+  run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md; - reads standard input)")
+      ->required();
   run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
   AddPlantOption(run, &overrides);
   AddOverrideOptions(run, &overrides);
@@ -361,14 +399,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> check_scenes;
   std::string check_out;
   CLI::App* check = app.add_subcommand("check", "Run scenes and compare with their expect: blocks");
-  check->add_option("scenes", check_scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
+  check->add_option("scenes", check_scenes, "Scene files (YAML)")->required();
   check->add_option("--out,-o", check_out, "Also write each run's outputs to DIR/<scene name>");
   AddOverrideOptions(check, &overrides);
 
   std::string compare_scene, compare_out;
   CLI::App* compare = app.add_subcommand(
       "compare", "Run one scene on the kinematic and the dynamic plant; write both runs and comparison.json");
-  compare->add_option("scene", compare_scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  compare->add_option("scene", compare_scene, "Scene file (YAML)")->required();
   compare->add_option("--out,-o", compare_out,
                       "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
   AddOverrideOptions(compare, &overrides);
@@ -382,7 +420,7 @@ int main(int argc, char** argv) {
   CLI::App* exporter = app.add_subcommand(
       "export", "Print the effective scene (the file with its overrides, every default filled in) as "
                 "canonical YAML; metrics.json's scene_hash is the FNV-1a hash of this text");
-  exporter->add_option("scene", export_scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  exporter->add_option("scene", export_scene, "Scene file (YAML)")->required();
   AddPlantOption(exporter, &overrides);
   AddOverrideOptions(exporter, &overrides);
 

@@ -175,7 +175,7 @@ struct Codec<E> {
       *v = *found;
       return;
     }
-    Fail(n, path, "unknown " + what + " '" + n.text + "'; expected one of: " + Join(all) +
+    Fail(n, path, "unknown " + what + " " + Quoted(n.text) + "; expected one of: " + Join(all) +
                       DidYouMean(n.text, all));
   }
   std::optional<Node> Write(const E& v, const FieldInfo&) const {

@@ -25,6 +25,10 @@ using MaybeIssue = std::optional<ConfigIssue>;
 ConfigIssue Issue(std::string key, std::string message);
 ConfigIssue Issue(std::vector<std::string> keys, std::string message);
 
+// `text` in single quotes for a message, cut to its first 40 characters (and its length
+// said) when longer than 60: a huge value is not echoed whole.
+std::string Quoted(std::string_view text);
+
 // "a" + "b" = "a.b", "" + "b" = "b"; IndexKey("a", 3) = "a[3]".
 std::string ChildKey(std::string_view parent, std::string_view key);
 std::string IndexKey(std::string_view parent, size_t index);

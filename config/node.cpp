@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "config/config_issue.h"
+
 namespace testbed::config {
 
 const Node::Entry* Node::FindEntry(std::string_view key) const {
@@ -30,7 +32,7 @@ std::string Node::Describe() const {
     case Kind::kSequence:
       return "a sequence of " + std::to_string(items.size()) +
              (items.size() == 1 ? " element" : " elements");
-    case Kind::kScalar: return quoted ? "the quoted string \"" + text + "\"" : "'" + text + "'";
+    case Kind::kScalar: return quoted ? "the quoted string " + (text.size() <= 60 ? "\"" + text + "\"" : Quoted(text)) : Quoted(text);
   }
   return "nothing";
 }

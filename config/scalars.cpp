@@ -80,9 +80,9 @@ double ReadNumber(const Node& n, const std::string& path, std::string_view unit)
   switch (p.status) {
     case NumberStatus::kOk: return p.value;
     case NumberStatus::kNonFinite:
-      Fail(n, path, "expected a finite number" + InUnit(unit) + ", found '" + n.text + "'");
+      Fail(n, path, "expected a finite number" + InUnit(unit) + ", found " + Quoted(n.text));
     case NumberStatus::kOutOfRange:
-      Fail(n, path, "'" + n.text + "' is outside the range of a double-precision number");
+      Fail(n, path, Quoted(n.text) + " is outside the range of a double-precision number");
     case NumberStatus::kNotANumber: break;
   }
   Fail(n, path, expected + n.Describe());
@@ -98,7 +98,7 @@ long ReadInteger(const Node& n, const std::string& path) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec == std::errc() && ptr == end && !text.empty()) return v;
-  if (ec == std::errc::result_out_of_range) Fail(n, path, "'" + n.text + "' is too large");
+  if (ec == std::errc::result_out_of_range) Fail(n, path, Quoted(n.text) + " is too large");
   Fail(n, path, expected + n.Describe());
 }
 
@@ -109,8 +109,8 @@ bool ReadBool(const Node& n, const std::string& path) {
     if (word == "false") return false;
     if (word == "yes" || word == "no" || word == "on" || word == "off" || word == "y" ||
         word == "n") {
-      Fail(n, path, "expected a boolean (true or false), found '" + n.text +
-                        "'; YAML 1.1 spellings such as yes/no/on/off are not accepted");
+      Fail(n, path, "expected a boolean (true or false), found " + Quoted(n.text) +
+                        "; YAML 1.1 spellings such as yes/no/on/off are not accepted");
     }
   }
   Fail(n, path, "expected a boolean (true or false), found " + n.Describe());

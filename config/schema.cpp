@@ -27,11 +27,11 @@ void CheckKeys(const Node& map, const std::string& path, const KeySets& keys) {
       }
       const std::string listed =
           !uses.empty() ? Join(uses) : keys.active.empty() ? "nothing" : "nothing else";
-      Fail(e.key_source, at, "'" + e.key + "' is not used by " + excluded + " (it uses: " + listed + ")");
+      Fail(e.key_source, at, Quoted(e.key) + " is not used by " + excluded + " (it uses: " + listed + ")");
     }
     const std::string suggestion = DidYouMean(e.key, candidates);
     Fail(e.key_source, at,
-         "unknown key '" + e.key + "'" +
+         "unknown key " + Quoted(e.key) +
              (suggestion.empty() ? "; allowed here: " + Join(keys.active) : suggestion));
   }
 }

@@ -418,7 +418,7 @@ class MapSchema {
       for (size_t i = 0; i < alts_.size(); ++i) {
         if (alts_[i].name == e->value.text) return i;
       }
-      Fail(e->value, key_path, "unknown " + what + " '" + e->value.text + "'; expected one of: " +
+      Fail(e->value, key_path, "unknown " + what + " " + Quoted(e->value.text) + "; expected one of: " +
                                    Join(names) + DidYouMean(e->value.text, names));
     }
     std::string Excluded(size_t chosen) const {

@@ -3,9 +3,18 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "config/config_issue.h"
 #include "config/scene_error.h"
@@ -19,14 +28,117 @@ Source At(const std::shared_ptr<const std::string>& label, const YAML::Mark& mar
   return {label, false, null ? 1 : mark.line + 1, null ? 1 : mark.column + 1};
 }
 
-bool IsQuoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
+// Quoted, or tagged as a string (`!!str 2`): text, never a number or a boolean.
+bool IsQuoted(const YAML::Node& n) {
+  return n.IsScalar() && (n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str");
+}
 
 std::string Describe(const YAML::Node& n) {
   if (n.IsMap()) return "a map";
   if (n.IsSequence()) return "a sequence";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return Quoted(n.Scalar());
   return "an empty value";
 }
+
+// Where (1-based line, column) the nesting of maps and sequences first exceeds `limit`,
+// bounded from above without parsing: block levels from indentation and `- ` entries,
+// flow levels from brackets outside quotes and comments. Deliberately coarse: a scene
+// nests about 6 deep, the limit is 64.
+std::optional<std::pair<int, int>> FirstTooDeep(const std::string& text, int limit) {
+  std::vector<size_t> indents;  // block levels open at the current line
+  int flow = 0;                 // open [ and {
+  char quote = 0;               // inside '...' or "..." (they may span lines)
+  int line = 1;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    const size_t end = std::min(text.find('\n', pos), text.size());
+    size_t i = pos;
+    while (i < end && text[i] == ' ') ++i;
+    const bool blank = i == end || text[i] == '#' || text[i] == '\r';
+    if (flow == 0 && quote == 0 && !blank) {
+      const size_t indent = i - pos;
+      while (!indents.empty() && indents.back() > indent) indents.pop_back();
+      if (indents.empty() || indents.back() < indent) indents.push_back(indent);
+    }
+    int dashes = 0;
+    for (; i < end; ++i) {
+      const char c = text[i];
+      if (quote != 0) {
+        if (c == '\\' && quote == '"') ++i;
+        else if (c == quote) quote = 0;
+        continue;
+      }
+      if (c == '#' && (i == pos || text[i - 1] == ' ' || text[i - 1] == '\t')) break;
+      if (c == '\'' || c == '"') quote = c;
+      if (c == '-' && flow == 0 && (i + 1 == end || text[i + 1] == ' ')) ++dashes;
+      if (c == '[' || c == '{') ++flow;
+      if ((c == ']' || c == '}') && flow > 0) --flow;
+      if (static_cast<int>(indents.size()) + dashes + flow > limit) {
+        return std::make_pair(line, static_cast<int>(i - pos) + 1);
+      }
+    }
+    pos = end + 1;
+    ++line;
+  }
+  return std::nullopt;
+}
+
+[[noreturn]] void FileError(const std::string& path, const std::string& message) {
+  throw SceneError(path, 1, 1, "<file>", message);
+}
+
+// Opens without blocking (a FIFO with no writer) and never a controlling terminal.
+int OpenForReading(const std::string& path) {
+  if (path == "-") return STDIN_FILENO;
+  const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd >= 0) return fd;
+  const int err = errno;
+  if (err == ENOENT) {
+    std::error_code ec;
+    const bool relative = std::filesystem::path(path).is_relative();
+    FileError(path, "no such file" + (relative ? " (relative to the working directory " +
+                                                     std::filesystem::current_path(ec).string() + ")"
+                                               : std::string()));
+  }
+  FileError(path, std::string("cannot open the file for reading: ") + std::strerror(err));
+}
+
+}  // namespace
+
+std::string ReadDocumentFile(const std::string& path, std::string_view what) {
+  const int fd = OpenForReading(path);
+  struct FdCloser {
+    int fd;
+    ~FdCloser() {
+      if (fd != STDIN_FILENO) close(fd);
+    }
+  } closer{fd};
+  struct stat st {};
+  if (fstat(fd, &st) != 0) FileError(path, std::string("cannot read the file: ") + std::strerror(errno));
+  const std::string file = "a YAML " + std::string(what) + " file";
+  if (S_ISDIR(st.st_mode)) FileError(path, "is a directory, expected " + file);
+  if (path != "-" && !S_ISREG(st.st_mode)) {
+    FileError(path, "is not a regular file (a device, FIFO or socket), expected " + file);
+  }
+  const std::string limit = std::to_string(kMaxDocumentBytes >> 20) + " MiB";
+  if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > kMaxDocumentBytes) {
+    FileError(path, "is " + std::to_string(st.st_size) + " bytes; " + file + " may hold at most " + limit);
+  }
+  if (path != "-") fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::string bytes;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) FileError(path, std::string("reading the file failed: ") + std::strerror(errno));
+    if (n == 0) break;
+    bytes.append(buffer, static_cast<size_t>(n));
+    if (bytes.size() > kMaxDocumentBytes) FileError(path, "holds more than " + limit + "; " + file + " may hold at most that");
+  }
+  return bytes;
+}
+
+namespace {
 
 // Converts a yaml-cpp tree; `place` maps a yaml-cpp mark to a Source.
 template <class Place>
@@ -119,6 +231,16 @@ Node ParseYamlDocument(const std::string& text, const std::string& file_label,
                        std::string_view what, std::string_view keys_hint) {
   const auto label = std::make_shared<const std::string>(file_label);
   const auto place = [&label](const YAML::Mark& m) { return At(label, m); };
+  if (text.size() > kMaxDocumentBytes) {
+    throw SceneError(Source{label, false, 1, 1}, "<file>",
+                     "the text is " + std::to_string(text.size()) + " bytes; a " + std::string(what) +
+                         " may hold at most " + std::to_string(kMaxDocumentBytes >> 20) + " MiB");
+  }
+  if (const auto deep = FirstTooDeep(text, kMaxDocumentDepth)) {
+    throw SceneError(Source{label, false, deep->first, deep->second}, "<yaml>",
+                     "nested more than " + std::to_string(kMaxDocumentDepth) +
+                         " levels deep (maps and sequences); a " + std::string(what) + " needs far fewer");
+  }
   YAML::Node root;
   DocumentStarts starts;
   try {

@@ -13,6 +13,7 @@ testbed_add_library(engine
   collision_world.cpp
   dynamic_plant.cpp
   metrics.cpp
+  divergence.cpp
   simulation.cpp)
 # Bullet is private (only the .cpp files and engine/bullet_shapes.h, which is not
 # installed, include it); its headers are not ours to keep warning-free.

@@ -117,7 +117,7 @@ int DrivenWheelMask(DriveType drive) {
 config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& m) {
   if (config::MaybeIssue issue = ValidatePhysicsStep(m.dt)) return issue;
   if (config::MaybeIssue issue = ValidateRobot(m.robot)) return issue;
-  if (config::MaybeIssue issue = ValidateDynamics(m.dynamics, m.robot, m.dt)) return issue;
+  if (config::MaybeIssue issue = ValidateDynamics(m.dynamics, m.robot)) return issue;
   return ValidateObstacles(m.obstacles);
 }
 

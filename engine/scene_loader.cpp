@@ -3,11 +3,6 @@
 // ValidateScene runs; the first problem is reported at the node that caused it.
 #include "engine/scene_loader.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <system_error>
-
 #include "config/yaml_document.h"
 #include "engine/scene_schema.h"
 #include "engine/scene_validation.h"
@@ -66,25 +61,8 @@ Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_
 }
 
 Scene LoadScene(const std::string& path, const std::vector<config::Override>& overrides) {
-  namespace fs = std::filesystem;
-  const auto fail = [&path](const std::string& message) -> void {
-    throw SceneError(path, 1, 1, "<file>", message);
-  };
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) {
-    fail("no such file" + (fs::path(path).is_relative()
-                               ? " (relative to the working directory " +
-                                     fs::current_path(ec).string() + ")"
-                               : std::string()));
-  }
-  if (fs::is_directory(status)) fail("is a directory, expected a YAML scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot open the file for reading");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) fail("reading the file failed");
-  return LoadSceneFromString(bytes.str(), path, overrides);
+  const std::string text = config::ReadDocumentFile(path, "scene");
+  return LoadSceneFromString(text, path == "-" ? "<stdin>" : path, overrides);
 }
 
 }  // namespace testbed::engine

@@ -14,8 +14,8 @@ namespace testbed::engine {
 
 using config::SceneError;
 
-// Loads and validates the scene at `path` with `overrides` applied in order. Throws
-// SceneError on any problem.
+// Loads and validates the scene at `path` ("-": standard input, named "<stdin>" in errors)
+// with `overrides` applied in order. Throws SceneError on any problem.
 Scene LoadScene(const std::string& path, const std::vector<config::Override>& overrides = {});
 
 // Same, from YAML text; `file_label` names the source in errors and source_path.

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "engine/scene_limits.h"
+
 namespace testbed::engine {
 namespace {
 
@@ -103,11 +105,11 @@ const MapSchema<controllers::StateVector>& StartSchema() {
   using controllers::StateVector;
   static const MapSchema<StateVector> schema = MapSchema<StateVector>()
       .Field<double>("x", StateComponent(controllers::kX),
-                     {.unit = "m", .doc = "initial x of the rear-axle midpoint", .required = true})
+                     {.unit = "m", .range = kCoordinateRange, .doc = "initial x of the rear-axle midpoint", .required = true})
       .Field<double>("y", StateComponent(controllers::kY),
-                     {.unit = "m", .doc = "initial y of the rear-axle midpoint", .required = true})
+                     {.unit = "m", .range = kCoordinateRange, .doc = "initial y of the rear-axle midpoint", .required = true})
       .Field<double>("theta", StateComponent(controllers::kTheta), {.unit = "rad", .doc = "heading"})
-      .Field<double>("v", StateComponent(controllers::kV), {.unit = "m/s", .doc = "speed"})
+      .Field<double>("v", StateComponent(controllers::kV), {.unit = "m/s", .range = kSpeedRange, .doc = "speed"})
       .Field<double>("phi", StateComponent(controllers::kPhi),
                      {.unit = "rad", .doc = "steering angle, `|phi| ≤ robot.max_steer`"});
   return schema;
@@ -115,8 +117,8 @@ const MapSchema<controllers::StateVector>& StartSchema() {
 
 const MapSchema<GoalConfig>& SchemaOf(Tag<GoalConfig>) {
   static const MapSchema<GoalConfig> schema = MapSchema<GoalConfig>()
-      .Field<double>("x", GoalCoordinate(0), {.unit = "m", .doc = "goal x", .required = true})
-      .Field<double>("y", GoalCoordinate(1), {.unit = "m", .doc = "goal y", .required = true})
+      .Field<double>("x", GoalCoordinate(0), {.unit = "m", .range = kCoordinateRange, .doc = "goal x", .required = true})
+      .Field<double>("y", GoalCoordinate(1), {.unit = "m", .range = kCoordinateRange, .doc = "goal y", .required = true})
       .Field("tolerance", &GoalConfig::tolerance,
              {.unit = "m", .range = kPositive, .doc = "\"reached\" means `ρ < tolerance`"});
   return schema;
@@ -144,26 +146,26 @@ const MapSchema<ShapeConfig>& SchemaOf(Tag<ShapeConfig>) {
 const MapSchema<FixedMotion>& SchemaOf(Tag<FixedMotion>) {
   static const MapSchema<FixedMotion> schema = MapSchema<FixedMotion>()
       .Field("start", &FixedMotion::start,
-             {.unit = "m", .doc = "position at t = 0", .required = true, .shape = "[x, y]"});
+             {.unit = "m", .range = kCoordinateRange, .doc = "position at t = 0", .required = true, .shape = "[x, y]"});
   return schema;
 }
 
 const MapSchema<ConstantVelocityMotion>& SchemaOf(Tag<ConstantVelocityMotion>) {
   using M = ConstantVelocityMotion;
   static const MapSchema<M> schema = MapSchema<M>()
-      .Field("start", &M::start, {.unit = "m", .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
+      .Field("start", &M::start, {.unit = "m", .range = kCoordinateRange, .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
       .Field("velocity", &M::velocity,
-             {.unit = "m/s", .doc = "`p(t) = start + velocity·t`", .required = true, .shape = "[vx, vy]"});
+             {.unit = "m/s", .range = kSpeedRange, .doc = "`p(t) = start + velocity·t`", .required = true, .shape = "[vx, vy]"});
   return schema;
 }
 
 const MapSchema<ConstantAccelerationMotion>& SchemaOf(Tag<ConstantAccelerationMotion>) {
   using M = ConstantAccelerationMotion;
   static const MapSchema<M> schema = MapSchema<M>()
-      .Field("start", &M::start, {.unit = "m", .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
-      .Field("velocity", &M::velocity, {.unit = "m/s", .doc = "velocity at t = 0", .shape = "[vx, vy]"})
+      .Field("start", &M::start, {.unit = "m", .range = kCoordinateRange, .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
+      .Field("velocity", &M::velocity, {.unit = "m/s", .range = kSpeedRange, .doc = "velocity at t = 0", .shape = "[vx, vy]"})
       .Field("acceleration", &M::acceleration,
-             {.unit = "m/s^2", .doc = "`p(t) = start + velocity·t + ½·acceleration·t²`",
+             {.unit = "m/s^2", .range = kAccelerationRange, .doc = "`p(t) = start + velocity·t + ½·acceleration·t²`",
               .required = true, .shape = "[ax, ay]"});
   return schema;
 }
@@ -171,9 +173,10 @@ const MapSchema<ConstantAccelerationMotion>& SchemaOf(Tag<ConstantAccelerationMo
 const MapSchema<CircularMotion>& SchemaOf(Tag<CircularMotion>) {
   using M = CircularMotion;
   static const MapSchema<M> schema = MapSchema<M>()
-      .Field("start", &M::start, {.unit = "m", .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
+      .Field("start", &M::start, {.unit = "m", .range = kCoordinateRange, .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
       .Field("centre", &M::centre,
-             {.unit = "m", .doc = "of the circle; must differ from `start` (the radius is `|start − centre|`)",
+             {.unit = "m", .range = kCoordinateRange,
+              .doc = "of the circle; must differ from `start` (the radius is `|start − centre|`)",
               .required = true, .shape = "[cx, cy]"})
       .Field("angular_rate", &M::angular_rate,
              {.unit = "rad/s", .doc = "ω0 at t = 0, counter-clockwise positive", .required = true})
@@ -185,12 +188,12 @@ const MapSchema<CircularMotion>& SchemaOf(Tag<CircularMotion>) {
 const MapSchema<WaypointsMotion>& SchemaOf(Tag<WaypointsMotion>) {
   using M = WaypointsMotion;
   static const MapSchema<M> schema = MapSchema<M>()
-      .Field("start", &M::start, {.unit = "m", .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
+      .Field("start", &M::start, {.unit = "m", .range = kCoordinateRange, .doc = "position at t = 0", .required = true, .shape = "[x, y]"})
       .Field("waypoints", &M::waypoints,
-             {.unit = "m", .doc = "the path after `start`: at least one point, non-zero length",
+             {.unit = "m", .range = kCoordinateRange, .doc = "the path after `start`: at least one point, non-zero length",
               .required = true, .shape = "[x, y]", .items = "[x, y] points"})
       .Field("speed", &M::speed,
-             {.unit = "m/s", .range = kPositive, .doc = "constant path speed", .required = true})
+             {.unit = "m/s", .range = kPathSpeedRange, .doc = "constant path speed", .required = true})
       .Field("loop", &M::loop,
              {.doc = "after the last point, back to `start` and repeat (else stop there)"});
   return schema;
@@ -264,8 +267,10 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
       .Field("name", &Scene::name,
              {.doc = "a short identifier used in output names; only `A–Z a–z 0–9 _ . -`", .required = true})
       .Field("description", &Scene::description, {.doc = "free text"})
-      .Field("duration", &Scene::duration, {.unit = "s", .range = kPositive, .doc = "simulated time"})
-      .Field("dt", &Scene::dt, {.unit = "s", .range = kPositive, .doc = "physics step"})
+      .Field("duration", &Scene::duration,
+             {.unit = "s", .range = kDurationRange,
+              .doc = "simulated time: a whole multiple of `dt` (relative tolerance 1e-9), at most 1e8 physics steps"})
+      .Field("dt", &Scene::dt, {.unit = "s", .range = kPhysicsStepRange, .doc = "physics step"})
       .Field("control_period", &Scene::control_period,
              {.unit = "s", .range = kPositive,
               .doc = "≥ `dt` and a whole multiple of `dt` (relative tolerance 1e-9); the controller "

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/dynamic_plant.h"
+#include "engine/scene_limits.h"
 #include "engine/scene_schema.h"
 
 namespace testbed::engine {
@@ -98,18 +99,31 @@ MaybeIssue CheckMotion(const TimedWaypointsMotion& m) {
                        WithUnit(m.waypoints[i - 1][0], "s") + "; times must increase strictly");
     }
   }
+  for (size_t i = 0; i < m.waypoints.size(); ++i) {
+    for (int c : {1, 2}) {
+      const std::string key = config::IndexKey(config::IndexKey("waypoints", i), static_cast<size_t>(c));
+      if (MaybeIssue issue = config::CheckRange(m.waypoints[i][c], kCoordinateRange, "m", key)) return issue;
+    }
+  }
   return std::nullopt;
 }
 
 }  // namespace
 
 MaybeIssue ValidateName(const std::string& name, const std::string& key) {
+  if (name == "." || name == "..") {
+    return Issue(key, "name '" + name + "' is not a name (it would make the output directory its parent)");
+  }
+  if (name.size() > kMaxNameBytes) {
+    return Issue(key, "name is " + std::to_string(name.size()) + " bytes long; at most " +
+                          std::to_string(kMaxNameBytes) + " (it names output directories and columns)");
+  }
   const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
     return std::isalnum(c) || c == '_' || c == '.' || c == '-';
   });
   if (ok) return std::nullopt;
-  return Issue(key, "name '" + name + "' must be non-empty and use only letters, digits, '_', '.' "
+  return Issue(key, "name " + config::Quoted(name) + " must be non-empty and use only letters, digits, '_', '.' "
                     "and '-' (it becomes part of output file and column names)");
 }
 
@@ -138,6 +152,17 @@ MaybeIssue ValidateTiming(double duration, double dt, double control_period) {
     return Issue(blame, period + " is not a whole multiple of dt = " + WithUnit(dt, "s") + " (ratio " +
                             Num(ratio) + ")");
   }
+  const double steps = duration / dt;
+  if (steps > kMaxPhysicsSteps) {
+    return Issue(std::vector<std::string>{"duration", "dt"},
+                 "duration / dt = " + Num(steps) + " physics steps; at most " + Num(kMaxPhysicsSteps) +
+                     " (a longer run would not fit in memory)");
+  }
+  if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+    return Issue(std::vector<std::string>{"duration", "dt"},
+                 "duration = " + WithUnit(duration, "s") + " is not a whole multiple of dt = " +
+                     WithUnit(dt, "s") + " (ratio " + Num(steps) + ")");
+  }
   return std::nullopt;
 }
 
@@ -151,7 +176,7 @@ MaybeIssue ValidateRobot(const RobotConfig& robot) {
   return CheckWheels(robot);
 }
 
-MaybeIssue ValidateDynamics(const DynamicsConfig& d, const RobotConfig& robot, double dt) {
+MaybeIssue ValidateDynamics(const DynamicsConfig& d, const RobotConfig& robot) {
   if (MaybeIssue issue = Prefixed("dynamics", SchemaOf(Tag<DynamicsConfig>{}).Check(d))) return issue;
   if (!(4 * d.wheel_mass < robot.mass)) {
     return Issue(std::vector<std::string>{"dynamics.wheel_mass", "robot.mass", "dynamics"},
@@ -168,15 +193,12 @@ MaybeIssue ValidateDynamics(const DynamicsConfig& d, const RobotConfig& robot, d
                        WithUnit(size, "m"));
     }
   }
-  if (!(dt >= 1e-6)) {
-    return Issue("dt", "the dynamic plant needs dt >= 1e-06 s (Bullet skips shorter steps), found " +
-                           WithUnit(dt, "s"));
-  }
   return std::nullopt;
 }
 
 MaybeIssue ValidateStart(const controllers::StateVector& start, const RobotConfig& robot) {
   if (!start.allFinite()) return Issue("start", "the start state must be finite");
+  if (MaybeIssue issue = Prefixed("start", StartSchema().Check(start))) return issue;
   const double phi = std::abs(start[controllers::kPhi]);
   if (phi > robot.max_steer) {
     return Issue(std::vector<std::string>{"start.phi", "robot.max_steer"},
@@ -210,7 +232,7 @@ MaybeIssue ValidateObstacles(const std::vector<ObstacleConfig>& obstacles) {
       if (obstacles[j].name != obstacles[i].name) continue;
       const std::string at = config::IndexKey("obstacles", i);
       return Issue(std::vector<std::string>{config::ChildKey(at, "name"), at},
-                   "obstacle name '" + obstacles[i].name + "' is already used by " +
+                   "obstacle name " + config::Quoted(obstacles[i].name) + " is already used by " +
                        config::IndexKey("obstacles", j) +
                        "; names must be unique (an obstacle without a name is named obstacle<N>, "
                        "N its 1-based position)");
@@ -226,7 +248,7 @@ MaybeIssue ValidateScene(const Scene& s) {
   if (MaybeIssue issue = ValidateTiming(s.duration, s.dt, s.control_period)) return issue;
   if (MaybeIssue issue = ValidateRobot(s.robot)) return issue;
   const MaybeIssue dynamics = s.plant == PlantType::kDynamic
-                                  ? ValidateDynamics(s.dynamics, s.robot, s.dt)
+                                  ? ValidateDynamics(s.dynamics, s.robot)
                                   : Prefixed("dynamics", SchemaOf(Tag<DynamicsConfig>{}).Check(s.dynamics));
   if (dynamics) return dynamics;
   if (MaybeIssue issue = ValidateStart(s.start, s.robot)) return issue;

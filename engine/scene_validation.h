@@ -27,9 +27,9 @@ config::MaybeIssue ValidatePhysicsStep(double dt);
 config::MaybeIssue ValidateRobot(const RobotConfig& robot);
 
 // What the dynamic plant needs besides ValidateRobot: the bounds of `dynamics`, four
-// wheels lighter than the robot (the chassis gets the rest), a body larger than twice its
-// rounded edges, and a physics step of at least 1 µs (Bullet skips shorter ones).
-config::MaybeIssue ValidateDynamics(const DynamicsConfig& dynamics, const RobotConfig& robot, double dt);
+// wheels lighter than the robot (the chassis gets the rest) and a body larger than twice
+// its rounded edges. (Its physics step, ≥ 1 µs, is every plant's: the scene's dt range.)
+config::MaybeIssue ValidateDynamics(const DynamicsConfig& dynamics, const RobotConfig& robot);
 
 // The start state: finite, |φ| ≤ robot.max_steer.
 config::MaybeIssue ValidateStart(const controllers::StateVector& start, const RobotConfig& robot);

@@ -8,6 +8,7 @@
 
 #include "controllers/control_stack.h"
 #include "engine/collision_world.h"
+#include "engine/divergence.h"
 #include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
@@ -93,12 +94,20 @@ struct RunState {
         min_clearance(std::numeric_limits<double>::infinity()) {}
 };
 
-// Collision detection and clearance at the current poses (time t); returns true on any
-// contact. A plant that detects contacts itself reports those of its last step instead
-// (poses at that step's start, t_contacts); clearance is always the collision world's.
-bool SenseContacts(const Scene& scene, double t, double t_contacts, RunState* rs) {
+// The robot's state and the obstacles' centres at time t (after a physics step, or the
+// start); why the run has diverged, if it has (then nothing else may see them).
+std::optional<std::string> UpdatePoses(const Scene& scene, double t, RunState* rs) {
+  if (auto why = RobotDivergence(rs->plant->Measured(), scene.robot.max_speed)) return why;
   ObstaclePositions(scene, t, &rs->obstacles);
   rs->plant->FreeObstacleCentres(&rs->obstacles);
+  return ObstacleDivergence(rs->obstacles, scene.obstacles);
+}
+
+// Collision detection and clearance at the current poses (time t, from UpdatePoses);
+// returns true on any contact. A plant that detects contacts itself reports those of its
+// last step instead (poses at that step's start, t_contacts); clearance is always the
+// collision world's.
+bool SenseContacts(double t, double t_contacts, RunState* rs) {
   const StateVector s = rs->plant->Measured();
   rs->world.SetPoses(Eigen::Vector3d(s[controllers::kX], s[controllers::kY], s[controllers::kTheta]), rs->obstacles);
   bool hit = false;
@@ -189,7 +198,12 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
   RunState rs(scene);
   rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
 
-  bool hit = SenseContacts(scene, 0.0, 0.0, &rs);
+  if (auto why = UpdatePoses(scene, 0.0, &rs)) {  // an obstacle's motion, at once
+    rs.metrics.OnNumericalFailure(0.0, *why);
+    rs.result.metrics = rs.metrics.Finish();
+    return std::move(rs.result);
+  }
+  bool hit = SenseContacts(0.0, 0.0, &rs);
   rs.metrics.OnState(0.0, rs.plant->Measured(), rs.applied);
   Show(observer, 0.0, rs.plant->Measured(), rs);
   for (long k = 0; k < total_steps; ++k) {
@@ -203,12 +217,12 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
     rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
     rs.plant->Step(rs.applied);
     const double t_next = static_cast<double>(k + 1) * scene.dt;
-    const StateVector s = rs.plant->Measured();
-    if (!s.allFinite()) {
-      rs.metrics.OnNumericalFailure(t_next, "non-finite plant state");
+    if (auto why = UpdatePoses(scene, t_next, &rs)) {
+      rs.metrics.OnNumericalFailure(t_next, *why);
       break;
     }
-    hit = SenseContacts(scene, t_next, t, &rs);
+    const StateVector s = rs.plant->Measured();
+    hit = SenseContacts(t_next, t, &rs);
     rs.metrics.OnState(t_next, s, rs.applied);
     rs.metrics.OnTilt(t_next, rs.plant->tilt());
     Show(observer, t_next, s, rs);

@@ -6,5 +6,6 @@ testbed_add_library(outputs
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp
+  output_directory.cpp
   output_stage.cpp)
 target_link_libraries(testbed_outputs PUBLIC testbed_engine testbed_common nlohmann_json::nlohmann_json)

@@ -22,6 +22,8 @@ std::string Describe(const RunMetrics& m) {
 std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetrics& m) {
   std::vector<std::string> failures;
   auto fail = [&failures](const std::ostringstream& line) { failures.push_back(line.str()); };
+  // Whatever else held, a run that failed numerically proves nothing.
+  if (m.numerical_failure) failures.push_back("numerical failure: " + *m.numerical_failure);
   if (e.collision && *e.collision != m.collision) {
     std::ostringstream s;
     s << "expected collision: " << (*e.collision ? "true" : "false") << ", got " << Describe(m);

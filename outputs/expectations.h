@@ -10,6 +10,7 @@
 
 namespace testbed::outputs {
 
+// The failed expectations of a run, one line each; a numerical failure always fails.
 std::vector<std::string> CheckExpectations(const engine::ExpectConfig& expect, const engine::RunMetrics& metrics);
 
 }  // namespace testbed::outputs

@@ -119,13 +119,12 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
 
 namespace {
 
-// A previous run's frames and video must not pass for this run's.
+// The command line renders into a fresh directory (outputs::OutputDirectory), so nothing of
+// an earlier run is there to be mistaken for this one's; nothing is deleted here.
 void PrepareOutputDir(const config::RenderOutputConfig& rc, const fs::path& out_dir) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir.string() + "'");
-  fs::remove_all(out_dir / "frames", ec);
-  fs::remove(out_dir / "video.mp4", ec);
   if (rc.frames != config::FrameOutput::kNone) {
     fs::create_directories(out_dir / "frames", ec);
     if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");

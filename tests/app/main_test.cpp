@@ -311,3 +311,79 @@ TEST(Cli, CheckAppliesOverridesToEveryScene) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Outputs stay where they are told, and never replace what the testbed did not write.
+
+namespace {
+
+const std::string kShortScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-none.yaml";
+
+TEST(CliOutputs, RefusesADirectoryItDidNotWriteAndWritesNothing) {
+  const fs::path out = TempDir("foreign");
+  std::ofstream(out / "thesis.tex") << "precious";
+  const Result r = RunCli("run -q " + kShortScene + " --no-plots --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("not empty and was not written by the testbed"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
+  EXPECT_EQ(Slurp(out / "thesis.tex"), "precious");
+}
+
+TEST(CliOutputs, ARerunLeavesNoStaleFile) {
+  const fs::path out = TempDir("rerun") / "run";
+  ASSERT_EQ(RunCli("run -q " + kShortScene + " --out " + out.string()).code, 0);
+  ASSERT_TRUE(fs::exists(out / "plots" / "route.svg"));
+  ASSERT_TRUE(fs::exists(out / ".testbed-output"));
+  const Result r = RunCli("run -q " + kShortScene + " --no-plots --set output.trajectory=false --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_FALSE(fs::exists(out / "plots"));           // from the first run
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv"));  // likewise
+  for (const fs::directory_entry& e : fs::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(e.path().filename(), "run") << "left beside the outputs: " << e.path();
+  }
+}
+
+TEST(CliOutputs, CheckRefusesTwoScenesOfOneNameBeforeRunningAny) {
+  const fs::path out = TempDir("same-name") / "out";
+  const Result r = RunCli("check " + kShortScene + " " + kShortScene + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is also the name of"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("PASS"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliInputs, CheckLoadsEverySceneBeforeRunningAny) {
+  const fs::path dir = TempDir("check-bad-second");
+  const fs::path bad = WriteScene(dir, "name: b\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\ndt: -1\n");
+  const Result r = RunCli("check " + kShortScene + " " + bad.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":4:5: dt:"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("PASS"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CliInputs, MissingScenesAndDirectoriesGetTheTestbedsMessage) {
+  const fs::path dir = TempDir("missing");
+  Result r = RunCli("run " + (dir / "nope.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find((dir / "nope.yaml").string() + ":1:1: <file>: no such file"), std::string::npos) << r.out;
+  r = RunCli("export " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("is a directory"), std::string::npos) << r.out;
+  r = RunCli("check /dev/zero");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("is not a regular file"), std::string::npos) << r.out;
+}
+
+TEST(CliInputs, ASceneFromStandardInput) {
+  const Result r = Capture("printf 'name: piped\\nstart: {x: 0, y: 0}\\ngoal: {x: 1, y: 1}\\n' | " +
+                           std::string(TESTBED_CLI) + " export -");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("name: \"piped\""), std::string::npos) << r.out;
+  const Result bad = Capture("printf 'name: piped\\nstart: 3\\n' | " + std::string(TESTBED_CLI) + " export -");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("<stdin>:2:8: start:"), std::string::npos) << bad.out;
+}
+
+}  // namespace

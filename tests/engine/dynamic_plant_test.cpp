@@ -388,7 +388,7 @@ TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   ExpectRejected(m, "robot.body.height: the dynamic plant's chassis needs a body larger than 0.008 m");
   m = DefaultModel();
   m.dt = 1e-7;
-  ExpectRejected(m, "dt: the dynamic plant needs dt >= 1e-06 s");
+  ExpectRejected(m, "dt: must be >= 1e-06 s, found 1e-07 s (Bullet skips shorter steps)");
   m = WithFreeBoxAt({2, 0}, Eigen::Vector2d::Zero());
   m.obstacles[0].mass = -1.0;
   ExpectRejected(m, "obstacles[0].mass: must be >= 0 kg, found -1 kg");

@@ -77,7 +77,7 @@ TEST(KinematicPlant, BadModelIsRejectedWithTheValue) {
   };
   KinematicPlantModel m;
   m.dt = -0.001;
-  EXPECT_EQ(rejected(m), "KinematicPlant: dt: must be > 0 s, found -0.001 s");
+  EXPECT_EQ(rejected(m), "KinematicPlant: dt: must be >= 1e-06 s, found -0.001 s (Bullet skips shorter steps)");
   m = {};
   m.max_steer = 1.6;
   EXPECT_EQ(rejected(m),

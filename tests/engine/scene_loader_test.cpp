@@ -453,7 +453,7 @@ std::vector<BadCase> BadCases() {
        "expected a finite number (s), found '.nan'"},
       {"InfInVector", H("controller:\n  Q: [1, 1, .inf, 1, 1]\n"), 5, 13, "controller.Q[2]",
        "expected a finite number (1/rad²), found '.inf'"},
-      {"NegativeDt", H("dt: -0.001\n"), 4, 5, "dt", "must be > 0 s, found -0.001 s"},
+      {"NegativeDt", H("dt: -0.001\n"), 4, 5, "dt", "must be >= 1e-06 s, found -0.001 s"},
       {"ZeroDuration", H("duration: 0\n"), 4, 11, "duration", "must be > 0 s, found 0 s"},
       {"ControlPeriodNotMultiple", H("dt: 0.001\ncontrol_period: 0.0105\n"), 5, 17,
        "control_period", "is not a whole multiple of dt = 0.001 s"},
@@ -648,6 +648,44 @@ std::vector<BadCase> BadCases() {
        "did you mean 'collision'?"},
       {"RobotNotAMap", H("robot: 0.5\n"), 4, 8, "robot", "expected a map of keys"},
       {"HugeNumber", H("duration: 1e999\n"), 4, 11, "duration", "outside the range"},
+      // The limits that keep a run finite (engine/scene_limits.h).
+      {"DurationTooLong", H("duration: 1e20\n"), 4, 11, "duration", "must be <= 1e+07 s, found 1e+20 s"},
+      {"TooManySteps", H("duration: 1e6\ndt: 0.001\n"), 4, 11, "duration",
+       "duration / dt = 1000000000 physics steps; at most 100000000"},
+      {"DurationNotMultipleOfDt", H("duration: 0.0105\ndt: 0.001\ncontrol_period: 0.001\n"), 4, 11,
+       "duration", "duration = 0.0105 s is not a whole multiple of dt = 0.001 s"},
+      {"TinyDt", H("dt: 1e-300\n"), 4, 5, "dt", "must be >= 1e-06 s, found 1e-300 s"},
+      {"HugeDt", H("dt: 0.5\ncontrol_period: 0.5\n"), 4, 5, "dt", "must be <= 0.1 s"},
+      {"FarStart", "name: t\nstart: {x: 1e308, y: 0}\ngoal: {x: 1, y: 1}\n", 2, 12, "start.x",
+       "must be <= 1e+05 m (positions are limited to |x|, |y| <= 1e5 m), found 1e+308 m"},
+      {"FarGoal", "name: t\nstart: {x: 0, y: 0}\ngoal: {x: -1e308, y: 1}\n", 3, 11, "goal.x",
+       "must be >= -1e+05 m, found -1e+308 m"},
+      {"FastStart", "name: t\nstart: {x: 0, y: 0, v: 1e300}\ngoal: {x: 1, y: 1}\n", 2, 24, "start.v", "speeds are limited to 1e3 m/s"},
+      {"FastObstacle",
+       H("obstacles:\n  - motion: {type: constant_velocity, start: [0, 2], velocity: [1e308, 0]}\n"), 5, 65,
+       "obstacles[0].motion.velocity[0]", "speeds are limited to 1e3 m/s"},
+      {"FarWaypoint",
+       H("obstacles:\n  - motion: {type: waypoints, start: [0, 2], waypoints: [[1, 2], [3e5, 0]], speed: 1}\n"),
+       5, 67, "obstacles[0].motion.waypoints[1][0]", "positions are limited"},
+      {"FarTimedWaypoint",
+       H("obstacles:\n  - motion: {type: waypoints_timed, waypoints: [[0, 1, 2], [1, 2e5, 0]]}\n"), 5, 64,
+       "obstacles[0].motion.waypoints[1][1]", "positions are limited"},
+      {"StringTaggedNumber", H("duration: !!str 2\n"), 4, 11, "duration", "found the quoted string \"2\""},
+      {"DotName", "name: ..\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 1, 7, "name",
+       "name '..' is not a name"},
+      {"SingleDotName", "name: .\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 1, 7, "name",
+       "name '.' is not a name"},
+      {"LongName", "name: " + std::string(101, 'n') + "\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 1, 7,
+       "name", "name is 101 bytes long; at most 100"},
+      {"DeepFlowNesting", H("description: " + std::string(100, '[') + "\n"), 4, 77, "<yaml>",
+       "nested more than 64 levels deep"},
+      {"DeepBlockNesting", [] {
+         std::string text = kHead;
+         for (int i = 0; i < 70; ++i) text += std::string(static_cast<size_t>(i), ' ') + "k" + std::to_string(i) + ":\n";
+         return text;
+       }(), 68, 65, "<yaml>", "nested more than 64 levels deep"},
+      {"HugeBadValueIsCut", H("plant: " + std::string(5000, 'x') + "\n"), 4, 8, "plant",
+       "unknown plant 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx...' (5000 characters)"},
   };
 }
 

@@ -1,0 +1,25 @@
+// The limits of a scene, in one place: the bounds beyond which a run would overflow,
+// allocate without limit or lose its precision, checked at load (the schema's ranges and
+// the scene's rules read them; docs/scene-format.md lists them).
+#pragma once
+
+#include <cstddef>
+
+#include "config/range.h"
+
+namespace testbed::engine {
+
+inline constexpr config::Range kPhysicsStepRange{1e-6, false, 0.1, false, "", "Bullet skips shorter steps"};  // s
+inline constexpr config::Range kDurationRange{0.0, true, 1e7, false};                                         // s
+inline constexpr config::Range kCoordinateRange{-1e5, false, 1e5, false, "",
+                                                "positions are limited to |x|, |y| <= 1e5 m", ""};  // m
+inline constexpr config::Range kSpeedRange{-1e3, false, 1e3, false, "", "speeds are limited to 1e3 m/s", ""};  // m/s
+inline constexpr config::Range kPathSpeedRange{0.0, true, 1e3, false, "", "speeds are limited to 1e3 m/s", ""};  // m/s
+inline constexpr config::Range kAccelerationRange{-1e3, false, 1e3, false, "",
+                                                  "accelerations are limited to 1e3 m/s^2", ""};  // m/s²
+
+inline constexpr double kMaxPhysicsSteps = 1e8;         // duration / dt
+inline constexpr std::size_t kMaxNameBytes = 100;       // scene and obstacle names
+// (A scene file's size and nesting: config::kMaxDocumentBytes, kMaxDocumentDepth.)
+
+}  // namespace testbed::engine
