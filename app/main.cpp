@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -107,6 +108,18 @@ void Commit(OutputDirectory& dir) {
   if (!warning.empty()) std::fprintf(stderr, "testbed: warning: %s\n", warning.c_str());
 }
 
+// Runs `write` (what writes into dir's staging); its errors name the final paths.
+template <class Write>
+auto Writing(const OutputDirectory& dir, Write&& write) {
+  try {
+    return write();
+  } catch (const testbed::config::InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(dir.InFinalTerms(e.what()));
+  }
+}
+
 // A one-line progress bar on stderr, redrawn in place; only on a terminal.
 void ShowProgress(const char* what, int done, int total) {
   if (!isatty(fileno(stderr)) || total <= 0) return;
@@ -175,7 +188,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
       return Render(r, dir, *session, *recorder, quiet);
     };
   }
-  const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
+  const testbed::outputs::OutputReport report = Writing(dir, [&] { return testbed::outputs::WriteOutputs(request); });
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
@@ -248,7 +261,7 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
       return Render(r, dir, *session, r.scene == &kin ? *kin_rec : *dyn_rec, quiet);
     };
   }
-  const testbed::outputs::OutputReport report = testbed::outputs::WriteOutputs(request);
+  const testbed::outputs::OutputReport report = Writing(dir, [&] { return testbed::outputs::WriteOutputs(request); });
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
@@ -288,7 +301,7 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
     const Timed run = RunTimed(scene);
     if (!out_dir.empty()) {  // no plots: check never draws
       OutputDirectory& dir = dirs[i];
-      testbed::outputs::WriteOutputs({{{dir.staging(), &scene, &run.result, ""}}});
+      Writing(dir, [&] { return testbed::outputs::WriteOutputs({{{dir.staging(), &scene, &run.result, ""}}}); });
       Commit(dir);
     }
     const std::vector<std::string> failures =
@@ -366,6 +379,9 @@ void AddOutputFlags(CLI::App* command, Overrides* overrides, const std::string& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f, prlimit --fsize) then fails the write with EFBIG, which
+  // is reported, instead of killing the process half-way; children inherit this.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"SDRE-APF obstacle-avoidance testbed for car-like robots.\n"
                "Exit codes: 0 success, 1 run failed or expectation not met, 2 bad input, 3 a bug "
                "in the testbed."};

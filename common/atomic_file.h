@@ -1,5 +1,6 @@
 // Whole-or-nothing file output: content goes to a temporary file beside the target,
-// which is renamed over it only once everything was written and flushed.
+// written in full (short writes continued, every error checked), flushed to the disk
+// (fsync) and closed, and only then renamed over the target.
 #pragma once
 
 #include <filesystem>
@@ -7,8 +8,13 @@
 
 namespace testbed::common {
 
-// Throws std::runtime_error naming the path when the write or the rename fails; the
-// target is then left as it was.
+// Throws std::runtime_error naming the path and the system's reason ("No space left on
+// device", "File too large") when any step fails; the target is then left as it was and
+// the temporary file removed.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
+
+// Writes `content` to `path` (created or truncated) with the same checks, without the
+// rename: for scratch files that a tool reads next. Throws like WriteFileAtomically.
+void WriteFileChecked(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace testbed::common

@@ -131,6 +131,14 @@ fs::path OutputDirectory::Shown(const fs::path& path) const {
   return rel.empty() || rel == "." ? final_ : final_ / rel;
 }
 
+std::string OutputDirectory::InFinalTerms(std::string message) const {
+  const std::string from = staging_.string(), to = final_.string();
+  for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
+    message.replace(at, from.size(), to);
+  }
+  return message;
+}
+
 std::string OutputDirectory::Commit() {
   if (committed_) throw std::logic_error("OutputDirectory::Commit: already committed");
   std::vector<std::string> paths;

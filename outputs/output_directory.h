@@ -34,6 +34,8 @@ class OutputDirectory {
   const std::filesystem::path& final_dir() const { return final_; }
   // `path` inside staging() as it will be named once committed (for messages).
   std::filesystem::path Shown(const std::filesystem::path& path) const;
+  // `message` with every mention of staging() replaced by final_dir() (for errors).
+  std::string InFinalTerms(std::string message) const;
 
   // Lists every file and directory in staging() in the mark, then puts staging() in
   // place of final_dir() and deletes the old outputs' listed paths. Returns a warning

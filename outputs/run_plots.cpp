@@ -1,6 +1,7 @@
 // gnuplot figures of runs. See run_plots.h.
 #include "outputs/run_plots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/atomic_file.h"
 #include "common/subprocess.h"
 #include "engine/obstacle_motion.h"
 
@@ -59,10 +61,32 @@ std::string Plain(const std::string& s) {
   return out;
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
+void WriteText(const fs::path& path, const std::string& text) { common::WriteFileChecked(path, text); }
+
+// Why a tool may have failed to write into `dir` without saying so.
+std::string FullnessOf(const fs::path& dir) {
+  std::error_code ec;
+  const fs::space_info space = fs::space(dir, ec);
+  if (!ec && space.available < 4096) return "No space left on device";
+  return "is the disk full, or a file-size limit reached?";
+}
+
+// gnuplot exits 0 even when it could not write a figure whole (a full disk leaves an empty
+// or cut SVG): a PNG must end with its IEND chunk, an SVG with </svg>.
+bool LooksComplete(const fs::path& figure) {
+  std::ifstream in(figure, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 16);
+  std::string bytes(static_cast<size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(bytes.data(), tail);
+  if (figure.extension() == ".png") {
+    static const std::string kIend("IEND\xAE\x42\x60\x82", 8);
+    return bytes.size() >= kIend.size() && bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
+  }
+  const size_t end = bytes.find_last_not_of(" \n\r\t");
+  return end != std::string::npos && end + 1 >= 6 && bytes.compare(end + 1 - 6, 6, "</svg>") == 0;
 }
 
 // Appends the numbers as one whitespace-separated data row.
@@ -282,6 +306,14 @@ std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>&
     WriteText(scratch / "collisions.dat", Collisions(runs));
     WriteText(scratch / "plots.gp", "cd " + Quoted(scratch.string()) + "\n" + PlotScript(scene, runs));
     RunGnuplot(scratch, scratch / "plots.gp");
+    for (const std::string& name : PlotNames()) {
+      for (const char* ext : {".png", ".svg"}) {
+        if (!LooksComplete(scratch / (name + ext))) {
+          throw std::runtime_error("gnuplot did not write '" + (dir / (name + ext)).string() + "' whole (" +
+                                   FullnessOf(scratch) + ")");
+        }
+      }
+    }
     std::vector<fs::path> written;
     try {
       for (const std::string& name : PlotNames()) {

@@ -1,5 +1,6 @@
 // An MP4 (H.264, yuv420p) written by streaming raw RGB frames to an ffmpeg process. The
-// file appears whole or not at all: ffmpeg writes NAME.partial, renamed by Finish().
+// file appears whole or not at all: ffmpeg writes NAME.partial, renamed by Finish(); its
+// messages go to NAME.partial.log, quoted when it fails (a full disk said as such).
 #pragma once
 
 #include <filesystem>
@@ -20,15 +21,16 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // Throws std::invalid_argument for a frame of another size, std::runtime_error when
-  // ffmpeg stopped reading.
+  // Throws std::invalid_argument for a frame of another size, std::runtime_error (with
+  // ffmpeg's reason) when ffmpeg stopped reading.
   void Add(const Image& frame);
   // Waits for ffmpeg and moves the file into place. Throws std::runtime_error (with
   // ffmpeg's exit status) when it failed, e.g. because ffmpeg is not installed.
   void Finish();
 
  private:
-  std::filesystem::path path_, partial_;
+  [[noreturn]] void Failed(const std::string& what);
+  std::filesystem::path path_, partial_, log_;
   int width_, height_;
   std::unique_ptr<common::Subprocess> ffmpeg_;  // null once finished
   int frames_ = 0;

@@ -88,3 +88,11 @@ add_test(NAME "install:find_package(testbed) builds and runs a scene"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -DSCENE=${TESTBED_SHORT_SCENE}
                  "-DGENERATOR=${CMAKE_GENERATOR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# A full disk (a small tmpfs; skipped where mounting is not allowed): exit 1, the device
+# named, nothing left behind.
+add_test(NAME "outputs:a full disk fails the run and leaves nothing"
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:testbed> -DSCENE=${TESTBED_SHORT_SCENE}
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/full-disk
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/check_full_disk.cmake)
+set_tests_properties("outputs:a full disk fails the run and leaves nothing" PROPERTIES SKIP_RETURN_CODE 77)

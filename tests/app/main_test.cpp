@@ -387,3 +387,35 @@ TEST(CliInputs, ASceneFromStandardInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// A file-size limit (prlimit --fsize: EFBIG on the write that crosses it) at each stage
+// that writes: the CSV, gnuplot's figures, ffmpeg's video. Every one is exit 1 with the
+// reason, and no output directory, staging or partial file is left.
+TEST(CliOutputs, AFileSizeLimitFailsTheRunAndLeavesNothing) {
+  struct Case {
+    const char* what;
+    const char* limit;
+    std::string args;
+    const char* reason;
+  };
+  const std::string scene = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-none.yaml";
+  const std::vector<Case> cases = {
+      {"csv", "60000", "", "trajectory.csv': File too large"},
+      {"plots", "30000", "--set output.trajectory=false", "File too large"},
+      {"video", "30000", "--set output.trajectory=false --no-plots --render --set output.render.frames=none",
+       "video.mp4"},
+  };
+  for (const Case& c : cases) {
+    const fs::path dir = TempDir(std::string("fsize-") + c.what);
+    const Result r = Capture(std::string("prlimit --fsize=") + c.limit + " " + TESTBED_CLI + " run -q " + scene +
+                             " " + c.args + " --out " + (dir / "run").string());
+    EXPECT_EQ(r.code, 1) << c.what << ": " << r.out;
+    EXPECT_NE(r.out.find(c.reason), std::string::npos) << c.what << ": " << r.out;
+    EXPECT_NE(r.out.find((dir / "run").string()), std::string::npos) << c.what << ": " << r.out;
+    EXPECT_TRUE(fs::is_empty(dir)) << c.what << ": left " << fs::directory_iterator(dir)->path();
+  }
+}
+
+}  // namespace
