@@ -16,7 +16,12 @@ std::string ReadPathString(const Node& n, const std::string& path) {
   }
   std::error_code ec;
   p = fs::absolute(p, ec).lexically_normal();
-  if (!fs::is_regular_file(p, ec)) Fail(n, path, "file '" + p.string() + "' does not exist");
+  const fs::file_status status = fs::status(p, ec);
+  if (!fs::exists(status)) Fail(n, path, "file '" + p.string() + "' does not exist");
+  if (fs::is_directory(status)) Fail(n, path, "'" + p.string() + "' is a directory, expected a file");
+  if (!fs::is_regular_file(status)) {
+    Fail(n, path, "'" + p.string() + "' is not a regular file (a device, FIFO or socket)");
+  }
   std::ifstream in(p, std::ios::binary);
   if (!in || in.peek() == std::ifstream::traits_type::eof()) {
     Fail(n, path, "file '" + p.string() + "' cannot be read or is empty");

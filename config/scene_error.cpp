@@ -3,21 +3,23 @@
 #include <utility>
 
 namespace testbed::config {
+
+std::string PlaceText(const Source& source) {
+  const std::string file = source.label ? *source.label : "";
+  return source.option ? file + " (column " + std::to_string(source.column) + ")"
+                       : file + ":" + std::to_string(source.line) + ":" + std::to_string(source.column);
+}
+
 namespace {
 
-std::string FormatWhat(const std::string& file, bool option, int line, int column,
-                       const std::string& key, const std::string& message) {
-  const std::string place =
-      option ? file + " (column " + std::to_string(column) + ")"
-             : file + ":" + std::to_string(line) + ":" + std::to_string(column);
-  return place + ": " + key + ": " + message;
+std::string FormatWhat(const Source& source, const std::string& key, const std::string& message) {
+  return PlaceText(source) + ": " + key + ": " + message;
 }
 
 }  // namespace
 
 SceneError::SceneError(const Source& source, std::string key, std::string message)
-    : InputError(FormatWhat(source.label ? *source.label : "", source.option, source.line,
-                            source.column, key, message)),
+    : InputError(FormatWhat(source, key, message)),
       file_(source.label ? *source.label : ""),
       option_(source.option),
       line_(source.line),

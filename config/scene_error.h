@@ -11,6 +11,9 @@
 
 namespace testbed::config {
 
+// "FILE:LINE:COLUMN", or "OPTION (column C)" for a command-line option.
+std::string PlaceText(const Source& source);
+
 class SceneError : public InputError {
  public:
   SceneError(const Source& source, std::string key, std::string message);

@@ -40,11 +40,30 @@ std::string Describe(const YAML::Node& n) {
   return "an empty value";
 }
 
-// Where (1-based line, column) the nesting of maps and sequences first exceeds `limit`,
-// bounded from above without parsing: block levels from indentation and `- ` entries,
-// flow levels from brackets outside quotes and comments. Deliberately coarse: a scene
-// nests about 6 deep, the limit is 64.
-std::optional<std::pair<int, int>> FirstTooDeep(const std::string& text, int limit) {
+// What a scan of the text finds without parsing it (1-based line, column).
+struct TextScan {
+  std::optional<std::pair<int, int>> too_deep;    // where the nesting first exceeds the limit
+  std::optional<std::pair<int, int>> open_quote;  // a quoted value never closed, where it opens
+};
+
+// Whether a quote at text[i] opens a quoted scalar: only where a value or key begins (at
+// the line's first character, or after `: `, `- `, `[`, `{`, `,`, `? `); elsewhere (`it's`)
+// it is part of a plain scalar.
+bool OpensQuote(const std::string& text, size_t line_start, size_t i) {
+  size_t k = i;
+  while (k > line_start && (text[k - 1] == ' ' || text[k - 1] == '\t')) --k;
+  if (k == line_start) return true;
+  const char before = text[k - 1];
+  if (before == '[' || before == '{' || before == ',') return true;
+  return k < i && (before == ':' || before == '-' || before == '?');
+}
+
+// The nesting of maps and sequences, bounded from above (block levels from indentation and
+// `- ` entries, flow levels from brackets outside quotes and comments; deliberately coarse:
+// a scene nests about 6 deep, the limit is 64), and quoted values left open (yaml-cpp
+// would silently run them to the end of the file).
+TextScan ScanText(const std::string& text, int limit) {
+  TextScan scan;
   std::vector<size_t> indents;  // block levels open at the current line
   int flow = 0;                 // open [ and {
   char quote = 0;               // inside '...' or "..." (they may span lines)
@@ -65,22 +84,28 @@ std::optional<std::pair<int, int>> FirstTooDeep(const std::string& text, int lim
       const char c = text[i];
       if (quote != 0) {
         if (c == '\\' && quote == '"') ++i;
+        else if (c == '\'' && quote == '\'' && i + 1 < end && text[i + 1] == '\'') ++i;  // ''
         else if (c == quote) quote = 0;
         continue;
       }
       if (c == '#' && (i == pos || text[i - 1] == ' ' || text[i - 1] == '\t')) break;
-      if (c == '\'' || c == '"') quote = c;
+      if ((c == '\'' || c == '"') && OpensQuote(text, pos, i)) {
+        quote = c;
+        scan.open_quote = std::make_pair(line, static_cast<int>(i - pos) + 1);
+        continue;
+      }
       if (c == '-' && flow == 0 && (i + 1 == end || text[i + 1] == ' ')) ++dashes;
       if (c == '[' || c == '{') ++flow;
       if ((c == ']' || c == '}') && flow > 0) --flow;
-      if (static_cast<int>(indents.size()) + dashes + flow > limit) {
-        return std::make_pair(line, static_cast<int>(i - pos) + 1);
+      if (!scan.too_deep && static_cast<int>(indents.size()) + dashes + flow > limit) {
+        scan.too_deep = std::make_pair(line, static_cast<int>(i - pos) + 1);
       }
     }
     pos = end + 1;
     ++line;
   }
-  return std::nullopt;
+  if (quote == 0) scan.open_quote.reset();
+  return scan;
 }
 
 [[noreturn]] void FileError(const std::string& path, const std::string& message) {
@@ -236,10 +261,15 @@ Node ParseYamlDocument(const std::string& text, const std::string& file_label,
                      "the text is " + std::to_string(text.size()) + " bytes; a " + std::string(what) +
                          " may hold at most " + std::to_string(kMaxDocumentBytes >> 20) + " MiB");
   }
-  if (const auto deep = FirstTooDeep(text, kMaxDocumentDepth)) {
-    throw SceneError(Source{label, false, deep->first, deep->second}, "<yaml>",
+  const TextScan scan = ScanText(text, kMaxDocumentDepth);
+  if (scan.too_deep) {
+    throw SceneError(Source{label, false, scan.too_deep->first, scan.too_deep->second}, "<yaml>",
                      "nested more than " + std::to_string(kMaxDocumentDepth) +
                          " levels deep (maps and sequences); a " + std::string(what) + " needs far fewer");
+  }
+  if (scan.open_quote) {
+    throw SceneError(Source{label, false, scan.open_quote->first, scan.open_quote->second}, "<yaml>",
+                     "YAML syntax error: the quoted value that starts here is never closed");
   }
   YAML::Node root;
   DocumentStarts starts;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,9 @@ struct Scene {
   std::string name = "unnamed";
   std::string description;
   std::string source_path;          // file the scene came from ("" if built in code)
+  // Where each key naming a file (a mesh) was written, "FILE:LINE:COLUMN" (or the option),
+  // so that a problem found when the file is read names its place. Filled by the loader.
+  std::map<std::string, std::string> file_key_places;
   double duration = 10.0;           // simulated time (s)
   double dt = 0.001;                // physics step (s)
   double control_period = 0.01;     // controller period, a multiple of dt (s)

@@ -45,6 +45,23 @@ void NameUnnamedObstacles(const config::Node& root, std::vector<ObstacleConfig>*
   }
 }
 
+// The place of every mesh key the document sets (see Scene::file_key_places).
+void RecordFileKeyPlaces(const config::Node& root, Scene* scene) {
+  const auto record = [scene](const config::Node* node, const std::string& key) {
+    if (node != nullptr) scene->file_key_places[key] = config::PlaceText(node->source);
+  };
+  if (const config::Node* robot = root.Find("robot")) {
+    record(robot->Find("chassis_mesh"), "robot.chassis_mesh");
+    record(robot->Find("wheel_mesh"), "robot.wheel_mesh");
+  }
+  const config::Node* list = root.Find("obstacles");
+  for (size_t i = 0; list != nullptr && i < list->items.size(); ++i) {
+    const config::Node* shape = list->items[i].Find("shape");
+    record(shape != nullptr ? shape->Find("mesh") : nullptr,
+           config::ChildKey(config::IndexKey("obstacles", i), "shape.mesh"));
+  }
+}
+
 }  // namespace
 
 Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_label,
@@ -55,6 +72,7 @@ Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_
   Scene scene;
   config::ReadMap(schema, root, "", &scene);
   NameUnnamedObstacles(root, &scene.obstacles);
+  RecordFileKeyPlaces(root, &scene);
   scene.source_path = file_label;
   if (const config::MaybeIssue issue = ValidateScene(scene)) Blame(root, *issue);
   return scene;

@@ -7,12 +7,16 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace testbed::render {
 
 Mesh LoadMesh(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error("mesh '" + path.string() + "': no such file");
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw std::runtime_error("mesh '" + path.string() + "': no such file");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw std::runtime_error("mesh '" + path.string() + "': not a regular file");
   }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(

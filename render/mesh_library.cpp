@@ -14,16 +14,19 @@ std::optional<Mesh> SceneMesh(const engine::Scene& scene, const std::string& key
   try {
     return LoadMesh(path);
   } catch (const std::runtime_error& e) {
-    throw config::InputError(scene.source_path + ": " + key + ": " + e.what());
+    const auto place = scene.file_key_places.find(key);
+    throw config::InputError((place != scene.file_key_places.end() ? place->second : scene.source_path) +
+                             ": " + key + ": " + e.what());
   }
 }
 
-// One of the project's meshes: missing, the installation (or --assets) is at fault.
+// One of the project's meshes: missing, the installation (or --assets) is at fault; bad
+// input either way (exit 2), found before anything runs.
 Mesh ProjectMesh(const std::filesystem::path& assets, const char* name) {
   try {
     return LoadMesh(assets / name);
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string(e.what()) +
+    throw config::InputError(std::string(e.what()) +
                              " (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)");
   }
 }

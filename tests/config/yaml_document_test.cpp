@@ -80,3 +80,14 @@ TEST(ParseYamlDocument, SequencesOfSequencesOnOneLineCount) {
 
 }  // namespace
 }  // namespace testbed::config
+
+namespace testbed::config {
+namespace {
+
+TEST(ParseYamlDocument, AQuoteInsideAPlainValueOpensNothing) {
+  EXPECT_NO_THROW(ParseYamlDocument("description: it's the robot's \"goal\n", "p.yaml", "scene", "name"));
+  EXPECT_NO_THROW(ParseYamlDocument("a: 'multi\n  line'\nb: [\"x\", 'y''s']\n", "p.yaml", "scene", "name"));
+}
+
+}  // namespace
+}  // namespace testbed::config

@@ -684,6 +684,13 @@ std::vector<BadCase> BadCases() {
          for (int i = 0; i < 70; ++i) text += std::string(static_cast<size_t>(i), ' ') + "k" + std::to_string(i) + ":\n";
          return text;
        }(), 68, 65, "<yaml>", "nested more than 64 levels deep"},
+      {"UnclosedDoubleQuote", "name: t\ndescription: \"abc\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", 2, 14,
+       "<yaml>", "the quoted value that starts here is never closed"},
+      {"UnclosedSingleQuote", H("description: 'it''s\n"), 4, 14, "<yaml>", "never closed"},
+      {"MeshIsADirectory", H("robot: {chassis_mesh: /tmp}\n"), 4, 23, "robot.chassis_mesh",
+       "'/tmp' is a directory, expected a file"},
+      {"MeshIsADevice", H("robot: {wheel_mesh: /dev/null}\n"), 4, 21, "robot.wheel_mesh",
+       "'/dev/null' is not a regular file"},
       {"HugeBadValueIsCut", H("plant: " + std::string(5000, 'x') + "\n"), 4, 8, "plant",
        "unknown plant 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx...' (5000 characters)"},
   };
