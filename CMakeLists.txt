@@ -26,11 +26,30 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-dec
   # Designated initialisers (the schema's FieldInfo{.unit = ..., .doc = ...}) leave the
   # other members at their defaults on purpose; GCC before 14 warns about them anyway.
   -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # clang's -Wconversion also warns on every int index into a container; GCC's, which the
+  # code is kept clean of, does not.
+  add_compile_options(-Wno-sign-conversion)
+endif()
 if(TESTBED_WERROR)
   add_compile_options(-Werror
     # GCC 12 false positive (bug 105651): -Wrestrict on std::string concatenation inlined
     # at -O3, in code that copies nothing onto itself.
     -Wno-error=restrict)
+endif()
+
+# Sanitizers for the whole build (tools/sanitize.sh: "address,undefined"); undefined
+# behaviour is fatal, not a note in the log.
+set(TESTBED_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list, e.g. address,undefined")
+if(TESTBED_SANITIZE)
+  add_compile_options(-fsanitize=${TESTBED_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TESTBED_SANITIZE})
+endif()
+# The libFuzzer target on the scene loader (clang only; tools/fuzz.sh): every library
+# carries libFuzzer's coverage instrumentation.
+option(TESTBED_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(TESTBED_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)
@@ -94,6 +113,10 @@ if(TESTBED_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(TESTBED_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(TESTBED_BUILD_BENCH)

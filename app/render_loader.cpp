@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +15,21 @@ namespace {
 
 using OpenFn = decltype(&testbed_render_open_session);
 
+// The module beside this library (both are in <build>/lib, or <prefix>/lib), by its full
+// path: a bare name would be looked up in the RUNPATH of dlopen's caller, which under
+// AddressSanitizer is the sanitizer's interceptor, not this library.
+std::string ModulePath() {
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<const void*>(&OpenRenderSession), &self) != 0 && self.dli_fname != nullptr) {
+    return (std::filesystem::path(self.dli_fname).parent_path() / TESTBED_RENDER_LIBRARY).string();
+  }
+  return TESTBED_RENDER_LIBRARY;
+}
+
 OpenFn LoadEntryPoint() {
   // RTLD_GLOBAL is not needed: the module finds the engine through its own dependencies.
-  void* handle = dlopen(TESTBED_RENDER_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+  const std::string path = ModulePath();
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
     throw std::runtime_error(std::string("rendering needs the render module " TESTBED_RENDER_LIBRARY

@@ -42,3 +42,7 @@ target_compile_definitions(scene_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOU
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE testbed_render benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- scale_bench: load and run time against the number of obstacles -----------------------
+add_executable(scale_bench scale_bench.cpp)
+target_link_libraries(scale_bench PRIVATE testbed_engine)

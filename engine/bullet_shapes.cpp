@@ -5,6 +5,15 @@
 
 namespace testbed::engine {
 
+btDefaultCollisionConstructionInfo PoolsFor(std::size_t pairs) {
+  constexpr std::size_t kMaxPooledPairs = 513;
+  btDefaultCollisionConstructionInfo info;
+  const int pooled = static_cast<int>(std::min(pairs, kMaxPooledPairs));
+  info.m_defaultMaxPersistentManifoldPoolSize = pooled;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 2 * pooled;
+  return info;
+}
+
 btScalar MarginFor(const btVector3& half_extents) {
   const double smallest = std::min({half_extents.x(), half_extents.y(), half_extents.z()});
   return static_cast<btScalar>(std::min(kShapeMargin, 0.1 * smallest));

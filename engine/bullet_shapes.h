@@ -26,6 +26,12 @@ inline btVector3 BtVector(double x, double y, double z) {
 // stays non-degenerate.
 btScalar MarginFor(const btVector3& half_extents);
 
+// Pools of `pairs` contact manifolds (and twice as many collision algorithms) for a world
+// that can have that many touching pairs, at most 513: Bullet's defaults (4096) take
+// ~30 ms to fault in, more than a second of simulation, and pools sized for 10,000
+// obstacles would be tens of MB. Pairs beyond a full pool come from the heap.
+btDefaultCollisionConstructionInfo PoolsFor(std::size_t pairs);
+
 // The obstacle's shape, centred on its own origin (cylinders along z). Throws
 // std::invalid_argument for an unknown shape type.
 std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape);

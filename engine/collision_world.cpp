@@ -100,17 +100,6 @@ double FootprintRadius(const ShapeConfig& shape) {
   return shape.radius;
 }
 
-// Bullet's default pools (4096 manifolds and algorithms, ~30 ms to fault in on first
-// use) are sized for big scenes; here only the robot–obstacle pairs exist, and Bullet
-// falls back to the heap should a pool ever run dry.
-btDefaultCollisionConstructionInfo PoolsFor(std::size_t obstacle_count) {
-  btDefaultCollisionConstructionInfo info;
-  const int pairs = static_cast<int>(obstacle_count) + 8;
-  info.m_defaultMaxPersistentManifoldPoolSize = pairs;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 2 * pairs;
-  return info;
-}
-
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -163,7 +152,7 @@ struct CollisionWorld::Impl {
 };
 
 CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs)
-    : configuration(PoolsFor(configs.size())),
+    : configuration(PoolsFor(configs.size() + 8)),  // only robot–obstacle pairs exist
       body_shape(BtVector(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
   const controllers::RobotGeometry g = GeometryOf(robot);
   const Eigen::Vector3d centre = controllers::BodyCentreInAxleFrame(g);  // axle frame
@@ -175,6 +164,11 @@ CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleC
   body_shape.setMargin(MarginFor(body_shape.getHalfExtentsWithMargin()));
   body.setCollisionShape(&body_shape);
   body.setUserIndex(-1);
+  // Pairs are found when Contacts() asks (collide() then tests whole trees), not as each
+  // object is added, which tests it against all the others added before: quadratic in
+  // the number of obstacles. Contacts come out sorted, so the order Bullet finds pairs in
+  // does not matter.
+  broadphase.m_deferedcollide = true;
   world.addCollisionObject(&body, kRobotGroup, kObstacleGroup);
 
   obstacles.reserve(configs.size());
@@ -191,6 +185,10 @@ CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleC
     o.yaw_sin = std::sin(yaw);
     o.object->getWorldTransform().setRotation(
         btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)));
+    // Added where it starts (SetPoses moves it from there): Bullet's tree degenerates into
+    // a list when every leaf is inserted with the same box.
+    const Eigen::Vector2d start = MotionStart(configs[i].motion);
+    o.object->getWorldTransform().setOrigin(BtVector(start.x(), start.y(), 0.5 * TopHeight(shape)));
     o.top = TopHeight(shape);
     o.footprint_radius = FootprintRadius(shape);
     world.addCollisionObject(o.object.get(), kObstacleGroup, kRobotGroup);

@@ -121,22 +121,10 @@ config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& m) {
   return ValidateObstacles(m.obstacles);
 }
 
-namespace {
-// Bullet's default pools (4096 manifolds and algorithms) cost more to set up than a whole
-// second of simulation; size them for the pairs this world can have (the ground and every
-// obstacle against the five robot bodies). A full pool falls back to the heap.
-btDefaultCollisionConstructionInfo PoolsFor(std::size_t obstacle_count) {
-  btDefaultCollisionConstructionInfo info;
-  const int pairs = static_cast<int>(5 * (obstacle_count + 1)) + 8;
-  info.m_defaultMaxPersistentManifoldPoolSize = pairs;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 2 * pairs;
-  return info;
-}
-}  // namespace
-
 struct DynamicPlant::Impl {
   DynamicPlantModel model;
-  btDefaultCollisionConfiguration configuration{PoolsFor(model.obstacles.size())};
+  // The ground and every obstacle against the five robot bodies.
+  btDefaultCollisionConfiguration configuration{PoolsFor(5 * (model.obstacles.size() + 1) + 8)};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

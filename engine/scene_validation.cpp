@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 #include "engine/dynamic_plant.h"
 #include "engine/scene_limits.h"
@@ -226,10 +228,17 @@ MaybeIssue ValidateObstacle(const ObstacleConfig& o, size_t index) {
 }
 
 MaybeIssue ValidateObstacles(const std::vector<ObstacleConfig>& obstacles) {
+  if (obstacles.size() > kMaxObstacles) {
+    return Issue("obstacles", std::to_string(obstacles.size()) + " obstacles; a scene may have at most " +
+                                  std::to_string(kMaxObstacles));
+  }
+  std::unordered_map<std::string_view, size_t> first_of;  // name -> first index (linear, not quadratic)
+  first_of.reserve(obstacles.size());
   for (size_t i = 0; i < obstacles.size(); ++i) {
     if (MaybeIssue issue = ValidateObstacle(obstacles[i], i)) return issue;
-    for (size_t j = 0; j < i; ++j) {
-      if (obstacles[j].name != obstacles[i].name) continue;
+    const auto [it, fresh] = first_of.emplace(obstacles[i].name, i);
+    if (!fresh) {
+      const size_t j = it->second;
       const std::string at = config::IndexKey("obstacles", i);
       return Issue(std::vector<std::string>{config::ChildKey(at, "name"), at},
                    "obstacle name " + config::Quoted(obstacles[i].name) + " is already used by " +

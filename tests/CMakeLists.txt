@@ -26,7 +26,7 @@ testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
 testbed_layer_tests(engine FOLDERS engine scenes LIBS testbed_engine)
 testbed_layer_tests(outputs FOLDERS outputs LIBS testbed_outputs)
 testbed_layer_tests(render FOLDERS render LIBS testbed_render)
-testbed_layer_tests(app FOLDERS app LIBS testbed_app)
+testbed_layer_tests(app FOLDERS app LIBS testbed_app testbed_outputs)
 # outputs/ and render/ are siblings above the engine; gnuplot runs in the outputs tests.
 # The command line's tests run the `testbed` binary.
 target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>")
@@ -82,12 +82,15 @@ foreach(case "version|NO|--version"
 endforeach()
 
 # The installed package: cmake --install into a scratch prefix, a project outside the tree
-# built against it with find_package(testbed), and the installed command line.
+# built against it with find_package(testbed), and the installed command line. (Not in a
+# sanitizer build: the consumer would need the sanitizer's flags too.)
+if(NOT TESTBED_SANITIZE)
 add_test(NAME "install:find_package(testbed) builds and runs a scene"
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -DSCENE=${TESTBED_SHORT_SCENE}
                  "-DGENERATOR=${CMAKE_GENERATOR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+endif()
 
 # A full disk (a small tmpfs; skipped where mounting is not allowed): exit 1, the device
 # named, nothing left behind.

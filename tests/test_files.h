@@ -1,7 +1,11 @@
-// File helpers shared by the tests: a whole file's bytes, and a fresh scratch directory.
+// File helpers shared by the tests: a whole file's bytes, a fresh scratch directory, and
+// a shell command's exit code and output.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include <filesystem>
 #include <fstream>
@@ -24,6 +28,22 @@ inline std::filesystem::path FreshDir(const std::string& prefix, const std::stri
   std::filesystem::remove_all(dir);
   if (create) std::filesystem::create_directories(dir);
   return dir;
+}
+
+struct CommandResult {
+  int code;         // exit code; -1 when killed by a signal
+  std::string out;  // stdout and stderr
+};
+
+// Runs `command` in the shell, its stderr merged into its stdout.
+inline CommandResult Capture(const std::string& command) {
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 }  // namespace testbed::testing_files

@@ -15,21 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr
-};
-
-// Runs a shell command; its exit code and stdout + stderr.
-Result Capture(const std::string& command) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = testbed::testing_files::CommandResult;
+using testbed::testing_files::Capture;
 
 Result RunCli(const std::string& args) { return Capture(std::string(TESTBED_CLI) + " " + args); }
 

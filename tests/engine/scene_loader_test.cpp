@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/canonical_scene.h"
+#include "engine/scene_limits.h"
 
 namespace testbed::engine {
 namespace {
@@ -900,6 +901,27 @@ TEST(SceneLoader, EveryRepositorySceneLoads) {
     } catch (const SceneError& e) {
       ADD_FAILURE() << e.what();
     }
+  }
+}
+
+}  // namespace
+}  // namespace testbed::engine
+
+namespace testbed::engine {
+namespace {
+
+TEST(SceneLimits, AtMostTenThousandObstacles) {
+  std::string text = "name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\nobstacles:\n";
+  for (size_t i = 0; i <= kMaxObstacles; ++i) {
+    text += "  - motion: {type: fixed, start: [" + std::to_string(i % 100) + ", " + std::to_string(10 + i / 100) + "]}\n";
+  }
+  try {
+    LoadSceneFromString(text, "many.yaml");
+    FAIL() << "loaded " << kMaxObstacles + 1 << " obstacles";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line(), 5) << e.what();
+    EXPECT_EQ(e.key(), "obstacles") << e.what();
+    EXPECT_NE(e.message().find("at most 10000"), std::string::npos) << e.what();
   }
 }
 
