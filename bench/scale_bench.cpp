@@ -1,8 +1,8 @@
 // How load time and run time grow with the number of obstacles: scenes with 1, 10, 100,
 // 1,000 and 10,000 moving obstacles (a grid of constant-velocity posts beside the robot's
 // path, so nothing collides), loaded from YAML text and run for 0.2 s (200 physics steps)
-// on both plants, plots and files off. Each figure is the median of repeated runs; the
-// ratios are to the 1,000-obstacle figures of the same process, with the targets of the
+// on both plants, plots and files off. Each figure is the median of 7 rounds, each round
+// running every size once; the ratios are to the 1,000-obstacle figures of the same process, with the targets of the
 // reliability issue (load ≤ 12×, time per physics step ≤ 15× at 10,000; linear is 10×).
 //
 // usage: scale_bench [--max N]   (default 10000; scenes may hold at most 10,000 obstacles)
@@ -37,16 +37,11 @@ std::string SceneText(int obstacles, const char* plant) {
   return s;
 }
 
-template <class F>
-double MedianSeconds(int repeats, F&& f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
 }
 
 struct Row {
@@ -54,16 +49,30 @@ struct Row {
   double load_s, step_s;
 };
 
-Row Measure(int obstacles, const char* plant) {
-  const std::string text = SceneText(obstacles, plant);
-  const int repeats = obstacles >= 10000 ? 3 : 5;
-  testbed::engine::Scene scene;
-  const double load = MedianSeconds(repeats, [&] { scene = testbed::engine::LoadSceneFromString(text, "scale.yaml"); });
-  const double run = MedianSeconds(repeats, [&] {
-    const testbed::engine::RunResult r = testbed::engine::RunScene(scene);
-    if (r.metrics.collision || r.metrics.numerical_failure) std::abort();  // not the case measured
-  });
-  return {obstacles, load, run / std::lround(scene.duration / scene.dt)};
+// Every size once per round, rounds repeated: the sizes see the same minutes of the
+// machine (whose speed drifts), and each figure is the median over the rounds.
+std::vector<Row> Measure(const std::vector<int>& sizes, const char* plant, int rounds) {
+  std::vector<std::string> texts;
+  for (int n : sizes) texts.push_back(SceneText(n, plant));
+  std::vector<std::vector<double>> load(sizes.size()), run(sizes.size());
+  long steps = 0;
+  for (int r = 0; r < rounds; ++r) {
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      auto t0 = Clock::now();
+      const testbed::engine::Scene scene = testbed::engine::LoadSceneFromString(texts[k], "scale.yaml");
+      load[k].push_back(Seconds(t0));
+      t0 = Clock::now();
+      const testbed::engine::RunResult result = testbed::engine::RunScene(scene);
+      run[k].push_back(Seconds(t0));
+      if (result.metrics.collision || result.metrics.numerical_failure) std::abort();  // not the case measured
+      steps = std::lround(scene.duration / scene.dt);
+    }
+  }
+  std::vector<Row> rows;
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    rows.push_back({sizes[k], Median(load[k]), Median(run[k]) / static_cast<double>(steps)});
+  }
+  return rows;
 }
 
 }  // namespace
@@ -74,8 +83,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--max") == 0) max = std::atoi(argv[i + 1]);
   }
   for (const char* plant : {"kinematic", "dynamic"}) {
-    std::vector<Row> rows;
-    for (int n = 1; n <= max; n *= 10) rows.push_back(Measure(n, plant));
+    std::vector<int> sizes;
+    for (int n = 1; n <= max; n *= 10) sizes.push_back(n);
+    const std::vector<Row> rows = Measure(sizes, plant, 7);
     const auto ref = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.obstacles == 1000; });
     std::printf("%s plant (0.2 s run, 200 physics steps)\n", plant);
     std::printf("  %9s %12s %14s %12s %14s\n", "obstacles", "load (ms)", "load / 1000", "step (us)", "step / 1000");

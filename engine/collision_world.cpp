@@ -119,6 +119,7 @@ struct CollisionWorld::Impl {
 
   void PlaceRobot(const Eigen::Vector3d& pose);
   void PlaceObstacle(Obstacle& obstacle, const Eigen::Vector2d& xy);
+  void SyncBulletPoses();
   double LowerBound(const Obstacle& obstacle) const;
   double Distance(const Obstacle& obstacle) const;
   double BulletDistance(const Obstacle& obstacle) const;
@@ -215,12 +216,20 @@ void CollisionWorld::Impl::PlaceRobot(const Eigen::Vector3d& pose) {
 }
 
 // Place the robot first: the bound is relative to it.
+// Bullet's objects follow only when Bullet is asked (SyncBulletPoses): most steps the
+// lower bounds alone settle the question, and moving 10,000 objects every step was a
+// tenth of the step's time.
 void CollisionWorld::Impl::PlaceObstacle(Obstacle& o, const Eigen::Vector2d& xy) {
   o.xy = xy;
-  btTransform transform = o.object->getWorldTransform();
-  transform.setOrigin(BtVector(xy.x(), xy.y(), 0.5 * o.top));
-  o.object->setWorldTransform(transform);
   o.lower_bound = LowerBound(o);
+}
+
+void CollisionWorld::Impl::SyncBulletPoses() {
+  for (Obstacle& o : obstacles) {
+    btTransform transform = o.object->getWorldTransform();
+    transform.setOrigin(BtVector(o.xy.x(), o.xy.y(), 0.5 * o.top));
+    o.object->setWorldTransform(transform);
+  }
 }
 
 // Planar distance from the body's footprint rectangle to the obstacle's centre minus the
@@ -334,6 +343,7 @@ void CollisionWorld::SetPoses(const Eigen::Vector3d& robot_pose,
 std::vector<int> CollisionWorld::Contacts() {
   if (impl_->NothingWithinContactRange()) return {};
   impl_->ClearManifolds();
+  impl_->SyncBulletPoses();
   impl_->world.performDiscreteCollisionDetection();  // updates the AABBs first
   return impl_->CollectContacts();
 }
@@ -350,6 +360,7 @@ double CollisionWorld::BulletDistance(int obstacle) const {
     throw std::out_of_range("CollisionWorld::BulletDistance: no obstacle " +
                             std::to_string(obstacle));
   }
+  impl_->SyncBulletPoses();
   return impl_->BulletDistance(impl_->obstacles[obstacle]);
 }
 

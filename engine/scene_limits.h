@@ -21,7 +21,7 @@ inline constexpr config::Range kAccelerationRange{-1e3, false, 1e3, false, "",
 inline constexpr double kMaxPhysicsSteps = 1e8;         // duration / dt
 inline constexpr std::size_t kMaxNameBytes = 100;       // scene and obstacle names
 // Obstacles in one scene: up to here load and step times grow about linearly
-// (bench/scale_bench: 10,000 take 10–14x the load and 12–18x the step time of 1,000).
+// (bench/scale_bench: 10,000 take about 13x the load and 13–15x the step time of 1,000).
 inline constexpr std::size_t kMaxObstacles = 10000;
 // (A scene file's size and nesting: config::kMaxDocumentBytes, kMaxDocumentDepth.)
 
