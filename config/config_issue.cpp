@@ -13,10 +13,11 @@ ConfigIssue Issue(std::vector<std::string> keys, std::string message) {
   return {std::move(keys), std::move(message)};
 }
 
-std::string Quoted(std::string_view text) {
+std::string Quoted(std::string_view text, char quote) {
   constexpr size_t kLongest = 60, kKept = 40;
-  if (text.size() <= kLongest) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, kKept)) + "...' (" + std::to_string(text.size()) + " characters)";
+  if (text.size() <= kLongest) return quote + std::string(text) + quote;
+  return quote + std::string(text.substr(0, kKept)) + "..." + quote + " (" + std::to_string(text.size()) +
+         " characters)";
 }
 
 std::string ChildKey(std::string_view parent, std::string_view key) {

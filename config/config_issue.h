@@ -25,9 +25,9 @@ using MaybeIssue = std::optional<ConfigIssue>;
 ConfigIssue Issue(std::string key, std::string message);
 ConfigIssue Issue(std::vector<std::string> keys, std::string message);
 
-// `text` in single quotes for a message, cut to its first 40 characters (and its length
-// said) when longer than 60: a huge value is not echoed whole.
-std::string Quoted(std::string_view text);
+// `text` in quotes (single by default) for a message, cut to its first 40 characters
+// (and its length said) when longer than 60: a huge value is not echoed whole.
+std::string Quoted(std::string_view text, char quote = '\'');
 
 // "a" + "b" = "a.b", "" + "b" = "b"; IndexKey("a", 3) = "a[3]".
 std::string ChildKey(std::string_view parent, std::string_view key);

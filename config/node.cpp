@@ -32,7 +32,7 @@ std::string Node::Describe() const {
     case Kind::kSequence:
       return "a sequence of " + std::to_string(items.size()) +
              (items.size() == 1 ? " element" : " elements");
-    case Kind::kScalar: return quoted ? "the quoted string " + (text.size() <= 60 ? "\"" + text + "\"" : Quoted(text)) : Quoted(text);
+    case Kind::kScalar: return quoted ? "the quoted string " + Quoted(text, '"') : Quoted(text);
   }
   return "nothing";
 }

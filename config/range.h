@@ -42,6 +42,10 @@ MaybeIssue CheckRange(double v, const Range& range, std::string_view unit, const
 // The range as the docs write it: "> 0", "≥ 0 and < π/2", "16 … 8192"; "" when unbounded.
 std::string RangeText(const Range& range, bool integer);
 
+// A number in a message with 12 significant digits ("0.0105", "1e+20"), as the loader's
+// messages have always printed them.
+std::string MessageNumber(double v);
+
 // A number as messages and canonical scenes write it: the shortest text that reads back
 // to the same double ("0.1", "1e-09", "50").
 std::string FormatNumber(double v);

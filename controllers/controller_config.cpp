@@ -1,7 +1,6 @@
 #include "controllers/controller_config.h"
 
 #include <numbers>
-#include <sstream>
 
 #include "config/schema.h"
 #include "controllers/lqr_controller.h"
@@ -31,12 +30,7 @@ const MapSchema<math::CareOptions>& RiccatiSchema() {
   return schema;
 }
 
-std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(12);
-  out << v;
-  return out.str();
-}
+std::string Num(double v) { return config::MessageNumber(v); }
 
 config::MaybeIssue CheckAlpha(const Eigen::Vector3d& alpha) {
   if (alpha[0] == alpha[1]) {

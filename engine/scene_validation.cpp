@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
 #include <string_view>
 #include <unordered_map>
 
@@ -19,12 +18,7 @@ using config::MaybeIssue;
 using config::Prefixed;
 using config::Tag;
 
-std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(12);
-  out << v;
-  return out.str();
-}
+std::string Num(double v) { return config::MessageNumber(v); }
 
 std::string WithUnit(double v, std::string_view unit) { return Num(v) + " " + std::string(unit); }
 

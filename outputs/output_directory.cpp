@@ -82,11 +82,14 @@ fs::path Exchange(const fs::path& a, const fs::path& b, const fs::path& aside) {
 
 }  // namespace
 
-OutputDirectory::OutputDirectory(fs::path final_dir, fs::path staging)
-    : final_(std::move(final_dir)), staging_(std::move(staging)) {}
+OutputDirectory::OutputDirectory(fs::path final_dir, fs::path target, fs::path staging)
+    : final_(std::move(final_dir)), target_(std::move(target)), staging_(std::move(staging)) {}
 
 OutputDirectory::OutputDirectory(OutputDirectory&& other) noexcept
-    : final_(std::move(other.final_)), staging_(std::move(other.staging_)), committed_(other.committed_) {
+    : final_(std::move(other.final_)),
+      target_(std::move(other.target_)),
+      staging_(std::move(other.staging_)),
+      committed_(other.committed_) {
   other.committed_ = true;
 }
 
@@ -121,7 +124,7 @@ OutputDirectory OutputDirectory::Claim(const fs::path& dir) {
   if (ec || !fs::create_directory(staging, ec) || ec) {
     Refuse("cannot create the output directory " + shown + " (" + (ec ? ec.message() : "it exists") + ")");
   }
-  OutputDirectory claimed(final_dir, staging);
+  OutputDirectory claimed(final_dir, absolute, staging);
   common::WriteFileAtomically(staging / kOutputMark, kMarkHeader);  // a staging dir is the testbed's
   return claimed;
 }
@@ -151,16 +154,15 @@ std::string OutputDirectory::Commit() {
   for (const std::string& p : paths) mark += p + "\n";
   common::WriteFileAtomically(staging_ / kOutputMark, mark);
 
-  const fs::path absolute = Normalised(fs::absolute(final_));
   std::error_code ec;
-  if (!fs::exists(fs::symlink_status(absolute, ec))) {
-    fs::rename(staging_, absolute, ec);
+  if (!fs::exists(fs::symlink_status(target_, ec))) {
+    fs::rename(staging_, target_, ec);
     if (ec) throw std::runtime_error("cannot move the outputs to '" + final_.string() + "': " + ec.message());
     committed_ = true;
     return "";
   }
-  const fs::path aside = absolute.parent_path() / ("." + absolute.filename().string() + ".testbed-old");
-  const fs::path old = Exchange(staging_, absolute, aside);
+  const fs::path aside = target_.parent_path() / ("." + target_.filename().string() + ".testbed-old");
+  const fs::path old = Exchange(staging_, target_, aside);
   committed_ = true;
   if (RemoveListed(old)) return "";
   return "kept '" + old.string() + "': the previous outputs in '" + final_.string() +

@@ -45,8 +45,9 @@ class OutputDirectory {
   std::string Commit();
 
  private:
-  OutputDirectory(std::filesystem::path final_dir, std::filesystem::path staging);
-  std::filesystem::path final_;
+  OutputDirectory(std::filesystem::path final_dir, std::filesystem::path target, std::filesystem::path staging);
+  std::filesystem::path final_;   // as given (for messages)
+  std::filesystem::path target_;  // final_ made absolute at Claim (the working directory may change)
   std::filesystem::path staging_;
   bool committed_ = false;
 };
