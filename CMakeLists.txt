@@ -93,11 +93,12 @@ add_subdirectory(render)
 add_subdirectory(app)
 
 # --- installation: libraries, public headers, the command line, assets, CMake package ---
-# A header that needs a private dependency (Bullet) is not installed.
+# A header that needs a private dependency (Bullet, yaml-cpp) is not installed.
 install(DIRECTORY common config math controllers engine outputs render app
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/testbed
   FILES_MATCHING PATTERN "*.h"
-  PATTERN "bullet_shapes.h" EXCLUDE)
+  PATTERN "bullet_shapes.h" EXCLUDE
+  PATTERN "yaml_tree_builder.h" EXCLUDE)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/assets)
 install(EXPORT testbedTargets NAMESPACE testbed:: FILE testbedTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/testbed)

@@ -2,8 +2,12 @@
 // 1,000 and 10,000 moving obstacles (a grid of constant-velocity posts beside the robot's
 // path, so nothing collides), loaded from YAML text and run for 0.2 s (200 physics steps)
 // on both plants, plots and files off. Each figure is the median of 7 rounds, each round
-// running every size once; the ratios are to the 1,000-obstacle figures of the same process, with the targets of the
-// reliability issue (load ≤ 12×, time per physics step ≤ 15× at 10,000; linear is 10×).
+// running every size once; the ratios are to the 1,000-obstacle figures of the same
+// process, with the targets of the reliability issue (load ≤ 12×, time per physics step
+// ≤ 15× at 10,000; linear is 10×). Each size is loaded twice in a round and the second
+// load timed: the first faults in fresh pages (their number grows linearly, 560 against
+// 6,600 for 1,000 and 10,000 obstacles), whose cost depended on what the heap kept from
+// the size run before it and moved the load ratio by ±15%.
 //
 // usage: scale_bench [--max N]   (default 10000; scenes may hold at most 10,000 obstacles)
 #include <algorithm>
@@ -58,6 +62,7 @@ std::vector<Row> Measure(const std::vector<int>& sizes, const char* plant, int r
   long steps = 0;
   for (int r = 0; r < rounds; ++r) {
     for (size_t k = 0; k < sizes.size(); ++k) {
+      testbed::engine::LoadSceneFromString(texts[k], "scale.yaml");  // warms the heap, see above
       auto t0 = Clock::now();
       const testbed::engine::Scene scene = testbed::engine::LoadSceneFromString(texts[k], "scale.yaml");
       load[k].push_back(Seconds(t0));

@@ -14,5 +14,6 @@ testbed_add_library(config
   schema.cpp
   schema_docs.cpp
   yaml_document.cpp
+  yaml_tree_builder.cpp
   yaml_writer.cpp)
 target_link_libraries(testbed_config PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

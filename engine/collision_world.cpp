@@ -113,16 +113,19 @@ struct CollisionWorld::Impl {
     double yaw_sin = 0.0;
     Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // centre (m)
     double lower_bound = 0.0;                      // ≤ Distance at the current poses (m)
+    bool in_world = false;                         // its object is in Bullet's world
   };
 
   Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs);
 
   void PlaceRobot(const Eigen::Vector3d& pose);
   void PlaceObstacle(Obstacle& obstacle, const Eigen::Vector2d& xy);
-  void SyncBulletPoses();
+  void SyncBulletPose(Obstacle& obstacle);
+  void SyncMembers();
   double LowerBound(const Obstacle& obstacle) const;
   double Distance(const Obstacle& obstacle) const;
   double BulletDistance(const Obstacle& obstacle) const;
+  bool WithinContactRange(const Obstacle& obstacle) const;
   bool NothingWithinContactRange() const;
   void ClearManifolds();
   std::vector<int> CollectContacts() const;
@@ -186,13 +189,8 @@ CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleC
     o.yaw_sin = std::sin(yaw);
     o.object->getWorldTransform().setRotation(
         btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)));
-    // Added where it starts (SetPoses moves it from there): Bullet's tree degenerates into
-    // a list when every leaf is inserted with the same box.
-    const Eigen::Vector2d start = MotionStart(configs[i].motion);
-    o.object->getWorldTransform().setOrigin(BtVector(start.x(), start.y(), 0.5 * TopHeight(shape)));
     o.top = TopHeight(shape);
     o.footprint_radius = FootprintRadius(shape);
-    world.addCollisionObject(o.object.get(), kObstacleGroup, kRobotGroup);
   }
 
   // Bullet keeps manifold points up to the contact breaking threshold apart (the smaller
@@ -216,7 +214,7 @@ void CollisionWorld::Impl::PlaceRobot(const Eigen::Vector3d& pose) {
 }
 
 // Place the robot first: the bound is relative to it.
-// Bullet's objects follow only when Bullet is asked (SyncBulletPoses): most steps the
+// Bullet's objects follow only when Bullet is asked (SyncBulletPose): most steps the
 // lower bounds alone settle the question, and moving 10,000 objects every step was a
 // tenth of the step's time.
 void CollisionWorld::Impl::PlaceObstacle(Obstacle& o, const Eigen::Vector2d& xy) {
@@ -224,11 +222,24 @@ void CollisionWorld::Impl::PlaceObstacle(Obstacle& o, const Eigen::Vector2d& xy)
   o.lower_bound = LowerBound(o);
 }
 
-void CollisionWorld::Impl::SyncBulletPoses() {
+void CollisionWorld::Impl::SyncBulletPose(Obstacle& o) {
+  btTransform transform = o.object->getWorldTransform();
+  transform.setOrigin(BtVector(o.xy.x(), o.xy.y(), 0.5 * o.top));
+  o.object->setWorldTransform(transform);
+}
+
+// Bullet's world holds the obstacles within contact range and no others: one farther
+// cannot touch (the argument of NothingWithinContactRange, obstacle by obstacle), and
+// inserting every obstacle into Bullet's tree was a third of a 10,000-obstacle run and
+// grew faster than the count. Contacts are sorted, so the order of insertion is moot,
+// and every manifold is cleared before each query, so no pair carries history.
+void CollisionWorld::Impl::SyncMembers() {
   for (Obstacle& o : obstacles) {
-    btTransform transform = o.object->getWorldTransform();
-    transform.setOrigin(BtVector(o.xy.x(), o.xy.y(), 0.5 * o.top));
-    o.object->setWorldTransform(transform);
+    const bool wanted = WithinContactRange(o);
+    if (wanted) SyncBulletPose(o);
+    if (wanted && !o.in_world) world.addCollisionObject(o.object.get(), kObstacleGroup, kRobotGroup);
+    if (!wanted && o.in_world) world.removeCollisionObject(o.object.get());
+    o.in_world = wanted;
   }
 }
 
@@ -285,10 +296,13 @@ double CollisionWorld::Impl::BulletDistance(const Obstacle& o) const {
   return result.m_hasResult ? static_cast<double>(result.m_distance) : 0.0;
 }
 
+bool CollisionWorld::Impl::WithinContactRange(const Obstacle& o) const {
+  return o.lower_bound <= contact_skip && Distance(o) <= contact_skip;
+}
+
 bool CollisionWorld::Impl::NothingWithinContactRange() const {
-  return std::all_of(obstacles.begin(), obstacles.end(), [this](const Obstacle& o) {
-    return o.lower_bound > contact_skip || Distance(o) > contact_skip;
-  });
+  return std::none_of(obstacles.begin(), obstacles.end(),
+                      [this](const Obstacle& o) { return WithinContactRange(o); });
 }
 
 // Manifolds would otherwise keep points from earlier poses (refreshed along their old
@@ -343,7 +357,7 @@ void CollisionWorld::SetPoses(const Eigen::Vector3d& robot_pose,
 std::vector<int> CollisionWorld::Contacts() {
   if (impl_->NothingWithinContactRange()) return {};
   impl_->ClearManifolds();
-  impl_->SyncBulletPoses();
+  impl_->SyncMembers();
   impl_->world.performDiscreteCollisionDetection();  // updates the AABBs first
   return impl_->CollectContacts();
 }
@@ -360,7 +374,7 @@ double CollisionWorld::BulletDistance(int obstacle) const {
     throw std::out_of_range("CollisionWorld::BulletDistance: no obstacle " +
                             std::to_string(obstacle));
   }
-  impl_->SyncBulletPoses();
+  impl_->SyncBulletPose(impl_->obstacles[obstacle]);
   return impl_->BulletDistance(impl_->obstacles[obstacle]);
 }
 

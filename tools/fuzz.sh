@@ -40,7 +40,7 @@ if ((ci)); then
   trap 'rm -rf "$seeds"' EXIT
   find "$root/scenes" -name '*.yaml' -exec cp {} "$seeds/" \;
   # A scratch corpus that starts as the seeds alone: the run is the same every time.
-  "$fuzzer" -seed=1 -runs="$runs" -max_len=4096 -timeout=10 -artifact_prefix="$build/findings/" "$seeds"
+  "$fuzzer" -seed=1 -runs="$runs" -dict="$root/tests/fuzz/yaml.dict" -max_len=4096 -timeout=10 -artifact_prefix="$build/findings/" "$seeds"
   shopt -s nullglob
   reproducers=("$root"/tests/fuzz/reproducers/*)
   if ((${#reproducers[@]})); then "$fuzzer" -runs=1 "${reproducers[@]}"; fi
@@ -48,6 +48,6 @@ if ((ci)); then
 else
   mkdir -p "$build/corpus"
   find "$root/scenes" -name '*.yaml' -exec cp -n {} "$build/corpus/" \;
-  "$fuzzer" -max_total_time="$seconds" -jobs="$jobs" -workers="$jobs" -max_len=4096 -timeout=10 \
+  "$fuzzer" -max_total_time="$seconds" -dict="$root/tests/fuzz/yaml.dict" -jobs="$jobs" -workers="$jobs" -max_len=4096 -timeout=10 \
     -artifact_prefix="$build/findings/" "$build/corpus"
 fi
