@@ -41,8 +41,8 @@ class CollisionWorld {
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
   // Robot rear-axle pose (x (m), y (m), θ (rad)) and obstacle centres (m), one per
-  // obstacle (std::invalid_argument otherwise). Moves Bullet's objects; their AABBs are
-  // updated by the next Contacts() that runs Bullet.
+  // obstacle (std::invalid_argument otherwise). Bullet's objects follow at the next
+  // Contacts() that runs Bullet.
   void SetPoses(const Eigen::Vector3d& robot_pose, const std::vector<Eigen::Vector2d>& obstacle_xy);
 
   // Indices (ascending) of the obstacles whose contact manifolds with the robot hold a
@@ -52,7 +52,8 @@ class CollisionWorld {
   // threshold (≥ 0.02 m, by the bound or by Distance()): every point would come from
   // this step's narrowphase, which cannot put shapes that far apart at distance ≤ 0
   // (Bullet's distances measured at most 0.15 mm low, 1.6 mm high), so the answer is
-  // the same, empty.
+  // the same, empty. By the same argument Bullet's world holds only the obstacles within
+  // that threshold when it runs.
   std::vector<int> Contacts();
 
   // Exact signed surface-to-surface distance robot–obstacle i (m), double precision:

@@ -3,7 +3,7 @@
 # scene under scenes/. Builds ./build-fuzz (clang, -fsanitize=fuzzer,address,undefined).
 #
 # usage: tools/fuzz.sh [--ci] [-t SECONDS] [-j JOBS]
-#   --ci        deterministic: -seed=1, a fixed number of runs (-r, default 75000, about a
+#   --ci        deterministic: -seed=1, a fixed number of runs (-r, default 100000, about a
 #               minute here) from the seed corpus alone, then every committed reproducer in
 #               tests/fuzz/reproducers/ once; exit 1 on any finding
 #   -t SECONDS  otherwise: fuzz for this long (default 3600), growing build-fuzz/corpus
@@ -13,7 +13,7 @@
 # with the fix, so that CI replays it for ever.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-ci=0 seconds=3600 runs=75000 jobs=1
+ci=0 seconds=3600 runs=100000 jobs=1
 while (($#)); do
   case $1 in
     --ci) ci=1 ;;

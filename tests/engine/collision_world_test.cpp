@@ -335,6 +335,27 @@ TEST(CollisionWorldTest, ContactsForgetEarlierPoses) {
   EXPECT_GT(contacts_seen, 1000);
 }
 
+// Bullet's world holds only the obstacles within contact range: one that leaves and
+// comes back, and one that starts far away, are contacts whenever they overlap.
+TEST(CollisionWorldTest, ObstaclesMovingInAndOutOfRangeAreContactsWhenTheyOverlap) {
+  std::vector<ObstacleConfig> obstacles;
+  for (int i = 0; i < 3; ++i) obstacles.push_back(Cylinder(0.2));
+  CollisionWorld world(kRobot, obstacles);
+  const Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+  const Eigen::Vector2d inside = BodyCentre(kRobot, pose), far(50.0, 50.0);
+  const std::vector<std::vector<Eigen::Vector2d>> sequence = {
+      {far, far, far}, {inside, far, far}, {far, inside, far}, {inside, inside, far},
+      {far, far, inside}, {inside, far, inside}, {far, far, far}, {inside, inside, inside}};
+  for (const auto& xy : sequence) {
+    world.SetPoses(pose, xy);
+    std::vector<int> expected;
+    for (int i = 0; i < 3; ++i) {
+      if (xy[i] == inside) expected.push_back(i);
+    }
+    EXPECT_EQ(world.Contacts(), expected);
+  }
+}
+
 TEST(CollisionWorldTest, RejectsBadInput) {
   CollisionWorld world(kRobot, MixedObstacles());
   EXPECT_EQ(world.obstacle_count(), 3);
