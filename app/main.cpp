@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -59,14 +60,17 @@ void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
     std::printf("  collision       no\n");
   } else {
     const testbed::engine::CollisionEvent& first = m.collisions.front();
-    std::printf("  collision       YES: '%s' at t=%.3f s", first.name.c_str(), first.time);
-    if (first.contact) {
-      std::printf(" (%s, impulse %.3g N*s)",
-                  first.contact->robot_part < 0 ? "chassis" : "wheel", first.contact->impulse);
-    }
-    std::printf("\n");
+    std::printf("  collision       YES: '%s' at t=%.3f s (%s at (%.3f, %.3f) m", first.name.c_str(), first.time,
+                first.contact.robot_part < 0 ? "chassis" : "wheel", first.contact.point.x(),
+                first.contact.point.y());
+    if (first.contact.impulse) std::printf(", impulse %.3g N*s", *first.contact.impulse);
+    std::printf(")\n");
   }
-  std::printf("  min clearance   %.4f m at t=%.3f s\n", m.min_clearance, m.min_clearance_time);
+  if (std::isfinite(m.min_clearance)) {
+    std::printf("  min clearance   %.4f m at t=%.3f s\n", m.min_clearance, m.min_clearance_time);
+  } else {
+    std::printf("  min clearance   none (no obstacles; null in metrics.json)\n");
+  }
   std::printf("  reach time      %s   settle time %s\n", Seconds(m.reach_time).c_str(),
               Seconds(m.settle_time).c_str());
   std::printf("  path length     %.4f m   final error %.4f m\n", m.path_length, m.final_error);

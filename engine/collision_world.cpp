@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -123,12 +124,15 @@ struct CollisionWorld::Impl {
   void SyncBulletPose(Obstacle& obstacle);
   void SyncMembers();
   double LowerBound(const Obstacle& obstacle) const;
+  Eigen::Vector2d InBodyFrame(const Eigen::Vector2d& xy) const;
+  double PlanarDistance(const Obstacle& obstacle, const Eigen::Vector2d& local) const;
+  double Clearance(const Obstacle& obstacle) const;
   double Distance(const Obstacle& obstacle) const;
   double BulletDistance(const Obstacle& obstacle) const;
   bool WithinContactRange(const Obstacle& obstacle) const;
   bool NothingWithinContactRange() const;
   void ClearManifolds();
-  std::vector<int> CollectContacts() const;
+  std::vector<PlantContact> CollectContacts() const;
 
   // Destruction runs in reverse: the world goes first (detaching every object), while
   // the objects, shapes, broadphase and dispatcher it references are still alive.
@@ -248,16 +252,32 @@ void CollisionWorld::Impl::SyncMembers() {
 // the footprint lies inside that circle, so for a separated pair this never exceeds the
 // 3-D distance (when it is ≤ 0 it bounds nothing: depths are not bounded by it).
 double CollisionWorld::Impl::LowerBound(const Obstacle& o) const {
-  const Eigen::Vector2d d = o.xy - body_centre;
-  const Eigen::Vector2d local(heading_cos * d.x() + heading_sin * d.y(),
-                              -heading_sin * d.x() + heading_cos * d.y());
+  const Eigen::Vector2d local = InBodyFrame(o.xy);
   return (local.cwiseAbs() - half_footprint).cwiseMax(0.0).norm() - o.footprint_radius;
 }
 
+// A world point in the body's frame (origin at the body's centre, x forward) (m).
+Eigen::Vector2d CollisionWorld::Impl::InBodyFrame(const Eigen::Vector2d& xy) const {
+  const Eigen::Vector2d d = xy - body_centre;
+  return {heading_cos * d.x() + heading_sin * d.y(), -heading_sin * d.x() + heading_cos * d.y()};
+}
+
+// Signed distance between the body's footprint and the obstacle's (a disc for cylinders
+// and spheres, a rectangle for boxes) centred at `local` in the body frame (m).
+double CollisionWorld::Impl::PlanarDistance(const Obstacle& o, const Eigen::Vector2d& local) const {
+  if (o.shape.type != ShapeType::kBox) return SignedDistanceToRect(local, half_footprint) - o.shape.radius;
+  // Box yaw relative to the heading, from cos/sin of the difference.
+  const double c = o.yaw_cos * heading_cos + o.yaw_sin * heading_sin;
+  const double s = o.yaw_sin * heading_cos - o.yaw_cos * heading_sin;
+  const Rect body_rect{Eigen::Vector2d::Zero(), {1, 0}, {0, 1}, half_footprint};
+  const Rect box_rect{local, {c, s}, {-s, c}, 0.5 * o.shape.size.head<2>()};
+  return RectRectSignedDistance(body_rect, box_rect);
+}
+
+double CollisionWorld::Impl::Clearance(const Obstacle& o) const { return PlanarDistance(o, InBodyFrame(o.xy)); }
+
 double CollisionWorld::Impl::Distance(const Obstacle& o) const {
-  const Eigen::Vector2d d = o.xy - body_centre;
-  const Eigen::Vector2d local(heading_cos * d.x() + heading_sin * d.y(),
-                              -heading_sin * d.x() + heading_cos * d.y());
+  const Eigen::Vector2d local = InBodyFrame(o.xy);
   if (o.shape.type == ShapeType::kSphere) {
     const Eigen::Vector3d centre(local.x(), local.y(),
                                  o.shape.radius - 0.5 * (body_bottom + body_top));
@@ -265,21 +285,10 @@ double CollisionWorld::Impl::Distance(const Obstacle& o) const {
                                0.5 * (body_top - body_bottom));
     return SignedDistanceToBox(centre, half) - o.shape.radius;
   }
-  double planar = 0.0;
-  if (o.shape.type == ShapeType::kCylinder) {
-    planar = SignedDistanceToRect(local, half_footprint) - o.shape.radius;
-  } else {
-    // Box yaw relative to the heading, from cos/sin of the difference.
-    const double c = o.yaw_cos * heading_cos + o.yaw_sin * heading_sin;
-    const double s = o.yaw_sin * heading_cos - o.yaw_cos * heading_sin;
-    const Rect body_rect{Eigen::Vector2d::Zero(), {1, 0}, {0, 1}, half_footprint};
-    const Rect box_rect{local, {c, s}, {-s, c}, 0.5 * o.shape.size.head<2>()};
-    planar = RectRectSignedDistance(body_rect, box_rect);
-  }
   // Obstacle spans [0, top]; the body [body_bottom, body_top].
   const double vertical_gap = std::max(body_bottom - o.top, 0.0);
   const double vertical_depth = std::min(body_top, o.top - body_bottom);  // lift vs. sink
-  return PrismSignedDistance(planar, vertical_gap, vertical_depth);
+  return PrismSignedDistance(PlanarDistance(o, local), vertical_gap, vertical_depth);
 }
 
 double CollisionWorld::Impl::BulletDistance(const Obstacle& o) const {
@@ -312,22 +321,28 @@ void CollisionWorld::Impl::ClearManifolds() {
   for (int m = 0; m < count; ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
 }
 
-std::vector<int> CollisionWorld::Impl::CollectContacts() const {
-  std::vector<int> hits;
+// Per touching obstacle its deepest manifold point (on the obstacle), by obstacle index.
+std::vector<PlantContact> CollisionWorld::Impl::CollectContacts() const {
+  std::vector<PlantContact> hits;
   const int count = dispatcher.getNumManifolds();
   for (int m = 0; m < count; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    bool touching = false;
-    for (int p = 0; p < manifold->getNumContacts() && !touching; ++p) {
-      touching = manifold->getContactPoint(p).getDistance() <= 0;
+    const bool obstacle_is_a = manifold->getBody0() != &body;
+    const int obstacle = (obstacle_is_a ? manifold->getBody0() : manifold->getBody1())->getUserIndex();
+    std::optional<PlantContact> deepest;
+    double depth = 0.0;  // distance of the deepest point (m), ≤ 0
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = manifold->getContactPoint(p);
+      if (pt.getDistance() > 0 || (deepest && pt.getDistance() >= depth)) continue;
+      depth = pt.getDistance();
+      const btVector3& at = obstacle_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+      deepest = PlantContact{obstacle, -1, Eigen::Vector3d(at.x(), at.y(), at.z()), std::nullopt};
     }
-    if (!touching) continue;
-    const btCollisionObject* other =
-        manifold->getBody0() == &body ? manifold->getBody1() : manifold->getBody0();
-    hits.push_back(other->getUserIndex());
+    if (deepest) hits.push_back(*deepest);
   }
-  std::sort(hits.begin(), hits.end());
-  hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  // One manifold per pair; sorted, so that the order Bullet found the pairs in is moot.
+  std::sort(hits.begin(), hits.end(),
+            [](const PlantContact& a, const PlantContact& b) { return a.obstacle < b.obstacle; });
   return hits;
 }
 
@@ -354,7 +369,7 @@ void CollisionWorld::SetPoses(const Eigen::Vector3d& robot_pose,
   }
 }
 
-std::vector<int> CollisionWorld::Contacts() {
+std::vector<PlantContact> CollisionWorld::Contacts() {
   if (impl_->NothingWithinContactRange()) return {};
   impl_->ClearManifolds();
   impl_->SyncMembers();
@@ -367,6 +382,13 @@ double CollisionWorld::Distance(int obstacle) const {
     throw std::out_of_range("CollisionWorld::Distance: no obstacle " + std::to_string(obstacle));
   }
   return impl_->Distance(impl_->obstacles[obstacle]);
+}
+
+double CollisionWorld::Clearance(int obstacle) const {
+  if (obstacle < 0 || obstacle >= obstacle_count()) {
+    throw std::out_of_range("CollisionWorld::Clearance: no obstacle " + std::to_string(obstacle));
+  }
+  return impl_->Clearance(impl_->obstacles[obstacle]);
 }
 
 double CollisionWorld::BulletDistance(int obstacle) const {
@@ -382,7 +404,7 @@ double CollisionWorld::MinClearance(double current_min) const {
   double best = current_min;
   for (const auto& o : impl_->obstacles) {
     if (o.lower_bound > 0 && o.lower_bound >= best + kSkipSlack) continue;
-    best = std::min(best, impl_->Distance(o));
+    best = std::min(best, impl_->Clearance(o));
   }
   return best;
 }

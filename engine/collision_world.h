@@ -1,7 +1,13 @@
 // Collision world of one run: the robot's body box and the obstacles' shapes. A plant
 // sets the poses every physics step; Bullet (btCollisionWorld, box-box / GJK-EPA
-// narrowphase) decides contacts, and clearances come from exact closed-form distances
-// between the upright body box and the upright obstacle shapes.
+// narrowphase) decides contacts, and clearances come from exact closed-form distances:
+// Clearance() between the footprints in the plane (robot and obstacles stand on the
+// same ground), Distance() between the upright 3-D shapes.
+//
+// Sign convention: positive is a gap, negative a penetration depth (the least
+// translation that separates them). The planar clearance bounds the 3-D distance from
+// below, so an obstacle lower than the body's underside (a small sphere) can have a
+// negative clearance without a contact.
 //
 // Why clearances are not Bullet's: Bullet is single precision here and its GJK
 // (btGjkPairDetector) stops early on the near-degenerate simplices of two vertical
@@ -24,6 +30,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/plant.h"
 #include "engine/scene.h"
 
 namespace testbed::engine {
@@ -45,8 +52,10 @@ class CollisionWorld {
   // Contacts() that runs Bullet.
   void SetPoses(const Eigen::Vector3d& robot_pose, const std::vector<Eigen::Vector2d>& obstacle_xy);
 
-  // Indices (ascending) of the obstacles whose contact manifolds with the robot hold a
-  // point at distance ≤ 0 after Bullet's collision detection on the current poses.
+  // The obstacles (by ascending index) whose contact manifolds with the robot hold a
+  // point at distance ≤ 0 after Bullet's collision detection on the current poses, each
+  // with its deepest such point (on the obstacle, world frame); the robot part is the
+  // body (-1), there is no impulse.
   // Manifolds are emptied before each detection, so no point from an earlier pose can
   // survive. Bullet is skipped when every obstacle is farther than the contact breaking
   // threshold (≥ 0.02 m, by the bound or by Distance()): every point would come from
@@ -54,11 +63,17 @@ class CollisionWorld {
   // (Bullet's distances measured at most 0.15 mm low, 1.6 mm high), so the answer is
   // the same, empty. By the same argument Bullet's world holds only the obstacles within
   // that threshold when it runs.
-  std::vector<int> Contacts();
+  std::vector<PlantContact> Contacts();
 
-  // Exact signed surface-to-surface distance robot–obstacle i (m), double precision:
-  // the gap when apart; minus the minimum translation distance when overlapping.
+  // Signed distance between the body's footprint rectangle and obstacle i's footprint
+  // (a disc, or the box's rectangle) in the plane (m), double precision: the gap when
+  // apart, minus the planar penetration depth when overlapping. The run's clearance.
   // Throws std::out_of_range for a bad index.
+  double Clearance(int obstacle) const;
+
+  // Exact signed surface-to-surface distance robot–obstacle i in 3-D (m), double
+  // precision: the gap when apart; minus the minimum translation distance (lifting the
+  // body over the obstacle included) when overlapping. Throws std::out_of_range.
   double Distance(int obstacle) const;
 
   // Bullet's own answer for Distance(i) (m): btGjkPairDetector with a Voronoi simplex
@@ -66,10 +81,10 @@ class CollisionWorld {
   // high near vertical edges, 0.4–2.4 µs; for cross-checks, not for per-step use.
   double BulletDistance(int obstacle) const;
 
-  // min(current_min, min_i Distance(i)). An obstacle whose cheap lower bound (planar
+  // min(current_min, min_i Clearance(i)). An obstacle whose cheap lower bound (planar
   // distance from the body's footprint to its centre minus its footprint's bounding
   // radius, itself ≥ centre distance minus both bounding-circle radii) is positive and
-  // ≥ current_min + 1e-9 m is skipped: its Distance is at least that bound, so the
+  // ≥ current_min + 1e-9 m is skipped: its Clearance is at least that bound, so the
   // result equals the unskipped minimum exactly.
   double MinClearance(double current_min) const;
 

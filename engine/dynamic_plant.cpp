@@ -441,9 +441,9 @@ void DynamicPlant::Impl::CollectContacts() {
       if (it == contacts.end()) {
         it = contacts.insert(contacts.end(), PlantContact{});
         it->obstacle = obstacle;
-        it->impulse = -1;
+        it->impulse = -1.0;  // below any applied impulse: the first point is taken
       }
-      if (pt.getAppliedImpulse() > it->impulse) {
+      if (pt.getAppliedImpulse() > it->impulse.value()) {
         it->robot_part = a->getUserIndex2();
         it->point = Eig(swapped ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
         it->impulse = pt.getAppliedImpulse();

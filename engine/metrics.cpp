@@ -1,5 +1,6 @@
 #include "engine/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,9 +9,24 @@ namespace testbed::engine {
 using controllers::InputVector;
 using controllers::StateVector;
 
+const char* LimitName(Limit limit) {
+  static constexpr const char* kNames[kLimitCount] = {"a", "omega", "v", "phi"};
+  return kNames[static_cast<int>(limit)];
+}
+
+const char* LimitUnit(Limit limit) {
+  static constexpr const char* kUnits[kLimitCount] = {"m/s^2", "rad/s", "m/s", "rad"};
+  return kUnits[static_cast<int>(limit)];
+}
+
 MetricsAccumulator::MetricsAccumulator(const Scene& scene)
     : scene_(scene), hit_(scene.obstacles.size(), false) {
   m_.min_clearance = std::numeric_limits<double>::infinity();
+  const RobotConfig& r = scene.robot;
+  m_.limits[static_cast<int>(Limit::kAccel)].limit = r.max_accel;
+  m_.limits[static_cast<int>(Limit::kSteerRate)].limit = r.max_steer_rate;
+  m_.limits[static_cast<int>(Limit::kSpeed)].limit = r.max_speed;
+  m_.limits[static_cast<int>(Limit::kSteer)].limit = r.max_steer;
 }
 
 void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,
@@ -29,7 +45,6 @@ void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool ri
 }
 
 void MetricsAccumulator::OnState(double t, const StateVector& s, const InputVector& applied) {
-  const RobotConfig& r = scene_.robot;
   const Eigen::Vector2d xy = s.head<2>();
   if (last_xy_) m_.path_length += (xy - *last_xy_).norm();
   last_xy_ = xy;
@@ -44,29 +59,35 @@ void MetricsAccumulator::OnState(double t, const StateVector& s, const InputVect
     inside_since_.reset();
   }
 
+  // The state at t = 0 counts with the first control step, each later one with the
+  // control step whose input led to it.
+  const long control_step = std::max(m_.control_steps - 1, 0L);
+  const std::array<double, kLimitCount> values = {
+      std::abs(applied[controllers::kAccel]), std::abs(applied[controllers::kSteerRate]),
+      std::abs(s[controllers::kV]), std::abs(s[controllers::kPhi])};
   // A hair of slack: the plant clamps φ to exactly φ_max.
   constexpr double kSlack = 1e-12;
-  const bool within = std::abs(s[controllers::kV]) <= r.max_speed + kSlack &&
-                      std::abs(s[controllers::kPhi]) <= r.max_steer + kSlack &&
-                      std::abs(applied[controllers::kAccel]) <= r.max_accel + kSlack &&
-                      std::abs(applied[controllers::kSteerRate]) <= r.max_steer_rate + kSlack;
-  if (!within) {
-    m_.admissible = false;
-    ++m_.inadmissible_steps;
+  bool within = true;
+  for (int i = 0; i < kLimitCount; ++i) {
+    LimitRecord& record = m_.limits[i];
+    if (values[i] <= record.limit + kSlack) continue;
+    within = false;
+    record.worst = std::max(record.worst, values[i]);
+    if (!record.first_time) record.first_time = t;
+    if (limit_broken_in_[i] != control_step) ++record.control_steps;
+    limit_broken_in_[i] = control_step;
   }
-}
-
-void MetricsAccumulator::OnContact(double t, int obstacle) {
-  if (hit_[obstacle]) return;
-  hit_[obstacle] = true;
-  m_.collision = true;
-  m_.collisions.push_back({t, obstacle, scene_.obstacles[obstacle].name, std::nullopt});
+  if (within) return;
+  m_.admissible = false;
+  if (broken_in_ != control_step) ++m_.inadmissible_control_steps;
+  broken_in_ = control_step;
 }
 
 void MetricsAccumulator::OnContact(double t, const PlantContact& contact) {
   if (hit_[contact.obstacle]) return;
-  OnContact(t, contact.obstacle);
-  m_.collisions.back().contact = contact;
+  hit_[contact.obstacle] = true;
+  m_.collision = true;
+  m_.collisions.push_back({t, scene_.obstacles[contact.obstacle].name, contact});
 }
 
 void MetricsAccumulator::OnClearance(double t, double clearance) {

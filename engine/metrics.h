@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,11 +17,24 @@ namespace testbed::engine {
 
 struct CollisionEvent {
   double time = 0.0;        // first contact with this obstacle (s)
-  int obstacle = 0;         // index into Scene::obstacles
   std::string name;         // obstacle name
-  // From plants that detect contacts themselves (the dynamic plant); empty otherwise.
-  std::optional<PlantContact> contact;  // robot part, point (m), normal impulse (N·s)
+  PlantContact contact;     // obstacle index, robot part, point (m), impulse (N·s) if any
 };
+
+// One limit of admissibility over a run. A control step breaks it when any physics step
+// in it does (the applied input, or the state after the step, beyond the limit).
+struct LimitRecord {
+  double limit = 0.0;                // the bound on |value| (unit of the quantity)
+  long control_steps = 0;            // control steps that broke it
+  double worst = 0.0;                // largest |value| while broken; 0 when never broken
+  std::optional<double> first_time;  // when it was first broken (s)
+};
+
+// The limits in a fixed order: a (m/s²), ω (rad/s), v (m/s), φ (rad).
+enum class Limit { kAccel, kSteerRate, kSpeed, kSteer };
+inline constexpr int kLimitCount = 4;
+const char* LimitName(Limit limit);  // "a", "omega", "v", "phi"
+const char* LimitUnit(Limit limit);  // "m/s^2", "rad/s", "m/s", "rad"
 
 struct RunMetrics {
   bool collision = false;
@@ -36,7 +50,8 @@ struct RunMetrics {
   double total_variation_a = 0.0;           // Σ|a_k − a_{k−1}| over control steps (m/s²)
   double total_variation_omega = 0.0;       // Σ|ω_k − ω_{k−1}| over control steps (rad/s)
   bool admissible = true;                   // inputs and states stayed within limits
-  long inadmissible_steps = 0;              // physics steps breaking a limit
+  long inadmissible_control_steps = 0;      // control steps breaking any limit
+  std::array<LimitRecord, kLimitCount> limits;  // by Limit
   long riccati_failures = 0;                // control steps without a stabilising solution
   long control_steps = 0;
   long warm_solves = 0;                     // control steps solved by the warm path
@@ -57,7 +72,6 @@ class MetricsAccumulator {
                  bool warm_solve);
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
-  void OnContact(double t, int obstacle);
   void OnContact(double t, const PlantContact& contact);
   // True once every obstacle has had its first contact: later contacts change nothing.
   bool AllObstaclesHit() const { return m_.collisions.size() == hit_.size(); }
@@ -80,6 +94,8 @@ class MetricsAccumulator {
   std::optional<controllers::InputVector> last_u_;
   std::optional<double> inside_since_;      // settle candidate
   std::vector<bool> hit_;
+  long broken_in_ = -1;                          // last control step counted inadmissible
+  std::array<long, kLimitCount> limit_broken_in_{-1, -1, -1, -1};  // the same, per limit
 };
 
 }  // namespace testbed::engine

@@ -18,7 +18,8 @@ struct PlantContact {
   int obstacle = 0;                                    // index into Scene::obstacles
   int robot_part = -1;                                 // -1 chassis, 0..3 wheel (FL, FR, RL, RR)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();     // on the obstacle, world frame (m)
-  double impulse = 0.0;                                // normal impulse of the step (N·s)
+  std::optional<double> impulse;                       // normal impulse of the step (N·s);
+                                                       // none on the kinematic plant
 };
 
 class Plant {

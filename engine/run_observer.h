@@ -21,6 +21,7 @@ struct ControlSample {
   controllers::InputVector commanded = controllers::InputVector::Zero();  // controller's u
   controllers::InputVector applied = controllers::InputVector::Zero();    // after saturation
   std::vector<Eigen::Vector2d> obstacles;                        // centres (m)
+  std::vector<double> clearances;  // per obstacle: planar signed distance to the robot (m)
   Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e)
   math::CareStatus status = math::CareStatus::kOk;
   double relative_residual = 0.0;

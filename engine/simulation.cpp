@@ -23,6 +23,16 @@ using controllers::StateVector;
 // ValidateTiming has checked that the ratio is a whole number.
 long StepsPerControl(const Scene& scene) { return std::lround(scene.control_period / scene.dt); }
 
+// The time of physics step k (s). When dt is a whole number of nanoseconds, k·dt rounded
+// to the nanosecond: 1791 steps of 1 ms are then 1.791 s (the double nearest to it), not
+// k·dt's 1.7910000000000001, and times print as written.
+double StepTime(long k, double dt) {
+  const double t = static_cast<double>(k) * dt;
+  const double dt_ns = dt * 1e9;
+  if (std::abs(dt_ns - std::round(dt_ns)) > 1e-6 * dt_ns) return t;
+  return std::round(t * 1e9) / 1e9;
+}
+
 void ObstaclePositions(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
   out->resize(scene.obstacles.size());
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
@@ -117,9 +127,9 @@ bool SenseContacts(double t, double t_contacts, RunState* rs) {
   } else {
     // Only first contacts are recorded, so once every obstacle has been hit, Bullet's
     // narrow phase (costly while shapes overlap) has nothing left to tell.
-    const std::vector<int> contacts =
-        rs->metrics.AllObstaclesHit() ? std::vector<int>{} : rs->world.Contacts();
-    for (int i : contacts) rs->metrics.OnContact(t, i);
+    const std::vector<PlantContact> contacts =
+        rs->metrics.AllObstaclesHit() ? std::vector<PlantContact>{} : rs->world.Contacts();
+    for (const PlantContact& c : contacts) rs->metrics.OnContact(t, c);
     hit = !contacts.empty();
   }
   const double clearance = rs->world.MinClearance(rs->min_clearance);
@@ -150,6 +160,8 @@ void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observ
   sample.time = t;
   sample.state = rs->plant->Measured();
   sample.obstacles = rs->obstacles;
+  sample.clearances.resize(rs->obstacles.size());
+  for (size_t i = 0; i < rs->obstacles.size(); ++i) sample.clearances[i] = rs->world.Clearance(static_cast<int>(i));
   const controllers::Observation& obs = Observe(scene, t, rs);
   if (observer) observer->OnObservation(obs);
   const controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
@@ -211,12 +223,12 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
       rs.metrics.OnCollisionStop();
       break;
     }
-    const double t = static_cast<double>(k) * scene.dt;
+    const double t = StepTime(k, scene.dt);
     if (k % per_control == 0) ControlStep(scene, t, &rs, observer);
     ObstacleVelocities(scene, t, &rs.obstacle_velocities);
     rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
     rs.plant->Step(rs.applied);
-    const double t_next = static_cast<double>(k + 1) * scene.dt;
+    const double t_next = StepTime(k + 1, scene.dt);
     if (auto why = UpdatePoses(scene, t_next, &rs)) {
       rs.metrics.OnNumericalFailure(t_next, *why);
       break;

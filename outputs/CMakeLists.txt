@@ -2,6 +2,7 @@
 # the expectations of `check`, all written through one output stage.
 testbed_add_library(outputs
   metrics_json.cpp
+  number_text.cpp
   trajectory_csv.cpp
   run_plots.cpp
   plant_comparison.cpp

@@ -57,8 +57,17 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
   if (e.admissible && *e.admissible != m.admissible) {
     std::ostringstream s;
     s << "expected admissible: " << (*e.admissible ? "true" : "false") << ", got "
-      << (m.admissible ? "true" : "false") << " (" << m.inadmissible_steps
-      << " steps outside the limits)";
+      << (m.admissible ? "true" : "false") << " (" << m.inadmissible_control_steps << " of "
+      << m.control_steps << " control steps outside the limits";
+    for (int i = 0; i < engine::kLimitCount; ++i) {
+      const engine::LimitRecord& r = m.limits[i];
+      if (r.control_steps == 0) continue;
+      const auto limit = static_cast<engine::Limit>(i);
+      s << "; " << engine::LimitName(limit) << ": " << r.control_steps << " steps, worst " << r.worst << " "
+        << engine::LimitUnit(limit) << " (limit " << r.limit << "), first at t=" << r.first_time.value_or(0)
+        << " s";
+    }
+    s << ")";
     fail(s);
   }
   if (m.numerical_failure) failures.push_back("run stopped: " + *m.numerical_failure);

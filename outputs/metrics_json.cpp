@@ -40,13 +40,11 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["collision"] = m.collision;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const CollisionEvent& c : m.collisions) {
-    nlohmann::ordered_json hit = {{"time", c.time}, {"obstacle", c.name}};
-    if (c.contact) {
-      hit["robot_part"] = RobotPartName(c.contact->robot_part);
-      hit["point"] = {c.contact->point.x(), c.contact->point.y(), c.contact->point.z()};
-      hit["impulse"] = c.contact->impulse;
-    }
-    hits.push_back(hit);
+    hits.push_back({{"time", c.time},
+                    {"obstacle", c.name},
+                    {"robot_part", RobotPartName(c.contact.robot_part)},
+                    {"point", {c.contact.point.x(), c.contact.point.y(), c.contact.point.z()}},
+                    {"impulse", Optional(c.contact.impulse)}});
   }
   j["collisions"] = hits;
   j["min_clearance"] = Finite(m.min_clearance);
@@ -62,7 +60,16 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
                         {"max", std::max(m.max_abs_a, m.max_abs_omega)}};
   j["input_total_variation"] = {{"a", m.total_variation_a}, {"omega", m.total_variation_omega}};
   j["admissible"] = m.admissible;
-  j["inadmissible_steps"] = m.inadmissible_steps;
+  j["inadmissible_control_steps"] = m.inadmissible_control_steps;
+  nlohmann::ordered_json limits;
+  for (int i = 0; i < engine::kLimitCount; ++i) {
+    const engine::LimitRecord& r = m.limits[i];
+    limits[engine::LimitName(static_cast<engine::Limit>(i))] = {{"limit", r.limit},
+                                                                {"control_steps", r.control_steps},
+                                                                {"worst", r.worst},
+                                                                {"first_time", Optional(r.first_time)}};
+  }
+  j["limits"] = limits;
   j["riccati_failures"] = m.riccati_failures;
   j["control_steps"] = m.control_steps;
   j["warm_solves"] = m.warm_solves;

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "common/atomic_file.h"
+#include "engine/canonical_scene.h"
 #include "outputs/metrics_json.h"
 #include "outputs/run_plots.h"
 #include "outputs/trajectory_csv.h"
@@ -15,6 +16,10 @@ void WriteRun(const RunArtefacts& run, OutputReport* report) {
   std::error_code ec;
   std::filesystem::create_directories(run.dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + run.dir.string() + "'");
+  // What ran, after --set and the plant of a comparison: `testbed run` on it runs it again.
+  const std::filesystem::path scene = run.dir / "scene.yaml";
+  common::WriteFileAtomically(scene, engine::CanonicalSceneYaml(*run.scene));
+  report->files.push_back(scene);
   if (run.scene->output.trajectory) {
     const std::filesystem::path csv = run.dir / "trajectory.csv";
     common::WriteFileAtomically(csv, TrajectoryCsv(*run.scene, run.result->trajectory));

@@ -1,6 +1,6 @@
 // The one way a command writes what its runs leave on disk (run, compare, check, and the
-// coming sweep): each run's metrics.json and trajectory.csv (as its scene's `output` says)
-// in its own directory, the runs' plots overlaid where asked, comparison.json of two
+// coming sweep): each run's effective scene (scene.yaml), metrics.json and trajectory.csv
+// (as its scene's `output` says) in its own directory, the runs' plots overlaid where asked, comparison.json of two
 // plants, and whatever the caller renders (video, frames) per run.
 #pragma once
 

@@ -149,22 +149,12 @@ std::string Outlines(const Scene& scene, const RunResult& r) {
   return out;
 }
 
-// Where each run first touched each obstacle: the contact point when the plant reports
-// one, else the rear-axle position of the last sample at or before the contact time.
+// Where each run first touched each obstacle: the contact point.
 std::string Collisions(const std::vector<PlotRun>& runs) {
   std::string out;
   for (const PlotRun& run : runs) {
     for (const CollisionEvent& c : run.result->metrics.collisions) {
-      Eigen::Vector2d p = Eigen::Vector2d::Zero();
-      if (c.contact) {
-        p = c.contact->point.head<2>();
-      } else {
-        for (const ControlSample& s : run.result->trajectory) {
-          if (s.time > c.time + 1e-12) break;
-          p = s.state.head<2>();
-        }
-      }
-      AppendRow(&out, {p.x(), p.y()});
+      AppendRow(&out, {c.contact.point.x(), c.contact.point.y()});
     }
   }
   return out;

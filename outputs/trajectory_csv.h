@@ -1,5 +1,6 @@
 // trajectory.csv: one row per control step with time, state, commanded and applied
-// inputs, obstacle centres, the Q diagonal used and the Riccati status.
+// inputs, the clearance (the least over obstacles), each obstacle's centre and clearance,
+// the Q diagonal used and the Riccati status.
 #pragma once
 
 #include <string>
@@ -10,7 +11,12 @@
 
 namespace testbed::outputs {
 
-// The CSV text (header + rows). Numbers use a fixed %.10g format: same run, same bytes.
+// The one naming of an obstacle's columns: `obstacle.<name>.<field>`. Names hold no ','
+// and fields no '.', so no two columns of different obstacles or fields can clash.
+std::string ObstacleColumn(const std::string& obstacle, const char* field);
+
+// The CSV text (header + rows). Numbers in their shortest round-trip form (NumberText);
+// the clearance cell is empty in a scene without obstacles.
 std::string TrajectoryCsv(const engine::Scene& scene, const std::vector<engine::ControlSample>& trajectory);
 
 }  // namespace testbed::outputs

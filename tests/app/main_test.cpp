@@ -182,6 +182,44 @@ TEST(Cli, DynamicCollisionReportsPartPointAndImpulse) {
   fs::remove_all(out);
 }
 
+// Both plants report a collision with the same fields; the kinematic plant has no impulse.
+TEST(Cli, KinematicCollisionReportsPartAndPointWithoutImpulse) {
+  const fs::path out = TempDir("kin_hit");
+  const std::string scene = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/parked-on-line-none.yaml";
+  const Result r = RunCli("run " + scene + " --no-plots --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("(chassis at ("), std::string::npos) << r.out;
+  const std::string metrics = Slurp(out / "metrics.json");
+  EXPECT_NE(metrics.find("\"robot_part\": \"chassis\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"impulse\": null"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"point\": ["), std::string::npos);
+  fs::remove_all(out);
+}
+
+// A run directory describes itself: scene.yaml is the scene as it ran (after --set), and
+// running it again gives the same metrics.
+TEST(Cli, ARunDirectoryHoldsTheEffectiveScene) {
+  const fs::path out = TempDir("effective");
+  ASSERT_EQ(RunCli("run -q --no-plots " + kScene + " --set duration=3 --out " + (out / "a").string()).code, 0);
+  const std::string scene = Slurp(out / "a" / "scene.yaml");
+  EXPECT_NE(scene.find("duration: 3"), std::string::npos) << scene;
+  ASSERT_EQ(RunCli("run -q --no-plots " + (out / "a" / "scene.yaml").string() + " --out " + (out / "b").string()).code, 0);
+  EXPECT_EQ(Slurp(out / "b" / "metrics.json"), Slurp(out / "a" / "metrics.json"));
+  EXPECT_EQ(Slurp(out / "b" / "scene.yaml"), scene);
+  fs::remove_all(out);
+}
+
+TEST(Cli, NoObstacleClearanceIsNoneOnTheConsoleAndNullInJson) {
+  const fs::path dir = TempDir("no_obstacles");
+  const fs::path scene = WriteScene(dir, "name: empty\nduration: 1\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n");
+  const Result r = RunCli("run --no-plots " + scene.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("min clearance   none (no obstacles"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
+  EXPECT_NE(Slurp(dir / "out" / "metrics.json").find("\"min_clearance\": null"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, CompareWritesBothRunsAndTheComparison) {
   const fs::path out = TempDir("compare");
   const Result r = RunCli("compare " + kScene + " --out " + out.string());

@@ -48,6 +48,13 @@ ObstacleConfig Sphere(double radius) {
   return o;
 }
 
+// The obstacles Contacts() reports, by index.
+std::vector<int> Hits(CollisionWorld& world) {
+  std::vector<int> hits;
+  for (const PlantContact& c : world.Contacts()) hits.push_back(c.obstacle);
+  return hits;
+}
+
 // Default robot: body 0.7 × 0.45 × 0.2 m, rear overhang 0.1 m, bottom at z = 0.08 m.
 const RobotConfig kRobot;
 
@@ -77,7 +84,7 @@ TEST(CollisionWorldTest, CylinderOneMetreAheadOfTheFrontFace) {
   world.SetPoses(Eigen::Vector3d::Zero(), {Eigen::Vector2d(1.6, 0.0)});
   EXPECT_NEAR(world.Distance(0), 0.75, 1e-12);
   EXPECT_NEAR(world.BulletDistance(0), 0.75, 1e-4);
-  EXPECT_TRUE(world.Contacts().empty());
+  EXPECT_TRUE(Hits(world).empty());
 }
 
 // The cylinder (z ∈ [0, 1] m) spans the body's height (z ∈ [0.08, 0.28] m), so the 3-D
@@ -114,7 +121,7 @@ TEST(CollisionWorldTest, OverlappingCylinderIsAContactWithNegativeDistance) {
   const Eigen::Vector3d pose(1.0, 2.0, 0.4);
   // 5 cm into the left side.
   world.SetPoses(pose, {FromBody(kRobot, pose, {0.0, 0.225 + 0.25 - 0.05})});
-  EXPECT_EQ(world.Contacts(), std::vector<int>{0});
+  EXPECT_EQ(Hits(world), std::vector<int>{0});
   EXPECT_NEAR(world.Distance(0), -0.05, 1e-9);
   EXPECT_NEAR(world.BulletDistance(0), -0.05, 1e-3);
 }
@@ -125,10 +132,10 @@ TEST(CollisionWorldTest, JustSeparatedCylinderIsNotAContact) {
   const Eigen::Vector2d touching = FromBody(kRobot, pose, {0.35 + 0.25 - 0.002, 0.0});
   const Eigen::Vector2d gap_1cm = FromBody(kRobot, pose, {0.35 + 0.25 + 0.01, 0.0});
   world.SetPoses(pose, {touching});
-  ASSERT_EQ(world.Contacts(), std::vector<int>{0});
+  ASSERT_EQ(Hits(world), std::vector<int>{0});
   // Moving away 1 cm must clear the contact (no stale manifold point survives).
   world.SetPoses(pose, {gap_1cm});
-  EXPECT_TRUE(world.Contacts().empty());
+  EXPECT_TRUE(Hits(world).empty());
   EXPECT_NEAR(world.Distance(0), 0.01, 1e-9);
 }
 
@@ -144,7 +151,7 @@ TEST(CollisionWorldTest, BoxObstacleFacesAndRotatedCorner) {
   rotated.SetPoses(Eigen::Vector3d::Zero(), {Eigen::Vector2d(0.6 + 0.2 + reach, 0.0)});
   EXPECT_NEAR(rotated.Distance(0), 0.2, 1e-9);
   EXPECT_NEAR(rotated.BulletDistance(0), 0.2, 1e-3);
-  EXPECT_TRUE(rotated.Contacts().empty());
+  EXPECT_TRUE(Hits(rotated).empty());
 
   // Robot yawed π/4 too: faces parallel, 3 cm apart.
   rotated.SetPoses(
@@ -158,16 +165,16 @@ TEST(CollisionWorldTest, BoxObstacleContactAndSeparation) {
   // The robot's yaw equals the box's, so the faces are parallel and gaps are exact.
   const Eigen::Vector3d yawed(2.0, -1.0, 0.3);
   world.SetPoses(yawed, {FromBody(kRobot, yawed, {0.35 + 0.2 - 0.03, 0.0})});
-  EXPECT_EQ(world.Contacts(), std::vector<int>{0});
+  EXPECT_EQ(Hits(world), std::vector<int>{0});
   EXPECT_NEAR(world.Distance(0), -0.03, 1e-9);
   EXPECT_NEAR(world.BulletDistance(0), -0.03, 1e-3);
   world.SetPoses(yawed, {FromBody(kRobot, yawed, {0.35 + 0.2 + 0.01, 0.0})});
-  EXPECT_TRUE(world.Contacts().empty());
+  EXPECT_TRUE(Hits(world).empty());
   EXPECT_NEAR(world.Distance(0), 0.01, 1e-9);
   // Diagonal: the box's corner (−0.2, −0.3) sits 3 cm, 4 cm off the body's (0.35, 0.225).
   world.SetPoses(yawed, {FromBody(kRobot, yawed, {0.35 + 0.03 + 0.2, 0.225 + 0.04 + 0.3})});
   EXPECT_NEAR(world.Distance(0), 0.05, 1e-9);
-  EXPECT_TRUE(world.Contacts().empty());
+  EXPECT_TRUE(Hits(world).empty());
 }
 
 TEST(CollisionWorldTest, SphereBesideAndUnderTheBody) {
@@ -178,7 +185,7 @@ TEST(CollisionWorldTest, SphereBesideAndUnderTheBody) {
   EXPECT_NEAR(beside.Distance(0), 0.15, 1e-9);
   EXPECT_NEAR(beside.BulletDistance(0), 0.15, 1e-4);
   beside.SetPoses(pose, {FromBody(kRobot, pose, {0.0, -(0.225 + 0.2 - 0.04)})});
-  EXPECT_EQ(beside.Contacts(), std::vector<int>{0});
+  EXPECT_EQ(Hits(beside), std::vector<int>{0});
   EXPECT_NEAR(beside.Distance(0), -0.04, 1e-9);
 
   // r = 0.03: top at 0.06 m, under the body's bottom at 0.08 m: 2 cm, no contact.
@@ -186,7 +193,7 @@ TEST(CollisionWorldTest, SphereBesideAndUnderTheBody) {
   under.SetPoses(pose, {BodyCentre(kRobot, pose)});
   EXPECT_NEAR(under.Distance(0), 0.02, 1e-9);
   EXPECT_NEAR(under.BulletDistance(0), 0.02, 1e-4);
-  EXPECT_TRUE(under.Contacts().empty());
+  EXPECT_TRUE(Hits(under).empty());
 }
 
 TEST(CollisionWorldTest, LowObstaclesCombineVerticalAndPlanarGaps) {
@@ -198,13 +205,13 @@ TEST(CollisionWorldTest, LowObstaclesCombineVerticalAndPlanarGaps) {
   EXPECT_NEAR(stump.BulletDistance(0), 0.05, 1e-3);
   stump.SetPoses(pose, {FromBody(kRobot, pose, {0.2, 0.1})});  // right underneath
   EXPECT_NEAR(stump.Distance(0), 0.03, 1e-9);
-  EXPECT_TRUE(stump.Contacts().empty());
+  EXPECT_TRUE(Hits(stump).empty());
 
   // A 10 cm slab reaches 2 cm into the body from below: lifting the body is cheapest.
   CollisionWorld slab(kRobot, {Box({2.0, 2.0, 0.1}, 0.3)});
   slab.SetPoses(pose, {BodyCentre(kRobot, pose)});
   EXPECT_NEAR(slab.Distance(0), -0.02, 1e-9);
-  EXPECT_EQ(slab.Contacts(), std::vector<int>{0});
+  EXPECT_EQ(Hits(slab), std::vector<int>{0});
 }
 
 TEST(CollisionWorldTest, ContactsReturnTheOverlappingIndices) {
@@ -215,10 +222,10 @@ TEST(CollisionWorldTest, ContactsReturnTheOverlappingIndices) {
                         FromBody(kRobot, pose, {0.0, 3.0}),     // far left
                         FromBody(kRobot, pose, {-0.5, -0.3}),   // rear-right, overlaps
                         FromBody(kRobot, pose, {0.0, -0.4})});  // right, 7.5 cm gap
-  EXPECT_EQ(world.Contacts(), (std::vector<int>{0, 2}));
+  EXPECT_EQ(Hits(world), (std::vector<int>{0, 2}));
   world.SetPoses(pose, {FromBody(kRobot, pose, {0.7, 0.0}), FromBody(kRobot, pose, {0.0, 0.4}),
                         FromBody(kRobot, pose, {-0.5, -0.3}), FromBody(kRobot, pose, {0.0, -0.3})});
-  EXPECT_EQ(world.Contacts(), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(Hits(world), (std::vector<int>{1, 2, 3}));
 }
 
 TEST(CollisionWorldTest, RearOverhangIsPartOfTheBody) {
@@ -226,14 +233,14 @@ TEST(CollisionWorldTest, RearOverhangIsPartOfTheBody) {
   const Eigen::Vector2d post(-0.02 - 0.05, 0.0);
   CollisionWorld with_overhang(kRobot, {Cylinder(0.05)});
   with_overhang.SetPoses(Eigen::Vector3d::Zero(), {post});
-  EXPECT_EQ(with_overhang.Contacts(), std::vector<int>{0});
+  EXPECT_EQ(Hits(with_overhang), std::vector<int>{0});
   EXPECT_NEAR(with_overhang.Distance(0), -0.08, 1e-9);
 
   RobotConfig flush = kRobot;
   flush.body.rear_overhang = 0.0;
   CollisionWorld without_overhang(flush, {Cylinder(0.05)});
   without_overhang.SetPoses(Eigen::Vector3d::Zero(), {post});
-  EXPECT_TRUE(without_overhang.Contacts().empty());
+  EXPECT_TRUE(Hits(without_overhang).empty());
   EXPECT_NEAR(without_overhang.Distance(0), 0.02, 1e-9);
 }
 
@@ -253,7 +260,7 @@ TEST(CollisionWorldTest, MinClearanceEqualsBruteForceMinimum) {
     world.SetPoses(pose,
                    {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}});
     double brute = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < world.obstacle_count(); ++i) brute = std::min(brute, world.Distance(i));
+    for (int i = 0; i < world.obstacle_count(); ++i) brute = std::min(brute, world.Clearance(i));
     const double given = running(rng);
     EXPECT_EQ(world.MinClearance(given), std::min(given, brute)) << "trial " << trial;
     EXPECT_EQ(world.MinClearance(run_min), std::min(run_min, brute)) << "trial " << trial;
@@ -291,7 +298,7 @@ TEST(CollisionWorldTest, ContactsAgreeWithDistanceSign) {
   for (int trial = 0; trial < 500; ++trial) {
     const Eigen::Vector3d pose(near(rng), near(rng), angle(rng));
     world.SetPoses(pose, {{near(rng), near(rng)}, {near(rng), near(rng)}, {near(rng), near(rng)}});
-    const std::vector<int> hits = world.Contacts();
+    const std::vector<int> hits = Hits(world);
     for (int i = 0; i < world.obstacle_count(); ++i) {
       const double d = world.Distance(i);
       // Bullet's float GJK misses cylinder overlaps up to ~1.1 mm (see the header).
@@ -323,7 +330,7 @@ TEST(CollisionWorldTest, ContactsForgetEarlierPoses) {
       p = pose.head<2>() + (p - pose.head<2>()).cwiseMax(-1.0).cwiseMin(1.0);
     }
     world.SetPoses(pose, xy);
-    const std::vector<int> hits = world.Contacts();
+    const std::vector<int> hits = Hits(world);
     contacts_seen += static_cast<int>(hits.size());
     for (int i = 0; i < world.obstacle_count(); ++i) {
       const double d = world.Distance(i);
@@ -352,8 +359,72 @@ TEST(CollisionWorldTest, ObstaclesMovingInAndOutOfRangeAreContactsWhenTheyOverla
     for (int i = 0; i < 3; ++i) {
       if (xy[i] == inside) expected.push_back(i);
     }
-    EXPECT_EQ(world.Contacts(), expected);
+    EXPECT_EQ(Hits(world), expected);
   }
+}
+
+// The clearance is the footprints' signed distance in the plane: a post centred on the
+// body's centre is as deep as the smaller half-extent of the body plus its radius (the
+// 3-D distance stops at the body's top height, where lifting the body would free it).
+TEST(CollisionWorldTest, APostOnTheBodysCentreIsAsDeepAsTheHalfWidthPlusItsRadius) {
+  const double radius = 0.3;
+  CollisionWorld world(kRobot, {Cylinder(radius)});
+  for (const Eigen::Vector3d& pose : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, -1, 2.2)}) {
+    world.SetPoses(pose, {BodyCentre(kRobot, pose)});
+    const double expected = -(std::min(kRobot.body.length, kRobot.body.width) / 2 + radius);
+    EXPECT_NEAR(world.Clearance(0), expected, 1e-12);
+    EXPECT_NEAR(world.Distance(0), -(kRobot.wheel_radius + kRobot.body.height), 1e-12);  // lift it out
+    EXPECT_DOUBLE_EQ(world.MinClearance(std::numeric_limits<double>::infinity()), world.Clearance(0));
+    EXPECT_EQ(Hits(world), std::vector<int>{0});
+  }
+}
+
+// Boxes at angles against the separating-axis answer worked by hand: a 0.2 m square on
+// the body's centre turned 45° overlaps least across the body's width (0.225 + 0.1·√2);
+// beside the body, its corner comes 0.1·√2 closer than its centre.
+TEST(CollisionWorldTest, BoxClearanceAtAnglesIsThePlanarSeparatingAxisDistance) {
+  const double half_diagonal = 0.1 * std::sqrt(2.0);
+  CollisionWorld turned(kRobot, {Box({0.2, 0.2, 1.0}, kPi / 4)});
+  turned.SetPoses(Eigen::Vector3d::Zero(), {BodyCentre(kRobot, Eigen::Vector3d::Zero())});
+  EXPECT_NEAR(turned.Clearance(0), -(0.225 + half_diagonal), 1e-12);
+  turned.SetPoses(Eigen::Vector3d::Zero(), {FromBody(kRobot, Eigen::Vector3d::Zero(), {0.0, 0.225 + 0.3})});
+  EXPECT_NEAR(turned.Clearance(0), 0.3 - half_diagonal, 1e-12);
+  // The robot turned by the same angle sees the square face on: centre 0.3 m beyond the
+  // side, face 0.1 m closer.
+  const Eigen::Vector3d pose(0.0, 0.0, kPi / 4);
+  turned.SetPoses(pose, {FromBody(kRobot, pose, {0.0, 0.225 + 0.3})});
+  EXPECT_NEAR(turned.Clearance(0), 0.2, 1e-12);
+  turned.SetPoses(pose, {FromBody(kRobot, pose, {0.0, 0.225 + 0.05})});
+  EXPECT_NEAR(turned.Clearance(0), -0.05, 1e-12);
+}
+
+// Documented: an obstacle lower than the body's underside overlaps the footprint in the
+// plane without a contact.
+TEST(CollisionWorldTest, ASmallSphereUnderTheBodyHasANegativeClearanceAndNoContact) {
+  CollisionWorld under(kRobot, {Sphere(0.03)});
+  under.SetPoses(Eigen::Vector3d::Zero(), {BodyCentre(kRobot, Eigen::Vector3d::Zero())});
+  EXPECT_NEAR(under.Clearance(0), -(0.225 + 0.03), 1e-12);
+  EXPECT_GT(under.Distance(0), 0.0);
+  EXPECT_TRUE(Hits(under).empty());
+}
+
+// Each contact carries its deepest point, on the obstacle: within the post's footprint
+// (Bullet's margin aside) and its height, on the side facing the robot.
+TEST(CollisionWorldTest, AContactCarriesAPointOnTheObstacle) {
+  const double radius = 0.25;
+  CollisionWorld world(kRobot, {Cylinder(radius)});
+  const Eigen::Vector3d pose(1.0, 2.0, 0.4);
+  const Eigen::Vector2d centre = FromBody(kRobot, pose, {0.0, 0.225 + radius - 0.05});
+  world.SetPoses(pose, {centre});
+  const std::vector<PlantContact> contacts = world.Contacts();
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].robot_part, -1);
+  EXPECT_FALSE(contacts[0].impulse);
+  const Eigen::Vector3d p = contacts[0].point;
+  EXPECT_LE((p.head<2>() - centre).norm(), radius + 1e-3);
+  EXPECT_GE(p.z(), -1e-3);
+  EXPECT_LE(p.z(), 1.0 + 1e-3);
+  EXPECT_LT((p.head<2>() - BodyCentre(kRobot, pose)).norm(), (centre - BodyCentre(kRobot, pose)).norm());
 }
 
 TEST(CollisionWorldTest, RejectsBadInput) {

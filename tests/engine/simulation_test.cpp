@@ -127,7 +127,29 @@ TEST(Simulation, InadmissibleInputsAreReported) {
   scene.robot.max_accel = 0.01;  // far below what the controller commands
   const RunResult r = RunScene(scene);
   EXPECT_FALSE(r.metrics.admissible);
-  EXPECT_GT(r.metrics.inadmissible_steps, 0);
+  // Counted in control steps (each breaking a limit in one of its physics steps), per limit.
+  EXPECT_GT(r.metrics.inadmissible_control_steps, 0);
+  EXPECT_LE(r.metrics.inadmissible_control_steps, r.metrics.control_steps);
+  const LimitRecord& a = r.metrics.limits[static_cast<int>(Limit::kAccel)];
+  EXPECT_EQ(a.limit, 0.01);
+  EXPECT_EQ(a.control_steps, r.metrics.inadmissible_control_steps);
+  EXPECT_GT(a.worst, 0.01);
+  ASSERT_TRUE(a.first_time);
+  double worst = 0.0;
+  for (const ControlSample& s : r.trajectory) worst = std::max(worst, std::abs(s.applied[0]));
+  EXPECT_EQ(a.worst, worst);  // applied inputs are held over their control step
+  EXPECT_EQ(r.metrics.limits[static_cast<int>(Limit::kSteer)].control_steps, 0);
+  EXPECT_FALSE(r.metrics.limits[static_cast<int>(Limit::kSteer)].first_time);
+}
+
+// Times on the step grid are the doubles nearest to their decimal values: 1 ms steps
+// sum to 0.01 s per control step exactly as 0.01 is written, never 0.010000000000000002.
+TEST(Simulation, TimesLieOnTheDecimalGrid) {
+  const RunResult r = RunScene(StraightRun(5.0, controllers::NoCost{}));
+  ASSERT_GT(r.trajectory.size(), 100u);
+  for (size_t k = 0; k < r.trajectory.size(); ++k) {
+    EXPECT_EQ(r.trajectory[k].time, static_cast<double>(k) / 100.0) << k;  // correctly rounded k/100
+  }
 }
 
 TEST(Simulation, SameSceneGivesIdenticalRuns) {

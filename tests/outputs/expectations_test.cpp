@@ -15,7 +15,7 @@ using engine::RunMetrics;
 TEST(Expectations, EachFailureIsOneReadableLine) {
   RunMetrics m;
   m.collision = true;
-  m.collisions.push_back({2.5, 0, "parked", std::nullopt});
+  m.collisions.push_back({2.5, "parked", engine::PlantContact{}});
   m.final_error = 1.25;
   m.min_clearance = -0.1;
   ExpectConfig e;
@@ -42,6 +42,13 @@ TEST(Expectations, AnInadmissibleRunFailsAdmissibleTrue) {
   const auto failures = CheckExpectations(expect, r.metrics);
   ASSERT_EQ(failures.size(), 1u);
   EXPECT_NE(failures[0].find("expected admissible: true, got false"), std::string::npos);
+  // Which limit, how often, how far and since when.
+  const std::string steps = std::to_string(r.metrics.inadmissible_control_steps) + " of " +
+                            std::to_string(r.metrics.control_steps) + " control steps";
+  EXPECT_NE(failures[0].find(steps), std::string::npos) << failures[0];
+  EXPECT_NE(failures[0].find("; a: "), std::string::npos) << failures[0];
+  EXPECT_NE(failures[0].find("m/s^2 (limit 0.01), first at t="), std::string::npos) << failures[0];
+  EXPECT_EQ(failures[0].find("omega:"), std::string::npos) << failures[0];
 }
 
 }  // namespace

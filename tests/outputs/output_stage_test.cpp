@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/canonical_scene.h"
+#include "engine/scene_loader.h"
 #include "outputs/metrics_json.h"
 #include "outputs/trajectory_csv.h"
 #include "tests/test_files.h"
@@ -36,13 +38,18 @@ TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
   without.output.trajectory = false;
   const engine::RunResult a = engine::RunScene(with), b = engine::RunScene(without);
   const OutputReport report = WriteOutputs({{{dir / "a", &with, &a, "a"}, {dir / "b", &without, &b, "b"}}});
-  EXPECT_EQ(report.files, (std::vector<fs::path>{dir / "a" / "trajectory.csv", dir / "a" / "metrics.json",
+  EXPECT_EQ(report.files, (std::vector<fs::path>{dir / "a" / "scene.yaml", dir / "a" / "trajectory.csv",
+                                                 dir / "a" / "metrics.json", dir / "b" / "scene.yaml",
                                                  dir / "b" / "metrics.json"}));
   EXPECT_FALSE(fs::exists(dir / "b" / "trajectory.csv"));
   EXPECT_FALSE(report.plots);
   EXPECT_FALSE(report.comparison.has_value());
   EXPECT_EQ(Slurp(dir / "a" / "metrics.json"), MetricsJson(with, a.metrics).dump(2) + "\n");
   EXPECT_EQ(Slurp(dir / "a" / "trajectory.csv"), TrajectoryCsv(with, a.trajectory));
+  // The effective scene: it loads back to the scene that ran.
+  const engine::Scene again = engine::LoadScene((dir / "b" / "scene.yaml").string());
+  EXPECT_EQ(engine::CanonicalSceneYaml(again), engine::CanonicalSceneYaml(without));
+  EXPECT_FALSE(again.output.trajectory);
   fs::remove_all(dir);
 }
 
