@@ -23,6 +23,9 @@ struct FieldInfo {
   std::string_view when_key;
   std::vector<std::string_view> when;
   std::string_view default_doc;  // the docs' default column, when the initialiser is not it
+  // Maps: a scalar given instead of the map stands for `{scalar_key: scalar}` (so that
+  // `plots: false` means `plots: {enabled: false}`).
+  std::string_view scalar_key;
 };
 
 struct VariantInfo {

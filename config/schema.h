@@ -29,6 +29,7 @@
 #include "config/key_path.h"
 #include "config/node.h"
 #include "config/scalars.h"
+#include "config/scene_error.h"
 
 namespace testbed::config {
 
@@ -474,8 +475,13 @@ struct MapCodec {
   MaybeIssue Check(const T& v, const std::string& key, const FieldInfo&) const {
     return Prefixed(key, schema->Check(v));
   }
-  std::string Type(const FieldInfo&) const { return "map"; }
-  std::string Constraints(const FieldInfo&) const { return {}; }
+  std::string Type(const FieldInfo& info) const {
+    return info.scalar_key.empty() ? "map" : "map or scalar";
+  }
+  std::string Constraints(const FieldInfo& info) const {
+    if (info.scalar_key.empty()) return {};
+    return "a scalar `v` stands for `{" + std::string(info.scalar_key) + ": v}`";
+  }
   void Document(const std::string& path, const FieldInfo&, DocTables* t) const {
     schema->Document(path, "", t);
   }
@@ -498,7 +504,18 @@ void ReadMap(const MapSchema<T>& schema, const Node& node, const std::string& pa
 }
 
 template <class T>
-void MapCodec<T>::Read(const Node& n, const std::string& path, const FieldInfo&, T* v) const {
+void MapCodec<T>::Read(const Node& n, const std::string& path, const FieldInfo& info, T* v) const {
+  if (!info.scalar_key.empty() && n.IsScalar()) {
+    Node map = Node::Map(n.source);
+    map.entries.push_back({std::string(info.scalar_key), n.source, n});
+    try {
+      ReadMap(*schema, map, path, v);
+    } catch (const SceneError& e) {  // blamed on the key the user wrote, not on the implied one
+      throw SceneError(n.source, path,
+                       e.message() + " (a scalar here stands for {" + std::string(info.scalar_key) + ": ...})");
+    }
+    return;
+  }
   ReadMap(*schema, n, path, v);
 }
 

@@ -3,6 +3,7 @@
 testbed_add_library(engine
   obstacle_config.cpp
   robot_config.cpp
+  plot_output_config.cpp
   scene_schema.cpp
   scene_validation.cpp
   scene_loader.cpp

@@ -15,6 +15,7 @@
 #include "controllers/bicycle_model.h"
 #include "controllers/controller_config.h"
 #include "engine/obstacle_config.h"
+#include "engine/plot_output_config.h"
 #include "engine/robot_config.h"
 
 namespace testbed::engine {
@@ -32,7 +33,7 @@ struct GoalConfig {
 
 struct OutputConfig {
   bool trajectory = true;  // write trajectory.csv
-  bool plots = true;       // `run` / `compare` draw plots/ with gnuplot
+  PlotOutputConfig plots;  // `run` / `compare` draw plots/ with gnuplot
   config::RenderOutputConfig render;
 };
 

@@ -240,8 +240,8 @@ const MapSchema<OutputConfig>& SchemaOf(Tag<OutputConfig>) {
   static const MapSchema<O> schema = MapSchema<O>()
       .Field("trajectory", &O::trajectory, {.doc = "write `trajectory.csv`"})
       .Field("plots", &O::plots,
-             {.doc = "`run` and `compare` draw `plots/` with gnuplot (`--no-plots` also skips "
-                     "them; `check` never draws)"})
+             {.doc = "`run` and `compare` draw `plots/` with gnuplot: `true`, `false`, or a map",
+              .scalar_key = "enabled"})
       .Field("render", &O::render, {.doc = "frames and video of `run` (and of both runs of `compare`)"});
   return schema;
 }

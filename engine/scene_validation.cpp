@@ -262,6 +262,7 @@ MaybeIssue ValidateScene(const Scene& s) {
   }
   if (MaybeIssue issue = Prefixed("output", SchemaOf(Tag<OutputConfig>{}).Check(s.output, false))) return issue;
   if (MaybeIssue issue = Prefixed("output.render", config::ValidateRenderOutput(s.output.render))) return issue;
+  if (MaybeIssue issue = Prefixed("output.plots", ValidatePlotOutput(s.output.plots))) return issue;
   return Prefixed("expect", SchemaOf(Tag<ExpectConfig>{}).Check(s.expect));
 }
 

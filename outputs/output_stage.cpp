@@ -45,7 +45,7 @@ OutputReport WriteOutputs(const OutputRequest& request) {
                                 ComparisonJson(*request.comparison_scene, *report.comparison).dump(2) + "\n");
     report.files.push_back(*request.comparison_file);
   }
-  if (request.plots_dir && request.runs.front().scene->output.plots) {
+  if (request.plots_dir && request.runs.front().scene->output.plots.enabled) {
     std::vector<PlotRun> plotted;
     for (const RunArtefacts& run : request.runs) plotted.push_back({run.label, run.result});
     for (const std::filesystem::path& f : WritePlots(*request.runs.front().scene, plotted, *request.plots_dir)) {

@@ -27,7 +27,7 @@ struct RunArtefacts {
 struct OutputRequest {
   std::vector<RunArtefacts> runs;
   // Draw every run's plots, overlaid, into this directory (when the first run's scene has
-  // output.plots on).
+  // output.plots.enabled).
   std::optional<std::filesystem::path> plots_dir;
   // comparison.json of runs[0] (kinematic) and runs[1] (dynamic) for this scene, here.
   std::optional<std::filesystem::path> comparison_file;
