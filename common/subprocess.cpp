@@ -62,6 +62,9 @@ Subprocess::Subprocess(const Options& options) {
   if (options.stderr_file) {
     posix_spawn_file_actions_addopen(actions.get(), 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
+  // Last, so that the files above are opened relative to our directory.
+  const std::string dir = options.working_dir ? options.working_dir->string() : "";
+  if (options.working_dir) posix_spawn_file_actions_addchdir_np(actions.get(), dir.c_str());
   std::vector<char*> argv;
   for (const std::string& a : options.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

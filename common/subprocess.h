@@ -27,6 +27,7 @@ class Subprocess {
     bool pipe_stdin = false;        // false: /dev/null
     std::optional<std::filesystem::path> stdout_file;  // nothing: inherited
     std::optional<std::filesystem::path> stderr_file;  // nothing: inherited
+    std::optional<std::filesystem::path> working_dir;  // nothing: ours
   };
 
   // Throws ProgramNotFound, or std::runtime_error for any other failure to start.

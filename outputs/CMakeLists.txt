@@ -4,6 +4,7 @@ testbed_add_library(outputs
   metrics_json.cpp
   number_text.cpp
   trajectory_csv.cpp
+  plot_data.cpp
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp

@@ -14,6 +14,8 @@
 #include "common/atomic_file.h"
 #include "common/subprocess.h"
 #include "engine/obstacle_motion.h"
+#include "outputs/number_text.h"
+#include "outputs/plot_data.h"
 
 namespace testbed::outputs {
 
@@ -31,12 +33,6 @@ namespace fs = std::filesystem;
 
 // Distinct, colour-blind-safe line colours (Okabe–Ito), one per run.
 constexpr const char* kRunColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00"};
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 // gnuplot string literal in single quotes (a quote is doubled).
 std::string Quoted(const std::string& s) {
@@ -72,7 +68,7 @@ std::string FullnessOf(const fs::path& dir) {
 }
 
 // gnuplot exits 0 even when it could not write a figure whole (a full disk leaves an empty
-// or cut SVG): a PNG must end with its IEND chunk, an SVG with </svg>.
+// or cut SVG): a PNG must end with its IEND chunk, an SVG with </svg>, a PDF with %%EOF.
 bool LooksComplete(const fs::path& figure) {
   std::ifstream in(figure, std::ios::binary | std::ios::ate);
   if (!in) return false;
@@ -85,149 +81,178 @@ bool LooksComplete(const fs::path& figure) {
     static const std::string kIend("IEND\xAE\x42\x60\x82", 8);
     return bytes.size() >= kIend.size() && bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
   }
+  const std::string last = figure.extension() == ".pdf" ? "%%EOF" : "</svg>";
   const size_t end = bytes.find_last_not_of(" \n\r\t");
-  return end != std::string::npos && end + 1 >= 6 && bytes.compare(end + 1 - 6, 6, "</svg>") == 0;
+  return end != std::string::npos && end + 1 >= last.size() &&
+         bytes.compare(end + 1 - last.size(), last.size(), last) == 0;
 }
 
-// Appends the numbers as one whitespace-separated data row.
-void AppendRow(std::string* out, std::initializer_list<double> values) {
-  bool first = true;
-  for (double v : values) {
-    if (!first) out->push_back(' ');
-    out->append(Num(v));
-    first = false;
+// A number for a gnuplot script.
+std::string Num(double v) { return NumberText(v); }
+
+const char* Extension(engine::PlotFormat f) {
+  switch (f) {
+    case engine::PlotFormat::kPng: return ".png";
+    case engine::PlotFormat::kSvg: return ".svg";
+    case engine::PlotFormat::kPdf: return ".pdf";
   }
-  out->push_back('\n');
+  return "";
 }
 
-std::string RouteData(const RunResult& r) {
-  std::string out;
-  for (const ControlSample& s : r.trajectory) {
-    AppendRow(&out, {s.time, s.state[controllers::kX], s.state[controllers::kY], s.state[controllers::kTheta],
-                     s.state[controllers::kV], s.state[controllers::kPhi],
-                     s.commanded[controllers::kAccel], s.commanded[controllers::kSteerRate]});
-  }
-  return out;
+// The script's loop over the formats asked for, each with its terminal; `body` draws.
+std::string FigureScript(const Scene& scene, const std::string& name, int width, int height,
+                         const std::string& body) {
+  const engine::PlotOutputConfig& p = scene.output.plots;
+  const std::string font = "'sans," + Num(p.font_size) + "'";
+  std::string formats;
+  for (const engine::PlotFormat f : p.formats) formats += (formats.empty() ? "" : " ") + std::string(Extension(f) + 1);
+  std::ostringstream s;
+  s << "# " << name << " of scene '" << scene.name << "', written by testbed. `gnuplot " << name
+    << ".gp` in this directory redraws it from the *.dat files beside it.\n"
+    << "set encoding utf8\n"
+    << "do for [fmt in '" << formats << "'] {\n"
+    << "  reset\n  set grid\n"  // nothing carried over from another figure or format
+    << "  if (fmt eq 'png') { set terminal pngcairo size " << width << "," << height << " font " << font << " }\n"
+    << "  if (fmt eq 'svg') { set terminal svg size " << width << "," << height << " font " << font << " }\n"
+    << "  if (fmt eq 'pdf') { set terminal pdfcairo size " << Num(width / 100.0) << "in," << Num(height / 100.0)
+    << "in font " << font << " }\n"
+    << "  set output '" << name << ".'.fmt\n"
+    << body << "  set output\n}\n";
+  return s.str();
 }
 
-// One block per obstacle (two blank lines apart, for gnuplot's `index`): its centre path.
-std::string ObstaclePaths(const Scene& scene, const RunResult& r) {
-  std::string out;
-  for (size_t j = 0; j < scene.obstacles.size(); ++j) {
-    for (const ControlSample& s : r.trajectory) {
-      if (j < s.obstacles.size()) AppendRow(&out, {s.obstacles[j].x(), s.obstacles[j].y()});
-    }
-    out += "\n\n";
-  }
-  return out;
+// The route's height for its width: the map's aspect ratio, plus room for the title and
+// the key below (pixels).
+int RouteHeight(const Extent& e, int width) {
+  const double aspect = (e.y1 - e.y0) / std::max(e.x1 - e.x0, 1e-9);
+  return std::clamp(static_cast<int>(std::lround(0.8 * width * aspect)) + 220, 300, 8000);
 }
 
-// Footprints at t = 0 as closed polylines (one blank line apart): circles for cylinders
-// and spheres, rectangles for boxes.
-std::string Outlines(const Scene& scene, const RunResult& r) {
-  std::string out;
-  for (size_t j = 0; j < scene.obstacles.size(); ++j) {
-    const ShapeConfig& sh = scene.obstacles[j].shape;
-    const Eigen::Vector2d c =
-        r.trajectory.empty() || r.trajectory.front().obstacles.size() <= j
-            ? MotionStart(scene.obstacles[j].motion)
-            : r.trajectory.front().obstacles[j];
-    if (sh.type == ShapeType::kBox) {
-      const double co = std::cos(sh.yaw), si = std::sin(sh.yaw);
-      const double hx = sh.size.x() / 2, hy = sh.size.y() / 2;
-      for (const auto& [u, v] : {std::pair{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}, {hx, hy}}) {
-        AppendRow(&out, {c.x() + co * u - si * v, c.y() + si * u + co * v});
-      }
-    } else {
-      for (int k = 0; k <= 48; ++k) {
-        const double a = 2 * std::numbers::pi * k / 48;
-        AppendRow(&out, {c.x() + sh.radius * std::cos(a), c.y() + sh.radius * std::sin(a)});
-      }
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-// Where each run first touched each obstacle: the contact point.
-std::string Collisions(const std::vector<PlotRun>& runs) {
-  std::string out;
-  for (const PlotRun& run : runs) {
-    for (const CollisionEvent& c : run.result->metrics.collisions) {
-      AppendRow(&out, {c.contact.point.x(), c.contact.point.y()});
-    }
-  }
-  return out;
-}
-
-bool AnyCollision(const std::vector<PlotRun>& runs) {
-  for (const PlotRun& r : runs)
-    if (!r.result->metrics.collisions.empty()) return true;
-  return false;
-}
-
-// `plot` terms of one time-series column for every run.
-std::string SeriesTerms(const std::vector<PlotRun>& runs, int column, double scale = 1.0) {
-  std::string out;
-  for (size_t k = 0; k < runs.size(); ++k) {
-    if (k) out += ", ";
-    out += "'route_" + std::to_string(k) + ".dat' u 1:($" + std::to_string(column) + "*" +
-           Num(scale) + ") w l lw 1.5 lc rgb '" + kRunColours[k % 5] + "' title " +
-           Quoted(Plain(runs[k].label));
-  }
-  return out;
-}
-
-std::string RoutePlot(const Scene& scene, const std::vector<PlotRun>& runs) {
+std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, const PlotData& data) {
   const Eigen::Vector2d start = scene.start.head<2>();
   const Eigen::Vector2d goal = scene.goal.position;
+  const Extent& e = data.route;
   std::ostringstream p;
   // The key goes below the map so that it can never hide the goal or a collision.
-  p << "  set size ratio -1\n  set key below horizontal\n  set xlabel 'x (m)'\n  set ylabel 'y (m)'\n"
+  p << "  set size ratio -1\n  set key below horizontal maxrows 4\n"
+    << "  set xrange [" << Num(e.x0) << ":" << Num(e.x1) << "]\n  set yrange [" << Num(e.y0) << ":" << Num(e.y1)
+    << "]\n  set xlabel 'x (m)'\n  set ylabel 'y (m)'\n"
     << "  set title " << Quoted(Plain(scene.name) + ": route") << "\n"
     << "  set object 1 circle at " << Num(goal.x()) << "," << Num(goal.y()) << " size "
     << Num(scene.goal.tolerance) << " fs empty border lc rgb '#009E73'\n"
     << "  plot ";
   if (!scene.obstacles.empty()) {
-    p << "'outlines.dat' u 1:2 w l lw 1 lc rgb '#555555' title 'obstacles at t = 0', "
-      << "for [j=0:" << scene.obstacles.size() - 1 << "] 'obstacles.dat' index j u 1:2 w l dt 2 "
-      << "lc rgb '#888888' title (j == 0 ? 'obstacle paths' : ''), ";
+    p << "'obstacles_start.dat' u 1:2 w l lw 1 lc rgb '#555555' title 'obstacles at t = 0', "
+      << "for [j=0:" << scene.obstacles.size() - 1 << "] 'obstacle_paths.dat' index j u 1:2 w l dt 2 "
+      << "lc rgb '#888888' title (j == 0 ? 'obstacle paths' : ''), "
+      << "'obstacle_marks.dat' u 1:2 w p pt 1 ps 0.8 lc rgb '#888888' notitle, "
+      << "'obstacle_marks.dat' u 1:2:3 w labels noenhanced offset 0,0.8 font ',8' tc rgb '#666666' notitle, "
+      << "'obstacle_names.dat' u 1:2:3 w labels noenhanced offset 0,-1 tc rgb '#333333' notitle, ";
+    if (data.contact.front()) {
+      p << "'obstacles_contact.dat' u 1:2 w l lw 2 lc rgb '#CC0000' title "
+        << Quoted("obstacles at the first contact (t = " + Num(data.contact.front()->time) + " s)") << ", ";
+    }
   }
   for (size_t k = 0; k < runs.size(); ++k) {
-    p << "'route_" << k << ".dat' u 2:3 w l lw 2 lc rgb '" << kRunColours[k % 5] << "' title "
-      << Quoted("robot (" + Plain(runs[k].label) + ")") << ", ";
+    const std::string colour = kRunColours[k % 5];
+    const std::string label = Plain(runs[k].label);
+    p << "'run_" << k << ".dat' u 2:3 w l lw 2 lc rgb '" << colour << "' title " << Quoted("robot (" + label + ")")
+      << ", 'robot_" << k << ".dat' index 0 u 1:2 w l lw 1 lc rgb '" << colour << "' title "
+      << Quoted("outline at start and end (" + label + ")") << ", 'robot_" << k << ".dat' index 1 u 1:2 w l lw 1 lc rgb '"
+      << colour << "' notitle, ";
+    if (data.contact[k]) {
+      p << "'robot_" << k << ".dat' index 2 u 1:2 w l lw 2 dt 1 lc rgb '#CC0000' title "
+        << Quoted("outline at the first contact (" + label + ")") << ", 'collisions_" << k
+        << ".dat' u 1:2 w p pt 2 ps 2.5 lw 2 lc rgb '" << colour << "' title " << Quoted("contact point (" + label + ")")
+        << ", ";
+    }
   }
   p << "'+' u (" << Num(start.x()) << "):(" << Num(start.y())
     << ") every ::0::0 w p pt 7 ps 1.5 lc rgb 'black' title 'start', "
     << "'+' u (" << Num(goal.x()) << "):(" << Num(goal.y())
-    << ") every ::0::0 w p pt 9 ps 1.8 lc rgb '#009E73' title 'goal'";
-  if (AnyCollision(runs)) {
-    p << ", 'collisions.dat' u 1:2 w p pt 2 ps 2.5 lw 2 lc rgb 'red' title 'collision'";
-  }
-  p << "\n  unset object 1\n  unset title\n  set size noratio\n  set key outside right top vertical\n";
+    << ") every ::0::0 w p pt 9 ps 1.8 lc rgb '#009E73' title 'goal'\n"
+    << "  unset object 1\n";
   return p.str();
 }
 
-// A stack of time plots (column, y label, scale) sharing the time axis.
-std::string TimePlots(const std::string& title, double duration, const std::vector<PlotRun>& runs,
-                      const std::vector<std::tuple<int, std::string, double>>& panels) {
+// One panel of a time figure: run_K.dat's `column` for every run (and `dashed` as the
+// commanded value beside it), with ±`limit` as grey lines.
+struct Panel {
+  int column;
+  std::string label;
+  std::optional<double> limit;
+  std::optional<int> commanded_column;
+};
+
+std::string PanelPlot(const std::vector<PlotRun>& runs, const Panel& panel) {
   std::ostringstream p;
-  p << "  set xrange [0:" << Num(duration) << "]\n"
-    << "  set multiplot layout " << panels.size() << ",1 title " << Quoted(title) << "\n";
-  for (const auto& [column, label, scale] : panels) {
-    p << "  set ylabel " << Quoted(label) << "\n  set xlabel 't (s)'\n  plot "
-      << SeriesTerms(runs, column, scale) << "\n";
+  p << "  set ylabel " << Quoted(panel.label) << "\n  set xlabel 't (s)'\n  plot ";
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const std::string colour = kRunColours[k % 5];
+    const std::string label = Plain(runs[k].label);
+    if (k) p << ", ";
+    p << "'run_" << k << ".dat' u 1:" << panel.column << " w l lw 1.5 lc rgb '" << colour << "' title "
+      << Quoted(panel.commanded_column ? "applied (" + label + ")" : label);
+    if (panel.commanded_column) {
+      p << ", 'run_" << k << ".dat' u 1:" << *panel.commanded_column << " w l lw 1 dt 2 lc rgb '" << colour
+        << "' title " << Quoted("commanded (" + label + ")");
+    }
   }
-  p << "  unset multiplot\n  set autoscale x\n";
+  if (panel.limit) {
+    p << ", " << Num(*panel.limit) << " w l lw 1 dt 3 lc rgb '#777777' title 'limit', " << Num(-*panel.limit)
+      << " w l lw 1 dt 3 lc rgb '#777777' notitle";
+  }
+  p << "\n";
   return p.str();
 }
 
-// Runs gnuplot on `script`; its stderr goes to dir/gnuplot.log.
-void RunGnuplot(const fs::path& dir, const fs::path& script) {
+std::string TimeBody(const std::string& title, double duration, const std::vector<PlotRun>& runs,
+                     const std::vector<Panel>& panels) {
+  std::ostringstream p;
+  p << "  set key outside right top vertical\n  set xrange [0:" << Num(duration) << "]\n"
+    << "  set multiplot layout " << panels.size() << ",1 title " << Quoted(title) << "\n";
+  for (const Panel& panel : panels) p << PanelPlot(runs, panel);
+  p << "  unset multiplot\n";
+  return p.str();
+}
+
+// The clearance over time, the zero line (contact) and each run's first contact.
+std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, const PlotData& data) {
+  std::ostringstream p;
+  p << "  set key outside right top vertical\n  set xrange [0:" << Num(scene.duration) << "]\n"
+    << "  set title " << Quoted(Plain(scene.name) + ": clearance (planar; negative = penetration depth)") << "\n"
+    << "  set xlabel 't (s)'\n  set ylabel 'least clearance over the obstacles (m)'\n";
+  if (scene.obstacles.empty()) {
+    p << "  set label 1 'no obstacles' at graph 0.5, 0.5 center\n  plot NaN notitle\n  unset label 1\n";
+    return p.str();
+  }
+  for (size_t k = 0; k < runs.size(); ++k) {
+    if (!data.contact[k]) continue;
+    p << "  set arrow " << k + 1 << " from " << Num(data.contact[k]->time) << ", graph 0 to "
+      << Num(data.contact[k]->time) << ", graph 1 nohead lw 1 dt 2 lc rgb '" << kRunColours[k % 5] << "'\n"
+      << "  set label " << k + 1 << " " << Quoted("first contact: " + data.contact[k]->obstacle + " (" + runs[k].label + ")")
+      << " at " << Num(data.contact[k]->time) << ", graph " << Num(0.95 - 0.06 * static_cast<double>(k))
+      << " left offset 0.5,0 noenhanced tc rgb '" << kRunColours[k % 5] << "'\n";
+  }
+  p << "  plot ";
+  for (size_t k = 0; k < runs.size(); ++k) {
+    p << "'run_" << k << ".dat' u 1:11 w l lw 2 lc rgb '" << kRunColours[k % 5] << "' title "
+      << Quoted(Plain(runs[k].label)) << ", ";
+  }
+  p << "0 w l lw 1 lc rgb 'black' title 'contact (0 m)'\n";
+  for (size_t k = 0; k < runs.size(); ++k) {
+    if (data.contact[k]) p << "  unset arrow " << k + 1 << "\n  unset label " << k + 1 << "\n";
+  }
+  return p.str();
+}
+
+// Runs gnuplot on the scripts of argv in `dir` (their paths relative to it); its stderr
+// goes to dir/gnuplot.log.
+void RunGnuplot(const fs::path& dir, const std::vector<std::string>& argv) {
   const fs::path log = dir / "gnuplot.log";
   int code = 0;
   try {
-    common::Subprocess gnuplot({{"gnuplot", script.string()}, false, fs::path("/dev/null"), log});
+    common::Subprocess gnuplot({argv, false, fs::path("/dev/null"), log, dir});
     code = gnuplot.Wait();
   } catch (const common::ProgramNotFound& e) {
     throw std::runtime_error(std::string("plots need gnuplot: ") + e.what() +
@@ -239,41 +264,68 @@ void RunGnuplot(const fs::path& dir, const fs::path& script) {
   std::string line, first;
   while (std::getline(f, line))
     if (!line.empty()) first = line;
-  throw std::runtime_error("gnuplot " + script.string() + " failed (exit status " + std::to_string(code) +
-                           "): " + first);
+  throw std::runtime_error("gnuplot " + (dir / argv.back()).string() + " failed (exit status " +
+                           std::to_string(code) + "): " + first);
+}
+
+// cairo writes the wall-clock time into every PDF (/CreationDate (D:YYYYMMDDHHmmSS...)),
+// whatever SOURCE_DATE_EPOCH says: overwritten in place, same length, so that the
+// cross-reference table's byte offsets stay right and two renders give the same bytes.
+void FixPdfDate(const fs::path& pdf) {
+  std::ifstream in(pdf, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::string kKey = "/CreationDate (D:";
+  const size_t at = bytes.find(kKey);
+  if (at == std::string::npos) return;
+  const size_t begin = at + kKey.size();
+  const size_t end = bytes.find(')', begin);
+  if (end == std::string::npos) return;
+  static const std::string kFixed = "20000101000000";  // 1 January 2000, 00:00:00
+  for (size_t i = begin; i < end; ++i) {
+    const size_t k = i - begin;
+    bytes[i] = k < kFixed.size() ? kFixed[k] : (k == kFixed.size() ? 'Z' : ' ');
+  }
+  common::WriteFileChecked(pdf, bytes);
+}
+
+// Every figure's script, in the order of PlotNames().
+std::vector<std::pair<std::string, std::string>> Scripts(const Scene& scene, const std::vector<PlotRun>& runs,
+                                                         const PlotData& data) {
+  const engine::PlotOutputConfig& p = scene.output.plots;
+  const engine::RobotConfig& robot = scene.robot;
+  const std::string name = Plain(scene.name);
+  std::vector<std::pair<std::string, std::string>> out;
+  out.emplace_back("route", FigureScript(scene, "route", p.width, RouteHeight(data.route, p.width),
+                                         RouteBody(scene, runs, data)));
+  out.emplace_back("position", FigureScript(scene, "position", p.width, p.height,
+                                            TimeBody(name + ": position", scene.duration, runs,
+                                                     {{2, "x (m)", {}, {}}, {3, "y (m)", {}, {}}})));
+  out.emplace_back("state", FigureScript(scene, "state", p.width, p.height,
+                                         TimeBody(name + ": heading, speed, steering", scene.duration, runs,
+                                                  {{4, "θ (rad)", {}, {}},
+                                                   {5, "v (m/s)", robot.max_speed, {}},
+                                                   {6, "φ (rad)", robot.max_steer, {}}})));
+  out.emplace_back("input", FigureScript(scene, "input", p.width, p.height,
+                                         TimeBody(name + ": inputs (applied, and commanded dashed)", scene.duration,
+                                                  runs,
+                                                  {{9, "a (m/s²)", robot.max_accel, 7},
+                                                   {10, "ω (rad/s)", robot.max_steer_rate, 8}})));
+  out.emplace_back("clearance", FigureScript(scene, "clearance", p.width, p.height, ClearanceBody(scene, runs, data)));
+  return out;
 }
 
 }  // namespace
 
 const std::vector<std::string>& PlotNames() {
-  static const std::vector<std::string> names = {"route", "position", "state", "input"};
+  static const std::vector<std::string> names = {"route", "position", "state", "input", "clearance"};
   return names;
 }
 
-std::string PlotScript(const Scene& scene, const std::vector<PlotRun>& runs) {
-  const std::string name = Plain(scene.name);
-  std::ostringstream s;
-  s << "# Figures of scene '" << scene.name << "' (written by testbed; data in *.dat)\n"
-    << "set encoding utf8\nset grid\nset key outside right top box\n"
-    << "do for [fmt in 'png svg'] {\n"
-    << "  if (fmt eq 'png') { set terminal pngcairo size 1000,800 font 'sans,10' }"
-    << " else { set terminal svg size 1000,800 font 'sans,10' }\n"
-    << "  set output 'route.'.fmt\n"
-    << RoutePlot(scene, runs)
-    << "  set output 'position.'.fmt\n"
-    << TimePlots(name + ": position", scene.duration, runs, {{2, "x (m)", 1.0}, {3, "y (m)", 1.0}})
-    << "  set output 'state.'.fmt\n"
-    << TimePlots(name + ": heading, speed, steering", scene.duration, runs,
-                 {{4, "θ (rad)", 1.0}, {5, "v (m/s)", 1.0}, {6, "φ (rad)", 1.0}})
-    << "  set output 'input.'.fmt\n"
-    << TimePlots(name + ": inputs (commanded)", scene.duration, runs, {{7, "a (m/s²)", 1.0}, {8, "ω (rad/s)", 1.0}})
-    << "  set output\n"
-    << "}\n";
-  return s.str();
+std::vector<std::pair<std::string, std::string>> PlotScripts(const Scene& scene, const std::vector<PlotRun>& runs) {
+  return Scripts(scene, runs, MakePlotData(scene, runs));
 }
 
-std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>& runs,
-                                 const fs::path& dir) {
+std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>& runs, const fs::path& dir) {
   if (runs.empty()) throw std::invalid_argument("WritePlots: no runs to draw");
   for (const PlotRun& r : runs) {
     if (!r.result || r.result->trajectory.empty()) {
@@ -288,30 +340,35 @@ std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>&
   fs::create_directories(scratch, ec);
   if (ec) throw std::runtime_error("cannot create '" + scratch.string() + "'");
   try {
-    for (size_t k = 0; k < runs.size(); ++k) {
-      WriteText(scratch / ("route_" + std::to_string(k) + ".dat"), RouteData(*runs[k].result));
+    const PlotData data = MakePlotData(scene, runs);
+    std::vector<std::string> names;  // every file to move, figures last
+    for (const auto& [name, text] : data.files) {
+      WriteText(scratch / name, text);
+      names.push_back(name);
     }
-    WriteText(scratch / "obstacles.dat", ObstaclePaths(scene, *runs.front().result));
-    WriteText(scratch / "outlines.dat", Outlines(scene, *runs.front().result));
-    WriteText(scratch / "collisions.dat", Collisions(runs));
-    WriteText(scratch / "plots.gp", "cd " + Quoted(scratch.string()) + "\n" + PlotScript(scene, runs));
-    RunGnuplot(scratch, scratch / "plots.gp");
+    std::vector<std::string> argv = {"gnuplot"};
+    for (const auto& [name, text] : Scripts(scene, runs, data)) {
+      WriteText(scratch / (name + ".gp"), text);
+      names.push_back(name + ".gp");
+      argv.push_back(name + ".gp");
+    }
+    RunGnuplot(scratch, argv);
     for (const std::string& name : PlotNames()) {
-      for (const char* ext : {".png", ".svg"}) {
-        if (!LooksComplete(scratch / (name + ext))) {
-          throw std::runtime_error("gnuplot did not write '" + (dir / (name + ext)).string() + "' whole (" +
+      for (const engine::PlotFormat f : scene.output.plots.formats) {
+        const fs::path figure = scratch / (name + Extension(f));
+        if (!LooksComplete(figure)) {
+          throw std::runtime_error("gnuplot did not write '" + (dir / figure.filename()).string() + "' whole (" +
                                    FullnessOf(scratch) + ")");
         }
+        if (f == engine::PlotFormat::kPdf) FixPdfDate(figure);
+        names.push_back(figure.filename().string());
       }
     }
     std::vector<fs::path> written;
     try {
-      for (const std::string& name : PlotNames()) {
-        for (const char* ext : {".png", ".svg"}) {
-          const fs::path target = dir / (name + ext);
-          fs::rename(scratch / (name + ext), target);
-          written.push_back(target);
-        }
+      for (const std::string& name : names) {
+        fs::rename(scratch / name, dir / name);
+        written.push_back(dir / name);
       }
     } catch (...) {
       for (const fs::path& p : written) fs::remove(p, ec);  // none rather than a mix

@@ -1,11 +1,13 @@
 // Paper-style figures of runs, drawn by gnuplot (Debian's gnuplot-nox): the route (robot
-// and obstacle paths, start, goal, obstacle outlines, collision points), x(t) and y(t),
-// θ/v/φ(t) and a/ω(t), each as PNG and SVG. One run, or several overlaid (the two plants
-// of `testbed compare`).
+// and obstacle paths, start, goal, obstacles and the robot's outline at the first contact,
+// time marks), x(t) and y(t), θ/v/φ(t) and a/ω(t) with their limits, and the clearance
+// over time, in the formats output.plots asks for. One run, or several overlaid (the two
+// plants of `testbed compare`). Each figure's gnuplot script and data stay beside it.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/scene.h"
@@ -20,19 +22,22 @@ struct PlotRun {
 };
 
 // The figures' base names, in the order they are drawn: route, position (x, y vs t),
-// state (θ, v, φ vs t), input (a, ω vs t).
+// state (θ, v, φ vs t), input (a, ω vs t), clearance (vs t).
 const std::vector<std::string>& PlotNames();
 
-// The gnuplot program that draws every figure in both formats from the data files
-// route_<k>.dat (t x y θ v φ a ω of run k), obstacles.dat, outlines.dat and
-// collisions.dat in the current directory. Exposed for tests.
-std::string PlotScript(const engine::Scene& scene, const std::vector<PlotRun>& runs);
+// Each figure's gnuplot program (name, text), drawing NAME.<format> for every format of
+// the scene's output.plots from data files in its own directory (paths relative to it).
+// Exposed for tests.
+std::vector<std::pair<std::string, std::string>> PlotScripts(const engine::Scene& scene,
+                                                              const std::vector<PlotRun>& runs);
 
-// Writes <name>.png and <name>.svg for every name of PlotNames() into `dir` (created if
-// needed) and returns their paths. gnuplot runs in a scratch directory beside `dir`; the
-// figures are moved into place only when it succeeded, so `dir` gets all of them or none.
-// Throws std::invalid_argument for no runs and std::runtime_error when gnuplot is missing
-// or fails (the message names the command, its exit status and its first error line).
+// Writes every figure of PlotNames() in every format, with its NAME.gp and the *.dat
+// files, into `dir` (created if needed) and returns their paths. gnuplot runs in a scratch
+// directory beside `dir`; the files are moved into place only when every figure was
+// written whole, so `dir` gets all of them or none. PDFs carry a fixed creation date (the
+// same bytes every time). Throws std::invalid_argument for no runs and std::runtime_error
+// when gnuplot is missing or fails (naming the command, its exit status and its first
+// error line).
 std::vector<std::filesystem::path> WritePlots(const engine::Scene& scene, const std::vector<PlotRun>& runs,
                                               const std::filesystem::path& dir);
 

@@ -42,6 +42,17 @@ TEST(Subprocess, StdinPipeAndStderrFile) {
   fs::remove_all(dir);
 }
 
+TEST(Subprocess, RunsInTheWorkingDirectoryAskedFor) {
+  const fs::path dir = testing_files::FreshDir("subprocess", "cwd", true);
+  fs::create_directories(dir / "inner");
+  // The output file is opened before the change of directory: relative to ours.
+  Subprocess pwd({{"sh", "-c", "pwd; echo x > here.txt"}, false, dir / "out", std::nullopt, dir / "inner"});
+  ASSERT_EQ(pwd.Wait(), 0);
+  EXPECT_EQ(testing_files::Slurp(dir / "out"), fs::canonical(dir / "inner").string() + "\n");
+  EXPECT_TRUE(fs::exists(dir / "inner" / "here.txt"));
+  fs::remove_all(dir);
+}
+
 TEST(Subprocess, AMissingProgramIsToldApart) {
   EXPECT_THROW(Subprocess({{"testbed-no-such-program"}}), ProgramNotFound);
 }

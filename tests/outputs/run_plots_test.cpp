@@ -47,12 +47,20 @@ std::pair<unsigned, unsigned> PngSize(const std::string& png) {
 void ExpectValidFigures(const fs::path& dir, const std::string& scene) {
   for (const std::string& name : PlotNames()) {
     const std::string png = Slurp(dir / (name + ".png"));
-    EXPECT_EQ(PngSize(png), (std::pair<unsigned, unsigned>{1000, 800})) << scene << " " << name;
+    const auto [width, height] = PngSize(png);
+    EXPECT_EQ(width, 1000u) << scene << " " << name;
+    if (name != "route") EXPECT_EQ(height, 800u) << scene << " " << name;  // the route's fits the map
+    EXPECT_GE(height, 300u) << scene << " " << name;
     EXPECT_GT(png.size(), 5000u) << scene << " " << name;  // not an empty canvas
     const std::string svg = Slurp(dir / (name + ".svg"));
     EXPECT_NE(svg.find("<svg"), std::string::npos) << scene << " " << name;
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << scene << " " << name;
+    const std::string pdf = Slurp(dir / (name + ".pdf"));
+    EXPECT_EQ(pdf.substr(0, 5), "%PDF-") << scene << " " << name;
+    EXPECT_NE(pdf.find("/CreationDate (D:20000101000000"), std::string::npos) << scene << " " << name;
+    EXPECT_TRUE(fs::exists(dir / (name + ".gp"))) << scene << " " << name;
   }
+  EXPECT_TRUE(fs::exists(dir / "run_0.dat"));
 }
 
 TEST(RunPlots, EveryPaperSceneGivesValidFigures) {
@@ -63,7 +71,8 @@ TEST(RunPlots, EveryPaperSceneGivesValidFigures) {
     const RunResult r = RunScene(scene);
     const fs::path dir = TempDir(scene.name);
     const auto files = WritePlots(scene, {{"kinematic", &r}}, dir);
-    EXPECT_EQ(files.size(), 2 * PlotNames().size());
+    for (const fs::path& f : files) EXPECT_TRUE(fs::exists(f)) << f;
+    EXPECT_GE(files.size(), 4 * PlotNames().size());  // 3 formats and the script each, data
     ExpectValidFigures(dir, scene.name);
     EXPECT_FALSE(fs::exists(dir.string() + ".partial")) << "scratch directory left behind";
     fs::remove_all(dir);
@@ -72,17 +81,66 @@ TEST(RunPlots, EveryPaperSceneGivesValidFigures) {
   EXPECT_GE(count, 12);
 }
 
-TEST(RunPlots, ScriptDrawsRouteMarksAndEveryRun) {
-  Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) +
-                          "/scenes/regression/parked-on-line-none.yaml");
+std::string AllScripts(const Scene& scene, const std::vector<PlotRun>& runs) {
+  std::string all;
+  for (const auto& [name, text] : PlotScripts(scene, runs)) all += text;
+  return all;
+}
+
+TEST(RunPlots, ScriptsDrawRouteMarksLimitsAndEveryRun) {
+  Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/parked-on-line-none.yaml");
   const RunResult r = RunScene(scene);
-  const std::string gp = PlotScript(scene, {{"kinematic", &r}, {"dynamic", &r}});
-  for (const char* piece : {"'route.'.fmt", "'position.'.fmt", "'state.'.fmt", "'input.'.fmt",
-                            "title 'start'", "title 'goal'", "title 'collision'",
-                            "'obstacle paths'", "route_0.dat", "route_1.dat",
-                            "robot (kinematic)", "robot (dynamic)", "set size ratio -1"}) {
+  ASSERT_TRUE(r.metrics.collision);
+  const std::string gp = AllScripts(scene, {{"kinematic", &r}, {"dynamic", &r}});
+  for (const char* piece : {"'route.'.fmt", "'position.'.fmt", "'state.'.fmt", "'input.'.fmt", "'clearance.'.fmt",
+                            "title 'start'", "title 'goal'", "contact point (kinematic)", "contact point (dynamic)",
+                            "'obstacle paths'", "run_0.dat", "run_1.dat", "robot (kinematic)", "robot (dynamic)",
+                            "set size ratio -1", "obstacles at the first contact", "outline at the first contact",
+                            "obstacle_names.dat", "title 'limit'", "commanded (kinematic)", "contact (0 m)",
+                            "first contact: ", "pdfcairo"}) {
     EXPECT_NE(gp.find(piece), std::string::npos) << piece;
   }
+  // Restylable where they lie: no absolute path, no change of directory.
+  EXPECT_EQ(gp.find("cd '"), std::string::npos);
+  EXPECT_EQ(gp.find("'/"), std::string::npos);
+}
+
+// Same run, same figures: PDFs too (cairo's creation date is overwritten), and the scripts
+// left beside them redraw the same PNG.
+TEST(RunPlots, FiguresAreTheSameBytesAndTheirScriptsRedrawThem) {
+  const Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/circular-ppf.yaml");
+  const RunResult r = RunScene(scene);
+  const fs::path a = TempDir("same_a"), b = TempDir("same_b");
+  WritePlots(scene, {{"kinematic", &r}}, a);
+  WritePlots(scene, {{"kinematic", &r}}, b);
+  for (const std::string& name : PlotNames()) {
+    for (const char* ext : {".png", ".svg", ".pdf", ".gp"}) {
+      EXPECT_EQ(Slurp(a / (name + ext)), Slurp(b / (name + ext))) << name << ext;
+    }
+  }
+  const std::string png = Slurp(a / "route.png");
+  fs::remove(a / "route.png");
+  ASSERT_EQ(std::system(("cd '" + a.string() + "' && gnuplot route.gp 2>/dev/null").c_str()), 0);
+  EXPECT_EQ(Slurp(a / "route.png"), png);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(RunPlots, OnlyTheFormatsAskedForAreWritten) {
+  Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/offset-obstacle-none.yaml");
+  scene.output.plots.formats = {engine::PlotFormat::kSvg};
+  scene.output.plots.width = 640;
+  scene.output.plots.height = 480;
+  const RunResult r = RunScene(scene);
+  const fs::path dir = TempDir("svg_only");
+  WritePlots(scene, {{"kinematic", &r}}, dir);
+  for (const std::string& name : PlotNames()) {
+    EXPECT_TRUE(fs::exists(dir / (name + ".svg"))) << name;
+    EXPECT_FALSE(fs::exists(dir / (name + ".png"))) << name;
+    EXPECT_FALSE(fs::exists(dir / (name + ".pdf"))) << name;
+  }
+  EXPECT_NE(Slurp(dir / "state.svg").find("width=\"640\""), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(RunPlots, MissingGnuplotIsAClearErrorAndWritesNothing) {

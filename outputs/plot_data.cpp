@@ -1,0 +1,187 @@
+#include "outputs/plot_data.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "controllers/robot_geometry.h"
+#include "engine/robot_config.h"
+#include "outputs/number_text.h"
+
+namespace testbed::outputs {
+
+using engine::CollisionEvent;
+using engine::ControlSample;
+using engine::RunResult;
+using engine::Scene;
+using engine::ShapeConfig;
+using engine::ShapeType;
+
+namespace {
+
+// Marks along a moving obstacle's path: at these fractions of the simulated time.
+constexpr std::array<double, 4> kMarkFractions = {0.25, 0.5, 0.75, 1.0};
+
+void AppendRow(std::string* out, std::initializer_list<double> values) {
+  bool first = true;
+  for (double v : values) {
+    if (!first) out->push_back(' ');
+    AppendNumber(out, v);
+    first = false;
+  }
+  out->push_back('\n');
+}
+
+// gnuplot's quoted string in a data file (names are [A-Za-z0-9_.-], times are numbers).
+void AppendLabelRow(std::string* out, const Eigen::Vector2d& at, const std::string& label) {
+  AppendNumber(out, at.x());
+  out->push_back(' ');
+  AppendNumber(out, at.y());
+  *out += " \"" + label + "\"\n";
+}
+
+// The last sample at or before t (the first one when t precedes them all).
+const ControlSample& SampleAt(const RunResult& r, double t) {
+  const auto after = std::upper_bound(r.trajectory.begin(), r.trajectory.end(), t,
+                                      [](double time, const ControlSample& s) { return time < s.time; });
+  return after == r.trajectory.begin() ? r.trajectory.front() : *(after - 1);
+}
+
+// A footprint as a closed polyline: a circle for cylinders and spheres, the box's rectangle.
+std::vector<Eigen::Vector2d> Footprint(const ShapeConfig& shape, const Eigen::Vector2d& c) {
+  std::vector<Eigen::Vector2d> points;
+  if (shape.type == ShapeType::kBox) {
+    const double cy = std::cos(shape.yaw), sy = std::sin(shape.yaw);
+    const double hx = shape.size.x() / 2, hy = shape.size.y() / 2;
+    for (const auto& [u, v] : {std::pair{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}, {hx, hy}}) {
+      points.emplace_back(c.x() + cy * u - sy * v, c.y() + sy * u + cy * v);
+    }
+  } else {
+    for (int k = 0; k <= 48; ++k) {
+      const double a = 2 * std::numbers::pi * k / 48;
+      points.emplace_back(c.x() + shape.radius * std::cos(a), c.y() + shape.radius * std::sin(a));
+    }
+  }
+  return points;
+}
+
+// The body's rectangle at a rear-axle pose (x, y, θ), closed.
+std::vector<Eigen::Vector2d> BodyOutline(const controllers::RobotGeometry& g, const controllers::StateVector& s) {
+  const double forward = controllers::BodyCentreInAxleFrame(g).x();
+  const double c = std::cos(s[controllers::kTheta]), sn = std::sin(s[controllers::kTheta]);
+  const Eigen::Vector2d centre = s.head<2>() + forward * Eigen::Vector2d(c, sn);
+  std::vector<Eigen::Vector2d> points;
+  const double hx = g.body_length / 2, hy = g.body_width / 2;
+  for (const auto& [u, v] : {std::pair{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}, {hx, hy}}) {
+    points.push_back(centre + Eigen::Vector2d(c * u - sn * v, sn * u + c * v));
+  }
+  return points;
+}
+
+void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points, Extent* extent) {
+  for (const Eigen::Vector2d& p : points) {
+    AppendRow(out, {p.x(), p.y()});
+    extent->x0 = std::min(extent->x0, p.x());
+    extent->x1 = std::max(extent->x1, p.x());
+    extent->y0 = std::min(extent->y0, p.y());
+    extent->y1 = std::max(extent->y1, p.y());
+  }
+}
+
+void Include(Extent* e, const Eigen::Vector2d& p, double radius) {
+  e->x0 = std::min(e->x0, p.x() - radius);
+  e->x1 = std::max(e->x1, p.x() + radius);
+  e->y0 = std::min(e->y0, p.y() - radius);
+  e->y1 = std::max(e->y1, p.y() + radius);
+}
+
+std::string RunSeries(const RunResult& r) {
+  std::string out;
+  for (const ControlSample& s : r.trajectory) {
+    const double clearance = s.clearances.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                  : *std::min_element(s.clearances.begin(), s.clearances.end());
+    AppendRow(&out, {s.time, s.state[controllers::kX], s.state[controllers::kY], s.state[controllers::kTheta],
+                     s.state[controllers::kV], s.state[controllers::kPhi], s.commanded[controllers::kAccel],
+                     s.commanded[controllers::kSteerRate], s.applied[controllers::kAccel],
+                     s.applied[controllers::kSteerRate], clearance});
+  }
+  return out;
+}
+
+}  // namespace
+
+PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
+  PlotData data;
+  const double inf = std::numeric_limits<double>::infinity();
+  Extent e{inf, -inf, inf, -inf};
+  Include(&e, scene.start.head<2>(), 0.0);
+  Include(&e, scene.goal.position, scene.goal.tolerance);
+  const controllers::RobotGeometry g = engine::GeometryOf(scene.robot);
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const RunResult& r = *runs[k].result;
+    const std::string suffix = std::to_string(k) + ".dat";
+    data.files.emplace_back("run_" + suffix, RunSeries(r));
+    std::optional<FirstContact> contact;
+    if (!r.metrics.collisions.empty()) {
+      contact = FirstContact{r.metrics.collisions.front().time, r.metrics.collisions.front().name};
+    }
+    data.contact.push_back(contact);
+    std::string outlines;
+    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.front().state), &e);
+    outlines += "\n\n";
+    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.back().state), &e);
+    if (contact) {
+      outlines += "\n\n";
+      AppendPolyline(&outlines, BodyOutline(g, SampleAt(r, contact->time).state), &e);
+    }
+    data.files.emplace_back("robot_" + suffix, outlines);
+    std::string hits;
+    for (const CollisionEvent& c : r.metrics.collisions) AppendRow(&hits, {c.contact.point.x(), c.contact.point.y()});
+    data.files.emplace_back("collisions_" + suffix, hits);
+    for (const ControlSample& s : r.trajectory) Include(&e, s.state.head<2>(), 0.0);
+  }
+
+  // Obstacles as run 0 saw them.
+  const RunResult& r0 = *runs.front().result;
+  std::string paths, start, at_contact, marks, names;
+  for (size_t j = 0; j < scene.obstacles.size(); ++j) {
+    const ShapeConfig& shape = scene.obstacles[j].shape;
+    const double reach = shape.type == ShapeType::kBox ? 0.5 * shape.size.head<2>().norm() : shape.radius;
+    for (const ControlSample& s : r0.trajectory) {
+      AppendRow(&paths, {s.obstacles[j].x(), s.obstacles[j].y()});
+      Include(&e, s.obstacles[j], reach);
+    }
+    paths += "\n\n";
+    const Eigen::Vector2d first = r0.trajectory.front().obstacles[j];
+    AppendPolyline(&start, Footprint(shape, first), &e);
+    start += "\n";
+    AppendLabelRow(&names, first, scene.obstacles[j].name);
+    if (data.contact.front()) {
+      AppendPolyline(&at_contact, Footprint(shape, SampleAt(r0, data.contact.front()->time).obstacles[j]), &e);
+      at_contact += "\n";
+    }
+    const bool moves = (r0.trajectory.back().obstacles[j] - first).norm() > 1e-9 ||
+                       std::any_of(r0.trajectory.begin(), r0.trajectory.end(), [&](const ControlSample& s) {
+                         return (s.obstacles[j] - first).norm() > 1e-9;
+                       });
+    if (!moves) continue;
+    for (const double f : kMarkFractions) {
+      const ControlSample& s = SampleAt(r0, f * r0.trajectory.back().time);
+      AppendLabelRow(&marks, s.obstacles[j], NumberText(s.time) + " s");
+    }
+  }
+  data.files.emplace_back("obstacle_paths.dat", paths);
+  data.files.emplace_back("obstacles_start.dat", start);
+  data.files.emplace_back("obstacles_contact.dat", at_contact);
+  data.files.emplace_back("obstacle_marks.dat", marks);
+  data.files.emplace_back("obstacle_names.dat", names);
+
+  // A margin of 5% of the larger side (at least 0.5 m) all round.
+  const double margin = std::max(0.05 * std::max(e.x1 - e.x0, e.y1 - e.y0), 0.5);
+  data.route = {e.x0 - margin, e.x1 + margin, e.y0 - margin, e.y1 + margin};
+  return data;
+}
+
+}  // namespace testbed::outputs

@@ -1,0 +1,40 @@
+// The data files the figures of run_plots.h are drawn from: whitespace-separated columns
+// for gnuplot, one file per kind, plus what the scripts need to know about them (the
+// route's extent, the first contact). Numbers in their shortest round-trip form.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/scene.h"
+#include "outputs/run_plots.h"
+
+namespace testbed::outputs {
+
+struct Extent {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // m
+};
+
+struct FirstContact {
+  double time = 0.0;  // s
+  std::string obstacle;
+};
+
+struct PlotData {
+  // (file name, text): run_K.dat (t x y θ v φ a_cmd ω_cmd a ω clearance per control step of
+  // run K; clearance NaN without obstacles), robot_K.dat (the body's outline at the start,
+  // the end and, when there was one, the first contact: index 0, 1, 2), collisions_K.dat
+  // (first contact points of run K), obstacle_paths.dat (one block per obstacle),
+  // obstacles_start.dat and obstacles_contact.dat (footprints at t = 0 and at run 0's
+  // first contact), obstacle_marks.dat (x y "time" along moving obstacles' paths),
+  // obstacle_names.dat (x y "name" at t = 0).
+  std::vector<std::pair<std::string, std::string>> files;
+  Extent route;                                      // everything the route shows, with a margin
+  std::vector<std::optional<FirstContact>> contact;  // per run
+};
+
+PlotData MakePlotData(const engine::Scene& scene, const std::vector<PlotRun>& runs);
+
+}  // namespace testbed::outputs
