@@ -19,6 +19,7 @@
 
 #include "app/exit_code.h"
 #include "app/install_layout.h"
+#include "app/progress_bar.h"
 #include "app/render_loader.h"
 #include "config/overrides.h"
 #include "config/schema_docs.h"
@@ -29,6 +30,7 @@
 #include "outputs/expectations.h"
 #include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
+#include "outputs/run_plots.h"
 
 namespace {
 
@@ -39,6 +41,7 @@ using Overrides = std::vector<Override>;
 
 using testbed::app::kExitBadInput;
 using testbed::app::kExitFailed;
+using testbed::app::ProgressBar;
 using testbed::outputs::OutputDirectory;
 
 std::string Seconds(const std::optional<double>& t) {
@@ -92,17 +95,27 @@ struct Timed {
   double wall_s;
 };
 
-Timed RunTimed(const Scene& scene, testbed::engine::RunObserver* observer = nullptr) {
+// Runs the scene with a progress bar of its simulated time (`what` labels it).
+Timed RunTimed(const Scene& scene, ProgressBar::Mode progress, const std::string& what,
+               testbed::engine::RunObserver* observer = nullptr) {
+  testbed::app::RunProgress shown(observer, what, scene.duration, progress);
   const auto t0 = std::chrono::steady_clock::now();
-  testbed::engine::RunResult result = testbed::engine::RunScene(scene, observer);
+  testbed::engine::RunResult result = testbed::engine::RunScene(scene, &shown);
   const auto t1 = std::chrono::steady_clock::now();
+  shown.Finish();
   return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
 }
 
 // The line about the plots, when they were drawn into out/plots.
-std::string PlotsLine(const testbed::outputs::OutputReport& report, const std::filesystem::path& out) {
+std::string PlotsLine(const Scene& scene, const testbed::outputs::OutputReport& report,
+                      const std::filesystem::path& out) {
   if (!report.plots) return "";
-  return "  plots           " + (out / "plots").string() + "/{route,position,state,input}.{png,svg}\n";
+  std::string names, formats;
+  for (const std::string& name : testbed::outputs::PlotNames()) names += (names.empty() ? "" : ",") + name;
+  for (const testbed::engine::PlotFormat f : scene.output.plots.formats) {
+    formats += (formats.empty() ? "" : ",") + std::string(testbed::engine::kPlotFormatNames.Name(f));
+  }
+  return "  plots           " + (out / "plots").string() + "/{" + names + "}.{" + formats + "} (and .gp, .dat)\n";
 }
 
 // Puts a run's outputs in place; says so when an earlier run's directory kept files the
@@ -124,29 +137,22 @@ auto Writing(const OutputDirectory& dir, Write&& write) {
   }
 }
 
-// A one-line progress bar on stderr, redrawn in place; only on a terminal.
-void ShowProgress(const char* what, int done, int total) {
-  if (!isatty(fileno(stderr)) || total <= 0) return;
-  constexpr int kWidth = 30;
-  const int filled = done * kWidth / total;
-  std::fprintf(stderr, "\r  %-9s [%.*s%*s] %d/%d", what, filled, "##############################",
-               kWidth - filled, "", done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-}
-
 // Renders a run's frames and video (as its scene's output.render says) into its directory
 // (inside `dir`'s staging); returns the lines to print.
 std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::outputs::OutputDirectory& dir,
                    const testbed::render::RenderSession& session, const testbed::engine::RunObserver& recorder,
-                   bool quiet) {
+                   ProgressBar::Mode progress) {
   const Scene& scene = *run.scene;
   const std::filesystem::path& out = run.dir;
+  std::optional<ProgressBar> bar;  // made at the first frame, when the total is known
   const testbed::render::RenderReport r = session.Render(
       scene, recorder, out,
-      [quiet, &scene](int done, int total) {
-        if (quiet) return;
-        ShowProgress("rendering", done, total);
-        if (done == total && scene.output.render.video && isatty(fileno(stderr))) {
+      [progress, &scene, &bar](int done, int total) {
+        if (!bar) bar.emplace("rendering", total, "frames", progress);
+        bar->Update(done);
+        if (done < total) return;
+        bar->Finish(done);
+        if (scene.output.render.video && progress != ProgressBar::Mode::kOff && isatty(fileno(stderr))) {
           std::fprintf(stderr, "  encoding: waiting for ffmpeg...\n");
         }
       });
@@ -169,7 +175,7 @@ std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::out
 }
 
 int RunCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
-               bool quiet, const std::string& assets) {
+               bool quiet, ProgressBar::Mode progress, const std::string& assets) {
   const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
@@ -180,7 +186,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     recorder = session->MakeRecorder(scene);
   }
   OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
-  const Timed run = RunTimed(scene, recorder.get());
+  const Timed run = RunTimed(scene, progress, "simulating", recorder.get());
   testbed::outputs::OutputRequest request;
   request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
   request.plots_dir = dir.staging() / "plots";
@@ -189,14 +195,14 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   };
   if (recorder) {
     request.render = [&](const testbed::outputs::RunArtefacts& r) {
-      return Render(r, dir, *session, *recorder, quiet);
+      return Render(r, dir, *session, *recorder, progress);
     };
   }
   const testbed::outputs::OutputReport report = Writing(dir, [&] { return testbed::outputs::WriteOutputs(request); });
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(report, out).c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out).c_str(),
                 report.rendered.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
@@ -228,7 +234,7 @@ Scene LoadOnPlant(const std::string& scene_path, Overrides overrides, testbed::e
 }
 
 int CompareCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
-                   bool quiet, const std::string& assets) {
+                   bool quiet, ProgressBar::Mode progress, const std::string& assets) {
   const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty()
                                         ? std::filesystem::path("out") / (scene.name + "-compare")
@@ -245,9 +251,9 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
   const std::filesystem::path& staging = dir.staging();
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
-  const Timed k = RunTimed(kin, kin_rec.get());
+  const Timed k = RunTimed(kin, progress, "kinematic", kin_rec.get());
   if (!quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
-  const Timed d = RunTimed(dyn, dyn_rec.get());
+  const Timed d = RunTimed(dyn, progress, "dynamic", dyn_rec.get());
   testbed::outputs::OutputRequest request;
   request.runs = {{staging / "kinematic", &kin, &k.result, "kinematic"},
                   {staging / "dynamic", &dyn, &d.result, "dynamic"}};
@@ -262,21 +268,21 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   };
   if (kin_rec) {
     request.render = [&](const testbed::outputs::RunArtefacts& r) {
-      return Render(r, dir, *session, r.scene == &kin ? *kin_rec : *dyn_rec, quiet);
+      return Render(r, dir, *session, r.scene == &kin ? *kin_rec : *dyn_rec, progress);
     };
   }
   const testbed::outputs::OutputReport report = Writing(dir, [&] { return testbed::outputs::WriteOutputs(request); });
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
-                PlotsLine(report, out).c_str(), report.rendered.c_str());
+                PlotsLine(scene, report, out).c_str(), report.rendered.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
 }
 
 int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overrides,
-                 const std::string& out_dir) {
+                 const std::string& out_dir, ProgressBar::Mode progress) {
   // Every scene is loaded and checked before any runs: a bad one is exit 2 with nothing
   // written.
   std::vector<Scene> loaded;
@@ -302,7 +308,7 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
       std::printf("SKIP %s: no expect: block\n", path.c_str());
       continue;
     }
-    const Timed run = RunTimed(scene);
+    const Timed run = RunTimed(scene, progress, scene.name);
     if (!out_dir.empty()) {  // no plots: check never draws
       OutputDirectory& dir = dirs[i];
       Writing(dir, [&] { return testbed::outputs::WriteOutputs({{{dir.staging(), &scene, &run.result, ""}}}); });
@@ -402,7 +408,12 @@ int main(int argc, char** argv) {
   };
 
   std::string scene_path, out_dir;
-  bool quiet = false;
+  bool quiet = false, force_progress = false;
+  const auto add_progress = [&force_progress](CLI::App* command) {
+    command->add_flag("--progress", force_progress,
+                      "Show progress (simulated time, rate, time left) even when stderr is not a terminal; "
+                      "on a terminal it shows by itself for work longer than half a second");
+  };
   CLI::App* run = app.add_subcommand(
       "run", "Run one scene; write metrics.json, trajectory.csv, plots/ and, with --render, video.mp4 and frames/");
   run->add_option("scene", scene_path, "Scene file (YAML, see docs/scene-format.md; - reads standard input)")
@@ -410,7 +421,8 @@ int main(int argc, char** argv) {
   run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
   AddPlantOption(run, &overrides);
   AddOverrideOptions(run, &overrides);
-  run->add_flag("--quiet,-q", quiet, "Print nothing on success");
+  run->add_flag("--quiet,-q", quiet, "Print nothing on success (no progress either)");
+  add_progress(run);
   AddOutputFlags(run, &overrides,
                  "Render the run (OSMesa): video.mp4 and frames/ as the scene's output.render says "
                  "(same as --set output.render.enabled=true)");
@@ -422,6 +434,7 @@ int main(int argc, char** argv) {
   check->add_option("scenes", check_scenes, "Scene files (YAML)")->required();
   check->add_option("--out,-o", check_out, "Also write each run's outputs to DIR/<scene name>");
   AddOverrideOptions(check, &overrides);
+  add_progress(check);
 
   std::string compare_scene, compare_out;
   CLI::App* compare = app.add_subcommand(
@@ -430,7 +443,8 @@ int main(int argc, char** argv) {
   compare->add_option("--out,-o", compare_out,
                       "Output directory (default: out/<scene name>-compare): kinematic/, dynamic/, comparison.json");
   AddOverrideOptions(compare, &overrides);
-  compare->add_flag("--quiet,-q", quiet, "Print nothing on success");
+  compare->add_flag("--quiet,-q", quiet, "Print nothing on success (no progress either)");
+  add_progress(compare);
   AddOutputFlags(compare, &overrides,
                  "Render both runs (OSMesa): kinematic/ and dynamic/ each get video.mp4 and frames/ "
                  "(same as --set output.render.enabled=true)");
@@ -455,11 +469,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return RunCommand(scene_path, overrides, out_dir, quiet, assets);
-    if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, assets);
+    const ProgressBar::Mode progress =
+        quiet ? ProgressBar::Mode::kOff : (force_progress ? ProgressBar::Mode::kForced : ProgressBar::Mode::kAuto);
+    if (*run) return RunCommand(scene_path, overrides, out_dir, quiet, progress, assets);
+    if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, progress, assets);
     if (*exporter) return ExportCommand(export_scene, overrides);
     if (*schema) return SchemaCommand();
-    return CheckCommand(check_scenes, overrides, check_out);
+    return CheckCommand(check_scenes, overrides, check_out, progress);
   } catch (...) {
     const testbed::app::ExitReport report = testbed::app::ReportCurrentException();
     std::fprintf(stderr, "%s\n", report.message.c_str());

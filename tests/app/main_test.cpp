@@ -220,6 +220,25 @@ TEST(Cli, NoObstacleClearanceIsNoneOnTheConsoleAndNullInJson) {
   fs::remove_all(dir);
 }
 
+// Progress: off a terminal nothing unless --progress; --quiet silences everything.
+TEST(Cli, ProgressIsShownWhenForcedAndNeverWhenQuiet) {
+  const fs::path out = TempDir("progress");
+  const Result plain = RunCli("run --no-plots " + kScene + " --out " + (out / "a").string());
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  EXPECT_EQ(plain.out.find("simulating"), std::string::npos) << plain.out;
+  const Result forced = RunCli("run --no-plots --progress " + kScene + " --out " + (out / "b").string());
+  ASSERT_EQ(forced.code, 0) << forced.out;
+  EXPECT_NE(forced.out.find("simulating"), std::string::npos) << forced.out;
+  EXPECT_NE(forced.out.find("100%  10 / 10 s"), std::string::npos) << forced.out;
+  const Result quiet = RunCli("run -q --no-plots --progress " + kScene + " --out " + (out / "c").string());
+  ASSERT_EQ(quiet.code, 0);
+  EXPECT_EQ(quiet.out, "");
+  const Result check = RunCli("check --progress " + std::string(TESTBED_SOURCE_DIR) +
+                              "/scenes/regression/head-on-none.yaml");
+  EXPECT_NE(check.out.find("head-on-none ["), std::string::npos) << check.out;
+  fs::remove_all(out);
+}
+
 TEST(Cli, CompareWritesBothRunsAndTheComparison) {
   const fs::path out = TempDir("compare");
   const Result r = RunCli("compare " + kScene + " --out " + out.string());
