@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -30,6 +31,7 @@
 #include "outputs/expectations.h"
 #include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
+#include "outputs/run_directory_reader.h"
 #include "outputs/run_plots.h"
 
 namespace {
@@ -106,16 +108,16 @@ Timed RunTimed(const Scene& scene, ProgressBar::Mode progress, const std::string
   return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
 }
 
-// The line about the plots, when they were drawn into out/plots.
+// The line about the plots, when they were drawn into `plots`.
 std::string PlotsLine(const Scene& scene, const testbed::outputs::OutputReport& report,
-                      const std::filesystem::path& out) {
+                      const std::filesystem::path& plots) {
   if (!report.plots) return "";
   std::string names, formats;
   for (const std::string& name : testbed::outputs::PlotNames()) names += (names.empty() ? "" : ",") + name;
   for (const testbed::engine::PlotFormat f : scene.output.plots.formats) {
     formats += (formats.empty() ? "" : ",") + std::string(testbed::engine::kPlotFormatNames.Name(f));
   }
-  return "  plots           " + (out / "plots").string() + "/{" + names + "}.{" + formats + "} (and .gp, .dat)\n";
+  return "  plots           " + plots.string() + "/{" + names + "}.{" + formats + "} (and .gp, .dat)\n";
 }
 
 // Puts a run's outputs in place; says so when an earlier run's directory kept files the
@@ -202,7 +204,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out).c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out / "plots").c_str(),
                 report.rendered.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
@@ -275,7 +277,7 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
-                PlotsLine(scene, report, out).c_str(), report.rendered.c_str());
+                PlotsLine(scene, report, out / "plots").c_str(), report.rendered.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
@@ -325,6 +327,40 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
   }
   std::printf("%zu scene(s), %d failed\n", scenes.size(), failed);
   return failed == 0 ? 0 : kExitFailed;
+}
+
+// The figures of several runs on one set of axes: each RUN_DIR is what `run` (or one plant
+// of `compare`) wrote; obstacles, start and goal are the first run's.
+int OverlayCommand(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool quiet) {
+  std::vector<testbed::outputs::RunOnDisk> runs;
+  for (const std::string& d : run_dirs) runs.push_back(testbed::outputs::ReadRunDirectory(d));
+  Scene scene = runs.front().scene;
+  for (const auto& r : runs) scene.duration = std::max(scene.duration, r.scene.duration);
+  const std::string first_name = scene.name;
+  scene.name = "overlay of " + std::to_string(runs.size()) + " runs";  // the figures' titles
+  std::vector<testbed::outputs::PlotRun> plotted;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    // The legend: the scene's name, with its plant or position when that is not enough.
+    std::string label = runs[k].scene.name;
+    const auto same_name = [&](const testbed::outputs::RunOnDisk& o) { return o.scene.name == runs[k].scene.name; };
+    if (std::count_if(runs.begin(), runs.end(), same_name) > 1) {
+      label += " (" + std::string(ToString(runs[k].scene.plant)) + ", " + run_dirs[k] + ")";
+    }
+    plotted.push_back({label, &runs[k].result});
+  }
+  const std::filesystem::path out =
+      out_dir.empty() ? std::filesystem::path("out") / ("overlay-" + first_name) : std::filesystem::path(out_dir);
+  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing drawn
+  Writing(dir, [&] { return testbed::outputs::WritePlots(scene, plotted, dir.staging()); });
+  Commit(dir);
+  if (!quiet) {
+    std::printf("overlay of %zu runs\n", runs.size());
+    for (const auto& p : plotted) std::printf("  %s\n", p.label.c_str());
+    testbed::outputs::OutputReport report;
+    report.plots = true;
+    std::printf("%s", PlotsLine(scene, report, out).c_str());
+  }
+  return 0;
 }
 
 // The effective scene as canonical YAML on stdout: loading it gives the same scene, and its
@@ -458,6 +494,18 @@ int main(int argc, char** argv) {
   AddPlantOption(exporter, &overrides);
   AddOverrideOptions(exporter, &overrides);
 
+  std::vector<std::string> overlay_dirs;
+  std::string overlay_out;
+  CLI::App* overlay = app.add_subcommand(
+      "overlay", "Draw several runs' figures on one set of axes (route, position, state, input, clearance), "
+                 "each run labelled by its scene's name");
+  overlay->add_option("runs", overlay_dirs, "Run output directories (as `run` wrote them: scene.yaml, "
+                                            "trajectory.csv, metrics.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  overlay->add_option("--out,-o", overlay_out, "Output directory for the figures (default: out/overlay-<first scene name>)");
+  overlay->add_flag("--quiet,-q", quiet, "Print nothing on success");
+
   CLI::App* schema = app.add_subcommand(
       "schema", "Print every key of the scene format (type, unit, default, constraints) as Markdown tables");
 
@@ -474,6 +522,7 @@ int main(int argc, char** argv) {
     if (*run) return RunCommand(scene_path, overrides, out_dir, quiet, progress, assets);
     if (*compare) return CompareCommand(compare_scene, overrides, compare_out, quiet, progress, assets);
     if (*exporter) return ExportCommand(export_scene, overrides);
+    if (*overlay) return OverlayCommand(overlay_dirs, overlay_out, quiet);
     if (*schema) return SchemaCommand();
     return CheckCommand(check_scenes, overrides, check_out, progress);
   } catch (...) {

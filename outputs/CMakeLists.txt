@@ -5,6 +5,7 @@ testbed_add_library(outputs
   number_text.cpp
   trajectory_csv.cpp
   plot_data.cpp
+  run_directory_reader.cpp
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp

@@ -33,11 +33,12 @@ fs::path WriteScene(const fs::path& dir, const std::string& text) {
 const std::string kScene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml";
 
 TEST(Cli, HelpOnEveryCommand) {
-  for (const std::string args : {"--help", "run --help", "check --help", "compare --help", "export --help"}) {
+  for (const std::string args : {"--help", "run --help", "check --help", "compare --help", "export --help",
+                                 "overlay --help"}) {
     const Result r = RunCli(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
-    if (args != "--help") {
+    if (args != "--help" && args != "overlay --help") {  // overlay changes no scene
       EXPECT_NE(r.out.find("--set"), std::string::npos) << args;
     }
   }
@@ -236,6 +237,38 @@ TEST(Cli, ProgressIsShownWhenForcedAndNeverWhenQuiet) {
   const Result check = RunCli("check --progress " + std::string(TESTBED_SOURCE_DIR) +
                               "/scenes/regression/head-on-none.yaml");
   EXPECT_NE(check.out.find("head-on-none ["), std::string::npos) << check.out;
+  fs::remove_all(out);
+}
+
+// overlay draws runs read back from their directories, labelled by scene name.
+TEST(Cli, OverlayDrawsSeveralRunsFromTheirDirectories) {
+  const fs::path out = TempDir("overlay");
+  const std::string paper = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/";
+  for (const char* name : {"fixed-near-goal-lqr", "fixed-near-goal-ppf"}) {
+    ASSERT_EQ(RunCli("run -q --no-plots " + paper + name + ".yaml --out " + (out / name).string()).code, 0);
+  }
+  const Result r = RunCli("overlay " + (out / "fixed-near-goal-lqr").string() + " " +
+                          (out / "fixed-near-goal-ppf").string() + " --out " + (out / "both").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"route.png", "route.pdf", "clearance.svg", "input.png", "route.gp", "run_1.dat"}) {
+    EXPECT_TRUE(fs::exists(out / "both" / f)) << f;
+  }
+  const std::string route = Slurp(out / "both" / "route.gp");
+  EXPECT_NE(route.find("robot (fixed-near-goal-lqr)"), std::string::npos);
+  EXPECT_NE(route.find("robot (fixed-near-goal-ppf)"), std::string::npos);
+  EXPECT_NE(route.find("contact point (fixed-near-goal-ppf)"), std::string::npos);  // read from metrics.json
+  EXPECT_NE(route.find("overlay of 2 runs"), std::string::npos);
+
+  // Not a run directory, or one without its trajectory: bad input, nothing written.
+  const Result bad = RunCli("overlay " + out.string() + " --out " + (out / "bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("scene.yaml"), std::string::npos) << bad.out;
+  ASSERT_EQ(RunCli("run -q --no-plots " + paper + "circular-ppf.yaml --set output.trajectory=false --out " +
+                   (out / "notraj").string()).code, 0);
+  const Result notraj = RunCli("overlay " + (out / "notraj").string() + " --out " + (out / "bad").string());
+  EXPECT_EQ(notraj.code, 2) << notraj.out;
+  EXPECT_NE(notraj.out.find("output.trajectory: false"), std::string::npos) << notraj.out;
+  EXPECT_FALSE(fs::exists(out / "bad"));
   fs::remove_all(out);
 }
 

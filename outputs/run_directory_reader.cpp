@@ -1,0 +1,134 @@
+#include "outputs/run_directory_reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "config/config_issue.h"
+#include "engine/scene_loader.h"
+#include "outputs/trajectory_csv.h"
+
+namespace testbed::outputs {
+namespace {
+
+namespace fs = std::filesystem;
+using config::InputError;
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read it (is this a run's output directory?)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string_view> Cells(std::string_view line) {
+  std::vector<std::string_view> cells;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+double Number(std::string_view cell, const fs::path& file, size_t row) {
+  double v = 0;
+  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (r.ec != std::errc() || r.ptr != cell.data() + cell.size()) {
+    throw InputError(file.string() + ": row " + std::to_string(row) + ": '" + std::string(cell) + "' is not a number");
+  }
+  return v;
+}
+
+// The series of trajectory.csv, its columns found by name.
+std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const engine::Scene& scene) {
+  std::istringstream in(ReadAll(file));
+  std::string line;
+  std::getline(in, line);
+  std::unordered_map<std::string, size_t> column;
+  const std::vector<std::string_view> header = Cells(line);
+  for (size_t i = 0; i < header.size(); ++i) column.emplace(std::string(header[i]), i);
+  const auto at = [&](const std::string& name) {
+    const auto it = column.find(name);
+    if (it == column.end()) throw InputError(file.string() + ": no column '" + name + "' (not this scene's trajectory)");
+    return it->second;
+  };
+  const size_t t = at("t");
+  const std::vector<size_t> state = {at("x"), at("y"), at("theta"), at("v"), at("phi")};
+  const size_t a_cmd = at("a_cmd"), w_cmd = at("omega_cmd"), a = at("a"), w = at("omega");
+  std::vector<std::array<size_t, 3>> obstacles;
+  for (const engine::ObstacleConfig& o : scene.obstacles) {
+    obstacles.push_back({at(ObstacleColumn(o.name, "x")), at(ObstacleColumn(o.name, "y")),
+                         at(ObstacleColumn(o.name, "clearance"))});
+  }
+  std::vector<engine::ControlSample> samples;
+  size_t row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    const std::vector<std::string_view> cells = Cells(line);
+    if (cells.size() != header.size()) {
+      throw InputError(file.string() + ": row " + std::to_string(row) + " has " + std::to_string(cells.size()) +
+                       " cells, the header " + std::to_string(header.size()));
+    }
+    engine::ControlSample s;
+    s.time = Number(cells[t], file, row);
+    for (int i = 0; i < 5; ++i) s.state[i] = Number(cells[state[static_cast<size_t>(i)]], file, row);
+    s.commanded = {Number(cells[a_cmd], file, row), Number(cells[w_cmd], file, row)};
+    s.applied = {Number(cells[a], file, row), Number(cells[w], file, row)};
+    for (const auto& [x, y, c] : obstacles) {
+      s.obstacles.emplace_back(Number(cells[x], file, row), Number(cells[y], file, row));
+      s.clearances.push_back(Number(cells[c], file, row));
+    }
+    samples.push_back(std::move(s));
+  }
+  if (samples.empty()) throw InputError(file.string() + ": no rows");
+  return samples;
+}
+
+// The first contacts of metrics.json.
+void ReadCollisions(const fs::path& file, const engine::Scene& scene, engine::RunMetrics* m) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadAll(file));
+    for (const auto& c : j.at("collisions")) {
+      engine::CollisionEvent e;
+      e.time = c.at("time").get<double>();
+      e.name = c.at("obstacle").get<std::string>();
+      const auto found = std::find_if(scene.obstacles.begin(), scene.obstacles.end(),
+                                      [&e](const engine::ObstacleConfig& o) { return o.name == e.name; });
+      if (found == scene.obstacles.end()) throw InputError(file.string() + ": no obstacle '" + e.name + "' in scene.yaml");
+      e.contact.obstacle = static_cast<int>(found - scene.obstacles.begin());
+      const auto& p = c.at("point");
+      e.contact.point = {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()};
+      m->collisions.push_back(e);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a testbed metrics.json (" + e.what() + ")");
+  }
+  m->collision = !m->collisions.empty();
+}
+
+}  // namespace
+
+RunOnDisk ReadRunDirectory(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a run's output directory)");
+  RunOnDisk run;
+  run.scene = engine::LoadScene((dir / "scene.yaml").string());
+  if (!fs::exists(dir / "trajectory.csv")) {
+    throw InputError((dir / "trajectory.csv").string() + ": missing (the run was made with output.trajectory: false)");
+  }
+  run.result.trajectory = ReadTrajectory(dir / "trajectory.csv", run.scene);
+  ReadCollisions(dir / "metrics.json", run.scene, &run.result.metrics);
+  return run;
+}
+
+}  // namespace testbed::outputs

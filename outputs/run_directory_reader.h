@@ -1,0 +1,23 @@
+// Reads a run back from its output directory (what `run` or `compare` wrote there): the
+// effective scene from scene.yaml, the per-control-step series from trajectory.csv and
+// the collisions from metrics.json, as a RunResult that the figures can draw again
+// (`testbed overlay`). Only what those files hold is filled in.
+#pragma once
+
+#include <filesystem>
+
+#include "engine/scene.h"
+#include "engine/simulation.h"
+
+namespace testbed::outputs {
+
+struct RunOnDisk {
+  engine::Scene scene;
+  engine::RunResult result;  // trajectory (time, state, inputs, obstacles, clearances), collisions
+};
+
+// Throws config::InputError naming the file when a file is missing, is not the testbed's
+// format, or does not match the scene (exit 2); a bad scene.yaml is a SceneError.
+RunOnDisk ReadRunDirectory(const std::filesystem::path& dir);
+
+}  // namespace testbed::outputs
