@@ -173,7 +173,9 @@ std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::out
   }
   std::snprintf(line, sizeof line, "  render wall     %.2f s rendering, %.2f s encoding\n",
                 r.render_seconds, r.encode_seconds);
-  return text + line;
+  text += line;
+  if (!r.note.empty()) text += "  note            " + r.note + "\n";
+  return text;
 }
 
 int RunCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,

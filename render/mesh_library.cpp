@@ -46,6 +46,8 @@ MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& 
   m.person = ProjectMesh(assets, "person.obj");
   m.box = ProjectMesh(assets, "box.obj");
   m.goal = ProjectMesh(assets, "goal.obj");
+  m.sphere = ProjectMesh(assets, "sphere.obj");
+  m.chevron = ProjectMesh(assets, "chevron.obj");
   return m;
 }
 

@@ -14,7 +14,7 @@
 namespace testbed::render {
 
 struct MeshLibrary {
-  Mesh chassis, wheel, person, box, goal;            // the project's, from assets/
+  Mesh chassis, wheel, person, box, goal, sphere, chevron;  // the project's, from assets/
   std::optional<Mesh> chassis_custom, wheel_custom;  // the scene's, when it names them
   std::vector<std::optional<Mesh>> obstacle_custom;  // one per scene obstacle
 };

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/run_observer.h"
@@ -20,6 +21,7 @@ struct RenderReport {
   std::vector<std::filesystem::path> pngs;  // frames/ kept
   std::optional<std::filesystem::path> video;
   double render_seconds = 0, encode_seconds = 0;  // wall time (s)
+  std::string note;  // what the user should know (e.g. the overlay left out), or ""
 };
 
 // Called after each frame with (done, total); may be empty.

@@ -68,6 +68,14 @@ void SetVertexLayout() {
   glEnableVertexAttribArray(1);
 }
 
+// A path kept on the GPU between frames: a frame's longer path appends only its new
+// points, so that a run's trails cost each frame the points added since the last one.
+struct TrailBuffer {
+  GLuint vao = 0, vbo = 0;
+  size_t count = 0, capacity = 0;  // points uploaded, room for
+  Eigen::Vector2d first = Eigen::Vector2d::Zero(), last = Eigen::Vector2d::Zero();
+};
+
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
@@ -108,11 +116,12 @@ struct Renderer::Impl {
   GlContext* context = nullptr;
   GLuint program = 0;
   GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1;
-  GpuMesh chassis, wheel, person, box, goal;
+  GpuMesh chassis, wheel, person, box, goal, sphere, chevron;
   // Scene-named meshes, drawn unscaled (metres); vao == 0 = the project's mesh.
   GpuMesh chassis_custom, wheel_custom;
   std::vector<GpuMesh> obstacle_custom;
   GLuint lines_vao = 0, lines_vbo = 0;
+  std::vector<TrailBuffer> trails;  // the robot's, then each obstacle's
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
   Mat4 view_proj = Mat4::Identity();
   std::vector<float> grid;  // line vertices (x, y, z, 0, 0, 1)
@@ -126,6 +135,8 @@ struct Renderer::Impl {
   void MakeGrid();
   void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour, bool lit = true);
   void DrawLines(const std::vector<float>& v, GLenum mode, const Eigen::Vector3f& colour);
+  void DrawTrail(TrailBuffer* buffer, const std::vector<Eigen::Vector2d>& points, float z,
+                 const Eigen::Vector3f& colour);
   // The steps of a frame, in this order.
   void BeginFrame(const WorldSnapshot& world);
   void DrawGround();
@@ -325,6 +336,8 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, const
   m.person = Upload(meshes.person);
   m.box = Upload(meshes.box);
   m.goal = Upload(meshes.goal);
+  m.sphere = Upload(meshes.sphere);
+  m.chevron = Upload(meshes.chevron);
   m.chassis_custom = UploadIf(meshes.chassis_custom);
   m.wheel_custom = UploadIf(meshes.wheel_custom);
   for (const std::optional<Mesh>& mesh : meshes.obstacle_custom) m.obstacle_custom.push_back(UploadIf(mesh));
@@ -339,7 +352,7 @@ Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, const
 Renderer::~Renderer() {
   Impl& m = *impl_;
   m.context->MakeCurrent();
-  std::vector<GpuMesh*> meshes = {&m.chassis, &m.wheel, &m.person, &m.box, &m.goal,
+  std::vector<GpuMesh*> meshes = {&m.chassis, &m.wheel, &m.person, &m.box, &m.goal, &m.sphere, &m.chevron,
                                    &m.chassis_custom, &m.wheel_custom};
   for (GpuMesh& g : m.obstacle_custom) meshes.push_back(&g);
   for (GpuMesh* g : meshes) {
@@ -350,6 +363,10 @@ Renderer::~Renderer() {
   }
   glDeleteVertexArrays(1, &m.lines_vao);
   glDeleteBuffers(1, &m.lines_vbo);
+  for (TrailBuffer& t : m.trails) {
+    glDeleteVertexArrays(1, &t.vao);
+    glDeleteBuffers(1, &t.vbo);
+  }
   glDeleteFramebuffers(1, &m.msaa_fbo);
   glDeleteFramebuffers(1, &m.resolve_fbo);
   glDeleteRenderbuffers(1, &m.msaa_colour);
@@ -396,22 +413,66 @@ void Renderer::Impl::DrawGround() {
   DrawLines(grid, GL_LINES, {0.78f, 0.78f, 0.76f});
 }
 
-void Renderer::Impl::DrawTrails(const WorldSnapshot& world) {
-  const auto strip = [](const std::vector<Eigen::Vector2d>& pts, float z) {
-    std::vector<float> v;
-    for (const Eigen::Vector2d& p : pts)
-      v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), z, 0, 0, 1});
-    return v;
-  };
-  for (const auto& path : world.obstacle_trails) DrawLines(strip(path, 0.008f), GL_LINE_STRIP, {0.55f, 0.55f, 0.55f});
-  DrawLines(strip(world.trail, 0.01f), GL_LINE_STRIP, {0.0f, 0.45f, 0.70f});
+// Uploads what `points` adds to what the buffer holds (all of it when they are not its
+// continuation: another run, or an earlier frame), then draws the strip.
+void Renderer::Impl::DrawTrail(TrailBuffer* b, const std::vector<Eigen::Vector2d>& points, float z,
+                               const Eigen::Vector3f& colour) {
+  if (!b->vao) {
+    glGenVertexArrays(1, &b->vao);
+    glGenBuffers(1, &b->vbo);
+    glBindVertexArray(b->vao);
+    glBindBuffer(GL_ARRAY_BUFFER, b->vbo);
+    SetVertexLayout();
+  }
+  glBindVertexArray(b->vao);
+  glBindBuffer(GL_ARRAY_BUFFER, b->vbo);
+  const bool continues = b->count > 0 && points.size() >= b->count && points.front() == b->first &&
+                         points[b->count - 1] == b->last;
+  size_t from = continues ? b->count : 0;
+  if (points.size() > b->capacity) {
+    b->capacity = std::max({2 * b->capacity, points.size(), size_t{256}});
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b->capacity * 6 * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+    from = 0;
+  }
+  std::vector<float> v;
+  v.reserve((points.size() - from) * 6);
+  for (size_t i = from; i < points.size(); ++i) {
+    v.insert(v.end(), {static_cast<float>(points[i].x()), static_cast<float>(points[i].y()), z, 0, 0, 1});
+  }
+  if (!v.empty()) {
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(from * 6 * sizeof(float)),
+                    static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data());
+  }
+  b->count = points.size();
+  if (!points.empty()) {
+    b->first = points.front();
+    b->last = points.back();
+  }
+  if (b->count < 2) return;
+  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, view_proj.data());
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
+  glUniformMatrix3fv(u_normal, 1, GL_FALSE, identity.data());
+  glUniform3fv(u_colour, 1, colour.data());
+  glUniform1i(u_lit, 0);
+  glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(b->count));
 }
 
+void Renderer::Impl::DrawTrails(const WorldSnapshot& world) {
+  trails.resize(std::max(trails.size(), world.obstacle_trails.size() + 1));
+  for (size_t j = 0; j < world.obstacle_trails.size(); ++j) {
+    DrawTrail(&trails[j + 1], world.obstacle_trails[j], 0.008f, {0.55f, 0.55f, 0.55f});
+  }
+  DrawTrail(&trails[0], world.trail, 0.01f, {0.0f, 0.45f, 0.70f});
+}
+
+// Drawn last and over everything: the robot parked on the goal never hides the ring.
 void Renderer::Impl::DrawGoal() {
   controllers::BodyPose pose;
   pose.position = Eigen::Vector3d(scene.goal.position.x(), scene.goal.position.y(), 0);
   const double ring = std::max(scene.goal.tolerance, 0.1);
+  glDisable(GL_DEPTH_TEST);
   Draw(goal, Model(pose, {ring, ring, 1}), {0.0f, 0.62f, 0.45f});
+  glEnable(GL_DEPTH_TEST);
 }
 
 void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
@@ -427,6 +488,8 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
     } else if (s.type == engine::ShapeType::kBox) {
       b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       Draw(box, Model(b, s.size), colour);
+    } else if (s.type == engine::ShapeType::kSphere) {
+      Draw(sphere, Model(b, {2 * s.radius, 2 * s.radius, 2 * s.radius}), colour);
     } else {
       Draw(person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
     }
@@ -441,6 +504,11 @@ void Renderer::Impl::DrawRobot(const WorldSnapshot& world) {
   } else {
     Draw(chassis, Model(world.robot.chassis, {r.body.length, r.body.width, r.body.height}), body_colour);
   }
+  // The heading as an arrowhead on the roof: white forwards, yellow driving backwards.
+  controllers::BodyPose roof = world.robot.chassis;
+  roof.position += roof.orientation * Eigen::Vector3d(0, 0, 0.5 * r.body.height + 0.002);
+  const Eigen::Vector3f arrow = world.speed < 0 ? Eigen::Vector3f(0.94f, 0.89f, 0.26f) : Eigen::Vector3f(1, 1, 1);
+  Draw(chevron, Model(roof, {0.6 * r.body.length, 0.7 * r.body.width, 1}), arrow, false);
   for (const controllers::BodyPose& w : world.robot.wheels) {
     if (wheel_custom.vao) {
       Draw(wheel_custom, Model(w, {1, 1, 1}), tyre_colour);
@@ -477,9 +545,9 @@ Image Renderer::Render(const WorldSnapshot& world) {
   m.BeginFrame(world);
   m.DrawGround();
   m.DrawTrails(world);
-  m.DrawGoal();
   m.DrawObstacles(world);
   m.DrawRobot(world);
+  m.DrawGoal();
   return m.ReadFrame();
 }
 

@@ -63,11 +63,12 @@ void RunRecorder::OnBodyPoses(double t, const controllers::RobotBodyPoses& poses
 }
 
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
-                         size_t k) {
+                         size_t k, bool with_trails) {
   const RunRecorder::Frame& f = frames.at(k);
   WorldSnapshot w = UprightSnapshot(scene.robot, f.state[controllers::kX], f.state[controllers::kY],
                                     f.state[controllers::kTheta], f.state[controllers::kPhi]);
   w.time = f.time;
+  w.speed = f.state[controllers::kV];
   if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     controllers::BodyPose b;
@@ -75,13 +76,26 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
     b.position = Eigen::Vector3d(f.obstacles[j].x(), f.obstacles[j].y(), z);
     w.obstacles.push_back(b);
   }
+  if (!with_trails) return w;
   w.obstacle_trails.resize(scene.obstacles.size());
-  for (size_t i = 0; i <= k; ++i) {
-    w.trail.push_back(frames[i].state.head<2>());  // x, y
-    for (size_t j = 0; j < frames[i].obstacles.size() && j < w.obstacle_trails.size(); ++j) {
-      w.obstacle_trails[j].push_back(frames[i].obstacles[j]);
-    }
+  for (size_t i = 0; i <= k; ++i) AppendToTrails(frames[i], &w);
+  return w;
+}
+
+void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w) {
+  w->trail.push_back(f.state.head<2>());  // x, y
+  for (size_t j = 0; j < f.obstacles.size() && j < w->obstacle_trails.size(); ++j) {
+    w->obstacle_trails[j].push_back(f.obstacles[j]);
   }
+}
+
+WorldSnapshot NextSnapshot(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
+                           WorldSnapshot previous) {
+  WorldSnapshot w = SnapshotAt(scene, frames, k, false);
+  w.trail = std::move(previous.trail);
+  w.obstacle_trails = std::move(previous.obstacle_trails);
+  w.obstacle_trails.resize(scene.obstacles.size());
+  AppendToTrails(frames.at(k), &w);
   return w;
 }
 
@@ -145,12 +159,22 @@ RenderConfig RenderConfigFor(const engine::Scene& scene, const std::vector<RunRe
   return config;
 }
 
-void DrawOverlay(const TextOverlay& overlay, const RunRecorder::Frame& f, Image* image) {
-  char text[160];
-  std::snprintf(text, sizeof text, "t %6.2f s   v %6.2f m/s   a %7.2f m/s^2   omega %7.2f rad/s",
-                f.time, f.state[controllers::kV], f.input[controllers::kAccel],
-                f.input[controllers::kSteerRate]);
-  overlay.Draw(image, 12, 10, text);
+// The overlay's text for a frame: one line, or two (time and speed; inputs).
+std::vector<std::string> OverlayLines(double t, double v, double a, double omega, int lines) {
+  char first[96], second[96];
+  std::snprintf(first, sizeof first, "t %6.2f s   v %6.2f m/s", t, v);
+  std::snprintf(second, sizeof second, "a %7.2f m/s^2   omega %7.2f rad/s", a, omega);
+  if (lines == 2) return {first, second};
+  return {std::string(first) + "   " + second};
+}
+
+void DrawOverlay(const TextOverlay& overlay, const OverlayLayout& layout, const RunRecorder::Frame& f,
+                 Image* image) {
+  const std::vector<std::string> lines = OverlayLines(f.time, f.state[controllers::kV], f.input[controllers::kAccel],
+                                                      f.input[controllers::kSteerRate], layout.lines);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    overlay.Draw(image, layout.margin, layout.margin + static_cast<int>(i) * overlay.LineHeight(), lines[i]);
+  }
 }
 
 fs::path FramePath(const fs::path& out_dir, size_t k) {
@@ -161,6 +185,25 @@ fs::path FramePath(const fs::path& out_dir, size_t k) {
 
 }  // namespace
 
+std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& font) {
+  if (width < kMinOverlayWidth) return std::nullopt;
+  const TextOverlay probe(font, kOverlayPixels);
+  const auto widest = [&probe](int lines) {  // the widest text a run can print, at kOverlayPixels
+    int w = 0;
+    for (const std::string& l : OverlayLines(-999.99, -999.99, -9999.99, -9999.99, lines)) {
+      w = std::max(w, probe.TextWidth(l));
+    }
+    return w;
+  };
+  OverlayLayout layout;
+  layout.margin = std::clamp(width / 100, 4, 12);
+  const int room = width - 2 * layout.margin - 12;  // the band reaches 6 px beyond the text
+  if (widest(1) <= room) return layout;
+  layout.lines = 2;
+  layout.pixel_size = std::max(6, std::min(kOverlayPixels, kOverlayPixels * room / widest(2)));
+  return layout;
+}
+
 RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
                        const fs::path& out_dir, const RenderProgress& progress) {
   const config::RenderOutputConfig& rc = scene.output.render;
@@ -169,10 +212,19 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
   const std::unique_ptr<GlContext> context = CreateOsMesaContext();
   Renderer renderer(RenderConfigFor(scene, frames), scene, meshes, context.get());
   std::optional<TextOverlay> overlay;
-  if (rc.overlay) overlay.emplace();
+  std::optional<OverlayLayout> layout;
+  RenderReport report;
+  if (rc.overlay) {
+    layout = FitOverlay(rc.width);
+    if (layout) {
+      overlay.emplace(DefaultOverlayFont(), layout->pixel_size);
+    } else {
+      report.note = "overlay left out: " + std::to_string(rc.width) + " px is narrower than the " +
+                    std::to_string(kMinOverlayWidth) + " px it needs";
+    }
+  }
   std::optional<VideoEncoder> video;
   if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
-  RenderReport report;
   const auto t0 = std::chrono::steady_clock::now();
   double encode = 0;  // s
   const auto timed = [&encode](auto&& encode_step) {
@@ -180,9 +232,11 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
     encode_step();
     encode += Seconds(e0);
   };
+  WorldSnapshot world;  // grows frame by frame: linear in the frames, not quadratic
   for (size_t k = 0; k < frames.size(); ++k) {
-    Image image = renderer.Render(SnapshotAt(scene, frames, k));
-    if (overlay) DrawOverlay(*overlay, frames[k], &image);
+    world = NextSnapshot(scene, frames, k, std::move(world));
+    Image image = renderer.Render(world);
+    if (overlay) DrawOverlay(*overlay, *layout, frames[k], &image);
     if (Keep(rc, k, frames.size() - 1)) {
       WritePng(image, FramePath(out_dir, k));
       report.pngs.push_back(FramePath(out_dir, k));

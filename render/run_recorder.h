@@ -13,6 +13,7 @@
 #include "engine/run_observer.h"
 #include "render/mesh_library.h"
 #include "render/render_module.h"
+#include "render/text_overlay.h"
 #include "render/world_snapshot.h"
 
 namespace testbed::render {
@@ -50,11 +51,31 @@ class RunRecorder final : public engine::RunObserver {
 // plant), else upright at the measured pose; obstacles; the robot's and obstacles' paths
 // up to that frame.
 WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
-                         size_t k);
+                         size_t k, bool with_trails = true);
+
+// The snapshot of frame k from that of frame k − 1 (empty for k = 0): its trails extended
+// by frame k's points, in constant time per frame.
+WorldSnapshot NextSnapshot(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
+                           WorldSnapshot previous);
+
+// Appends frame f's robot and obstacle positions to w's trails.
+void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w);
 
 // World rectangle (xmin, ymin, xmax, ymax, m) holding the start, goal, every recorded
 // robot and obstacle position, with a margin for the bodies.
 Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
+
+// Where the overlay (t, v, a, ω) goes: one line at 18 px when it fits, else two lines at
+// the largest size (≤ 18 px) that fits the width; none below kMinOverlayWidth.
+inline constexpr int kMinOverlayWidth = 320;  // pixels
+inline constexpr int kOverlayPixels = 18;     // the font's size when there is room (pixels)
+struct OverlayLayout {
+  int lines = 1;
+  int pixel_size = kOverlayPixels;
+  int margin = 12;  // from the image's top-left corner (pixels)
+};
+// Throws std::runtime_error when the font cannot be loaded.
+std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& font = DefaultOverlayFont());
 
 // Renders every recorded frame with the scene's output.render settings into out_dir:
 // frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`

@@ -46,16 +46,23 @@ TextOverlay::~TextOverlay() {
   FT_Done_FreeType(impl_->library);
 }
 
-void TextOverlay::Draw(Image* image, int x, int y, const std::string& text) const {
-  FT_Face face = impl_->face;
-  const int line = impl_->size + impl_->size / 2;
-  // The band: darken the background so white text reads on any scene.
+int TextOverlay::TextWidth(const std::string& text) const {
   int width = 0;
   for (char c : text) {
-    if (FT_Load_Char(face, static_cast<unsigned char>(c), FT_LOAD_DEFAULT) == 0) {
-      width += static_cast<int>(face->glyph->advance.x >> 6);
+    if (FT_Load_Char(impl_->face, static_cast<unsigned char>(c), FT_LOAD_DEFAULT) == 0) {
+      width += static_cast<int>(impl_->face->glyph->advance.x >> 6);
     }
   }
+  return width;
+}
+
+int TextOverlay::LineHeight() const { return impl_->size + impl_->size / 2; }
+
+void TextOverlay::Draw(Image* image, int x, int y, const std::string& text) const {
+  FT_Face face = impl_->face;
+  const int line = LineHeight();
+  // The band: darken the background so white text reads on any scene.
+  const int width = TextWidth(text);
   const int x0 = std::max(0, x - 6), x1 = std::min(image->width, x + width + 6);
   const int y0 = std::max(0, y - 4), y1 = std::min(image->height, y + line);
   for (int py = y0; py < y1; ++py) {

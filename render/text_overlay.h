@@ -26,6 +26,10 @@ class TextOverlay {
   // translucent dark band, in white, clipped to the image.
   void Draw(Image* image, int x, int y, const std::string& text) const;
 
+  // The advance width of `text` (pixels) and the height of one line with its band.
+  int TextWidth(const std::string& text) const;
+  int LineHeight() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

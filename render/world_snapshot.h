@@ -13,6 +13,7 @@ namespace testbed::render {
 
 struct WorldSnapshot {
   double time = 0.0;                              // s
+  double speed = 0.0;                             // robot's v (m/s); < 0 driving backwards
   controllers::RobotBodyPoses robot;              // body box and wheel centres
   std::vector<controllers::BodyPose> obstacles;   // one per scene obstacle, centre
   std::vector<Eigen::Vector2d> trail;             // rear-axle path so far (m)

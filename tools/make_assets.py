@@ -7,6 +7,9 @@ All meshes are unit-sized and centred so that the renderer scales them from the 
   person.obj    cylinder of radius 0.5, height 1 (z from -0.5 to 0.5): a standing person
   box.obj       cube 1 x 1 x 1
   goal.obj      flat ring of outer radius 1, inner radius 0.8, height 0.02
+  sphere.obj    sphere of radius 0.5 (a ball)
+  chevron.obj   flat arrowhead in x in [-0.5, 0.5], y in [-0.5, 0.5], z in [0, 0.02],
+                pointing to +x: drawn on the chassis' roof, it shows the heading
 Run from the repository root: python3 tools/make_assets.py
 """
 import math
@@ -101,6 +104,44 @@ def ring(outer=1.0, inner=0.8, height=0.02):
     return m
 
 
+def sphere(radius=0.5, rings=16):
+    m = Mesh()
+
+    def at(i, j):  # ring i (0 = south pole), segment j
+        lat = math.pi * i / rings - math.pi / 2
+        lon = 2 * math.pi * j / SEGMENTS
+        return (radius * math.cos(lat) * math.cos(lon), radius * math.cos(lat) * math.sin(lon),
+                radius * math.sin(lat))
+
+    for i in range(rings):
+        for j in range(SEGMENTS):
+            a, b, c, d = at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)
+            mid = at(i + 0.5, j + 0.5)
+            m.quad(a, b, c, d, normalised(*mid))
+    return m
+
+
+def chevron(height=0.02):
+    """An arrowhead (a 'V' with a notch) pointing to +x, with a top, a bottom and sides."""
+    outline = [(0.5, 0.0), (-0.5, 0.5), (-0.2, 0.0), (-0.5, -0.5)]
+    m = Mesh()
+    tip, left, notch, right = outline
+    for z, n in ((height, (0, 0, 1)), (0.0, (0, 0, -1))):
+        t = lambda p: (p[0], p[1], z)
+        if n[2] > 0:
+            m.tri(t(tip), t(left), t(notch), n)
+            m.tri(t(tip), t(notch), t(right), n)
+        else:
+            m.tri(t(tip), t(notch), t(left), n)
+            m.tri(t(tip), t(right), t(notch), n)
+    for k in range(4):
+        p, q = outline[k], outline[(k + 1) % 4]
+        nx, ny = q[1] - p[1], p[0] - q[0]
+        m.quad((p[0], p[1], 0.0), (q[0], q[1], 0.0), (q[0], q[1], height), (p[0], p[1], height),
+               normalised(nx, ny, 0))
+    return m
+
+
 def main():
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets")
     os.makedirs(root, exist_ok=True)
@@ -109,6 +150,8 @@ def main():
     cylinder("z").write(os.path.join(root, "person.obj"), "obstacle 'person': cylinder r 0.5, h 1")
     box().write(os.path.join(root, "box.obj"), "obstacle box, unit cube")
     ring().write(os.path.join(root, "goal.obj"), "goal marker ring, outer radius 1")
+    sphere().write(os.path.join(root, "sphere.obj"), "obstacle sphere, radius 0.5")
+    chevron().write(os.path.join(root, "chevron.obj"), "heading arrowhead on the roof, pointing to +x")
 
 
 if __name__ == "__main__":

@@ -79,7 +79,9 @@ TEST(Renderer, FrameIsNotBlankAndBodiesAreWhereTheyProject) {
   };
   // Top of the chassis at its centre; the goal ring at its radius (0.9 of the tolerance
   // ring, i.e. inside the band from 0.8 to 1); the obstacle's top.
-  const Eigen::Vector3d chassis_top = f.world.robot.chassis.position + Eigen::Vector3d(0, 0, 0.1);
+  // (Behind the heading arrow on the roof, which is white.)
+  const Eigen::Vector3d chassis_top = f.world.robot.chassis.position +
+                                      f.world.robot.chassis.orientation * Eigen::Vector3d(-0.28, 0, 0.1);
   EXPECT_TRUE(Bluish(pixel(chassis_top))) << "robot not at its projected position";
   EXPECT_TRUE(Greenish(pixel({3.0 + 0.9 * 0.3, 1.0, 0.02}))) << "goal ring not where it projects";
   EXPECT_TRUE(Orange(pixel({0.0, 2.0, 1.0}))) << "obstacle not where it projects";
@@ -92,6 +94,56 @@ TEST(Renderer, FrameIsNotBlankAndBodiesAreWhereTheyProject) {
   const Image img2 = f.renderer->Render(moved);
   const Eigen::Vector2d p = f.renderer->Project(chassis_top);
   EXPECT_FALSE(Bluish(img2.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
+}
+
+bool White(const std::uint8_t* p) { return p[0] > 200 && p[1] > 200 && p[2] > 200; }
+bool Yellow(const std::uint8_t* p) { return p[0] > 180 && p[1] > 160 && p[2] < 120; }
+
+// The heading shows as an arrowhead on the roof, white forwards and yellow backwards.
+TEST(Renderer, AnArrowOnTheRoofShowsTheHeadingAndReversing) {
+  Fixture f;
+  const Eigen::Vector3d roof = f.world.robot.chassis.position +
+                               f.world.robot.chassis.orientation * Eigen::Vector3d(0.1, 0, 0.1);
+  const Eigen::Vector2d at = f.renderer->Project(roof);
+  const Image forwards = f.renderer->Render(f.world);
+  EXPECT_TRUE(White(forwards.Pixel(static_cast<int>(at.x()), static_cast<int>(at.y()))));
+  f.world.speed = -0.5;
+  const Image backwards = f.renderer->Render(f.world);
+  EXPECT_TRUE(Yellow(backwards.Pixel(static_cast<int>(at.x()), static_cast<int>(at.y()))));
+}
+
+// The goal ring is drawn over the robot: parked on the goal, the ring still shows.
+TEST(Renderer, TheGoalRingShowsOverTheRobot) {
+  Fixture f;
+  WorldSnapshot parked = UprightSnapshot(f.scene.robot, 3.0 - 0.25, 1.0, 0.0, 0.0);  // body centre on the goal
+  parked.obstacles = f.world.obstacles;
+  const Image img = f.renderer->Render(parked);
+  const Eigen::Vector2d ring = f.renderer->Project({3.0, 1.0 + 0.9 * 0.3, 0.02});
+  EXPECT_TRUE(Greenish(img.Pixel(static_cast<int>(ring.x()), static_cast<int>(ring.y()))));
+}
+
+// A sphere is shaded as a ball (its disc seen from above holds many tones), a cylinder's
+// flat top as one tone.
+TEST(Renderer, SpheresAreDrawnAsBalls) {
+  const auto tones = [](engine::ShapeType type) {
+    Fixture f;
+    f.scene.obstacles[0].shape.type = type;
+    f.scene.obstacles[0].shape.radius = 0.5;
+    f.renderer = std::make_unique<Renderer>(f.config, f.scene, f.context.get());
+    f.world.obstacles[0].position = {0.0, 2.0, 0.5};
+    const Image img = f.renderer->Render(f.world);
+    std::set<int> seen;
+    for (double dx = -0.3; dx <= 0.3; dx += 0.05) {
+      for (double dy = -0.3; dy <= 0.3; dy += 0.05) {
+        const Eigen::Vector2d p = f.renderer->Project({dx, 2.0 + dy, 1.0});
+        const std::uint8_t* c = img.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()));
+        seen.insert(c[0] << 16 | c[1] << 8 | c[2]);
+      }
+    }
+    return seen.size();
+  };
+  EXPECT_GT(tones(engine::ShapeType::kSphere), 10u);
+  EXPECT_LE(tones(engine::ShapeType::kCylinder), 2u);
 }
 
 TEST(Renderer, SameFrameSameBytes) {
@@ -133,7 +185,9 @@ TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
   for (const Eigen::Vector3d& pose : {Eigen::Vector3d(-2, 1, 0.3), Eigen::Vector3d(3, -2, 2.5)}) {
     const WorldSnapshot w = UprightSnapshot(scene.robot, pose.x(), pose.y(), pose.z(), 0.0);
     const Image img = r.Render(w);
-    const Eigen::Vector2d p = r.Project(w.robot.chassis.position + Eigen::Vector3d(0, 0, 0.1));
+    // The roof behind the heading arrow.
+    const Eigen::Vector2d p =
+        r.Project(w.robot.chassis.position + w.robot.chassis.orientation * Eigen::Vector3d(-0.28, 0, 0.1));
     EXPECT_NEAR(p.x(), 320, 40) << "robot not centred left-right";
     ASSERT_GT(p.y(), 0);
     ASSERT_LT(p.y(), 480);

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "engine/simulation.h"
+#include "render/gl_context.h"
+#include "render/renderer.h"
 
 namespace testbed::render {
 namespace {
@@ -43,6 +46,37 @@ TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
   for (const RunRecorder::Frame& f : rec.frames()) {
     EXPECT_TRUE(f.state[0] > b[0] && f.state[0] < b[2] && f.state[1] > b[1] && f.state[1] < b[3]);
   }
+}
+
+// Snapshots built frame by frame hold what snapshots built from scratch hold, and a
+// renderer that drew the earlier frames (its trails appended on the GPU) draws frame k to
+// the same bytes as a fresh one.
+TEST(RunRecorder, IncrementalSnapshotsAndTrailsEqualFreshOnes) {
+  const engine::Scene scene = ShortScene(engine::PlantType::kKinematic, 30.0);
+  RunRecorder rec(scene);
+  engine::RunScene(scene, &rec);
+  const auto context = CreateOsMesaContext();
+  RenderConfig config;
+  config.width = 320;
+  config.height = 240;
+  config.bounds = RunBounds(scene, rec.frames());
+  config.assets = std::filesystem::path(TESTBED_SOURCE_DIR) / "assets";
+  Renderer incremental(config, scene, context.get());
+  WorldSnapshot w;
+  for (size_t k = 0; k < rec.frames().size(); ++k) {
+    w = NextSnapshot(scene, rec.frames(), k, std::move(w));
+    const WorldSnapshot fresh = SnapshotAt(scene, rec.frames(), k);
+    ASSERT_EQ(w.trail, fresh.trail) << k;
+    ASSERT_EQ(w.obstacle_trails, fresh.obstacle_trails) << k;
+    const Image drawn = incremental.Render(w);
+    if (k % 10 != 9) continue;
+    Renderer once(config, scene, context.get());
+    EXPECT_TRUE(drawn.rgb == once.Render(fresh).rgb) << "frame " << k;
+  }
+  // Back to an earlier frame: the trails start again.
+  Renderer once(config, scene, context.get());
+  EXPECT_TRUE(incremental.Render(SnapshotAt(scene, rec.frames(), 3)).rgb ==
+              once.Render(SnapshotAt(scene, rec.frames(), 3)).rgb);
 }
 
 TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
@@ -91,6 +125,25 @@ TEST(RunRecorder, BoundsIgnoreDivergedSamplesAndHoldObstacleBodies) {
 }
 
 // The scene's own rules for output.render.
+// The overlay fits any width from 320 px: one line at 18 px when there is room, else two
+// lines at the size that fits; none below 320 px.
+TEST(RunRecorder, TheOverlayFitsEveryWidthFrom320Pixels) {
+  const std::optional<OverlayLayout> wide = FitOverlay(1280);
+  ASSERT_TRUE(wide);
+  EXPECT_EQ(wide->lines, 1);
+  EXPECT_EQ(wide->pixel_size, kOverlayPixels);
+  for (const int width : {320, 400, 640}) {
+    const std::optional<OverlayLayout> narrow = FitOverlay(width);
+    ASSERT_TRUE(narrow) << width;
+    EXPECT_EQ(narrow->lines, 2) << width;
+    const TextOverlay font(DefaultOverlayFont(), narrow->pixel_size);
+    const int widest = font.TextWidth("a -9999.99 m/s^2   omega -9999.99 rad/s");
+    EXPECT_LE(narrow->margin + widest + 6, width) << width;  // the band too
+    EXPECT_GE(narrow->pixel_size, 10) << width;
+  }
+  EXPECT_FALSE(FitOverlay(319));
+}
+
 TEST(RunRecorder, RejectsWhatTheSceneRulesReject) {
   try {
     RunRecorder rec(ShortScene(engine::PlantType::kKinematic, 0.0));
