@@ -70,6 +70,9 @@ void SetVertexLayout() {
 
 // A path kept on the GPU between frames: a frame's longer path appends only its new
 // points, so that a run's trails cost each frame the points added since the last one.
+// An obstacle and the robot while their footprints overlap.
+const Eigen::Vector3f kContactRed(0.85f, 0.08f, 0.12f);
+
 struct TrailBuffer {
   GLuint vao = 0, vbo = 0;
   size_t count = 0, capacity = 0;  // points uploaded, room for
@@ -479,7 +482,8 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
   for (size_t i = 0; i < world.obstacles.size() && i < scene.obstacles.size(); ++i) {
     const engine::ShapeConfig& s = scene.obstacles[i].shape;
     controllers::BodyPose b = world.obstacles[i];
-    const Eigen::Vector3f colour(0.84f, 0.37f, 0.0f);
+    const bool touching = i < world.touching.size() && world.touching[i];
+    const Eigen::Vector3f colour = touching ? kContactRed : Eigen::Vector3f(0.84f, 0.37f, 0.0f);
     if (obstacle_custom[i].vao) {
       if (s.type == engine::ShapeType::kBox) {
         b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
@@ -498,7 +502,9 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
 
 void Renderer::Impl::DrawRobot(const WorldSnapshot& world) {
   const engine::RobotConfig& r = scene.robot;
-  const Eigen::Vector3f body_colour(0.0f, 0.45f, 0.70f), tyre_colour(0.15f, 0.15f, 0.15f);
+  const bool touching = std::find(world.touching.begin(), world.touching.end(), true) != world.touching.end();
+  const Eigen::Vector3f body_colour = touching ? kContactRed : Eigen::Vector3f(0.0f, 0.45f, 0.70f);
+  const Eigen::Vector3f tyre_colour(0.15f, 0.15f, 0.15f);
   if (chassis_custom.vao) {
     Draw(chassis_custom, Model(world.robot.chassis, {1, 1, 1}), body_colour);
   } else {

@@ -53,8 +53,14 @@ void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
                                 const std::vector<Eigen::Vector2d>& obstacles) {
   while (frames_.size() < max_frames_ &&
          t >= static_cast<double>(frames_.size()) / fps_ - 0.5 * dt_) {
-    frames_.push_back({t, s, obstacles, std::nullopt, input_});
+    frames_.push_back({t, s, obstacles, std::nullopt, input_, touching_});
   }
+}
+
+void RunRecorder::OnControlStep(const engine::ControlSample& sample) {
+  input_ = sample.applied;
+  touching_.assign(sample.clearances.size(), false);
+  for (size_t j = 0; j < sample.clearances.size(); ++j) touching_[j] = sample.clearances[j] <= 0;
 }
 
 // Poses belong to the frame just taken at the same physics step.
@@ -69,6 +75,7 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
                                     f.state[controllers::kTheta], f.state[controllers::kPhi]);
   w.time = f.time;
   w.speed = f.state[controllers::kV];
+  w.touching = f.touching;
   if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     controllers::BodyPose b;
@@ -177,6 +184,31 @@ void DrawOverlay(const TextOverlay& overlay, const OverlayLayout& layout, const 
   }
 }
 
+// A scale bar in the bottom-left corner of a top-down frame: a round length (1, 2 or 5
+// times a power of ten metres) about a sixth of the width, labelled.
+void DrawScaleBar(const Renderer& renderer, const TextOverlay& label, const OverlayLayout& layout, Image* image) {
+  const double px_per_m = (renderer.Project({1, 0, 0}) - renderer.Project({0, 0, 0})).norm();
+  if (!(px_per_m > 0) || !std::isfinite(px_per_m)) return;
+  const double wanted = image->width / 6.0 / px_per_m;  // m
+  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+  double length = decade;
+  for (const double step : {2.0, 5.0}) {
+    if (step * decade <= wanted) length = step * decade;
+  }
+  const int bar = static_cast<int>(std::lround(length * px_per_m));
+  const int x0 = layout.margin, y1 = image->height - layout.margin, y0 = y1 - 5;
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", length);
+  label.Draw(image, x0, y0 - label.LineHeight() - 2, text);
+  for (int y = std::max(0, y0); y < std::min(image->height, y1); ++y) {
+    for (int x = std::max(0, x0); x < std::min(image->width, x0 + bar); ++x) {
+      std::uint8_t* p = &image->rgb[3 * (static_cast<size_t>(y) * image->width + x)];
+      const bool edge = y == y0 || y == y1 - 1 || x == x0 || x == x0 + bar - 1;
+      p[0] = p[1] = p[2] = edge ? 255 : 20;
+    }
+  }
+}
+
 fs::path FramePath(const fs::path& out_dir, size_t k) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.png", k);
@@ -237,6 +269,7 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
     world = NextSnapshot(scene, frames, k, std::move(world));
     Image image = renderer.Render(world);
     if (overlay) DrawOverlay(*overlay, *layout, frames[k], &image);
+    if (overlay && rc.camera == config::CameraMode::kTopDown) DrawScaleBar(renderer, *overlay, *layout, &image);
     if (Keep(rc, k, frames.size() - 1)) {
       WritePng(image, FramePath(out_dir, k));
       report.pngs.push_back(FramePath(out_dir, k));

@@ -26,6 +26,7 @@ class RunRecorder final : public engine::RunObserver {
     std::vector<Eigen::Vector2d> obstacles;          // centres (m)
     std::optional<controllers::RobotBodyPoses> bodies;  // from plants with real bodies
     controllers::InputVector input = controllers::InputVector::Zero();  // applied (a, ω) in force
+    std::vector<bool> touching;  // per obstacle: planar clearance ≤ 0 at the last control step
   };
 
   // Frames at the scene's output.render.fps, frame 0 the run's start (the runner shows
@@ -34,7 +35,7 @@ class RunRecorder final : public engine::RunObserver {
   explicit RunRecorder(const engine::Scene& scene);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
-  void OnControlStep(const engine::ControlSample& sample) override { input_ = sample.applied; }
+  void OnControlStep(const engine::ControlSample& sample) override;
   bool WantsBodyPoses() const override { return true; }
   void OnBodyPoses(double t, const controllers::RobotBodyPoses& poses) override;
   const std::vector<Frame>& frames() const { return frames_; }
@@ -45,6 +46,7 @@ class RunRecorder final : public engine::RunObserver {
   size_t max_frames_;  // ⌊duration · fps⌋ + 1
   std::vector<Frame> frames_;
   controllers::InputVector input_ = controllers::InputVector::Zero();
+  std::vector<bool> touching_;
 };
 
 // The snapshot of frame k: the robot's bodies where the plant had them (the dynamic

@@ -16,6 +16,7 @@ struct WorldSnapshot {
   double speed = 0.0;                             // robot's v (m/s); < 0 driving backwards
   controllers::RobotBodyPoses robot;              // body box and wheel centres
   std::vector<controllers::BodyPose> obstacles;   // one per scene obstacle, centre
+  std::vector<bool> touching;                     // per obstacle: footprints overlapping (drawn red)
   std::vector<Eigen::Vector2d> trail;             // rear-axle path so far (m)
   std::vector<std::vector<Eigen::Vector2d>> obstacle_trails;  // centre paths so far (m)
 };

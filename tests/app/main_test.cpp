@@ -78,10 +78,18 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
     const fs::path a = TempDir("det_a_" + plant), b = TempDir("det_b_" + plant);
     ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + a.string()).code, 0);
     ASSERT_EQ(RunCli("run -q " + kScene + " --plant " + plant + " --out " + b.string()).code, 0);
-    for (const char* f : {"metrics.json", "trajectory.csv", "plots/route.png", "plots/state.svg"}) {
-      const std::string x = Slurp(a / f), y = Slurp(b / f);
-      EXPECT_FALSE(x.empty()) << f;
-      EXPECT_TRUE(x == y) << plant << ": " << f << " differs between two runs of the same scene";
+    // Every file the run wrote, the figures' scripts, data and PDFs included.
+    size_t files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(a)) {
+      if (!entry.is_regular_file()) continue;
+      const fs::path rel = fs::relative(entry.path(), a);
+      const std::string x = Slurp(entry.path()), y = Slurp(b / rel);
+      EXPECT_TRUE(x == y) << plant << ": " << rel << " differs between two runs of the same scene";
+      ++files;
+    }
+    EXPECT_GE(files, 30u);  // scene, metrics, trajectory, 5 figures x (3 formats + script), data
+    for (const char* f : {"scene.yaml", "metrics.json", "trajectory.csv", "plots/route.pdf", "plots/clearance.png"}) {
+      EXPECT_FALSE(Slurp(a / f).empty()) << f;
     }
     EXPECT_NE(Slurp(a / "metrics.json").find("\"plant\": \"" + plant + "\""), std::string::npos);
     fs::remove_all(a);

@@ -146,6 +146,26 @@ TEST(Renderer, SpheresAreDrawnAsBalls) {
   EXPECT_LE(tones(engine::ShapeType::kCylinder), 2u);
 }
 
+bool Red(const std::uint8_t* p) { return p[0] > 120 && p[0] > 3 * p[1] && p[0] > 3 * p[2]; }
+
+// While their footprints overlap, the obstacle and the robot are drawn red.
+TEST(Renderer, ObstaclesInContactAndTheRobotAreTintedRed) {
+  Fixture f;
+  const Eigen::Vector3d roof = f.world.robot.chassis.position +
+                               f.world.robot.chassis.orientation * Eigen::Vector3d(-0.28, 0, 0.1);
+  const auto at = [&](const Image& img, const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = f.renderer->Project(p);
+    return img.Pixel(static_cast<int>(q.x()), static_cast<int>(q.y()));
+  };
+  const Image apart = f.renderer->Render(f.world);
+  EXPECT_FALSE(Red(at(apart, {0.0, 2.0, 1.0})));
+  EXPECT_FALSE(Red(at(apart, roof)));
+  f.world.touching = {true};
+  const Image touching = f.renderer->Render(f.world);
+  EXPECT_TRUE(Red(at(touching, {0.0, 2.0, 1.0})));
+  EXPECT_TRUE(Red(at(touching, roof)));
+}
+
 TEST(Renderer, SameFrameSameBytes) {
   Fixture f;
   const Image a = f.renderer->Render(f.world);
