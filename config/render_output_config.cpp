@@ -27,6 +27,7 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
       .Field("overlay", &R::overlay,
              {.doc = "print t, v and the applied a, ω in the top-left corner (FreeType, DejaVu "
                      "Sans Mono)"})
+      .Field("names", &R::names, {.doc = "print each obstacle's name beside it"})
       .Field("eye", &R::eye,
              {.unit = "m", .doc = "camera position; with `target`, both or neither (default: from the run's extent)",
               .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}})

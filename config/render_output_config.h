@@ -42,6 +42,7 @@ struct RenderOutputConfig {
   bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
   CameraMode camera = CameraMode::kTopDown;
   bool overlay = true;   // time, v, a, ω printed in the top-left corner
+  bool names = false;    // each obstacle's name printed beside it
   // kPerspective only: eye and target (m); unset = from the run's extent.
   std::optional<Eigen::Vector3d> eye, target;
 };

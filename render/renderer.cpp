@@ -72,6 +72,8 @@ void SetVertexLayout() {
 // points, so that a run's trails cost each frame the points added since the last one.
 // An obstacle and the robot while their footprints overlap.
 const Eigen::Vector3f kContactRed(0.85f, 0.08f, 0.12f);
+// Slower than this backwards (m/s) still counts as standing: a stopped robot's v is ±0.
+constexpr double kReversing = 1e-3;
 
 struct TrailBuffer {
   GLuint vao = 0, vbo = 0;
@@ -513,7 +515,7 @@ void Renderer::Impl::DrawRobot(const WorldSnapshot& world) {
   // The heading as an arrowhead on the roof: white forwards, yellow driving backwards.
   controllers::BodyPose roof = world.robot.chassis;
   roof.position += roof.orientation * Eigen::Vector3d(0, 0, 0.5 * r.body.height + 0.002);
-  const Eigen::Vector3f arrow = world.speed < 0 ? Eigen::Vector3f(0.94f, 0.89f, 0.26f) : Eigen::Vector3f(1, 1, 1);
+  const Eigen::Vector3f arrow = world.speed < -kReversing ? Eigen::Vector3f(0.94f, 0.89f, 0.26f) : Eigen::Vector3f(1, 1, 1);
   Draw(chevron, Model(roof, {0.6 * r.body.length, 0.7 * r.body.width, 1}), arrow, false);
   for (const controllers::BodyPose& w : world.robot.wheels) {
     if (wheel_custom.vao) {

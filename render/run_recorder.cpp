@@ -209,6 +209,18 @@ void DrawScaleBar(const Renderer& renderer, const TextOverlay& label, const Over
   }
 }
 
+// Each obstacle's name just above and right of its top centre, where it projects.
+void DrawNames(const engine::Scene& scene, const Renderer& renderer, const TextOverlay& label,
+               const RunRecorder::Frame& f, Image* image) {
+  for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
+    const double top = engine::TopHeight(scene.obstacles[j].shape);
+    const Eigen::Vector2d p = renderer.Project({f.obstacles[j].x(), f.obstacles[j].y(), top});
+    if (!p.allFinite() || p.x() < 0 || p.y() < 0 || p.x() >= image->width || p.y() >= image->height) continue;
+    label.Draw(image, static_cast<int>(p.x()) + 8, static_cast<int>(p.y()) - 8 - label.LineHeight(),
+               scene.obstacles[j].name);
+  }
+}
+
 fs::path FramePath(const fs::path& out_dir, size_t k) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.png", k);
@@ -255,6 +267,8 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
                     std::to_string(kMinOverlayWidth) + " px it needs";
     }
   }
+  std::optional<TextOverlay> names;
+  if (rc.names) names.emplace(DefaultOverlayFont(), std::clamp(rc.width / 100, 10, 16));
   std::optional<VideoEncoder> video;
   if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
   const auto t0 = std::chrono::steady_clock::now();
@@ -268,6 +282,7 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
   for (size_t k = 0; k < frames.size(); ++k) {
     world = NextSnapshot(scene, frames, k, std::move(world));
     Image image = renderer.Render(world);
+    if (names) DrawNames(scene, renderer, *names, frames[k], &image);
     if (overlay) DrawOverlay(*overlay, *layout, frames[k], &image);
     if (overlay && rc.camera == config::CameraMode::kTopDown) DrawScaleBar(renderer, *overlay, *layout, &image);
     if (Keep(rc, k, frames.size() - 1)) {

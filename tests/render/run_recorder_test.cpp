@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
 
 #include "engine/simulation.h"
 #include "render/gl_context.h"
@@ -142,6 +145,29 @@ TEST(RunRecorder, TheOverlayFitsEveryWidthFrom320Pixels) {
     EXPECT_GE(narrow->pixel_size, 10) << width;
   }
   EXPECT_FALSE(FitOverlay(319));
+}
+
+// output.render.names prints each obstacle's name beside it: the frames change.
+TEST(RunRecorder, NamesAreDrawnBesideTheirObstacles) {
+  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  scene.output.render.width = 320;
+  scene.output.render.height = 240;
+  scene.output.render.video = false;
+  scene.output.render.overlay = false;
+  RunRecorder rec(scene);
+  engine::RunScene(scene, &rec);
+  const MeshLibrary meshes = LoadMeshes(scene, std::filesystem::path(TESTBED_SOURCE_DIR) / "assets");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("names_" + std::to_string(getpid()));
+  RenderRun(scene, rec, meshes, dir / "plain");
+  scene.output.render.names = true;
+  RenderRun(scene, rec, meshes, dir / "named");
+  const auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string frame = "frames/frame_000010.png";
+  EXPECT_NE(read(dir / "plain" / frame), read(dir / "named" / frame));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunRecorder, RejectsWhatTheSceneRulesReject) {
