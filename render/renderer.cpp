@@ -37,11 +37,12 @@ in vec3 world_normal;
 uniform vec3 colour;
 uniform vec3 light_dir;  // towards the light, unit
 uniform int lit;
+uniform float alpha;
 out vec4 frag;
 void main() {
   float d = lit == 1 ? max(dot(normalize(world_normal), light_dir), 0.0) : 1.0;
   float shade = lit == 1 ? 0.35 + 0.65 * d : 1.0;
-  frag = vec4(colour * shade, 1.0);
+  frag = vec4(colour * shade, alpha);
 })";
 
 GLuint Compile(GLenum type, const char* source) {
@@ -120,7 +121,8 @@ struct Renderer::Impl {
   engine::Scene scene;
   GlContext* context = nullptr;
   GLuint program = 0;
-  GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1;
+  GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1, u_alpha = -1;
+  Eigen::Vector3d chase_eye = Eigen::Vector3d::Zero();  // kChase: where the camera is this frame (m)
   GpuMesh chassis, wheel, person, box, goal, sphere, chevron;
   // Scene-named meshes, drawn unscaled (metres); vao == 0 = the project's mesh.
   GpuMesh chassis_custom, wheel_custom;
@@ -147,7 +149,9 @@ struct Renderer::Impl {
   void DrawGround();
   void DrawTrails(const WorldSnapshot& world);
   void DrawGoal();
-  void DrawObstacles(const WorldSnapshot& world);
+  // Opaque obstacles, or (faded) those that hide the robot from the chase camera.
+  void DrawObstacles(const WorldSnapshot& world, bool faded);
+  bool HidesRobot(const WorldSnapshot& world, size_t i) const;
   void DrawRobot(const WorldSnapshot& world);
   Image ReadFrame();
 };
@@ -169,6 +173,7 @@ void Renderer::Impl::MakeProgram() {
   u_colour = glGetUniformLocation(program, "colour");
   u_light = glGetUniformLocation(program, "light_dir");
   u_lit = glGetUniformLocation(program, "lit");
+  u_alpha = glGetUniformLocation(program, "alpha");
 }
 
 void Renderer::Impl::MakeFramebuffers() {
@@ -271,7 +276,8 @@ void Renderer::Impl::FollowRobot(const WorldSnapshot& world) {
   Eigen::Vector3d flat(heading.x(), heading.y(), 0);
   flat = flat.norm() > 1e-6 ? Eigen::Vector3d(flat.normalized()) : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d at(world.robot.chassis.position.x(), world.robot.chassis.position.y(), 0.2);
-  view_proj = Perspective(60.0) * LookAt(at - 3.0 * flat + Eigen::Vector3d(0, 0, 1.8), at + 1.5 * flat);
+  chase_eye = at - 3.0 * flat + Eigen::Vector3d(0, 0, 1.8);
+  view_proj = Perspective(60.0) * LookAt(chase_eye, at + 1.5 * flat);
 }
 
 void Renderer::Impl::MakeGrid() {
@@ -405,6 +411,7 @@ void Renderer::Impl::BeginFrame(const WorldSnapshot& world) {
   glUseProgram(program);
   const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.3f, 1.0f).normalized();
   glUniform3fv(u_light, 1, light.data());
+  glUniform1f(u_alpha, 1.0f);
 }
 
 void Renderer::Impl::DrawGround() {
@@ -480,8 +487,27 @@ void Renderer::Impl::DrawGoal() {
   glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
+// Whether obstacle i's bounding sphere meets the chase camera's line of sight to the
+// robot's body centre.
+bool Renderer::Impl::HidesRobot(const WorldSnapshot& world, size_t i) const {
+  if (config.camera != config::CameraMode::kChase) return false;
+  const engine::ShapeConfig& s = scene.obstacles[i].shape;
+  const double reach = s.type == engine::ShapeType::kBox ? 0.5 * s.size.head<2>().norm() : s.radius;
+  const double radius = std::hypot(reach, 0.5 * engine::TopHeight(s));
+  const Eigen::Vector3d a = chase_eye, b = world.robot.chassis.position, c = world.obstacles[i].position;
+  const double along = std::clamp((c - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-12), 0.0, 1.0);
+  return (a + along * (b - a) - c).norm() < radius && along < 1.0;
+}
+
+void Renderer::Impl::DrawObstacles(const WorldSnapshot& world, bool faded) {
+  if (faded) {  // over the robot, seen through, not hiding what lies behind
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1f(u_alpha, 0.3f);
+  }
   for (size_t i = 0; i < world.obstacles.size() && i < scene.obstacles.size(); ++i) {
+    if (HidesRobot(world, i) != faded) continue;
     const engine::ShapeConfig& s = scene.obstacles[i].shape;
     controllers::BodyPose b = world.obstacles[i];
     const bool touching = i < world.touching.size() && world.touching[i];
@@ -499,6 +525,11 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world) {
     } else {
       Draw(person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
     }
+  }
+  if (faded) {
+    glUniform1f(u_alpha, 1.0f);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
   }
 }
 
@@ -553,8 +584,9 @@ Image Renderer::Render(const WorldSnapshot& world) {
   m.BeginFrame(world);
   m.DrawGround();
   m.DrawTrails(world);
-  m.DrawObstacles(world);
+  m.DrawObstacles(world, false);
   m.DrawRobot(world);
+  m.DrawObstacles(world, true);
   m.DrawGoal();
   return m.ReadFrame();
 }

@@ -215,6 +215,42 @@ TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
   }
 }
 
+// An obstacle between the chase camera and the robot is faded: the robot shows through
+// it (still bluish), tinted by it (not the colour it has without the obstacle).
+TEST(Renderer, ChaseCameraFadesAnObstacleThatHidesTheRobot) {
+  engine::Scene scene = KnownScene();
+  scene.obstacles[0].shape.height = 3.0;  // a tall post
+  const auto context = CreateOsMesaContext();
+  RenderConfig config;
+  config.width = 640;
+  config.height = 480;
+  config.bounds = {-4, -1, 4, 4};
+  config.assets = kAssets;
+  config.camera = config::CameraMode::kChase;
+  Renderer r(config, scene, context.get());
+  // Heading +x: the camera stands 3 m behind the body and 1.8 m up; the post 1.2 m behind.
+  WorldSnapshot w = UprightSnapshot(scene.robot, 0.0, 0.0, 0.0, 0.0);
+  controllers::BodyPose post;
+  post.position = w.robot.chassis.position + Eigen::Vector3d(-1.2, 0, 0);
+  post.position.z() = 1.5;
+  w.obstacles.push_back(post);
+  WorldSnapshot alone = w;
+  alone.obstacles[0].position = {10.0, 10.0, 1.5};  // out of sight
+  const auto count = [](const Image& img, bool (*test)(const std::uint8_t*)) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) n += test(img.Pixel(x, y)) ? 1 : 0;
+    return n;
+  };
+  const Image behind = r.Render(w);
+  const Image clear = r.Render(alone);
+  const int robot = count(clear, Bluish), through = count(behind, Bluish);
+  ASSERT_GT(robot, 500);
+  // Drawn opaque, the post would hide most of the body; faded, most of it shows.
+  EXPECT_GT(through, robot / 2) << through << " of " << robot;
+  EXPECT_FALSE(behind.rgb == clear.rgb);
+}
+
 TEST(Renderer, MissingMeshIsAnErrorNamingTheFile) {
   const engine::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
