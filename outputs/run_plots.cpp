@@ -105,7 +105,9 @@ std::string FigureScript(const Scene& scene, const std::string& name, int width,
   const engine::PlotOutputConfig& p = scene.output.plots;
   const std::string font = "'sans," + Num(p.font_size) + "'";
   std::string formats;
-  for (const engine::PlotFormat f : p.formats) formats += (formats.empty() ? "" : " ") + std::string(Extension(f) + 1);
+  for (const engine::PlotFormat f : p.formats) {
+    formats += (formats.empty() ? "" : " ") + std::string(engine::kPlotFormatNames.Name(f));
+  }
   std::ostringstream s;
   s << "# " << name << " of scene '" << scene.name << "', written by testbed. `gnuplot " << name
     << ".gp` in this directory redraws it from the *.dat files beside it.\n"

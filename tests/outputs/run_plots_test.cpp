@@ -49,7 +49,9 @@ void ExpectValidFigures(const fs::path& dir, const std::string& scene) {
     const std::string png = Slurp(dir / (name + ".png"));
     const auto [width, height] = PngSize(png);
     EXPECT_EQ(width, 1000u) << scene << " " << name;
-    if (name != "route") EXPECT_EQ(height, 800u) << scene << " " << name;  // the route's fits the map
+    if (name != "route") {
+      EXPECT_EQ(height, 800u) << scene << " " << name;  // the route's fits the map
+    }
     EXPECT_GE(height, 300u) << scene << " " << name;
     EXPECT_GT(png.size(), 5000u) << scene << " " << name;  // not an empty canvas
     const std::string svg = Slurp(dir / (name + ".svg"));
