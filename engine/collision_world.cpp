@@ -93,13 +93,6 @@ double PrismSignedDistance(double planar, double vertical_gap, double vertical_d
   return -std::min(-planar, vertical_depth);
 }
 
-// --- Obstacle footprints -------------------------------------------------------------
-
-// Radius of the bounding circle of the obstacle's footprint about its centre (m).
-double FootprintRadius(const ShapeConfig& shape) {
-  if (shape.type == ShapeType::kBox) return 0.5 * std::hypot(shape.size.x(), shape.size.y());
-  return shape.radius;
-}
 
 }  // namespace
 
@@ -122,7 +115,7 @@ struct CollisionWorld::Impl {
   void PlaceRobot(const Eigen::Vector3d& pose);
   void PlaceObstacle(Obstacle& obstacle, const Eigen::Vector2d& xy);
   void SyncBulletPose(Obstacle& obstacle);
-  void SyncMembers();
+  bool SyncMembers();
   double LowerBound(const Obstacle& obstacle) const;
   Eigen::Vector2d InBodyFrame(const Eigen::Vector2d& xy) const;
   double PlanarDistance(const Obstacle& obstacle, const Eigen::Vector2d& local) const;
@@ -130,7 +123,6 @@ struct CollisionWorld::Impl {
   double Distance(const Obstacle& obstacle) const;
   double BulletDistance(const Obstacle& obstacle) const;
   bool WithinContactRange(const Obstacle& obstacle) const;
-  bool NothingWithinContactRange() const;
   void ClearManifolds();
   std::vector<PlantContact> CollectContacts() const;
 
@@ -233,18 +225,21 @@ void CollisionWorld::Impl::SyncBulletPose(Obstacle& o) {
 }
 
 // Bullet's world holds the obstacles within contact range and no others: one farther
-// cannot touch (the argument of NothingWithinContactRange, obstacle by obstacle), and
-// inserting every obstacle into Bullet's tree was a third of a 10,000-obstacle run and
-// grew faster than the count. Contacts are sorted, so the order of insertion is moot,
-// and every manifold is cleared before each query, so no pair carries history.
-void CollisionWorld::Impl::SyncMembers() {
+// cannot touch (see Contacts() in the header), and inserting every obstacle into
+// Bullet's tree was a third of a 10,000-obstacle run and grew faster than the count.
+// Contacts are sorted, so the order of insertion is moot, and every manifold is cleared
+// before each query, so no pair carries history. Returns whether any obstacle is in range.
+bool CollisionWorld::Impl::SyncMembers() {
+  bool any = false;
   for (Obstacle& o : obstacles) {
     const bool wanted = WithinContactRange(o);
     if (wanted) SyncBulletPose(o);
     if (wanted && !o.in_world) world.addCollisionObject(o.object.get(), kObstacleGroup, kRobotGroup);
     if (!wanted && o.in_world) world.removeCollisionObject(o.object.get());
     o.in_world = wanted;
+    any = any || wanted;
   }
+  return any;
 }
 
 // Planar distance from the body's footprint rectangle to the obstacle's centre minus the
@@ -309,11 +304,6 @@ bool CollisionWorld::Impl::WithinContactRange(const Obstacle& o) const {
   return o.lower_bound <= contact_skip && Distance(o) <= contact_skip;
 }
 
-bool CollisionWorld::Impl::NothingWithinContactRange() const {
-  return std::none_of(obstacles.begin(), obstacles.end(),
-                      [this](const Obstacle& o) { return WithinContactRange(o); });
-}
-
 // Manifolds would otherwise keep points from earlier poses (refreshed along their old
 // normals); starting empty makes every point come from this step's narrowphase.
 void CollisionWorld::Impl::ClearManifolds() {
@@ -370,9 +360,8 @@ void CollisionWorld::SetPoses(const Eigen::Vector3d& robot_pose,
 }
 
 std::vector<PlantContact> CollisionWorld::Contacts() {
-  if (impl_->NothingWithinContactRange()) return {};
+  if (!impl_->SyncMembers()) return {};  // nothing in range: Bullet has nothing to tell
   impl_->ClearManifolds();
-  impl_->SyncMembers();
   impl_->world.performDiscreteCollisionDetection();  // updates the AABBs first
   return impl_->CollectContacts();
 }

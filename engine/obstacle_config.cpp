@@ -1,5 +1,7 @@
 #include "engine/obstacle_config.h"
 
+#include <cmath>
+
 namespace testbed::engine {
 
 double TopHeight(const ShapeConfig& shape) {
@@ -9,6 +11,11 @@ double TopHeight(const ShapeConfig& shape) {
     case ShapeType::kSphere: return 2 * shape.radius;
   }
   return 0.0;
+}
+
+double FootprintRadius(const ShapeConfig& shape) {
+  if (shape.type == ShapeType::kBox) return 0.5 * std::hypot(shape.size.x(), shape.size.y());
+  return shape.radius;
 }
 
 std::string_view MotionName(const MotionConfig& motion) {

@@ -33,6 +33,9 @@ struct ShapeConfig {
 // Height of the obstacle's top above the ground (m).
 double TopHeight(const ShapeConfig& shape);
 
+// Radius of the bounding circle of the obstacle's footprint about its centre (m).
+double FootprintRadius(const ShapeConfig& shape);
+
 // Prescribed motions of an obstacle's centre in the plane (spec "Obstacle motions").
 struct FixedMotion {
   static constexpr std::string_view kName = "fixed";

@@ -9,6 +9,7 @@
 #include "controllers/robot_geometry.h"
 #include "engine/robot_config.h"
 #include "outputs/number_text.h"
+#include "outputs/trajectory_csv.h"
 
 namespace testbed::outputs {
 
@@ -80,16 +81,6 @@ std::vector<Eigen::Vector2d> BodyOutline(const controllers::RobotGeometry& g, co
   return points;
 }
 
-void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points, Extent* extent) {
-  for (const Eigen::Vector2d& p : points) {
-    AppendRow(out, {p.x(), p.y()});
-    extent->x0 = std::min(extent->x0, p.x());
-    extent->x1 = std::max(extent->x1, p.x());
-    extent->y0 = std::min(extent->y0, p.y());
-    extent->y1 = std::max(extent->y1, p.y());
-  }
-}
-
 void Include(Extent* e, const Eigen::Vector2d& p, double radius) {
   e->x0 = std::min(e->x0, p.x() - radius);
   e->x1 = std::max(e->x1, p.x() + radius);
@@ -97,11 +88,17 @@ void Include(Extent* e, const Eigen::Vector2d& p, double radius) {
   e->y1 = std::max(e->y1, p.y() + radius);
 }
 
+void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points, Extent* extent) {
+  for (const Eigen::Vector2d& p : points) {
+    AppendRow(out, {p.x(), p.y()});
+    Include(extent, p, 0.0);
+  }
+}
+
 std::string RunSeries(const RunResult& r) {
   std::string out;
   for (const ControlSample& s : r.trajectory) {
-    const double clearance = s.clearances.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                                  : *std::min_element(s.clearances.begin(), s.clearances.end());
+    const double clearance = LeastClearance(s).value_or(std::numeric_limits<double>::quiet_NaN());
     AppendRow(&out, {s.time, s.state[controllers::kX], s.state[controllers::kY], s.state[controllers::kTheta],
                      s.state[controllers::kV], s.state[controllers::kPhi], s.commanded[controllers::kAccel],
                      s.commanded[controllers::kSteerRate], s.applied[controllers::kAccel],
@@ -148,7 +145,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   std::string paths, start, at_contact, marks, names;
   for (size_t j = 0; j < scene.obstacles.size(); ++j) {
     const ShapeConfig& shape = scene.obstacles[j].shape;
-    const double reach = shape.type == ShapeType::kBox ? 0.5 * shape.size.head<2>().norm() : shape.radius;
+    const double reach = engine::FootprintRadius(shape);
     for (const ControlSample& s : r0.trajectory) {
       AppendRow(&paths, {s.obstacles[j].x(), s.obstacles[j].y()});
       Include(&e, s.obstacles[j], reach);
@@ -162,10 +159,9 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
       AppendPolyline(&at_contact, Footprint(shape, SampleAt(r0, data.contact.front()->time).obstacles[j]), &e);
       at_contact += "\n";
     }
-    const bool moves = (r0.trajectory.back().obstacles[j] - first).norm() > 1e-9 ||
-                       std::any_of(r0.trajectory.begin(), r0.trajectory.end(), [&](const ControlSample& s) {
-                         return (s.obstacles[j] - first).norm() > 1e-9;
-                       });
+    const bool moves = std::any_of(r0.trajectory.begin(), r0.trajectory.end(), [&](const ControlSample& s) {
+      return (s.obstacles[j] - first).norm() > 1e-9;
+    });
     if (!moves) continue;
     for (const double f : kMarkFractions) {
       const ControlSample& s = SampleAt(r0, f * r0.trajectory.back().time);

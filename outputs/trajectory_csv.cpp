@@ -22,10 +22,10 @@ void AppendRow(std::string* out, const ControlSample& s) {
   for (int i = 0; i < 5; ++i) field(s.state[i]);
   for (int i = 0; i < 2; ++i) field(s.commanded[i]);
   for (int i = 0; i < 2; ++i) field(s.applied[i]);
-  if (s.clearances.empty()) {
-    out->push_back(',');  // no obstacle, no clearance: an empty cell
+  if (const std::optional<double> least = LeastClearance(s)) {
+    field(*least);
   } else {
-    field(*std::min_element(s.clearances.begin(), s.clearances.end()));
+    out->push_back(',');  // no obstacle, no clearance: an empty cell
   }
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     field(s.obstacles[i].x());
@@ -40,6 +40,11 @@ void AppendRow(std::string* out, const ControlSample& s) {
 }
 
 }  // namespace
+
+std::optional<double> LeastClearance(const ControlSample& s) {
+  if (s.clearances.empty()) return std::nullopt;
+  return *std::min_element(s.clearances.begin(), s.clearances.end());
+}
 
 std::string ObstacleColumn(const std::string& obstacle, const char* field) {
   return "obstacle." + obstacle + "." + field;

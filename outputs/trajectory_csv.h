@@ -3,6 +3,7 @@
 // the Q diagonal used and the Riccati status.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ namespace testbed::outputs {
 // The one naming of an obstacle's columns: `obstacle.<name>.<field>`. Names hold no ','
 // and fields no '.', so no two columns of different obstacles or fields can clash.
 std::string ObstacleColumn(const std::string& obstacle, const char* field);
+
+// The least of a sample's clearances (m); none without obstacles.
+std::optional<double> LeastClearance(const engine::ControlSample& sample);
 
 // The CSV text (header + rows). Numbers in their shortest round-trip form (NumberText);
 // the clearance cell is empty in a scene without obstacles.

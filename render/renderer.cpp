@@ -141,6 +141,7 @@ struct Renderer::Impl {
   void FollowRobot(const WorldSnapshot& world);
   void MakeGrid();
   void Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vector3f& colour, bool lit = true);
+  void SetLineUniforms(const Eigen::Vector3f& colour);
   void DrawLines(const std::vector<float>& v, GLenum mode, const Eigen::Vector3f& colour);
   void DrawTrail(TrailBuffer* buffer, const std::vector<Eigen::Vector2d>& points, float z,
                  const Eigen::Vector3f& colour);
@@ -307,6 +308,15 @@ void Renderer::Impl::Draw(const GpuMesh& m, const Mat4& model, const Eigen::Vect
   glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
 }
 
+// Lines are in world coordinates and unlit.
+void Renderer::Impl::SetLineUniforms(const Eigen::Vector3f& colour) {
+  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, view_proj.data());
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
+  glUniformMatrix3fv(u_normal, 1, GL_FALSE, identity.data());
+  glUniform3fv(u_colour, 1, colour.data());
+  glUniform1i(u_lit, 0);
+}
+
 void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
                                const Eigen::Vector3f& colour) {
   if (v.size() < 12) return;
@@ -314,11 +324,7 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
   glBindBuffer(GL_ARRAY_BUFFER, lines_vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
                GL_STREAM_DRAW);
-  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, view_proj.data());
-  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
-  glUniformMatrix3fv(u_normal, 1, GL_FALSE, identity.data());
-  glUniform3fv(u_colour, 1, colour.data());
-  glUniform1i(u_lit, 0);
+  SetLineUniforms(colour);
   glDrawArrays(mode, 0, static_cast<GLsizei>(v.size() / 6));
 }
 
@@ -461,11 +467,7 @@ void Renderer::Impl::DrawTrail(TrailBuffer* b, const std::vector<Eigen::Vector2d
     b->last = points.back();
   }
   if (b->count < 2) return;
-  glUniformMatrix4fv(u_mvp, 1, GL_FALSE, view_proj.data());
-  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
-  glUniformMatrix3fv(u_normal, 1, GL_FALSE, identity.data());
-  glUniform3fv(u_colour, 1, colour.data());
-  glUniform1i(u_lit, 0);
+  SetLineUniforms(colour);
   glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(b->count));
 }
 
@@ -492,8 +494,7 @@ void Renderer::Impl::DrawGoal() {
 bool Renderer::Impl::HidesRobot(const WorldSnapshot& world, size_t i) const {
   if (config.camera != config::CameraMode::kChase) return false;
   const engine::ShapeConfig& s = scene.obstacles[i].shape;
-  const double reach = s.type == engine::ShapeType::kBox ? 0.5 * s.size.head<2>().norm() : s.radius;
-  const double radius = std::hypot(reach, 0.5 * engine::TopHeight(s));
+  const double radius = std::hypot(engine::FootprintRadius(s), 0.5 * engine::TopHeight(s));
   const Eigen::Vector3d a = chase_eye, b = world.robot.chassis.position, c = world.obstacles[i].position;
   const double along = std::clamp((c - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-12), 0.0, 1.0);
   return (a + along * (b - a) - c).norm() < radius && along < 1.0;

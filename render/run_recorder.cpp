@@ -114,10 +114,7 @@ Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecor
   hi = hi.cwiseMax(scene.start.head<2>());
   double obstacle_reach = 0;  // largest footprint radius (m)
   for (const engine::ObstacleConfig& o : scene.obstacles) {
-    const engine::ShapeConfig& s = o.shape;
-    obstacle_reach = std::max(obstacle_reach, s.type == engine::ShapeType::kBox
-                                                  ? 0.5 * std::hypot(s.size.x(), s.size.y())
-                                                  : s.radius);
+    obstacle_reach = std::max(obstacle_reach, engine::FootprintRadius(o.shape));
   }
   // A diverged run could reach astronomic (or non-finite) positions: such samples are
   // left out, and the rectangle is capped, so that the frame stays drawable.

@@ -11,6 +11,7 @@
 
 #include "config/scene_error.h"
 #include "config/yaml_document.h"
+#include "tests/config/same_tree.h"
 
 namespace testbed::config {
 namespace {
@@ -28,23 +29,10 @@ SceneError ParseError(const std::string& text) {
   return SceneError("none", 0, 0, "", "");
 }
 
-void ExpectSameValue(const Node& a, const Node& b) {
-  ASSERT_EQ(a.kind, b.kind);
-  EXPECT_EQ(a.text, b.text);
-  EXPECT_EQ(a.quoted, b.quoted);
-  ASSERT_EQ(a.items.size(), b.items.size());
-  for (size_t i = 0; i < a.items.size(); ++i) ExpectSameValue(a.items[i], b.items[i]);
-  ASSERT_EQ(a.entries.size(), b.entries.size());
-  for (size_t i = 0; i < a.entries.size(); ++i) {
-    EXPECT_EQ(a.entries[i].key, b.entries[i].key);
-    ExpectSameValue(a.entries[i].value, b.entries[i].value);
-  }
-}
-
 TEST(YamlTreeBuilder, AnAliasIsACopyOfWhatItsAnchorNames) {
   const Node root = Parse("a: &x {b: 1, c: [2, '3']}\nd: *x\ne: [*x, &y 4, *y]\n");
-  ExpectSameValue(*root.Find("d"), *root.Find("a"));
-  ExpectSameValue(root.Find("e")->items[0], *root.Find("a"));
+  ExpectSameTree(*root.Find("d"), *root.Find("a"));
+  ExpectSameTree(root.Find("e")->items[0], *root.Find("a"));
   EXPECT_EQ(root.Find("e")->items[2].text, "4");
   // A copy is placed where its anchor's value was written (line 1, column 4).
   EXPECT_EQ(root.Find("d")->source.line, 1);
