@@ -1,6 +1,8 @@
 #include "config/overrides.h"
 
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "config/scalars.h"
@@ -17,7 +19,10 @@ class Application {
             !o.label.empty() ? o.label : (o.kind == Override::Kind::kSet ? "--set " : "--unset ") + o.text)),
         offset_(static_cast<int>(label_->size() - o.text.size())) {}
 
-  Source At(int column) const { return {label_, true, 1, column}; }
+  // Messages about a tree set from another document (SetNode) are placed at `at`.
+  explicit Application(const Source& at) : label_(at.label), offset_(0), fixed_(at) {}
+
+  Source At(int column) const { return fixed_ ? *fixed_ : Source{label_, true, 1, column}; }
   int Column(size_t index_in_text) const { return offset_ + 1 + static_cast<int>(index_in_text); }
   [[noreturn]] void Fail(int column, const std::string& key, const std::string& message) const {
     config::Fail(At(column), key, message);
@@ -27,6 +32,7 @@ class Application {
  private:
   std::shared_ptr<const std::string> label_;
   int offset_;  // columns before the text in the label ("--set " = 6)
+  std::optional<Source> fixed_;
 };
 
 KeyPath ParsePath(const Application& app, std::string_view key_text) {
@@ -38,14 +44,16 @@ KeyPath ParsePath(const Application& app, std::string_view key_text) {
 
 KeyPath Prefix(const KeyPath& path, size_t n) { return KeyPath(path.begin(), path.begin() + static_cast<long>(n)); }
 
+// The longest declared prefix of an undeclared path.
+size_t KnownPrefix(const KeyPath& path, const OverrideSchema& schema) {
+  size_t known = 0;
+  while (known < path.size() && schema.declared(Prefix(path, known + 1))) ++known;
+  return known;
+}
+
 void CheckDeclared(const Application& app, const KeyPath& path, const OverrideSchema& schema) {
   if (schema.declared(path)) return;
-  size_t known = 0;  // the longest declared prefix
-  while (known < path.size() && schema.declared(Prefix(path, known + 1))) ++known;
-  const std::string key = FormatKeyPath(path, path.size());
-  const std::string suggestion = known == 0 ? DidYouMean(path[0].key, schema.top_level_keys) : "";
-  app.Fail(path[known].column, key,
-           "the scene format has no key '" + FormatKeyPath(path, known + 1) + "'" + suggestion);
+  app.Fail(path[KnownPrefix(path, schema)].column, FormatKeyPath(path, path.size()), UndeclaredKeyMessage(path, schema));
 }
 
 std::string KindOf(const Node& n) {
@@ -94,6 +102,19 @@ Node* Step(const Application& app, const KeyPath& path, size_t i, Node* at, cons
   return &at->items.back();
 }
 
+// Puts `value` at `path`, creating what is missing on the way.
+void Place(const Application& app, const KeyPath& path, Node value, Node* root, const OverrideSchema& schema) {
+  // The document before any change, for the defaults of sequences it leaves unset (only
+  // an index segment needs it: most paths are copied from nothing).
+  const bool indexed = std::any_of(path.begin(), path.end(), [](const KeySegment& s) { return s.is_index(); });
+  const Node before = indexed ? *root : Node{};
+  Node* at = root;
+  for (size_t i = 0; i < path.size(); ++i) at = Step(app, path, i, at, before, schema);
+  const Source key_place = at->source;
+  *at = std::move(value);
+  if (at->IsNull()) at->source = key_place;  // an empty value is blamed on its key
+}
+
 void ApplySet(const Override& o, Node* root, const OverrideSchema& schema) {
   const Application app(o);
   const size_t eq = o.text.find('=');
@@ -106,12 +127,7 @@ void ApplySet(const Override& o, Node* root, const OverrideSchema& schema) {
   if (!schema.declared(Prefix(path, 1))) CheckDeclared(app, path, schema);
   Node value = ParseOptionValue(std::string_view(o.text).substr(eq + 1), app.label(), app.Column(eq + 1),
                                 FormatKeyPath(path, path.size()));
-  const Node before = *root;
-  Node* at = root;
-  for (size_t i = 0; i < path.size(); ++i) at = Step(app, path, i, at, before, schema);
-  const Source key_place = at->source;
-  *at = std::move(value);
-  if (at->IsNull()) at->source = key_place;  // an empty value is blamed on its key
+  Place(app, path, std::move(value), root, schema);
 }
 
 void ApplyUnset(const Override& o, Node* root, const OverrideSchema& schema) {
@@ -162,6 +178,17 @@ std::optional<Node> FindNode(const Node& root, const KeyPath& path) {
     }
   }
   return *at;
+}
+
+std::string UndeclaredKeyMessage(const KeyPath& path, const OverrideSchema& schema) {
+  if (schema.declared(path)) return "";
+  const size_t known = KnownPrefix(path, schema);
+  const std::string suggestion = known == 0 ? DidYouMean(path[0].key, schema.top_level_keys) : "";
+  return "the scene format has no key '" + FormatKeyPath(path, known + 1) + "'" + suggestion;
+}
+
+void SetNode(const KeyPath& path, Node value, const Source& at, Node* root, const OverrideSchema& schema) {
+  Place(Application(at), path, std::move(value), root, schema);
 }
 
 void ApplyOverrides(const std::vector<Override>& overrides, Node* root, const OverrideSchema& schema) {

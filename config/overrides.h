@@ -42,8 +42,18 @@ struct OverrideSchema {
 // removed if present (a declared key the scene does not set is no error; an undeclared one is).
 void ApplyOverrides(const std::vector<Override>& overrides, Node* root, const OverrideSchema& schema);
 
+// "the scene format has no key 'controller.apf.x'" (with a "did you mean" for a first
+// key), or "" when the schema declares `path`.
+std::string UndeclaredKeyMessage(const KeyPath& path, const OverrideSchema& schema);
+
+// Sets the value at `path` to `value`, a tree from another document (a sweep file), as
+// --set does; problems with the path itself are placed at `at`. The caller checks that
+// the path is declared (UndeclaredKeyMessage).
+void SetNode(const KeyPath& path, Node value, const Source& at, Node* root, const OverrideSchema& schema);
+
+// What ApplyOverrides asks of a struct's schema.
 template <class T>
-void ApplyOverrides(const std::vector<Override>& overrides, const MapSchema<T>& schema, Node* root) {
+OverrideSchema OverrideSchemaOf(const MapSchema<T>& schema) {
   OverrideSchema s;
   s.declared = [&schema](const KeyPath& p) { return schema.Declares(p, 0); };
   s.top_level_keys = schema.AllKeys();
@@ -52,7 +62,12 @@ void ApplyOverrides(const std::vector<Override>& overrides, const MapSchema<T>& 
     ReadMap(schema, document, "", &value);
     return FindNode(WriteMap(schema, value), path);
   };
-  ApplyOverrides(overrides, root, s);
+  return s;
+}
+
+template <class T>
+void ApplyOverrides(const std::vector<Override>& overrides, const MapSchema<T>& schema, Node* root) {
+  ApplyOverrides(overrides, root, OverrideSchemaOf(schema));
 }
 
 }  // namespace testbed::config

@@ -64,13 +64,25 @@ void RecordFileKeyPlaces(const config::Node& root, Scene* scene) {
 
 }  // namespace
 
+const config::OverrideSchema& SceneOverrideSchema() {
+  static const config::OverrideSchema schema = config::OverrideSchemaOf(SchemaOf(config::Tag<Scene>{}));
+  return schema;
+}
+
+config::Node ParseSceneDocument(const std::string& yaml_text, const std::string& file_label) {
+  return config::ParseYamlDocument(yaml_text, file_label, "scene", "name, start and goal");
+}
+
 Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_label,
                           const std::vector<config::Override>& overrides) {
-  const config::MapSchema<Scene>& schema = SchemaOf(config::Tag<Scene>{});
-  config::Node root = config::ParseYamlDocument(yaml_text, file_label, "scene", "name, start and goal");
-  config::ApplyOverrides(overrides, schema, &root);
+  config::Node root = ParseSceneDocument(yaml_text, file_label);
+  config::ApplyOverrides(overrides, &root, SceneOverrideSchema());
+  return SceneFromDocument(root, file_label);
+}
+
+Scene SceneFromDocument(const config::Node& root, const std::string& file_label) {
   Scene scene;
-  config::ReadMap(schema, root, "", &scene);
+  config::ReadMap(SchemaOf(config::Tag<Scene>{}), root, "", &scene);
   NameUnnamedObstacles(root, &scene.obstacles);
   RecordFileKeyPlaces(root, &scene);
   scene.source_path = file_label;

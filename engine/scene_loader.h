@@ -22,4 +22,13 @@ Scene LoadScene(const std::string& path, const std::vector<config::Override>& ov
 Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_label,
                           const std::vector<config::Override>& overrides = {});
 
+// A scene document's tree (ParseSceneDocument), e.g. a sweep's base scene with a run's
+// values set (config::SetNode with SceneOverrideSchema()), read and validated as
+// LoadSceneFromString does. `file_label` names the base file in errors and source_path.
+config::Node ParseSceneDocument(const std::string& yaml_text, const std::string& file_label);
+Scene SceneFromDocument(const config::Node& root, const std::string& file_label);
+
+// The scene schema as overrides and SetNode ask for it.
+const config::OverrideSchema& SceneOverrideSchema();
+
 }  // namespace testbed::engine

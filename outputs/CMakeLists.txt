@@ -6,6 +6,7 @@ testbed_add_library(outputs
   trajectory_csv.cpp
   plot_data.cpp
   run_directory_reader.cpp
+  gnuplot_figures.cpp
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp

@@ -14,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/subprocess.h"
 #include "engine/obstacle_motion.h"
+#include "outputs/gnuplot_figures.h"
 #include "outputs/number_text.h"
 #include "outputs/plot_data.h"
 
@@ -34,93 +35,15 @@ namespace fs = std::filesystem;
 // Distinct, colour-blind-safe line colours (Okabe–Ito), one per run.
 constexpr const char* kRunColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00"};
 
-// gnuplot string literal in single quotes (a quote is doubled).
-std::string Quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    out.push_back(c);
-    if (c == '\'') out.push_back(c);
-  }
-  out.push_back('\'');
-  return out;
-}
-
-// Escapes gnuplot's enhanced-text specials so scene names print as written.
-std::string Plain(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') {
-      out.push_back('\\');
-    }
-    out.push_back(c);
-  }
-  return out;
-}
-
-void WriteText(const fs::path& path, const std::string& text) { common::WriteFileChecked(path, text); }
-
-// Why a tool may have failed to write into `dir` without saying so.
-std::string FullnessOf(const fs::path& dir) {
-  std::error_code ec;
-  const fs::space_info space = fs::space(dir, ec);
-  if (!ec && space.available < 4096) return "No space left on device";
-  return "is the disk full, or a file-size limit reached?";
-}
-
-// gnuplot exits 0 even when it could not write a figure whole (a full disk leaves an empty
-// or cut SVG): a PNG must end with its IEND chunk, an SVG with </svg>, a PDF with %%EOF.
-bool LooksComplete(const fs::path& figure) {
-  std::ifstream in(figure, std::ios::binary | std::ios::ate);
-  if (!in) return false;
-  const std::streamoff size = in.tellg();
-  const std::streamoff tail = std::min<std::streamoff>(size, 16);
-  std::string bytes(static_cast<size_t>(tail), '\0');
-  in.seekg(size - tail);
-  in.read(bytes.data(), tail);
-  if (figure.extension() == ".png") {
-    static const std::string kIend("IEND\xAE\x42\x60\x82", 8);
-    return bytes.size() >= kIend.size() && bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
-  }
-  const std::string last = figure.extension() == ".pdf" ? "%%EOF" : "</svg>";
-  const size_t end = bytes.find_last_not_of(" \n\r\t");
-  return end != std::string::npos && end + 1 >= last.size() &&
-         bytes.compare(end + 1 - last.size(), last.size(), last) == 0;
-}
 
 // A number for a gnuplot script.
 std::string Num(double v) { return NumberText(v); }
 
-const char* Extension(engine::PlotFormat f) {
-  switch (f) {
-    case engine::PlotFormat::kPng: return ".png";
-    case engine::PlotFormat::kSvg: return ".svg";
-    case engine::PlotFormat::kPdf: return ".pdf";
-  }
-  return "";
-}
-
-// The script's loop over the formats asked for, each with its terminal; `body` draws.
+// The figure's script for the scene's plot settings; `body` draws.
 std::string FigureScript(const Scene& scene, const std::string& name, int width, int height,
                          const std::string& body) {
   const engine::PlotOutputConfig& p = scene.output.plots;
-  const std::string font = "'sans," + Num(p.font_size) + "'";
-  std::string formats;
-  for (const engine::PlotFormat f : p.formats) {
-    formats += (formats.empty() ? "" : " ") + std::string(engine::kPlotFormatNames.Name(f));
-  }
-  std::ostringstream s;
-  s << "# " << name << " of scene '" << scene.name << "', written by testbed. `gnuplot " << name
-    << ".gp` in this directory redraws it from the *.dat files beside it.\n"
-    << "set encoding utf8\n"
-    << "do for [fmt in '" << formats << "'] {\n"
-    << "  reset\n  set grid\n"  // nothing carried over from another figure or format
-    << "  if (fmt eq 'png') { set terminal pngcairo size " << width << "," << height << " font " << font << " }\n"
-    << "  if (fmt eq 'svg') { set terminal svg size " << width << "," << height << " font " << font << " }\n"
-    << "  if (fmt eq 'pdf') { set terminal pdfcairo size " << Num(width / 100.0) << "in," << Num(height / 100.0)
-    << "in font " << font << " }\n"
-    << "  set output '" << name << ".'.fmt\n"
-    << body << "  set output\n}\n";
-  return s.str();
+  return outputs::FigureScript({name, "scene '" + scene.name + "'", width, height, p.font_size, p.formats}, body);
 }
 
 // The route's height for its width: the map's aspect ratio, plus room for the title and
@@ -139,7 +62,7 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
   p << "  set size ratio -1\n  set key below horizontal maxrows 4\n"
     << "  set xrange [" << Num(e.x0) << ":" << Num(e.x1) << "]\n  set yrange [" << Num(e.y0) << ":" << Num(e.y1)
     << "]\n  set xlabel 'x (m)'\n  set ylabel 'y (m)'\n"
-    << "  set title " << Quoted(Plain(scene.name) + ": route") << "\n"
+    << "  set title " << GnuplotQuoted(GnuplotPlain(scene.name) + ": route") << "\n"
     << "  set object 1 circle at " << Num(goal.x()) << "," << Num(goal.y()) << " size "
     << Num(scene.goal.tolerance) << " fs empty border lc rgb '#009E73'\n"
     << "  plot ";
@@ -152,20 +75,20 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
       << "'obstacle_names.dat' u 1:2:3 w labels noenhanced offset 0,-1 tc rgb '#333333' notitle, ";
     if (data.contact.front()) {
       p << "'obstacles_contact.dat' u 1:2 w l lw 2 lc rgb '#CC0000' title "
-        << Quoted("obstacles at the first contact (t = " + Num(data.contact.front()->time) + " s)") << ", ";
+        << GnuplotQuoted("obstacles at the first contact (t = " + Num(data.contact.front()->time) + " s)") << ", ";
     }
   }
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string colour = kRunColours[k % 5];
-    const std::string label = Plain(runs[k].label);
-    p << "'run_" << k << ".dat' u 2:3 w l lw 2 lc rgb '" << colour << "' title " << Quoted("robot (" + label + ")")
+    const std::string label = GnuplotPlain(runs[k].label);
+    p << "'run_" << k << ".dat' u 2:3 w l lw 2 lc rgb '" << colour << "' title " << GnuplotQuoted("robot (" + label + ")")
       << ", 'robot_" << k << ".dat' index 0 u 1:2 w l lw 1 lc rgb '" << colour << "' title "
-      << Quoted("outline at start and end (" + label + ")") << ", 'robot_" << k << ".dat' index 1 u 1:2 w l lw 1 lc rgb '"
+      << GnuplotQuoted("outline at start and end (" + label + ")") << ", 'robot_" << k << ".dat' index 1 u 1:2 w l lw 1 lc rgb '"
       << colour << "' notitle, ";
     if (data.contact[k]) {
       p << "'robot_" << k << ".dat' index 2 u 1:2 w l lw 2 dt 1 lc rgb '#CC0000' title "
-        << Quoted("outline at the first contact (" + label + ")") << ", 'collisions_" << k
-        << ".dat' u 1:2 w p pt 2 ps 2.5 lw 2 lc rgb '" << colour << "' title " << Quoted("contact point (" + label + ")")
+        << GnuplotQuoted("outline at the first contact (" + label + ")") << ", 'collisions_" << k
+        << ".dat' u 1:2 w p pt 2 ps 2.5 lw 2 lc rgb '" << colour << "' title " << GnuplotQuoted("contact point (" + label + ")")
         << ", ";
     }
   }
@@ -188,16 +111,16 @@ struct Panel {
 
 std::string PanelPlot(const std::vector<PlotRun>& runs, const Panel& panel) {
   std::ostringstream p;
-  p << "  set ylabel " << Quoted(panel.label) << "\n  set xlabel 't (s)'\n  plot ";
+  p << "  set ylabel " << GnuplotQuoted(panel.label) << "\n  set xlabel 't (s)'\n  plot ";
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string colour = kRunColours[k % 5];
-    const std::string label = Plain(runs[k].label);
+    const std::string label = GnuplotPlain(runs[k].label);
     if (k) p << ", ";
     p << "'run_" << k << ".dat' u 1:" << panel.column << " w l lw 1.5 lc rgb '" << colour << "' title "
-      << Quoted(panel.commanded_column ? "applied (" + label + ")" : label);
+      << GnuplotQuoted(panel.commanded_column ? "applied (" + label + ")" : label);
     if (panel.commanded_column) {
       p << ", 'run_" << k << ".dat' u 1:" << *panel.commanded_column << " w l lw 1 dt 2 lc rgb '" << colour
-        << "' title " << Quoted("commanded (" + label + ")");
+        << "' title " << GnuplotQuoted("commanded (" + label + ")");
     }
   }
   if (panel.limit) {
@@ -212,7 +135,7 @@ std::string TimeBody(const std::string& title, double duration, const std::vecto
                      const std::vector<Panel>& panels) {
   std::ostringstream p;
   p << "  set key outside right top vertical\n  set xrange [0:" << Num(duration) << "]\n"
-    << "  set multiplot layout " << panels.size() << ",1 title " << Quoted(title) << "\n";
+    << "  set multiplot layout " << panels.size() << ",1 title " << GnuplotQuoted(title) << "\n";
   for (const Panel& panel : panels) p << PanelPlot(runs, panel);
   p << "  unset multiplot\n";
   return p.str();
@@ -222,7 +145,7 @@ std::string TimeBody(const std::string& title, double duration, const std::vecto
 std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, const PlotData& data) {
   std::ostringstream p;
   p << "  set key outside right top vertical\n  set xrange [0:" << Num(scene.duration) << "]\n"
-    << "  set title " << Quoted(Plain(scene.name) + ": clearance (planar; negative = penetration depth)") << "\n"
+    << "  set title " << GnuplotQuoted(GnuplotPlain(scene.name) + ": clearance (planar; negative = penetration depth)") << "\n"
     << "  set xlabel 't (s)'\n  set ylabel 'least clearance over the obstacles (m)'\n";
   if (scene.obstacles.empty()) {
     p << "  set label 1 'no obstacles' at graph 0.5, 0.5 center\n  plot NaN notitle\n  unset label 1\n";
@@ -232,14 +155,14 @@ std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, 
     if (!data.contact[k]) continue;
     p << "  set arrow " << k + 1 << " from " << Num(data.contact[k]->time) << ", graph 0 to "
       << Num(data.contact[k]->time) << ", graph 1 nohead lw 1 dt 2 lc rgb '" << kRunColours[k % 5] << "'\n"
-      << "  set label " << k + 1 << " " << Quoted("first contact: " + data.contact[k]->obstacle + " (" + runs[k].label + ")")
+      << "  set label " << k + 1 << " " << GnuplotQuoted("first contact: " + data.contact[k]->obstacle + " (" + runs[k].label + ")")
       << " at " << Num(data.contact[k]->time) << ", graph " << Num(0.95 - 0.06 * static_cast<double>(k))
       << " left offset 0.5,0 noenhanced tc rgb '" << kRunColours[k % 5] << "'\n";
   }
   p << "  plot ";
   for (size_t k = 0; k < runs.size(); ++k) {
     p << "'run_" << k << ".dat' u 1:11 w l lw 2 lc rgb '" << kRunColours[k % 5] << "' title "
-      << Quoted(Plain(runs[k].label)) << ", ";
+      << GnuplotQuoted(GnuplotPlain(runs[k].label)) << ", ";
   }
   p << "0 w l lw 1 lc rgb 'black' title 'contact (0 m)'\n";
   for (size_t k = 0; k < runs.size(); ++k) {
@@ -250,52 +173,12 @@ std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, 
 
 // Runs gnuplot on the scripts of argv in `dir` (their paths relative to it); its stderr
 // goes to dir/gnuplot.log.
-void RunGnuplot(const fs::path& dir, const std::vector<std::string>& argv) {
-  const fs::path log = dir / "gnuplot.log";
-  int code = 0;
-  try {
-    common::Subprocess gnuplot({argv, false, fs::path("/dev/null"), log, dir});
-    code = gnuplot.Wait();
-  } catch (const common::ProgramNotFound& e) {
-    throw std::runtime_error(std::string("plots need gnuplot: ") + e.what() +
-                             "; install it (Debian: apt-get install gnuplot-nox) or run without plots (--no-plots)");
-  }
-  if (code == 0) return;
-  // gnuplot echoes the offending command first; its message is the last line.
-  std::ifstream f(log);
-  std::string line, first;
-  while (std::getline(f, line))
-    if (!line.empty()) first = line;
-  throw std::runtime_error("gnuplot " + (dir / argv.back()).string() + " failed (exit status " +
-                           std::to_string(code) + "): " + first);
-}
-
-// cairo writes the wall-clock time into every PDF (/CreationDate (D:YYYYMMDDHHmmSS...)),
-// whatever SOURCE_DATE_EPOCH says: overwritten in place, same length, so that the
-// cross-reference table's byte offsets stay right and two renders give the same bytes.
-void FixPdfDate(const fs::path& pdf) {
-  std::ifstream in(pdf, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  static const std::string kKey = "/CreationDate (D:";
-  const size_t at = bytes.find(kKey);
-  if (at == std::string::npos) return;
-  const size_t begin = at + kKey.size();
-  const size_t end = bytes.find(')', begin);
-  if (end == std::string::npos) return;
-  static const std::string kFixed = "20000101000000";  // 1 January 2000, 00:00:00
-  for (size_t i = begin; i < end; ++i) {
-    const size_t k = i - begin;
-    bytes[i] = k < kFixed.size() ? kFixed[k] : (k == kFixed.size() ? 'Z' : ' ');
-  }
-  common::WriteFileChecked(pdf, bytes);
-}
-
 // Every figure's script, in the order of PlotNames().
 std::vector<std::pair<std::string, std::string>> Scripts(const Scene& scene, const std::vector<PlotRun>& runs,
                                                          const PlotData& data) {
   const engine::PlotOutputConfig& p = scene.output.plots;
   const engine::RobotConfig& robot = scene.robot;
-  const std::string name = Plain(scene.name);
+  const std::string name = GnuplotPlain(scene.name);
   std::vector<std::pair<std::string, std::string>> out;
   out.emplace_back("route", FigureScript(scene, "route", p.width, RouteHeight(data.route, p.width),
                                          RouteBody(scene, runs, data)));
@@ -334,54 +217,8 @@ std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>&
       throw std::invalid_argument("WritePlots: run '" + r.label + "' has no trajectory");
     }
   }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create plot directory '" + dir.string() + "'");
-  const fs::path scratch = fs::absolute(dir).lexically_normal().string() + ".partial";
-  fs::remove_all(scratch, ec);
-  fs::create_directories(scratch, ec);
-  if (ec) throw std::runtime_error("cannot create '" + scratch.string() + "'");
-  try {
-    const PlotData data = MakePlotData(scene, runs);
-    std::vector<std::string> names;  // every file to move, figures last
-    for (const auto& [name, text] : data.files) {
-      WriteText(scratch / name, text);
-      names.push_back(name);
-    }
-    std::vector<std::string> argv = {"gnuplot"};
-    for (const auto& [name, text] : Scripts(scene, runs, data)) {
-      WriteText(scratch / (name + ".gp"), text);
-      names.push_back(name + ".gp");
-      argv.push_back(name + ".gp");
-    }
-    RunGnuplot(scratch, argv);
-    for (const std::string& name : PlotNames()) {
-      for (const engine::PlotFormat f : scene.output.plots.formats) {
-        const fs::path figure = scratch / (name + Extension(f));
-        if (!LooksComplete(figure)) {
-          throw std::runtime_error("gnuplot did not write '" + (dir / figure.filename()).string() + "' whole (" +
-                                   FullnessOf(scratch) + ")");
-        }
-        if (f == engine::PlotFormat::kPdf) FixPdfDate(figure);
-        names.push_back(figure.filename().string());
-      }
-    }
-    std::vector<fs::path> written;
-    try {
-      for (const std::string& name : names) {
-        fs::rename(scratch / name, dir / name);
-        written.push_back(dir / name);
-      }
-    } catch (...) {
-      for (const fs::path& p : written) fs::remove(p, ec);  // none rather than a mix
-      throw;
-    }
-    fs::remove_all(scratch, ec);
-    return written;
-  } catch (...) {
-    fs::remove_all(scratch, ec);
-    throw;
-  }
+  const PlotData data = MakePlotData(scene, runs);
+  return WriteFigures({data.files, Scripts(scene, runs, data), scene.output.plots.formats}, dir);
 }
 
 }  // namespace testbed::outputs

@@ -1,0 +1,191 @@
+#include "outputs/gnuplot_figures.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "common/atomic_file.h"
+#include "common/subprocess.h"
+#include "outputs/number_text.h"
+
+namespace testbed::outputs {
+namespace {
+
+namespace fs = std::filesystem;
+
+void WriteText(const fs::path& path, const std::string& text) { common::WriteFileChecked(path, text); }
+
+// Why a tool may have failed to write into `dir` without saying so.
+std::string FullnessOf(const fs::path& dir) {
+  std::error_code ec;
+  const fs::space_info space = fs::space(dir, ec);
+  if (!ec && space.available < 4096) return "No space left on device";
+  return "is the disk full, or a file-size limit reached?";
+}
+
+// gnuplot exits 0 even when it could not write a figure whole (a full disk leaves an empty
+// or cut SVG): a PNG must end with its IEND chunk, an SVG with </svg>, a PDF with %%EOF.
+bool LooksComplete(const fs::path& figure) {
+  std::ifstream in(figure, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 16);
+  std::string bytes(static_cast<size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(bytes.data(), tail);
+  if (figure.extension() == ".png") {
+    static const std::string kIend("IEND\xAE\x42\x60\x82", 8);
+    return bytes.size() >= kIend.size() && bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
+  }
+  const std::string last = figure.extension() == ".pdf" ? "%%EOF" : "</svg>";
+  const size_t end = bytes.find_last_not_of(" \n\r\t");
+  return end != std::string::npos && end + 1 >= last.size() &&
+         bytes.compare(end + 1 - last.size(), last.size(), last) == 0;
+}
+
+const char* Extension(engine::PlotFormat f) {
+  switch (f) {
+    case engine::PlotFormat::kPng: return ".png";
+    case engine::PlotFormat::kSvg: return ".svg";
+    case engine::PlotFormat::kPdf: return ".pdf";
+  }
+  return "";
+}
+
+void RunGnuplot(const fs::path& dir, const std::vector<std::string>& argv) {
+  const fs::path log = dir / "gnuplot.log";
+  int code = 0;
+  try {
+    common::Subprocess gnuplot({argv, false, fs::path("/dev/null"), log, dir});
+    code = gnuplot.Wait();
+  } catch (const common::ProgramNotFound& e) {
+    throw std::runtime_error(std::string("plots need gnuplot: ") + e.what() +
+                             "; install it (Debian: apt-get install gnuplot-nox) or run without plots (--no-plots)");
+  }
+  if (code == 0) return;
+  // gnuplot echoes the offending command first; its message is the last line.
+  std::ifstream f(log);
+  std::string line, first;
+  while (std::getline(f, line))
+    if (!line.empty()) first = line;
+  throw std::runtime_error("gnuplot " + (dir / argv.back()).string() + " failed (exit status " +
+                           std::to_string(code) + "): " + first);
+}
+
+// cairo writes the wall-clock time into every PDF (/CreationDate (D:YYYYMMDDHHmmSS...)),
+// whatever SOURCE_DATE_EPOCH says: overwritten in place, same length, so that the
+// cross-reference table's byte offsets stay right and two renders give the same bytes.
+void FixPdfDate(const fs::path& pdf) {
+  std::ifstream in(pdf, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::string kKey = "/CreationDate (D:";
+  const size_t at = bytes.find(kKey);
+  if (at == std::string::npos) return;
+  const size_t begin = at + kKey.size();
+  const size_t end = bytes.find(')', begin);
+  if (end == std::string::npos) return;
+  static const std::string kFixed = "20000101000000";  // 1 January 2000, 00:00:00
+  for (size_t i = begin; i < end; ++i) {
+    const size_t k = i - begin;
+    bytes[i] = k < kFixed.size() ? kFixed[k] : (k == kFixed.size() ? 'Z' : ' ');
+  }
+  common::WriteFileChecked(pdf, bytes);
+}
+
+}  // namespace
+
+std::string GnuplotQuoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    out.push_back(c);
+    if (c == '\'') out.push_back(c);
+  }
+  out.push_back('\'');
+  return out;
+}
+
+std::string GnuplotPlain(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') {
+      out.push_back('\\');
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string FigureScript(const FigureFrame& f, const std::string& body) {
+  const std::string font = "'sans," + NumberText(f.font_size) + "'";
+  std::string formats;
+  for (const engine::PlotFormat format : f.formats) {
+    formats += (formats.empty() ? "" : " ") + std::string(engine::kPlotFormatNames.Name(format));
+  }
+  std::ostringstream s;
+  s << "# " << f.name << " of " << f.of << ", written by testbed. `gnuplot " << f.name
+    << ".gp` in this directory redraws it from the *.dat files beside it.\n"
+    << "set encoding utf8\n"
+    << "do for [fmt in '" << formats << "'] {\n"
+    << "  reset\n  set grid\n"  // nothing carried over from another figure or format
+    << "  if (fmt eq 'png') { set terminal pngcairo size " << f.width << "," << f.height << " font " << font << " }\n"
+    << "  if (fmt eq 'svg') { set terminal svg size " << f.width << "," << f.height << " font " << font << " }\n"
+    << "  if (fmt eq 'pdf') { set terminal pdfcairo size " << NumberText(f.width / 100.0) << "in,"
+    << NumberText(f.height / 100.0) << "in font " << font << " }\n"
+    << "  set output '" << f.name << ".'.fmt\n"
+    << body << "  set output\n}\n";
+  return s.str();
+}
+
+std::vector<fs::path> WriteFigures(const FigureSet& set, const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create plot directory '" + dir.string() + "'");
+  const fs::path scratch = fs::absolute(dir).lexically_normal().string() + ".partial";
+  fs::remove_all(scratch, ec);
+  fs::create_directories(scratch, ec);
+  if (ec) throw std::runtime_error("cannot create '" + scratch.string() + "'");
+  try {
+    std::vector<std::string> names;  // every file to move, figures last
+    for (const auto& [name, text] : set.data) {
+      WriteText(scratch / name, text);
+      names.push_back(name);
+    }
+    std::vector<std::string> argv = {"gnuplot"};
+    for (const auto& [name, text] : set.scripts) {
+      WriteText(scratch / (name + ".gp"), text);
+      names.push_back(name + ".gp");
+      argv.push_back(name + ".gp");
+    }
+    RunGnuplot(scratch, argv);
+    for (const auto& [name, text] : set.scripts) {
+      for (const engine::PlotFormat f : set.formats) {
+        const fs::path figure = scratch / (name + Extension(f));
+        if (!LooksComplete(figure)) {
+          throw std::runtime_error("gnuplot did not write '" + (dir / figure.filename()).string() + "' whole (" +
+                                   FullnessOf(scratch) + ")");
+        }
+        if (f == engine::PlotFormat::kPdf) FixPdfDate(figure);
+        names.push_back(figure.filename().string());
+      }
+    }
+    std::vector<fs::path> written;
+    try {
+      for (const std::string& name : names) {
+        fs::rename(scratch / name, dir / name);
+        written.push_back(dir / name);
+      }
+    } catch (...) {
+      for (const fs::path& p : written) fs::remove(p, ec);  // none rather than a mix
+      throw;
+    }
+    fs::remove_all(scratch, ec);
+    return written;
+  } catch (...) {
+    fs::remove_all(scratch, ec);
+    throw;
+  }
+}
+
+}  // namespace testbed::outputs
