@@ -19,6 +19,7 @@ find_package(Bullet REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 option(TESTBED_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 
@@ -90,11 +91,12 @@ add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(outputs)
 add_subdirectory(render)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 # --- installation: libraries, public headers, the command line, assets, CMake package ---
 # A header that needs a private dependency (Bullet, yaml-cpp) is not installed.
-install(DIRECTORY common config math controllers engine outputs render app
+install(DIRECTORY common config math controllers engine outputs render sweep app
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/testbed
   FILES_MATCHING PATTERN "*.h"
   PATTERN "bullet_shapes.h" EXCLUDE

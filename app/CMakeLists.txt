@@ -1,8 +1,8 @@
 # The `testbed` command line. It lives outside engine/ because engine/ never includes
 # render/; and it does not link render/: the render module is opened on demand
 # (app/render_loader.cpp), so that only rendered runs load OSMesa, LLVM and assimp.
-testbed_add_library(app exit_code.cpp install_layout.cpp progress_bar.cpp render_loader.cpp)
-target_link_libraries(testbed_app PUBLIC testbed_engine testbed_config PRIVATE ${CMAKE_DL_LIBS})
+testbed_add_library(app exit_code.cpp install_layout.cpp progress_bar.cpp render_loader.cpp sweep_command.cpp)
+target_link_libraries(testbed_app PUBLIC testbed_engine testbed_config testbed_sweep PRIVATE CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(testbed_app PRIVATE
   TESTBED_RENDER_LIBRARY="$<TARGET_SONAME_FILE_NAME:testbed_render>")
 add_executable(testbed main.cpp)

@@ -22,6 +22,7 @@
 #include "app/install_layout.h"
 #include "app/progress_bar.h"
 #include "app/render_loader.h"
+#include "app/sweep_command.h"
 #include "config/overrides.h"
 #include "config/schema_docs.h"
 #include "engine/canonical_scene.h"
@@ -508,6 +509,9 @@ int main(int argc, char** argv) {
   overlay->add_option("--out,-o", overlay_out, "Output directory for the figures (default: out/overlay-<first scene name>)");
   overlay->add_flag("--quiet,-q", quiet, "Print nothing on success");
 
+  testbed::app::SweepArgs sweep_args;
+  CLI::App* sweep = testbed::app::AddSweepCommand(&app, &sweep_args);
+
   CLI::App* schema = app.add_subcommand(
       "schema", "Print every key of the scene format (type, unit, default, constraints) as Markdown tables");
 
@@ -526,6 +530,7 @@ int main(int argc, char** argv) {
     if (*exporter) return ExportCommand(export_scene, overrides);
     if (*overlay) return OverlayCommand(overlay_dirs, overlay_out, quiet);
     if (*schema) return SchemaCommand();
+    if (*sweep) return testbed::app::RunSweepCommand(*sweep, sweep_args);
     return CheckCommand(check_scenes, overrides, check_out, progress);
   } catch (...) {
     const testbed::app::ExitReport report = testbed::app::ReportCurrentException();

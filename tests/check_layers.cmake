@@ -1,7 +1,9 @@
 # The layers, enforced: each source folder may include only the project headers of the
 # layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
 #   common, config, math  <-  controllers  <-  engine  <-  outputs, render  <-  app
-# (common, config and math are independent bottom layers; outputs and render are siblings.)
+#                                                        outputs  <-  sweep  <-  app
+# (common, config and math are independent bottom layers; outputs and render are siblings;
+# sweep runs scenes and writes tables and figures, above outputs.)
 # app reaches render only through render/render_module.h, the boundary it dlopen()s, so
 # commands that draw nothing never load OpenGL. Tests may include
 # what the layer they test may, plus tests/; bench/ and tools/ anything. Run with
@@ -14,12 +16,13 @@ set(allowed_controllers controllers math config)
 set(allowed_engine engine controllers math config)
 set(allowed_outputs outputs engine controllers math config common)
 set(allowed_render render engine controllers math config common)
-set(allowed_app app outputs render engine controllers math config common)
+set(allowed_sweep sweep outputs engine controllers math config common)
+set(allowed_app app sweep outputs render engine controllers math config common)
 set(only_render_app "render/render_module.h")
 set(forbidden_render "engine/(dynamic_plant|kinematic_plant|plant|obstacle_motion|collision_world|bullet_shapes)\\.h")
 
 set(problems "")
-foreach(layer common config math controllers engine outputs render app)
+foreach(layer common config math controllers engine outputs render sweep app)
   foreach(tree "${layer}" "tests/${layer}")
     file(GLOB_RECURSE sources "${ROOT}/${tree}/*.h" "${ROOT}/${tree}/*.cpp")
     set(allowed ${allowed_${layer}})

@@ -1,0 +1,173 @@
+#include "app/sweep_command.h"
+
+#include <sched.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/exit_code.h"
+#include "app/progress_bar.h"
+#include "common/atomic_file.h"
+#include "config/config_issue.h"
+#include "sweep/sweep_loader.h"
+#include "sweep/sweep_merge.h"
+#include "sweep/sweep_plots.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/sweep_summary.h"
+
+namespace testbed::app {
+namespace {
+
+namespace fs = std::filesystem;
+using sweep::SweepDefinition;
+
+// summary.json, the printed table and (unless --no-plots) the figures of a results directory.
+int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const SweepArgs& args) {
+  const sweep::ResultsTable table = sweep::ReadResults(dir / sweep::kResultsName);
+  const nlohmann::ordered_json summary = sweep::Summarize(manifest, table);
+  common::WriteFileAtomically(dir / sweep::kSummaryName, summary.dump(2) + "\n");
+  if (!args.no_plots) sweep::WriteSweepPlots(manifest, table, dir / sweep::kPlotsDirName);
+  if (!args.quiet) {
+    std::printf("%s", sweep::SummaryText(summary).c_str());
+    std::printf("  results         %s/{%s,%s,%s,%s}%s\n", dir.string().c_str(), sweep::kResultsName,
+                sweep::kSummaryName, sweep::kTimingsName, sweep::kManifestName,
+                args.no_plots ? "" : (" and " + (dir / sweep::kPlotsDirName).string() + "/").c_str());
+  }
+  const std::int64_t errors = summary["all"]["outcomes"]["error"].get<std::int64_t>();
+  if (errors > 0) {
+    std::fprintf(stderr, "%lld run(s) could not run (outcome error; their reason is in results.csv)\n",
+                 static_cast<long long>(errors));
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+int Check(const SweepArgs& args) {
+  const SweepDefinition s = sweep::LoadSweep(args.sweep);
+  std::printf("sweep %s: %lld runs (%lld grid points x %lld samples x %lld group values x %zu methods), "
+              "base scene %s\n",
+              s.name.c_str(), static_cast<long long>(s.RunCount()), static_cast<long long>(s.GridPoints()),
+              static_cast<long long>(s.samples), static_cast<long long>(s.GroupCombos()), s.methods.size(),
+              s.base_scene.c_str());
+  std::printf("  columns: %s\n", [&s] {
+    std::string c;
+    for (const std::string& name : s.columns) c += (c.empty() ? "" : ", ") + name;
+    return c;
+  }().c_str());
+  return kExitOk;
+}
+
+int Run(const SweepArgs& args) {
+  const SweepDefinition s = sweep::LoadSweep(args.sweep);
+  sweep::RunOptions options;
+  options.out = args.out.empty() ? fs::path("out") / ("sweep-" + s.name) : fs::path(args.out);
+  options.threads = args.threads > 0 ? args.threads : DefaultThreads();
+  options.shard = sweep::ParseShard(args.shard);
+  options.resume = args.resume;
+  const ProgressBar::Mode mode =
+      args.quiet ? ProgressBar::Mode::kOff : (args.progress ? ProgressBar::Mode::kForced : ProgressBar::Mode::kAuto);
+  const std::int64_t total = sweep::ShardRuns(s.RunCount(), options.shard);
+  ProgressBar bar("sweep " + s.name, static_cast<double>(total), "runs", mode);
+  options.progress = [&bar](std::int64_t done, std::int64_t) { bar.Update(static_cast<double>(done)); };
+  const sweep::RunReport report = sweep::RunSweep(s, options);
+  bar.Finish();
+  if (!args.quiet) {
+    std::printf("sweep %s, shard %s: %lld runs (%lld resumed), %d threads, %.1f s\n", s.name.c_str(),
+                args.shard.c_str(), static_cast<long long>(report.shard_runs), static_cast<long long>(report.resumed),
+                options.threads, report.wall_s);
+  }
+  return Summarize(sweep::ManifestOf(s, options.shard), options.out, args);
+}
+
+int Export(const SweepArgs& args) {
+  const SweepDefinition s = sweep::LoadSweep(args.sweep);
+  if (args.index < 0 || args.index >= s.RunCount()) {
+    throw config::InputError("sweep export: run " + std::to_string(args.index) + " does not exist (the sweep has " +
+                             std::to_string(s.RunCount()) + " runs, 0 to " + std::to_string(s.RunCount() - 1) + ")");
+  }
+  std::printf("%s", sweep::ExportRun(s, args.index).c_str());
+  return kExitOk;
+}
+
+int Merge(const SweepArgs& args) {
+  std::vector<fs::path> dirs(args.dirs.begin(), args.dirs.end());
+  if (args.out.empty()) throw config::InputError("sweep merge: name the merged directory with --out");
+  const sweep::SweepManifest merged = sweep::MergeShards(dirs, args.out);
+  if (!args.quiet) std::printf("merged %zu shards of sweep %s into %s\n", dirs.size(), merged.name.c_str(), args.out.c_str());
+  return Summarize(merged, args.out, args);
+}
+
+int Summary(const SweepArgs& args) {
+  const fs::path dir = args.dirs.front();
+  const std::optional<sweep::SweepManifest> manifest = sweep::ReadManifest(dir);
+  if (!manifest) throw config::InputError(dir.string() + " holds no sweep (no " + sweep::kManifestName + ")");
+  return Summarize(*manifest, dir, args);
+}
+
+}  // namespace
+
+int DefaultThreads() {
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const int n = std::atoi(slurm);
+    if (n > 0) return n;
+  }
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return 1;
+}
+
+CLI::App* AddSweepCommand(CLI::App* app, SweepArgs* a) {
+  CLI::App* sweep = app->add_subcommand(
+      "sweep", "Studies over many runs: grids, random samples, methods compared on the same scenarios "
+               "(docs/sweep-format.md)");
+  sweep->require_subcommand(1);
+  const auto add_file = [a](CLI::App* c) {
+    c->add_option("sweep", a->sweep, "Sweep file (YAML, see docs/sweep-format.md)")->required();
+  };
+  const auto add_common = [a](CLI::App* c) {
+    c->add_flag("--no-plots", a->no_plots, "Do not draw the summary figures (gnuplot)");
+    c->add_flag("--quiet,-q", a->quiet, "Print nothing on success (no progress either)");
+  };
+  CLI::App* check = sweep->add_subcommand("check", "Load and check a sweep file (every grid point, group value, "
+                                                   "method and sample); print its run count and columns");
+  add_file(check);
+  CLI::App* run = sweep->add_subcommand(
+      "run", "Run a sweep (or one shard) into DIR: results.csv, timings.csv, sweep.json, summary.json, plots/");
+  add_file(run);
+  run->add_option("--out,-o", a->out, "Results directory, new or empty (default: out/sweep-<name>)");
+  run->add_option("-j,--jobs", a->threads,
+                  "Worker threads (default: $SLURM_CPUS_PER_TASK, else the CPUs this process may use)")
+      ->check(CLI::Range(1, 4096));
+  run->add_option("--shard", a->shard, "Run only the runs with index mod N = K (K counts from 0), e.g. 0/4");
+  run->add_flag("--resume", a->resume, "Finish a sweep that was stopped, in its own directory, without redoing runs");
+  run->add_flag("--progress", a->progress,
+                "Show progress (runs, rate, time left) even when stderr is not a terminal");
+  add_common(run);
+  CLI::App* exporter = sweep->add_subcommand(
+      "export", "Print run I's effective scene (canonical YAML); `testbed run` on it reproduces the run exactly");
+  add_file(exporter);
+  exporter->add_option("index", a->index, "Run index (0-based, as results.csv's index column)")->required();
+  CLI::App* merge = sweep->add_subcommand(
+      "merge", "Join the shard directories of one sweep into the results and summary the unsharded sweep gives");
+  merge->add_option("shards", a->dirs, "Shard directories (each a complete `sweep run --shard K/N`)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out,-o", a->out, "Merged results directory (new or empty)")->required();
+  add_common(merge);
+  CLI::App* summary = sweep->add_subcommand("summary", "Recompute and print the summary of a results directory");
+  summary->add_option("dir", a->dirs, "Results directory")->required()->expected(1)->check(CLI::ExistingDirectory);
+  add_common(summary);
+  return sweep;
+}
+
+int RunSweepCommand(const CLI::App& sweep, const SweepArgs& args) {
+  if (sweep.got_subcommand("check")) return Check(args);
+  if (sweep.got_subcommand("run")) return Run(args);
+  if (sweep.got_subcommand("export")) return Export(args);
+  if (sweep.got_subcommand("merge")) return Merge(args);
+  return Summary(args);
+}
+
+}  // namespace testbed::app

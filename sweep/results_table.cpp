@@ -1,0 +1,161 @@
+#include "sweep/results_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "config/config_issue.h"
+
+#include "outputs/number_text.h"
+
+namespace testbed::sweep {
+namespace {
+
+constexpr const char* kOutcomeNames[kOutcomeCount] = {"error", "numerical_failure", "collision", "not_reached",
+                                                      "success"};
+
+std::string Number(double v) { return outputs::NumberText(v); }
+std::string Optional(const std::optional<double>& v) { return v ? Number(*v) : ""; }
+std::string Bool(bool b) { return b ? "true" : "false"; }
+
+}  // namespace
+
+const char* OutcomeName(Outcome outcome) { return kOutcomeNames[static_cast<int>(outcome)]; }
+
+std::optional<Outcome> OutcomeFromName(std::string_view name) {
+  for (int k = 0; k < kOutcomeCount; ++k) {
+    if (name == kOutcomeNames[k]) return static_cast<Outcome>(k);
+  }
+  return std::nullopt;
+}
+
+Outcome OutcomeOf(const engine::RunMetrics& m) {
+  if (m.numerical_failure) return Outcome::kNumericalFailure;
+  if (m.collision) return Outcome::kCollision;
+  if (!m.reach_time) return Outcome::kNotReached;
+  return Outcome::kSuccess;
+}
+
+const std::vector<std::string>& MetricColumns() {
+  static const std::vector<std::string> columns = {
+      "collision",        "first_collision_time", "first_collision_obstacle", "collided_obstacles",
+      "min_clearance",    "min_clearance_time",   "reach_time",               "settle_time",
+      "path_length",      "final_error",          "max_abs_a",                "max_abs_omega",
+      "total_variation_a", "total_variation_omega", "admissible",             "inadmissible_control_steps",
+      "riccati_failures", "control_steps",        "saturated_steps",          "max_tilt",
+      "simulated_time",   "stopped_early"};
+  return columns;
+}
+
+std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
+  const bool hit = !m.collisions.empty();
+  const bool clearance = std::isfinite(m.min_clearance);
+  return {Bool(m.collision),
+          hit ? Number(m.collisions.front().time) : "",
+          hit ? m.collisions.front().name : "",
+          std::to_string(m.collisions.size()),
+          clearance ? Number(m.min_clearance) : "",
+          clearance ? Number(m.min_clearance_time) : "",
+          Optional(m.reach_time),
+          Optional(m.settle_time),
+          Number(m.path_length),
+          Number(m.final_error),
+          Number(m.max_abs_a),
+          Number(m.max_abs_omega),
+          Number(m.total_variation_a),
+          Number(m.total_variation_omega),
+          Bool(m.admissible),
+          std::to_string(m.inadmissible_control_steps),
+          std::to_string(m.riccati_failures),
+          std::to_string(m.control_steps),
+          std::to_string(m.saturated_steps),
+          Number(m.max_tilt),
+          Number(m.simulated_time),
+          Bool(m.stopped_early)};
+}
+
+std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied) {
+  std::vector<std::string> h = {"index"};
+  h.insert(h.end(), varied.begin(), varied.end());
+  h.insert(h.end(), MetricColumns().begin(), MetricColumns().end());
+  h.push_back("outcome");
+  h.push_back("reason");
+  return h;
+}
+
+std::string CsvLine(const std::vector<std::string>& cells) {
+  std::string line;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    if (k > 0) line += ',';
+    const std::string& c = cells[k];
+    if (c.find_first_of(",\"\n\r") == std::string::npos) {
+      line += c;
+      continue;
+    }
+    line += '"';
+    for (char ch : c) {
+      if (ch == '"') line += "\"\"";
+      else line += (ch == '\n' || ch == '\r') ? ' ' : ch;
+    }
+    line += '"';
+  }
+  line += '\n';
+  return line;
+}
+
+std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (size_t k = 0; k < line.size(); ++k) {
+    const char ch = line[k];
+    if (quoted) {
+      if (ch != '"') {
+        cells.back() += ch;
+      } else if (k + 1 < line.size() && line[k + 1] == '"') {
+        cells.back() += '"';
+        ++k;
+      } else {
+        quoted = false;
+        if (k + 1 < line.size() && line[k + 1] != ',') return std::nullopt;
+      }
+    } else if (ch == ',') {
+      cells.emplace_back();
+    } else if (ch == '"' && cells.back().empty()) {
+      quoted = true;
+    } else {
+      cells.back() += ch;
+    }
+  }
+  if (quoted) return std::nullopt;
+  return cells;
+}
+
+size_t ResultsTable::Column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw std::out_of_range("results.csv has no column '" + name + "'");
+  return static_cast<size_t>(it - header.begin());
+}
+
+ResultsTable ReadResults(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw config::InputError("cannot read " + path.string());
+  ResultsTable t;
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (in.eof()) break;  // no newline: a row cut off, not a row
+    std::optional<std::vector<std::string>> cells = ParseCsvLine(line);
+    if (!cells || (number > 1 && cells->size() != t.header.size())) {
+      throw config::InputError(path.string() + ":" + std::to_string(number) + ": not a row of " +
+                               std::to_string(t.header.size()) + " cells");
+    }
+    if (number == 1) {
+      t.header = std::move(*cells);
+    } else {
+      t.rows.push_back(std::move(*cells));
+    }
+  }
+  return t;
+}
+
+}  // namespace testbed::sweep

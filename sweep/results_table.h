@@ -1,0 +1,55 @@
+// results.csv of a sweep: one row per run — its index, what it varied, every scalar
+// metric and its outcome — with numbers in the shortest text that reads back exactly,
+// empty cells for what a run does not have. Rows are single lines (RFC 4180 quoting;
+// line breaks in reasons become spaces), so a complete row is a complete line.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/metrics.h"
+
+namespace testbed::sweep {
+
+// In precedence order: a run is the first of these that applies.
+enum class Outcome { kError, kNumericalFailure, kCollision, kNotReached, kSuccess };
+const char* OutcomeName(Outcome outcome);          // "error", "numerical_failure", ...
+std::optional<Outcome> OutcomeFromName(std::string_view name);
+inline constexpr int kOutcomeCount = 5;
+
+// error: the run did not complete (its reason says why); numerical_failure: it stopped on
+// numerical trouble; collision: a contact; not_reached: no contact but the goal never
+// reached; success: reached without a contact (admissibility has its own column).
+Outcome OutcomeOf(const engine::RunMetrics& metrics);
+
+// The metric columns, in order, between the varied columns and `outcome`, `reason`.
+const std::vector<std::string>& MetricColumns();
+
+// The cells of MetricColumns() for a run's metrics.
+std::vector<std::string> MetricCells(const engine::RunMetrics& metrics);
+
+// The header: index, `varied`, MetricColumns(), outcome, reason.
+std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied);
+
+// One CSV line with its newline; cells with a comma, quote or line break are quoted.
+std::string CsvLine(const std::vector<std::string>& cells);
+
+// The cells of one line (without its newline). Returns nothing for malformed quoting.
+std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line);
+
+// A results.csv read back: its header and complete rows.
+struct ResultsTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // The index of column `name`; throws std::out_of_range when absent.
+  size_t Column(const std::string& name) const;
+};
+
+// Reads `path`; throws config::InputError naming the file and line when a row is
+// malformed or has another number of cells than the header.
+ResultsTable ReadResults(const std::filesystem::path& path);
+
+}  // namespace testbed::sweep

@@ -1,0 +1,153 @@
+#include "sweep/sweep_definition.h"
+
+#include <cmath>
+
+#include "config/overrides.h"
+#include "config/scene_error.h"
+#include "engine/canonical_scene.h"
+#include "engine/collision_world.h"
+#include "engine/obstacle_motion.h"
+#include "engine/scene_loader.h"
+
+namespace testbed::sweep {
+namespace {
+
+std::int64_t Product(const std::vector<Axis>& axes) {
+  std::int64_t n = 1;
+  for (const Axis& a : axes) n *= static_cast<std::int64_t>(a.values.size());
+  return n;
+}
+
+// Mixed-radix digits of `value`, the first axis outermost.
+std::vector<size_t> Digits(const std::vector<Axis>& axes, std::int64_t value) {
+  std::vector<size_t> digits(axes.size());
+  for (size_t k = axes.size(); k-- > 0;) {
+    const auto n = static_cast<std::int64_t>(axes[k].values.size());
+    digits[k] = static_cast<size_t>(value % n);
+    value /= n;
+  }
+  return digits;
+}
+
+void Set(const Assignment& a, config::Node* root) {
+  config::SetNode(a.path, a.value, a.place, root, engine::SceneOverrideSchema());
+}
+
+void SetAxis(const Axis& axis, size_t index, config::Node* root) {
+  config::SetNode(axis.path, axis.values[index], axis.place, root, engine::SceneOverrideSchema());
+}
+
+// The least planar clearance between the robot at `pose` and the obstacles at t = 0.
+double ClearanceAt(const engine::Scene& scene, const Eigen::Vector3d& pose) {
+  if (scene.obstacles.empty()) return INFINITY;
+  engine::CollisionWorld world(scene.robot, scene.obstacles);
+  std::vector<Eigen::Vector2d> xy;
+  for (const engine::ObstacleConfig& o : scene.obstacles) xy.push_back(engine::ObstaclePosition(o.motion, 0.0));
+  world.SetPoses(pose, xy);
+  double least = INFINITY;
+  for (int i = 0; i < world.obstacle_count(); ++i) least = std::min(least, world.Clearance(i));
+  return least;
+}
+
+// Why the rules reject the scene, or "" when it passes.
+std::string Rejection(const RejectRules& rules, const engine::Scene& scene) {
+  if (!rules.any) return "";
+  const Eigen::Vector2d start = scene.start.head<2>(), goal = scene.goal.position;
+  const double theta = scene.start[2];
+  if ((goal - start).norm() < rules.min_start_goal_distance) return "start and goal closer than min_start_goal_distance";
+  if (ClearanceAt(scene, {start.x(), start.y(), theta}) < rules.obstacle_start_clearance) {
+    return "an obstacle within obstacle_start_clearance of the start";
+  }
+  if (ClearanceAt(scene, {goal.x(), goal.y(), theta}) < rules.obstacle_goal_clearance) {
+    return "an obstacle within obstacle_goal_clearance of the goal";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::int64_t SweepDefinition::GridPoints() const { return Product(grid); }
+std::int64_t SweepDefinition::GroupCombos() const { return Product(groups); }
+std::int64_t SweepDefinition::RunCount() const {
+  return GridPoints() * samples * GroupCombos() * static_cast<std::int64_t>(methods.size());
+}
+
+void ListColumns(SweepDefinition* sweep) {
+  std::vector<std::string>& c = sweep->columns;
+  c = {"method"};
+  for (const Axis& g : sweep->groups) c.push_back(g.key);
+  for (const Axis& g : sweep->grid) c.push_back(g.key);
+  if (sweep->sampled()) c.push_back("sample");
+  for (const RandomKey& r : sweep->random) {
+    for (std::string& column : r.value.Columns(r.key)) c.push_back(std::move(column));
+  }
+  sweep->column_index.clear();
+  for (size_t k = 0; k < c.size(); ++k) sweep->column_index.emplace(c[k], k);
+}
+
+RunCoordinates CoordinatesOf(const SweepDefinition& sweep, std::int64_t run) {
+  RunCoordinates at;
+  const auto methods = static_cast<std::int64_t>(sweep.methods.size());
+  at.method = static_cast<size_t>(run % methods);
+  run /= methods;
+  at.group = run % sweep.GroupCombos();
+  run /= sweep.GroupCombos();
+  at.sample = run % sweep.samples;
+  at.grid_point = run / sweep.samples;
+  at.group_index = Digits(sweep.groups, at.group);
+  at.grid_index = Digits(sweep.grid, at.grid_point);
+  return at;
+}
+
+std::vector<std::string> FixedCells(const SweepDefinition& sweep, std::int64_t run) {
+  const RunCoordinates at = CoordinatesOf(sweep, run);
+  std::vector<std::string> cells(sweep.columns.size());
+  size_t c = 0;
+  cells[c++] = sweep.methods[at.method].name;
+  for (size_t k = 0; k < sweep.groups.size(); ++k) cells[c++] = sweep.groups[k].texts[at.group_index[k]];
+  for (size_t k = 0; k < sweep.grid.size(); ++k) cells[c++] = sweep.grid[k].texts[at.grid_index[k]];
+  if (sweep.sampled()) cells[c++] = std::to_string(at.sample);
+  return cells;
+}
+
+MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) {
+  const RunCoordinates at = CoordinatesOf(sweep, run);
+  config::Node fixed = sweep.base_document;
+  for (const Assignment& a : sweep.methods[at.method].sets) Set(a, &fixed);
+  for (size_t k = 0; k < sweep.groups.size(); ++k) SetAxis(sweep.groups[k], at.group_index[k], &fixed);
+  for (size_t k = 0; k < sweep.grid.size(); ++k) SetAxis(sweep.grid[k], at.grid_index[k], &fixed);
+  const std::string name = sweep.name + "-" + std::to_string(run);
+  config::SetNode({config::KeySegment{"name"}}, config::Node::Scalar(name, true, {}), {}, &fixed,
+                  engine::SceneOverrideSchema());
+
+  MaterializedRun out;
+  const std::vector<std::string> base_cells = FixedCells(sweep, run);
+
+  std::string last_reason;
+  for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+    config::Node root = sweep.random.empty() ? std::move(fixed) : fixed;
+    out.cells = base_cells;
+    math::CounterRng rng(sweep.seed, (static_cast<std::uint64_t>(attempt) << 32) | static_cast<std::uint64_t>(at.sample));
+    const CellSink sink = [&sweep, &out](const std::string& column, std::string text) {
+      out.cells[sweep.column_index.at(column)] = std::move(text);
+    };
+    for (const RandomKey& r : sweep.random) {
+      config::SetNode(r.path, r.value.Draw(&rng, r.key, sink), r.place, &root, engine::SceneOverrideSchema());
+    }
+    out.scene = engine::SceneFromDocument(root, sweep.base_scene);
+    out.attempts = attempt + 1;
+    last_reason = Rejection(sweep.reject, out.scene);
+    if (last_reason.empty()) return out;
+    if (sweep.random.empty()) break;  // nothing to redraw
+  }
+  throw RejectedDraws("the rejection rules refused " + std::to_string(out.attempts) + " draws of run " +
+                      std::to_string(run) + " (the last: " + last_reason + ")");
+}
+
+std::string ExportRun(const SweepDefinition& sweep, std::int64_t run) {
+  const MaterializedRun r = Materialize(sweep, run);
+  return "# Run " + std::to_string(run) + " of sweep " + sweep.file + " (testbed sweep export); scene_hash " +
+         engine::SceneHash(r.scene) + "\n" + engine::CanonicalSceneYaml(r.scene);
+}
+
+}  // namespace testbed::sweep

@@ -1,0 +1,132 @@
+// A sweep (format: docs/sweep-format.md): a base scene and what varies over its runs —
+// grids of values, random samples, categorical groups and named method bundles. The
+// constant model of a study; run i's scene is a pure function of it and i (Materialize),
+// whatever thread or shard runs it.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "config/key_path.h"
+#include "config/node.h"
+#include "engine/scene.h"
+#include "sweep/random_value.h"
+
+namespace testbed::sweep {
+
+// One scene key the sweep sets: a fixed change, part of a method, a grid or group value.
+struct Assignment {
+  std::string key;          // "controller.apf.w"
+  config::KeyPath path;     // the same, parsed
+  config::Source place;     // where the sweep file names the key
+  config::Node value;       // the value set (a scalar or a whole subtree)
+};
+
+// A grid key or a categorical group: a key and the values it takes, in order.
+struct Axis {
+  std::string key;
+  config::KeyPath path;
+  config::Source place;
+  std::vector<config::Node> values;
+  std::vector<std::string> texts;  // each value as its results cell writes it
+};
+
+struct Method {
+  std::string name;
+  config::Source place;
+  std::vector<Assignment> sets;  // the subtrees it replaces, in the file's order
+};
+
+struct RandomKey {
+  std::string key;
+  config::KeyPath path;
+  config::Source place;
+  RandomValue value;
+};
+
+// Rules a random draw must pass, else it is redrawn (at most kMaxAttempts times).
+struct RejectRules {
+  double min_start_goal_distance = 0.0;   // m, between the start and goal positions
+  double obstacle_start_clearance = -1e300;  // m, robot at the start to each obstacle at t = 0
+  double obstacle_goal_clearance = -1e300;   // m, robot at the goal (start heading) to each obstacle at t = 0
+  bool any = false;                       // a rule was given
+  config::Source place;
+};
+inline constexpr int kMaxAttempts = 1000;
+
+// Which runs keep their own metrics.json, trajectory.csv and scene.yaml.
+enum class Keep { kFailures, kAll, kNone };
+
+struct SweepDefinition {
+  std::string name;
+  std::string description;
+  std::string file;          // the sweep file as given
+  std::string base_scene;    // the base scene's path (relative ones resolved from the sweep file's folder)
+  std::string sweep_hash;    // FNV-1a 64 of the sweep file's bytes (16 hex digits)
+  std::string base_hash;     // FNV-1a 64 of the base scene's bytes
+  std::uint64_t seed = 0;
+  std::vector<Assignment> fixed;   // `set`, applied to the base scene first
+  std::vector<Method> methods;     // at least one ("base" when the file names none)
+  std::vector<Axis> groups;
+  std::vector<Axis> grid;
+  std::int64_t samples = 1;
+  std::vector<RandomKey> random;
+  RejectRules reject;
+  Keep keep = Keep::kFailures;
+  config::Node base_document;      // the base scene's tree with `set` applied
+
+  // The results columns that say what a run varied: method, each group key, each grid
+  // key, sample (with `samples` or `random`), then every random column (ListColumns).
+  std::vector<std::string> columns;
+  std::unordered_map<std::string, size_t> column_index;
+
+  std::int64_t RunCount() const;
+  std::int64_t GridPoints() const;   // product of the grid's lengths (1 without a grid)
+  std::int64_t GroupCombos() const;  // product of the groups' lengths
+  bool sampled() const { return samples > 1 || !random.empty(); }
+};
+
+// Fills sweep->columns and column_index from its methods, groups, grid and random keys.
+void ListColumns(SweepDefinition* sweep);
+
+// Where run i sits: i = ((grid_point · samples + sample) · group_combos + group) · methods + method,
+// the first grid key and the first group key outermost.
+struct RunCoordinates {
+  std::int64_t grid_point = 0;
+  std::vector<size_t> grid_index;   // per grid axis
+  std::int64_t sample = 0;
+  std::int64_t group = 0;
+  std::vector<size_t> group_index;  // per group axis
+  size_t method = 0;
+};
+RunCoordinates CoordinatesOf(const SweepDefinition& sweep, std::int64_t run);
+
+// Run i's scene and its cells of `columns`.
+struct MaterializedRun {
+  engine::Scene scene;
+  std::vector<std::string> cells;
+  int attempts = 1;  // draws made until the rejection rules passed
+};
+
+// Run i's cells of `columns` that need no draw (method, groups, grid, sample); the
+// random columns are empty.
+std::vector<std::string> FixedCells(const SweepDefinition& sweep, std::int64_t run);
+
+// Applies, in this order, the method's subtrees, the group values, the grid values and
+// the random draws of the run's sample (stream (seed, sample), redrawn on rejection) to
+// the base scene, names it "<sweep name>-<i>" and validates it. Throws config::SceneError
+// when the scene is invalid and RejectedDraws when every attempt was rejected.
+MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run);
+
+// The canonical YAML of run i's scene, with a comment naming the sweep and the run.
+std::string ExportRun(const SweepDefinition& sweep, std::int64_t run);
+
+class RejectedDraws : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace testbed::sweep

@@ -1,0 +1,328 @@
+#include "sweep/sweep_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "config/config_issue.h"
+#include "config/overrides.h"
+#include "config/range.h"
+#include "config/scalars.h"
+#include "config/schema.h"
+#include "config/yaml_document.h"
+#include "engine/canonical_scene.h"
+#include "engine/scene_loader.h"
+
+namespace testbed::sweep {
+namespace {
+
+using config::Fail;
+using config::Node;
+
+const std::vector<std::string> kTopKeys = {"name",   "description", "scene",  "seed",   "set",  "methods",
+                                           "groups", "grid",        "samples", "random", "reject", "keep"};
+constexpr std::int64_t kMaxRuns = std::int64_t{1} << 31;
+
+// A scene key path written as a key of the sweep file, checked against the scene schema.
+config::KeyPath SceneKey(const Node::Entry& e, const std::string& section) {
+  std::string error;
+  const config::KeyPath path = config::ParseKeyPath(e.key, e.key_source.column, &error);
+  const std::string where = config::ChildKey(section, e.key);
+  if (path.empty()) Fail(e.key_source, where, "bad scene key '" + e.key + "': " + error);
+  const std::string problem = config::UndeclaredKeyMessage(path, engine::SceneOverrideSchema());
+  if (!problem.empty()) Fail(e.key_source, where, problem);
+  if (path[0].key == "name") Fail(e.key_source, where, "a sweep names its runs itself (<sweep name>-<index>)");
+  return path;
+}
+
+const Node& MapOf(const Node& n, const std::string& key, std::string_view what) {
+  if (!n.IsMap()) Fail(n, key, "expected " + std::string(what) + ", found " + n.Describe());
+  return n;
+}
+
+std::vector<Assignment> Assignments(const Node& map, const std::string& section) {
+  std::vector<Assignment> out;
+  for (const Node::Entry& e : MapOf(map, section, "a map of scene keys to values").entries) {
+    out.push_back({e.key, SceneKey(e, section), e.key_source, e.value});
+  }
+  return out;
+}
+
+std::string CellText(const Node& value) { return value.IsScalar() ? value.text : config::FlowText(value); }
+
+// [from, to, count] of linspace / logspace.
+std::vector<double> Spaced(const Node& spec, const std::string& key, bool logarithmic) {
+  if (!spec.IsSequence() || spec.items.size() != 3) Fail(spec, key, "expected [from, to, count], found " + spec.Describe());
+  const double from = config::ReadNumber(spec.items[0], config::IndexKey(key, 0), "");
+  const double to = config::ReadNumber(spec.items[1], config::IndexKey(key, 1), "");
+  const long count = config::ReadInteger(spec.items[2], config::IndexKey(key, 2));
+  if (count < 1 || count > 1000000) Fail(spec.items[2], config::IndexKey(key, 2), "count must lie in [1, 1000000]");
+  if (logarithmic && !(from > 0 && to > 0)) Fail(spec, key, "logspace needs from > 0 and to > 0");
+  std::vector<double> values;
+  for (long k = 0; k < count; ++k) {
+    const double f = count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
+    double v = logarithmic ? std::pow(10.0, std::log10(from) + (std::log10(to) - std::log10(from)) * f)
+                           : from + (to - from) * f;
+    if (k == count - 1 && count > 1) v = to;  // the end point exactly
+    if (k == 0) v = from;
+    values.push_back(v);
+  }
+  return values;
+}
+
+Axis ReadAxis(const Node::Entry& e, const std::string& section, bool allow_spacing) {
+  const std::string key = config::ChildKey(section, e.key);
+  Axis axis{e.key, SceneKey(e, section), e.key_source, {}, {}};
+  const Node& v = e.value;
+  if (allow_spacing && v.IsMap() && v.entries.size() == 1 &&
+      (v.entries[0].key == "linspace" || v.entries[0].key == "logspace")) {
+    const bool log = v.entries[0].key == "logspace";
+    for (double x : Spaced(v.entries[0].value, config::ChildKey(key, v.entries[0].key), log)) {
+      axis.values.push_back(Node::Scalar(config::FormatNumber(x), false, v.entries[0].value.source));
+    }
+  } else if (v.IsSequence() && !v.items.empty()) {
+    axis.values = v.items;
+  } else {
+    Fail(v, key, std::string("expected a non-empty list of values") +
+                     (allow_spacing ? ", {linspace: [from, to, count]} or {logspace: [from, to, count]}" : "") +
+                     ", found " + v.Describe());
+  }
+  for (const Node& value : axis.values) axis.texts.push_back(CellText(value));
+  return axis;
+}
+
+std::vector<Axis> Axes(const Node& map, const std::string& section, bool allow_spacing) {
+  std::vector<Axis> out;
+  for (const Node::Entry& e : MapOf(map, section, "a map of scene keys to values").entries) {
+    out.push_back(ReadAxis(e, section, allow_spacing));
+  }
+  return out;
+}
+
+bool ValidName(const std::string& s) {
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+         });
+}
+
+std::vector<Method> Methods(const Node& map) {
+  std::vector<Method> out;
+  for (const Node::Entry& e : MapOf(map, "methods", "a map of method names to the scene keys they set").entries) {
+    if (!ValidName(e.key)) {
+      Fail(e.key_source, config::ChildKey("methods", e.key),
+           "a method name is 1 to 64 letters, digits, '_', '-' or '.'");
+    }
+    out.push_back({e.key, e.key_source, Assignments(e.value, config::ChildKey("methods", e.key))});
+  }
+  if (out.empty()) Fail(map, "methods", "name at least one method (or leave 'methods' out)");
+  return out;
+}
+
+std::vector<RandomKey> RandomKeys(const Node& map) {
+  std::vector<RandomKey> out;
+  for (const Node::Entry& e : MapOf(map, "random", "a map of scene keys to distributions").entries) {
+    const std::string key = config::ChildKey("random", e.key);
+    RandomKey r{e.key, SceneKey(e, "random"), e.key_source, RandomValue::Parse(e.value, key)};
+    if (!r.value.random()) Fail(e.value, key, "draws nothing (a fixed value belongs under 'set')");
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+RejectRules Reject(const Node& map) {
+  RejectRules r;
+  r.place = map.source;
+  r.any = true;
+  for (const Node::Entry& e : MapOf(map, "reject", "a map of rejection rules").entries) {
+    const std::string key = config::ChildKey("reject", e.key);
+    const double v = config::ReadNumber(e.value, key, "m");
+    if (e.key == "min_start_goal_distance") {
+      if (v < 0) Fail(e.value, key, "a distance cannot be negative");
+      r.min_start_goal_distance = v;
+    } else if (e.key == "obstacle_start_clearance") {
+      r.obstacle_start_clearance = v;
+    } else if (e.key == "obstacle_goal_clearance") {
+      r.obstacle_goal_clearance = v;
+    } else {
+      Fail(e.key_source, key, "unknown rule '" + e.key + "' (rules: min_start_goal_distance, "
+                              "obstacle_start_clearance, obstacle_goal_clearance)" +
+                                  config::DidYouMean(e.key, {"min_start_goal_distance", "obstacle_start_clearance",
+                                                              "obstacle_goal_clearance"}));
+    }
+  }
+  return r;
+}
+
+Keep ReadKeep(const Node& n) {
+  const std::string s = config::ReadString(n, "keep");
+  if (s == "failures") return Keep::kFailures;
+  if (s == "all") return Keep::kAll;
+  if (s == "none") return Keep::kNone;
+  Fail(n, "keep", "expected failures, all or none, found '" + s + "'");
+}
+
+// No key may be set by two of grid, groups and random (which value wins would be hidden).
+void CheckDistinctKeys(const SweepDefinition& s) {
+  std::set<std::string> seen;
+  const auto add = [&seen](const std::string& key, const config::Source& place, const std::string& section) {
+    if (!seen.insert(key).second) {
+      Fail(place, config::ChildKey(section, key), "'" + key + "' is varied twice (by grid, groups or random)");
+    }
+  };
+  for (const Axis& a : s.groups) add(a.key, a.place, "groups");
+  for (const Axis& a : s.grid) add(a.key, a.place, "grid");
+  for (const RandomKey& r : s.random) add(r.key, r.place, "random");
+}
+
+std::string ResolveScene(const Node& n, const std::string& file_label) {
+  const std::string given = config::ReadString(n, "scene");
+  if (given.empty()) Fail(n, "scene", "name the base scene file");
+  const std::filesystem::path p(given);
+  if (p.is_absolute() || file_label.empty() || file_label == "<stdin>") return given;
+  return (std::filesystem::path(file_label).parent_path() / p).lexically_normal().string();
+}
+
+std::string DefaultRead(const std::string& path) { return config::ReadDocumentFile(path, "scene"); }
+
+// Whether key path `a` is `b` or lies inside it, or the other way round.
+bool Overlaps(const std::string& a, const std::string& b) {
+  const auto inside = [](const std::string& x, const std::string& y) {
+    return x.size() >= y.size() && x.compare(0, y.size(), y) == 0 &&
+           (x.size() == y.size() || x[y.size()] == '.' || x[y.size()] == '[');
+  };
+  return inside(a, b) || inside(b, a);
+}
+
+// "grid point 3 (controller.alpha=[0.5, 0.5, 0.5]), method ppf"
+std::string Describe(const SweepDefinition& s, std::int64_t run) {
+  const RunCoordinates at = CoordinatesOf(s, run);
+  std::string text = "run " + std::to_string(run) + " (method " + s.methods[at.method].name;
+  for (size_t k = 0; k < s.groups.size(); ++k) text += ", " + s.groups[k].key + "=" + s.groups[k].texts[at.group_index[k]];
+  if (!s.grid.empty()) {
+    text += ", grid point " + std::to_string(at.grid_point) + ":";
+    for (size_t k = 0; k < s.grid.size(); ++k) text += " " + s.grid[k].key + "=" + s.grid[k].texts[at.grid_index[k]];
+  }
+  if (s.sampled()) text += ", sample " + std::to_string(at.sample);
+  return text + ")";
+}
+
+// The sweep entry to blame for an invalid run: the one varying the key the scene error
+// names, else the base scene entry.
+std::pair<config::Source, std::string> Culprit(const SweepDefinition& s, std::int64_t run, const std::string& key,
+                                               const config::Source& scene_place) {
+  const RunCoordinates at = CoordinatesOf(s, run);
+  for (size_t k = 0; k < s.grid.size(); ++k) {
+    if (Overlaps(key, s.grid[k].key)) return {s.grid[k].values[at.grid_index[k]].source, "grid." + s.grid[k].key};
+  }
+  for (size_t k = 0; k < s.groups.size(); ++k) {
+    if (Overlaps(key, s.groups[k].key)) return {s.groups[k].values[at.group_index[k]].source, "groups." + s.groups[k].key};
+  }
+  for (const RandomKey& r : s.random) {
+    if (Overlaps(key, r.key)) return {r.place, "random." + r.key};
+  }
+  const Method& m = s.methods[at.method];
+  for (const Assignment& a : m.sets) {
+    if (Overlaps(key, a.key)) return {a.place, "methods." + m.name + "." + a.key};
+  }
+  return {scene_place, "scene"};
+}
+
+void CheckRun(const SweepDefinition& s, std::int64_t run, const config::Source& scene_place) {
+  try {
+    Materialize(s, run);
+  } catch (const config::SceneError& e) {
+    const auto [place, key] = Culprit(s, run, e.key(), scene_place);
+    throw config::SceneError(place, key, Describe(s, run) + " is not a valid scene: " + e.what());
+  } catch (const RejectedDraws& e) {
+    throw config::SceneError(s.reject.place, "reject", e.what());
+  } catch (const std::invalid_argument& e) {
+    throw config::SceneError(scene_place, "scene", Describe(s, run) + " is not a valid scene: " + e.what());
+  }
+}
+
+}  // namespace
+
+void CheckRuns(const SweepDefinition& s) {
+  const config::Source& scene_place = s.base_document.source;
+  const std::int64_t per_sample = s.GroupCombos() * static_cast<std::int64_t>(s.methods.size());
+  for (std::int64_t g = 0; g < s.GridPoints(); ++g) {
+    for (std::int64_t k = 0; k < per_sample; ++k) CheckRun(s, g * s.samples * per_sample + k, scene_place);
+  }
+  for (std::int64_t sample = 1; sample < s.samples; ++sample) CheckRun(s, sample * per_sample, scene_place);
+}
+
+SweepDefinition ParseSweep(const std::string& text, const std::string& file_label, const ReadFile& read) {
+  const Node root = config::ParseYamlDocument(text, file_label, "sweep", "name, scene and what varies");
+  SweepDefinition s;
+  s.file = file_label;
+  s.sweep_hash = engine::Fnv1a64Hex(text);
+  for (const Node::Entry& e : root.entries) {
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), e.key) == kTopKeys.end()) {
+      Fail(e.key_source, e.key, "unknown key '" + e.key + "'" + config::DidYouMean(e.key, kTopKeys) +
+                                    " (a sweep has " + config::Join(kTopKeys) + ")");
+    }
+  }
+  const Node* name = root.Find("name");
+  const Node* scene = root.Find("scene");
+  if (!name) config::FailMissing(root, "", "name", "a sweep needs a name and a base scene");
+  if (!scene) config::FailMissing(root, "", "scene", "a sweep needs a name and a base scene");
+  s.name = config::ReadString(*name, "name");
+  if (!ValidName(s.name)) Fail(*name, "name", "a sweep name is 1 to 64 letters, digits, '_', '-' or '.'");
+  if (const Node* n = root.Find("description")) s.description = config::ReadString(*n, "description");
+  if (const Node* n = root.Find("seed")) {
+    const long seed = config::ReadInteger(*n, "seed");
+    if (seed < 0) Fail(*n, "seed", "a seed is a whole number ≥ 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (const Node* n = root.Find("samples")) {
+    s.samples = config::ReadInteger(*n, "samples");
+    if (s.samples < 1 || s.samples > kMaxRuns) Fail(*n, "samples", "samples must lie in [1, 2^31]");
+  }
+  if (const Node* n = root.Find("keep")) s.keep = ReadKeep(*n);
+  if (const Node* n = root.Find("set")) s.fixed = Assignments(*n, "set");
+  if (const Node* n = root.Find("methods")) {
+    s.methods = Methods(*n);
+  } else {
+    s.methods = {{"base", root.source, {}}};
+  }
+  if (const Node* n = root.Find("groups")) s.groups = Axes(*n, "groups", false);
+  if (const Node* n = root.Find("grid")) s.grid = Axes(*n, "grid", true);
+  if (const Node* n = root.Find("random")) s.random = RandomKeys(*n);
+  if (const Node* n = root.Find("reject")) s.reject = Reject(*n);
+  if (s.reject.any && s.random.empty()) Fail(*root.Find("reject"), "reject", "rejection rules need 'random' draws to redraw");
+  CheckDistinctKeys(s);
+
+  double runs = static_cast<double>(s.GridPoints()) * static_cast<double>(s.samples) *
+                static_cast<double>(s.GroupCombos()) * static_cast<double>(s.methods.size());
+  if (runs > static_cast<double>(kMaxRuns)) Fail(root, "", "the sweep has more than 2^31 runs");
+
+  s.base_scene = ResolveScene(*scene, file_label);
+  std::string base_text;
+  try {
+    base_text = (read ? read : ReadFile(DefaultRead))(s.base_scene);
+  } catch (const config::SceneError& e) {
+    Fail(*scene, "scene", std::string("cannot read the base scene: ") + e.what());
+  }
+  s.base_hash = engine::Fnv1a64Hex(base_text);
+  s.base_document = engine::ParseSceneDocument(base_text, s.base_scene);
+  s.base_document.source = scene->source;  // blame the sweep's `scene` entry for the scene as a whole
+  for (const Assignment& a : s.fixed) {
+    config::SetNode(a.path, a.value, a.place, &s.base_document, engine::SceneOverrideSchema());
+  }
+  ListColumns(&s);
+  return s;
+}
+
+SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read) {
+  SweepDefinition s = ParseSweep(text, file_label, read);
+  CheckRuns(s);
+  return s;
+}
+
+SweepDefinition LoadSweep(const std::string& path) {
+  const std::string text = config::ReadDocumentFile(path, "sweep");
+  return LoadSweepFromString(text, path == "-" ? "<stdin>" : path);
+}
+
+}  // namespace testbed::sweep

@@ -1,0 +1,17 @@
+// `testbed sweep merge`: shard directories of one sweep (each complete, every shard
+// 0..N-1 once) joined into the directory the unsharded sweep writes: results.csv and
+// timings.csv in run-index order, sweep.json as shard 0/1. Mismatched, missing,
+// repeated or unfinished shards are config::InputErrors, and nothing is written.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "sweep/sweep_manifest.h"
+
+namespace testbed::sweep {
+
+// Returns the merged manifest.
+SweepManifest MergeShards(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out);
+
+}  // namespace testbed::sweep

@@ -1,0 +1,265 @@
+#include "sweep/sweep_runner.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "common/atomic_file.h"
+#include "config/config_issue.h"
+#include "engine/simulation.h"
+#include "outputs/output_stage.h"
+
+namespace testbed::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string SystemError(const fs::path& path, const std::string& what) {
+  return "cannot " + what + " " + path.string() + ": " + std::strerror(errno);
+}
+
+// A file rows are appended to, each with one write(2).
+class AppendFile {
+ public:
+  explicit AppendFile(const fs::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(SystemError(path, "open"));
+  }
+  ~AppendFile() { ::close(fd_); }
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+
+  void Write(std::string_view text) {
+    while (!text.empty()) {
+      const ssize_t n = ::write(fd_, text.data(), text.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error(SystemError(path_, "write"));
+      text.remove_prefix(static_cast<size_t>(n));
+    }
+  }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+};
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The complete lines of `text` (each ending in '\n'), without their newlines.
+std::vector<std::string_view> CompleteLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  size_t at = 0;
+  for (size_t nl; (nl = text.find('\n', at)) != std::string_view::npos; at = nl + 1) {
+    lines.push_back(text.substr(at, nl - at));
+  }
+  return lines;
+}
+
+// How many rows of the shard results.csv already holds (checked to be the shard's first
+// rows in order); the file is cut after them and timings.csv rewritten to match.
+std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const Shard& shard) {
+  const fs::path results = dir / kResultsName;
+  const std::string text = ReadText(results);
+  if (text.empty()) return 0;
+  const std::vector<std::string_view> lines = CompleteLines(text);
+  if (lines.empty() || std::string(lines[0]) + "\n" != header) {
+    throw config::InputError(results.string() + ": its header is not this sweep's; the directory holds other results");
+  }
+  std::int64_t done = 0;
+  for (size_t k = 1; k < lines.size(); ++k, ++done) {
+    const std::string expected = std::to_string(shard.index + done * shard.count);
+    const std::string_view line = lines[k];
+    if (line.substr(0, line.find(',')) != expected) {
+      throw config::InputError(results.string() + ":" + std::to_string(k + 1) + ": expected the row of run " +
+                               expected + "; the file is not this shard's results in order");
+    }
+  }
+  size_t kept = 0;
+  for (const std::string_view line : lines) kept += line.size() + 1;
+  if (kept != text.size()) fs::resize_file(results, kept);  // a row cut off by a kill
+
+  const fs::path timings = dir / kTimingsName;
+  std::string timing_text = "index,wall_s\n";
+  const std::vector<std::string_view> timing_lines = CompleteLines(ReadText(timings));
+  for (size_t k = 1; k < timing_lines.size() && static_cast<std::int64_t>(k) <= done; ++k) {
+    timing_text += std::string(timing_lines[k]) + "\n";
+  }
+  common::WriteFileAtomically(timings, timing_text);
+  return done;
+}
+
+// Claims the directory; returns the rows already done.
+std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const SweepManifest& manifest,
+                   const std::string& header) {
+  const fs::path& dir = o.out;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw config::InputError(dir.string() + " exists and is not a directory");
+  }
+  const std::optional<SweepManifest> there = fs::exists(dir, ec) ? ReadManifest(dir) : std::nullopt;
+  if (!there) {
+    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+      throw config::InputError(dir.string() + " is not empty and holds no sweep (no " + kManifestName +
+                               "): a sweep writes only into a new or empty directory");
+    }
+    fs::create_directories(dir);
+    common::WriteFileAtomically(dir / kManifestName, manifest.Json());
+    common::WriteFileAtomically(dir / kResultsName, header);
+    common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
+    return 0;
+  }
+  if (!there->SameSweep(manifest)) {
+    throw config::InputError(dir.string() + " holds results of another sweep ('" + there->name + "', sweep hash " +
+                             there->sweep_hash + ", base scene hash " + there->base_hash + ", testbed " +
+                             there->version + "; this is '" + sweep.name + "', " + manifest.sweep_hash + ", " +
+                             manifest.base_hash + ", " + manifest.version + "): nothing was changed");
+  }
+  if (there->shard.index != o.shard.index || there->shard.count != o.shard.count) {
+    throw config::InputError(dir.string() + " holds shard " + std::to_string(there->shard.index) + "/" +
+                             std::to_string(there->shard.count) + " of this sweep, not " +
+                             std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count));
+  }
+  if (!o.resume) {
+    throw config::InputError(dir.string() + " already holds " + (there->complete ? "the results" : "a part") +
+                             " of this sweep: --resume finishes it, or choose another --out");
+  }
+  return ResumePoint(dir, header, o.shard);
+}
+
+bool Kept(Keep keep, Outcome outcome) {
+  return keep == Keep::kAll || (keep == Keep::kFailures && outcome != Outcome::kSuccess);
+}
+
+std::string WallText(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", s);
+  return buf;
+}
+
+// Rows in shard order, whichever thread finishes first.
+class OrderedRows {
+ public:
+  OrderedRows(const fs::path& dir, std::int64_t next, std::int64_t total,
+              const std::function<void(std::int64_t, std::int64_t)>& progress)
+      : results_(dir / kResultsName), timings_(dir / kTimingsName), next_(next), total_(total), progress_(progress) {}
+
+  void Put(std::int64_t position, std::int64_t run, RunRow row) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.emplace(position, Pending{run, std::move(row)});
+    while (!pending_.empty() && pending_.begin()->first == next_) {
+      const Pending& p = pending_.begin()->second;
+      results_.Write(p.row.line);
+      timings_.Write(std::to_string(p.run) + "," + WallText(p.row.wall_s) + "\n");
+      ++outcomes_[static_cast<size_t>(p.row.outcome)];
+      pending_.erase(pending_.begin());
+      ++next_;
+      if (progress_) progress_(next_, total_);
+    }
+  }
+  std::array<std::int64_t, kOutcomeCount> outcomes() const { return outcomes_; }
+
+ private:
+  struct Pending {
+    std::int64_t run;
+    RunRow row;
+  };
+  std::mutex mutex_;
+  AppendFile results_;
+  AppendFile timings_;
+  std::map<std::int64_t, Pending> pending_;
+  std::int64_t next_;
+  std::int64_t total_;
+  std::array<std::int64_t, kOutcomeCount> outcomes_{};
+  const std::function<void(std::int64_t, std::int64_t)>& progress_;
+};
+
+}  // namespace
+
+RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* keep_dir) {
+  const Clock::time_point t0 = Clock::now();
+  RunRow row;
+  std::vector<std::string> cells = {std::to_string(run)};
+  try {
+    const MaterializedRun m = Materialize(sweep, run);
+    const engine::RunResult result = engine::RunScene(m.scene);
+    row.outcome = OutcomeOf(result.metrics);
+    cells.insert(cells.end(), m.cells.begin(), m.cells.end());
+    const std::vector<std::string> metrics = MetricCells(result.metrics);
+    cells.insert(cells.end(), metrics.begin(), metrics.end());
+    cells.push_back(OutcomeName(row.outcome));
+    cells.push_back(result.metrics.numerical_failure.value_or(""));
+    if (keep_dir && Kept(sweep.keep, row.outcome)) {
+      outputs::OutputRequest request;
+      request.runs.push_back({*keep_dir / std::to_string(run), &m.scene, &result, ""});
+      outputs::WriteOutputs(request);
+    }
+  } catch (const std::exception& e) {
+    row.outcome = Outcome::kError;
+    cells = {std::to_string(run)};
+    const std::vector<std::string> fixed = FixedCells(sweep, run);
+    cells.insert(cells.end(), fixed.begin(), fixed.end());
+    cells.resize(cells.size() + MetricColumns().size());
+    cells.push_back(OutcomeName(Outcome::kError));
+    cells.push_back(e.what());
+  }
+  row.line = CsvLine(cells);
+  row.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return row;
+}
+
+RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
+  const Clock::time_point t0 = Clock::now();
+  SweepManifest manifest = ManifestOf(sweep, o.shard);
+  const std::string header = CsvLine(HeaderColumns(sweep.columns));
+  RunReport report;
+  report.shard_runs = manifest.shard_runs;
+  report.resumed = Claim(sweep, o, manifest, header);
+  const fs::path keep_dir = o.out / kRunsDirName;
+
+  OrderedRows rows(o.out, report.resumed, report.shard_runs, o.progress);
+  std::atomic<std::int64_t> next{report.resumed};
+  std::atomic<bool> failed{false};
+  std::string failure;
+  std::mutex failure_mutex;
+  const auto work = [&] {
+    for (std::int64_t p; !failed && (p = next.fetch_add(1)) < report.shard_runs;) {
+      const std::int64_t run = o.shard.index + p * o.shard.count;
+      try {
+        rows.Put(p, run, RunOne(sweep, run, sweep.keep == Keep::kNone ? nullptr : &keep_dir));
+      } catch (const std::exception& e) {  // a row could not be written: stop
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failed.exchange(true)) failure = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failed) throw std::runtime_error(failure);
+
+  report.outcomes = rows.outcomes();
+  report.ran = report.shard_runs - report.resumed;
+  manifest.complete = true;
+  common::WriteFileAtomically(o.out / kManifestName, manifest.Json());
+  report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace testbed::sweep
