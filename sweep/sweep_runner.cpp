@@ -1,6 +1,7 @@
 #include "sweep/sweep_runner.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -104,9 +106,29 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   return done;
 }
 
+// An exclusive lock on the directory for the sweep's lifetime: a second process on the
+// same directory would interleave rows.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const fs::path& dir) {
+    fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0) throw std::runtime_error(SystemError(dir, "open"));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw config::InputError(dir.string() + " is in use by another testbed process running a sweep into it");
+    }
+  }
+  ~DirectoryLock() { ::close(fd_); }
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // Claims the directory; returns the rows already done.
 std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const SweepManifest& manifest,
-                   const std::string& header) {
+                   const std::string& header, std::optional<DirectoryLock>* lock) {
   const fs::path& dir = o.out;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
@@ -119,11 +141,13 @@ std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const Swee
                                "): a sweep writes only into a new or empty directory");
     }
     fs::create_directories(dir);
+    lock->emplace(dir);
     common::WriteFileAtomically(dir / kManifestName, manifest.Json());
     common::WriteFileAtomically(dir / kResultsName, header);
     common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
     return 0;
   }
+  lock->emplace(dir);
   if (!there->SameSweep(manifest)) {
     throw config::InputError(dir.string() + " holds results of another sweep ('" + there->name + "', sweep hash " +
                              there->sweep_hash + ", base scene hash " + there->base_hash + ", testbed " +
@@ -229,7 +253,8 @@ RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   const std::string header = CsvLine(HeaderColumns(sweep.columns));
   RunReport report;
   report.shard_runs = manifest.shard_runs;
-  report.resumed = Claim(sweep, o, manifest, header);
+  std::optional<DirectoryLock> dir_lock;
+  report.resumed = Claim(sweep, o, manifest, header, &dir_lock);
   const fs::path keep_dir = o.out / kRunsDirName;
 
   OrderedRows rows(o.out, report.resumed, report.shard_runs, o.progress);
