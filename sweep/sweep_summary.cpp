@@ -144,7 +144,8 @@ std::pair<double, double> WilsonInterval(std::int64_t successes, std::int64_t n)
   const double z2 = kZ95 * kZ95;
   const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
   const double half = kZ95 / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 and k = n the bounds are exactly 0 and 1; rounding would leave 1e-17 off.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double Quantile(const std::vector<double>& sorted, double p) {

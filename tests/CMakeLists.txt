@@ -26,6 +26,7 @@ testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
 testbed_layer_tests(engine FOLDERS engine scenes LIBS testbed_engine)
 testbed_layer_tests(outputs FOLDERS outputs LIBS testbed_outputs)
 testbed_layer_tests(render FOLDERS render LIBS testbed_render)
+testbed_layer_tests(sweep FOLDERS sweep LIBS testbed_sweep)
 testbed_layer_tests(app FOLDERS app LIBS testbed_app testbed_outputs)
 # outputs/ and render/ are siblings above the engine; gnuplot runs in the outputs tests.
 # The command line's tests run the `testbed` binary.

@@ -1,0 +1,150 @@
+#include "sweep/sweep_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "config/scene_error.h"
+#include "engine/canonical_scene.h"
+#include "engine/scene_loader.h"
+#include "tests/sweep/sweep_test_files.h"
+
+namespace testbed::sweep {
+namespace {
+
+using testing::WriteSweep;
+
+std::filesystem::path Dir(const std::string& name) { return testing_files::FreshDir("sweep_loader", name, true); }
+
+SweepDefinition Load(const std::string& name, const std::string& text) {
+  return LoadSweep(WriteSweep(Dir(name), text).string());
+}
+
+// The error's text after the sweep file's path.
+std::string LoadError(const std::string& name, const std::string& text) {
+  const std::filesystem::path file = WriteSweep(Dir(name), text);
+  try {
+    LoadSweep(file.string());
+  } catch (const config::SceneError& e) {
+    const std::string what = e.what();
+    return what.rfind(file.string(), 0) == 0 ? what.substr(file.string().size()) : what;
+  }
+  return "";
+}
+
+const std::string kMethods =
+    "methods:\n  lqr: {controller: {type: lqr, Q: [50, 50, 1, 1, 30], R: [5, 5]}}\n  ppf: {controller.cost: ppf}\n";
+
+TEST(SweepLoader, GridsFormTheirProductInRunOrder) {
+  const SweepDefinition s = Load("product", kMethods +
+                                                "grid:\n  goal.tolerance: [1, 2, 3]\n"
+                                                "  obstacles[0].shape.radius: {linspace: [0.1, 0.3, 2]}\n");
+  EXPECT_EQ(s.RunCount(), 12);
+  EXPECT_EQ(s.columns, (std::vector<std::string>{"method", "goal.tolerance", "obstacles[0].shape.radius"}));
+  const RunCoordinates at = CoordinatesOf(s, 7);  // ((1·2 + 1)·1 + 0)·2 + 1
+  EXPECT_EQ(at.method, 1u);
+  EXPECT_EQ(at.grid_index, (std::vector<size_t>{1, 1}));
+  const MaterializedRun run = Materialize(s, 7);
+  EXPECT_EQ(run.cells, (std::vector<std::string>{"ppf", "2", "0.3"}));
+  EXPECT_EQ(run.scene.obstacles[0].shape.radius, 0.3);
+  EXPECT_EQ(run.scene.goal.tolerance, 2.0);
+  EXPECT_EQ(run.scene.name, "t-7");
+}
+
+TEST(SweepLoader, LogspaceAndLinspaceHitTheirEndPointsExactly) {
+  const SweepDefinition s = Load("spaced", "grid:\n  controller.apf.w: {logspace: [0.01, 100, 5]}\n"
+                                           "  controller.apf.s: {linspace: [0.1, 0.7, 4]}\n");
+  EXPECT_EQ(s.grid[0].texts, (std::vector<std::string>{"0.01", "0.1", "1", "10", "100"}));
+  EXPECT_EQ(s.grid[1].texts.front(), "0.1");
+  EXPECT_EQ(s.grid[1].texts.back(), "0.7");
+}
+
+TEST(SweepLoader, AnInvalidGridPointNamesItsIndexAndPlace) {
+  const std::string file = (Dir("alpha") / "sweep.yaml").string();
+  // Both the sweep's message and the scene's are placed at the bad value, line 4 column 39.
+  EXPECT_EQ(LoadError("alpha", "grid:\n  controller.alpha: [[0.3, 0.7, 0.5], [0.5, 0.5, 0.5]]\n"),
+            ":4:39: grid.controller.alpha: run 1 (method base, grid point 1: controller.alpha=[0.5, 0.5, 0.5]) "
+            "is not a valid scene: " + file + ":4:39: controller.alpha: alpha1 = alpha2 = 0.5 makes the SDC pair "
+            "(A, B) uncontrollable; choose alpha1 != alpha2");
+}
+
+TEST(SweepLoader, AKeyAMethodDoesNotUseIsAnError) {
+  // LQR has no potential field: a grid over its weight cannot apply to the lqr method.
+  EXPECT_NE(LoadError("lqr_apf", kMethods + "grid:\n  controller.apf.w: [1, 2]\n")
+                .find("grid.controller.apf.w: run 0 (method lqr, grid point 0: controller.apf.w=1) is not a valid "
+                      "scene"),
+            std::string::npos);
+}
+
+TEST(SweepLoader, KeysTheSceneLacksAreErrorsAtTheKey) {
+  EXPECT_EQ(LoadError("nokey", "grid:\n  controller.apf.x: [1]\n"),
+            ":4:3: grid.controller.apf.x: the scene format has no key 'controller.apf.x'");
+  EXPECT_EQ(LoadError("top", "sampels: 3\n"),
+            ":3:1: sampels: unknown key 'sampels' (did you mean 'samples'?) (a sweep has name, description, scene, "
+            "seed, set, methods, groups, grid, samples, random, reject, keep)");
+  EXPECT_NE(LoadError("twice", "grid:\n  goal.x: [1]\ngroups:\n  goal.x: [2]\n").find("'goal.x' is varied twice"),
+            std::string::npos);
+  EXPECT_NE(LoadError("fixed", "samples: 2\nrandom:\n  goal.x: 3\n").find("draws nothing"), std::string::npos);
+  EXPECT_NE(LoadError("keep", "keep: some\n").find("expected failures, all or none"), std::string::npos);
+  EXPECT_NE(LoadError("scene", "grid:\n  name: [a]\n").find("a sweep names its runs itself"), std::string::npos);
+}
+
+TEST(SweepLoader, AMissingBaseSceneIsAnErrorAtTheSceneKey) {
+  const std::filesystem::path dir = Dir("missing");
+  std::ofstream(dir / "sweep.yaml") << "name: m\nscene: nowhere.yaml\n";
+  try {
+    LoadSweep((dir / "sweep.yaml").string());
+    FAIL();
+  } catch (const config::SceneError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "scene");
+    EXPECT_NE(std::string(e.what()).find("cannot read the base scene"), std::string::npos);
+  }
+}
+
+TEST(SweepLoader, RunIIsAPureFunctionOfTheFileAndI) {
+  const std::string text = kMethods + "seed: 11\nsamples: 20\nrandom:\n  goal.x: {uniform: [2, 4]}\n"
+                                      "  goal.y: {normal: {mean: 1, std: 0.5}}\n";
+  const SweepDefinition a = Load("pure_a", text), b = Load("pure_b", text);
+  const std::string late = ExportRun(a, 17);
+  for (std::int64_t i = 0; i < 17; ++i) ExportRun(a, i);  // other runs in between change nothing
+  EXPECT_EQ(ExportRun(a, 17).substr(late.find('\n')), late.substr(late.find('\n')));
+  EXPECT_EQ(Materialize(b, 17).cells, Materialize(a, 17).cells);
+  // Methods of one sample see the same draw; another sample another.
+  EXPECT_EQ(Materialize(a, 16).cells[2], Materialize(a, 17).cells[2]);
+  EXPECT_NE(Materialize(a, 15).cells[2], Materialize(a, 17).cells[2]);
+  // Another seed, other draws.
+  const SweepDefinition c = Load("pure_c", kMethods + "seed: 12\nsamples: 20\nrandom:\n  goal.x: {uniform: [2, 4]}\n"
+                                                      "  goal.y: {normal: {mean: 1, std: 0.5}}\n");
+  EXPECT_NE(Materialize(c, 17).cells[3], Materialize(a, 17).cells[3]);
+}
+
+TEST(SweepLoader, TheExportedSceneLoadsBackToTheSameScene) {
+  const SweepDefinition s = Load("export", "samples: 3\nrandom:\n  obstacles[0].motion.velocity: "
+                                           "[{uniform: [-0.3, 0]}, {uniform: [-0.3, 0]}]\n");
+  const MaterializedRun run = Materialize(s, 2);
+  const std::string text = ExportRun(s, 2);
+  const engine::Scene back = engine::LoadSceneFromString(text, "exported.yaml");
+  EXPECT_EQ(engine::SceneHash(back), engine::SceneHash(run.scene));
+  EXPECT_EQ(back.obstacles[0].motion.index(), run.scene.obstacles[0].motion.index());
+}
+
+TEST(SweepLoader, RejectedDrawsAreRedrawnUntilTheRulesHold) {
+  const SweepDefinition s = Load("reject", "samples: 40\nrandom:\n"
+                                           "  obstacles[0].motion.start: [{uniform: [-4, 4]}, {uniform: [0, 6]}]\n"
+                                           "reject:\n  obstacle_start_clearance: 1.5\n  min_start_goal_distance: 1\n");
+  int redrawn = 0;
+  for (std::int64_t i = 0; i < s.RunCount(); ++i) {
+    const MaterializedRun run = Materialize(s, i);
+    redrawn += run.attempts > 1;
+    const Eigen::Vector2d o = std::get<engine::ConstantVelocityMotion>(run.scene.obstacles[0].motion).start;
+    // The body lies within 0.7 m of the rear axle: a clearance ≥ 1.5 m keeps centres > 1.5 m apart.
+    EXPECT_GT((o - run.scene.start.head<2>()).norm(), 1.5) << i;
+  }
+  EXPECT_GT(redrawn, 0);  // the rule did reject some draws
+  EXPECT_NE(LoadError("never", "samples: 2\nrandom:\n  goal.x: {uniform: [-3, -3]}\n"
+                               "  goal.y: {uniform: [3, 3]}\nreject:\n  min_start_goal_distance: 1\n")
+                .find("the rejection rules refused 1000 draws of run 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace testbed::sweep

@@ -1,0 +1,147 @@
+#include "sweep/sweep_runner.h"
+
+#include <gtest/gtest.h>
+
+#include "config/config_issue.h"
+#include "sweep/sweep_loader.h"
+#include "sweep/sweep_merge.h"
+#include "sweep/sweep_summary.h"
+#include "tests/sweep/sweep_test_files.h"
+
+namespace testbed::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_files::Slurp;
+
+fs::path Dir(const std::string& name) { return testing_files::FreshDir("sweep_runner", name, false); }
+
+// 2 methods × 2 grid points × 5 samples, 3 s runs: 20 runs in well under a second.
+SweepDefinition Small() {
+  const fs::path file = testing::WriteSweep(testing_files::FreshDir("sweep_runner", "file", true),
+                                            "seed: 5\nset:\n  duration: 3\nkeep: none\n"
+                                            "methods:\n  lqr: {controller: {type: lqr, Q: [50, 50, 1, 1, 30], R: [5, 5]}}\n"
+                                            "  ppf: {controller.cost: ppf}\n"
+                                            "grid:\n  obstacles[0].shape.radius: [0.1, 0.3]\nsamples: 5\n"
+                                            "random:\n  goal.x: {uniform: [0, 2]}\n");
+  return LoadSweep(file.string());
+}
+
+RunReport RunInto(const SweepDefinition& s, const fs::path& out, int threads, Shard shard = {}, bool resume = false) {
+  RunOptions o;
+  o.out = out;
+  o.threads = threads;
+  o.shard = shard;
+  o.resume = resume;
+  return RunSweep(s, o);
+}
+
+TEST(SweepRunner, RowsAreTheSameBytesWhateverTheThreadCount) {
+  const SweepDefinition s = Small();
+  const fs::path one = Dir("j1"), two = Dir("j2");
+  const RunReport r1 = RunInto(s, one, 1);
+  RunInto(s, two, 2);
+  EXPECT_EQ(r1.ran, 20);
+  const std::string results = Slurp(one / kResultsName);
+  EXPECT_EQ(results, Slurp(two / kResultsName));
+  EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 21);
+  const ResultsTable t = ReadResults(one / kResultsName);
+  for (size_t k = 0; k < t.rows.size(); ++k) EXPECT_EQ(t.rows[k][0], std::to_string(k));  // in run order
+  EXPECT_EQ(Slurp(one / kManifestName), Slurp(two / kManifestName));
+}
+
+TEST(SweepRunner, MergedShardsEqualTheWholeSweep) {
+  const SweepDefinition s = Small();
+  const fs::path whole = Dir("whole");
+  RunInto(s, whole, 2);
+  std::vector<fs::path> shards;
+  for (std::int64_t k = 0; k < 3; ++k) {
+    shards.push_back(Dir("shard" + std::to_string(k)));
+    RunInto(s, shards.back(), 1, {k, 3});
+  }
+  const fs::path merged = Dir("merged");
+  MergeShards(shards, merged);
+  EXPECT_EQ(Slurp(merged / kResultsName), Slurp(whole / kResultsName));
+  EXPECT_EQ(Slurp(merged / kManifestName), Slurp(whole / kManifestName));
+  const SweepManifest m = *ReadManifest(whole);
+  EXPECT_EQ(Summarize(m, ReadResults(merged / kResultsName)).dump(), Summarize(m, ReadResults(whole / kResultsName)).dump());
+  // Missing, repeated and mismatched shards are refused, and nothing is written.
+  const fs::path refused = Dir("refused");
+  EXPECT_THROW(MergeShards({shards[0], shards[2]}, refused), config::InputError);
+  EXPECT_THROW(MergeShards({shards[0], shards[1], shards[1]}, refused), config::InputError);
+  EXPECT_THROW(MergeShards({shards[0], shards[1], whole}, refused), config::InputError);
+  EXPECT_FALSE(fs::exists(refused));
+}
+
+TEST(SweepRunner, ResumeFinishesAKilledSweepWithoutRedoingRuns) {
+  const SweepDefinition s = Small();
+  const fs::path whole = Dir("resume_whole"), killed = Dir("resume_killed");
+  RunInto(s, whole, 2);
+  RunInto(s, killed, 2);
+  // As a kill leaves it: 7 complete rows, half of the 8th, the manifest incomplete.
+  const std::string results = Slurp(whole / kResultsName);
+  size_t cut = 0;
+  for (int line = 0; line < 8; ++line) cut = results.find('\n', cut) + 1;
+  std::ofstream(killed / kResultsName, std::ios::trunc) << results.substr(0, cut + 10);
+  std::string manifest = Slurp(killed / kManifestName);
+  manifest.replace(manifest.find("\"complete\": true"), 16, "\"complete\": false");
+  std::ofstream(killed / kManifestName, std::ios::trunc) << manifest;
+
+  EXPECT_THROW(RunInto(s, killed, 2), config::InputError);  // without --resume: refused
+  const RunReport r = RunInto(s, killed, 2, {}, true);
+  EXPECT_EQ(r.resumed, 7);
+  EXPECT_EQ(r.ran, 13);
+  EXPECT_EQ(Slurp(killed / kResultsName), results);
+  EXPECT_EQ(Slurp(killed / kManifestName), Slurp(whole / kManifestName));
+  const std::string timings = Slurp(killed / kTimingsName);
+  EXPECT_EQ(std::count(timings.begin(), timings.end(), '\n'), 21);
+}
+
+TEST(SweepRunner, RefusesAnotherSweepsDirectoryAndChangesNothing) {
+  const SweepDefinition s = Small();
+  const fs::path dir = Dir("other");
+  RunInto(s, dir, 1);
+  const std::string before = Slurp(dir / kResultsName);
+  SweepDefinition other = s;
+  other.sweep_hash = "0000000000000000";
+  EXPECT_THROW(RunInto(other, dir, 1, {}, true), config::InputError);
+  EXPECT_THROW(RunInto(s, dir, 1, {1, 2}, true), config::InputError);  // another shard
+  EXPECT_EQ(Slurp(dir / kResultsName), before);
+  const fs::path foreign = Dir("foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine";
+  EXPECT_THROW(RunInto(s, foreign, 1), config::InputError);
+  EXPECT_EQ(Slurp(foreign / "notes.txt"), "mine");
+}
+
+TEST(SweepRunner, ARunThatThrowsIsAnErrorRowWithItsReason) {
+  SweepDefinition s = Small();
+  s.grid[0].values[1] = config::Node::Scalar("-1", false, {});  // a negative radius, past the loader's checks
+  const RunRow row = RunOne(s, 10, nullptr);  // grid point 1, sample 0, method lqr
+  EXPECT_EQ(row.outcome, Outcome::kError);
+  const std::vector<std::string> cells = *ParseCsvLine(std::string_view(row.line).substr(0, row.line.size() - 1));
+  EXPECT_EQ(cells.size(), HeaderColumns(s.columns).size());
+  EXPECT_EQ(cells[0], "10");
+  EXPECT_EQ(cells[1], "lqr");
+  EXPECT_EQ(cells[cells.size() - 2], "error");
+  EXPECT_NE(cells.back().find("radius"), std::string::npos) << cells.back();
+}
+
+TEST(SweepRunner, KeepsTheOutputsOfTheRunsKeepSelects) {
+  SweepDefinition s = Small();
+  s.keep = Keep::kAll;
+  const fs::path dir = Dir("keep");
+  RunInto(s, dir, 2);
+  EXPECT_TRUE(fs::exists(dir / kRunsDirName / "19" / "metrics.json"));
+  EXPECT_TRUE(fs::exists(dir / kRunsDirName / "19" / "scene.yaml"));
+  s.keep = Keep::kFailures;
+  const fs::path failures = Dir("keep_failures");
+  RunInto(s, failures, 2);
+  const ResultsTable t = ReadResults(failures / kResultsName);
+  for (const auto& row : t.rows) {
+    EXPECT_EQ(fs::exists(failures / kRunsDirName / row[0]), row[t.Column("outcome")] != "success") << row[0];
+  }
+}
+
+}  // namespace
+}  // namespace testbed::sweep

@@ -1,0 +1,75 @@
+#include "sweep/sweep_summary.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace testbed::sweep {
+namespace {
+
+TEST(WilsonInterval, MatchesPublishedValues) {
+  // Brown, Cai & DasGupta (2001), and the closed form: 0/10 → [0, 0.2775], 5/10 → [0.2366, 0.7634].
+  auto [lo, hi] = WilsonInterval(0, 10);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.27753, 1e-5);
+  std::tie(lo, hi) = WilsonInterval(5, 10);
+  EXPECT_NEAR(lo, 0.23659, 1e-5);
+  EXPECT_NEAR(hi, 0.76341, 1e-5);
+  std::tie(lo, hi) = WilsonInterval(10, 10);
+  EXPECT_NEAR(lo, 0.72247, 1e-5);
+  EXPECT_EQ(hi, 1.0);
+}
+
+TEST(WilsonInterval, CoversTheTrueRateAboutNinetyFivePercentOfTheTime) {
+  // Exact coverage for p = 0.3, n = 50 by summing the binomial over k.
+  const int n = 50;
+  const double p = 0.3;
+  double covered = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const auto [lo, hi] = WilsonInterval(k, n);
+    const double pk = std::exp(std::lgamma(n + 1) - std::lgamma(k + 1) - std::lgamma(n - k + 1) + k * std::log(p) +
+                               (n - k) * std::log(1 - p));
+    if (lo <= p && p <= hi) covered += pk;
+  }
+  EXPECT_GT(covered, 0.93);
+  EXPECT_LT(covered, 0.98);
+}
+
+TEST(Quantile, InterpolatesBetweenOrderStatistics) {
+  const std::vector<double> v = {1, 2, 3, 4};
+  EXPECT_EQ(Quantile(v, 0.0), 1.0);
+  EXPECT_EQ(Quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.1), 1.3);  // numpy.quantile([1, 2, 3, 4], 0.1)
+  EXPECT_TRUE(std::isnan(Quantile({}, 0.5)));
+}
+
+TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
+  SweepManifest m;
+  m.name = "s";
+  m.methods = {"a", "b"};
+  m.groups = {"plant"};
+  m.runs = 4;
+  ResultsTable t;
+  t.header = {"index", "method", "plant", "reach_time", "min_clearance", "admissible", "riccati_failures", "outcome"};
+  t.rows = {{"0", "a", "kinematic", "2", "0.5", "true", "0", "success"},
+            {"1", "b", "kinematic", "", "-0.1", "true", "0", "collision"},
+            {"2", "a", "dynamic", "3", "0.25", "false", "2", "success"},
+            {"3", "b", "dynamic", "", "", "true", "0", "error"}};
+  const nlohmann::ordered_json s = Summarize(m, t);
+  EXPECT_EQ(s["methods"][0]["method"], "a");
+  EXPECT_EQ(s["methods"][0]["success_rate"], 1.0);
+  EXPECT_EQ(s["methods"][0]["claim_rate"], 0.5);           // one of the two was inadmissible
+  EXPECT_EQ(s["methods"][0]["riccati_failure_rate"], 0.5);
+  EXPECT_EQ(s["methods"][0]["reach_time_s"]["p50"], 2.5);
+  EXPECT_EQ(s["methods"][1]["collision_rate"], 0.5);
+  EXPECT_EQ(s["methods"][1]["outcomes"]["error"], 1);
+  EXPECT_EQ(s["methods"][1]["inadmissible_rate"], 0.0);    // errors have no metrics to count
+  ASSERT_EQ(s["by_group"].size(), 4u);
+  EXPECT_EQ(s["by_group"][1]["groups"]["plant"], "dynamic");
+  EXPECT_EQ(s["by_group"][1]["min_clearance_m"]["p50"], 0.25);
+  EXPECT_NE(SummaryText(s).find("  a plant=dynamic"), std::string::npos) << SummaryText(s);
+}
+
+}  // namespace
+}  // namespace testbed::sweep
