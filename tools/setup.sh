@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libeigen3-dev libbullet-dev libyaml-cpp-dev
           libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libslicot-dev liblapack-dev libblas-dev gnuplot-nox
+          parallel  # GNU parallel: sharded sweeps (tools/cluster/parallel.sh)
           libosmesa6-dev libassimp-dev libpng-dev ffmpeg libfreetype-dev fonts-dejavu-core
           clang libclang-rt-14-dev)  # clang and its runtimes: the fuzzing stage (tools/fuzz.sh)
 

@@ -1,0 +1,128 @@
+// `testbed sweep` end to end: exit codes and messages for bad input (nothing written),
+// export reproducing a run bit for bit, and the shipped cluster recipes: shards through
+// GNU parallel and the Slurm array script run directly, merged, equal one process.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/test_files.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using testbed::testing_files::Capture;
+using testbed::testing_files::Slurp;
+using Result = testbed::testing_files::CommandResult;
+
+const std::string kSource = TESTBED_SOURCE_DIR;
+
+Result Cli(const std::string& args) { return Capture(std::string(TESTBED_CLI) + " " + args); }
+
+fs::path Dir(const std::string& name) { return testbed::testing_files::FreshDir("sweep_cli", name, true); }
+
+// A 16-run sweep of 2 s runs.
+fs::path WriteSweep(const fs::path& dir, const std::string& extra = "") {
+  const fs::path p = dir / "sweep.yaml";
+  std::ofstream(p) << "name: cli\nscene: " << kSource << "/scenes/paper/constant-velocity-ppf.yaml\n"
+                   << "seed: 2\nset:\n  duration: 2\nkeep: all\n"
+                   << "methods:\n  lqr: {controller: {type: lqr, Q: [50, 50, 1, 1, 30], R: [5, 5]}}\n"
+                   << "  ppf: {controller.cost: ppf}\nsamples: 8\n"
+                   << "random:\n  obstacles[0].motion.velocity: [{uniform: [-0.4, 0]}, {normal: {mean: -0.2, std: 0.1}}]\n"
+                   << extra;
+  return p;
+}
+
+TEST(SweepCli, HelpOnEverySubcommand) {
+  for (const std::string sub : {"", " check", " run", " export", " merge", " summary"}) {
+    const Result r = Cli("sweep" + sub + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  EXPECT_NE(Cli("sweep run --help").out.find("--shard"), std::string::npos);
+}
+
+TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
+  const fs::path dir = Dir("bad");
+  const fs::path sweep = WriteSweep(dir);
+  const fs::path out = dir / "out";
+  for (const std::string shard : {"3/2", "0/0", "1", "a/2", "-1/2"}) {
+    const Result r = Cli("sweep run " + sweep.string() + " --shard " + shard + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << shard << ": " << r.out;
+    EXPECT_NE(r.out.find("--shard " + shard), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out)) << shard;
+  }
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "name: b\nscene: " << kSource << "/scenes/paper/constant-velocity-ppf.yaml\n"
+                     << "random:\n  goal.x: {uniform: [3, 1]}\n";
+  const Result r = Cli("sweep run " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(bad.string() + ":4:21: random.goal.x.uniform: low 3 is above high 1"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(Cli("sweep export " + sweep.string() + " 16").code, 2);
+  EXPECT_EQ(Cli("sweep export " + sweep.string() + " -1").code, 2);
+}
+
+TEST(SweepCli, AnotherSweepsDirectoryIsRefusedUnchanged) {
+  const fs::path dir = Dir("other");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(Cli("sweep run -q --no-plots " + WriteSweep(dir).string() + " --out " + out.string()).code, 0);
+  const std::string before = Slurp(out / "results.csv");
+  const fs::path changed = Dir("other_changed");
+  const Result r = Cli("sweep run -q --resume " + WriteSweep(changed, "description: changed\n").string() +
+                       " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("holds results of another sweep"), std::string::npos) << r.out;
+  EXPECT_EQ(Slurp(out / "results.csv"), before);
+}
+
+TEST(SweepCli, ExportedRunReproducesTheSweepsRunBitForBit) {
+  const fs::path dir = Dir("export");
+  const fs::path sweep = WriteSweep(dir);
+  const Result run = Cli("sweep run --no-plots " + sweep.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  EXPECT_NE(run.out.find("success [95% interval]"), std::string::npos) << run.out;
+  const Result exported = Cli("sweep export " + sweep.string() + " 13");
+  ASSERT_EQ(exported.code, 0);
+  std::ofstream(dir / "run13.yaml") << exported.out;
+  // No --no-plots: it would change the scene, and its hash, from the one the sweep ran.
+  ASSERT_EQ(Cli("run -q " + (dir / "run13.yaml").string() + " --out " + (dir / "single").string()).code, 0);
+  EXPECT_EQ(Slurp(dir / "single" / "metrics.json"), Slurp(dir / "out" / "runs" / "13" / "metrics.json"));
+  EXPECT_EQ(Slurp(dir / "single" / "trajectory.csv"), Slurp(dir / "out" / "runs" / "13" / "trajectory.csv"));
+}
+
+TEST(SweepCli, ShardsThroughGnuParallelMergeIntoTheSingleProcessResult) {
+  const fs::path dir = Dir("parallel");
+  const fs::path sweep = WriteSweep(dir);
+  ASSERT_EQ(Cli("sweep run -q -j 2 " + sweep.string() + " --out " + (dir / "single").string()).code, 0);
+  const Result r = Capture("TESTBED=" + std::string(TESTBED_CLI) + " " + kSource + "/tools/cluster/parallel.sh " +
+                           sweep.string() + " " + (dir / "sharded").string() + " 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const std::string file : {"results.csv", "summary.json", "sweep.json", "plots/clearance-cdf.svg"}) {
+    EXPECT_EQ(Slurp(dir / "sharded" / "merged" / file), Slurp(dir / "single" / file)) << file;
+  }
+}
+
+TEST(SweepCli, TheSlurmArrayScriptRunsAShardPerTaskAndTheMergeJoinsThem) {
+  const fs::path dir = Dir("slurm");
+  const fs::path sweep = WriteSweep(dir);
+  ASSERT_EQ(Cli("sweep run -q --no-plots " + sweep.string() + " --out " + (dir / "single").string()).code, 0);
+  const std::string env = "TESTBED=" + std::string(TESTBED_CLI) + " SWEEP=" + sweep.string() +
+                          " OUT=" + (dir / "slurm").string() + " SLURM_ARRAY_TASK_COUNT=2 ";
+  for (int k = 0; k < 2; ++k) {
+    const Result r = Capture(env + "SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_CPUS_PER_TASK=2 bash " +
+                             kSource + "/tools/cluster/sweep.sbatch");
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  const Result merge = Capture(env + "SHARDS=2 bash " + kSource + "/tools/cluster/merge.sbatch");
+  ASSERT_EQ(merge.code, 0) << merge.out;
+  EXPECT_EQ(Slurp(dir / "slurm" / "merged" / "results.csv"), Slurp(dir / "single" / "results.csv"));
+  EXPECT_EQ(Slurp(dir / "slurm" / "merged" / "summary.json"), Slurp(dir / "single" / "summary.json"));
+  // Without the array's variables the script says what it needs.
+  const Result bare = Capture("SWEEP=x OUT=y bash " + kSource + "/tools/cluster/sweep.sbatch");
+  EXPECT_NE(bare.code, 0);
+  EXPECT_NE(bare.out.find("submit as a job array"), std::string::npos) << bare.out;
+}
+
+}  // namespace
