@@ -46,3 +46,8 @@ target_compile_definitions(render_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SO
 # --- scale_bench: load and run time against the number of obstacles -----------------------
 add_executable(scale_bench scale_bench.cpp)
 target_link_libraries(scale_bench PRIVATE testbed_engine)
+
+# --- sweep_bench: the sweep runner's per-run overhead, thread scaling and memory ----------
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE testbed_sweep)
+target_compile_definitions(sweep_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
