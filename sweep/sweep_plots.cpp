@@ -147,7 +147,7 @@ void ReachHistogram(const SweepManifest& m, const ResultsTable& t, outputs::Figu
   if (plots.empty()) {
     b << "  set label 1 'no run reached the goal' at graph 0.5, 0.5 center\n  plot [0:1] NaN notitle\n";
   } else {
-    b << "  set yrange [0:*]\n  plot " << plots << "\n";
+    b << "  set xrange [0:*]\n  set yrange [0:*]\n  plot " << plots << "\n";
   }
   set->scripts.emplace_back("reach-time", outputs::FigureScript(Frame("reach-time", m), b.str()));
 }

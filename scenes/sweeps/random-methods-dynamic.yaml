@@ -1,0 +1,47 @@
+# Study 2, dynamic subset: the first 200 scenarios of random-methods.yaml (same seed, same
+# random block, so the same draws) on the Bullet plant, every method.
+# Figures and summary: docs/studies/random-methods-dynamic/ (the README gives the command).
+name: random-methods-dynamic
+description: "Four methods on the first 200 of the random-methods scenarios, dynamic plant."
+scene: random-base.yaml
+set:
+  plant: dynamic
+seed: 20261217
+keep: none
+methods:
+  lqr: {controller: {type: lqr, Q: [50, 50, 1, 1, 30], R: [5, 5]}}
+  ppf: {controller.cost: ppf}
+  mohammadi2016: {controller.cost: mohammadi2016}
+  rostami2018: {controller.cost: rostami2018}
+samples: 200
+random:
+  goal.x: {uniform: [4, 8]}
+  goal.y: {uniform: [-3, 3]}
+  obstacles:
+    repeat:
+      count: {integer: [1, 5]}
+      item:
+        shape: {type: cylinder, radius: {uniform: [0.15, 0.4]}, height: 1}
+        motion:
+          choice:
+            fixed:
+              type: fixed
+              start: [{uniform: [0.5, 8]}, {uniform: [-3.5, 3.5]}]
+            constant_velocity:
+              type: constant_velocity
+              start: [{uniform: [0.5, 8]}, {uniform: [-3.5, 3.5]}]
+              velocity: [{normal: {mean: 0, std: 0.3, clip: [-1, 1]}}, {normal: {mean: 0, std: 0.3, clip: [-1, 1]}}]
+            constant_acceleration:
+              type: constant_acceleration
+              start: [{uniform: [0.5, 8]}, {uniform: [-3.5, 3.5]}]
+              velocity: [{normal: {mean: 0, std: 0.2, clip: [-0.6, 0.6]}}, {normal: {mean: 0, std: 0.2, clip: [-0.6, 0.6]}}]
+              acceleration: [{uniform: [-0.1, 0.1]}, {uniform: [-0.1, 0.1]}]
+            circular:
+              type: circular
+              start: [{uniform: [0.5, 8]}, {uniform: [-3.5, 3.5]}]
+              centre: [{uniform: [2, 6]}, {uniform: [-2, 2]}]
+              angular_rate: {uniform: [-0.3, 0.3]}
+reject:
+  min_start_goal_distance: 4
+  obstacle_start_clearance: 0.5
+  obstacle_goal_clearance: 0.5
