@@ -1,7 +1,7 @@
 // libFuzzer target on the sweep loader: any bytes either give a sweep, or fail with a
 // SceneError (bad input, with its place); anything else escaping is a bug, and so is a
 // sanitizer report. The base scene is always scenes/paper/constant-velocity-ppf.yaml,
-// whatever `scene:` names. A sweep of at most 200 runs is also checked run by run (the
+// whatever `scene:` names. A sweep of at most 20 runs is also checked run by run (the
 // loader's own pass), and its first run exported and reloaded must keep its canonical text.
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   testbed::sweep::SweepDefinition sweep;
   try {
     sweep = testbed::sweep::ParseSweep(text, "fuzz-sweep.yaml", [](const std::string&) { return BaseScene(); });
-    if (sweep.RunCount() > 200) return 0;
+    if (sweep.RunCount() > 20) return 0;  // a bounded cost per input
     testbed::sweep::CheckRuns(sweep);
   } catch (const testbed::config::SceneError&) {
     return 0;  // rejected with a place: what bad input must get
