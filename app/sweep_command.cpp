@@ -11,10 +11,12 @@
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
 #include "config/config_issue.h"
+#include "config/schema_docs.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_merge.h"
 #include "sweep/sweep_plots.h"
 #include "sweep/sweep_runner.h"
+#include "sweep/sweep_settings.h"
 #include "sweep/sweep_summary.h"
 
 namespace testbed::app {
@@ -156,6 +158,8 @@ CLI::App* AddSweepCommand(CLI::App* app, SweepArgs* a) {
       ->check(CLI::ExistingDirectory);
   merge->add_option("--out,-o", a->out, "Merged results directory (new or empty)")->required();
   add_common(merge);
+  sweep->add_subcommand("schema", "Print the sweep file's fixed keys and rejection rules (type, unit, default, "
+                                  "constraints) as Markdown tables");
   CLI::App* summary = sweep->add_subcommand("summary", "Recompute and print the summary of a results directory");
   summary->add_option("dir", a->dirs, "Results directory")->required()->expected(1)->check(CLI::ExistingDirectory);
   add_common(summary);
@@ -167,6 +171,10 @@ int RunSweepCommand(const CLI::App& sweep, const SweepArgs& args) {
   if (sweep.got_subcommand("run")) return Run(args);
   if (sweep.got_subcommand("export")) return Export(args);
   if (sweep.got_subcommand("merge")) return Merge(args);
+  if (sweep.got_subcommand("schema")) {
+    std::printf("%s", config::MarkdownTables(sweep::SweepDocTables()).c_str());
+    return kExitOk;
+  }
   return Summary(args);
 }
 

@@ -1,4 +1,4 @@
-// `testbed sweep`: check, run, export, merge and summary of a sweep file
+// `testbed sweep`: check, run, export, merge, summary and schema of a sweep file
 // (docs/sweep-format.md), on the command line's conventions (exit 2 for bad input with
 // nothing written, 1 when a run could not run, a progress bar on a terminal).
 #pragma once

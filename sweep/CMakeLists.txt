@@ -5,6 +5,7 @@ testbed_add_library(sweep
   random_value.cpp
   sweep_definition.cpp
   sweep_loader.cpp
+  sweep_settings.cpp
   sweep_manifest.cpp
   results_table.cpp
   sweep_runner.cpp

@@ -50,15 +50,19 @@ double ClearanceAt(const engine::Scene& scene, const Eigen::Vector3d& pose) {
 }
 
 // Why the rules reject the scene, or "" when it passes.
-std::string Rejection(const RejectRules& rules, const engine::Scene& scene) {
-  if (!rules.any) return "";
+std::string Rejection(const std::optional<RejectRules>& rules, const engine::Scene& scene) {
+  if (!rules) return "";
   const Eigen::Vector2d start = scene.start.head<2>(), goal = scene.goal.position;
   const double theta = scene.start[2];
-  if ((goal - start).norm() < rules.min_start_goal_distance) return "start and goal closer than min_start_goal_distance";
-  if (ClearanceAt(scene, {start.x(), start.y(), theta}) < rules.obstacle_start_clearance) {
+  if (rules->min_start_goal_distance && (goal - start).norm() < *rules->min_start_goal_distance) {
+    return "start and goal closer than min_start_goal_distance";
+  }
+  if (rules->obstacle_start_clearance &&
+      ClearanceAt(scene, {start.x(), start.y(), theta}) < *rules->obstacle_start_clearance) {
     return "an obstacle within obstacle_start_clearance of the start";
   }
-  if (ClearanceAt(scene, {goal.x(), goal.y(), theta}) < rules.obstacle_goal_clearance) {
+  if (rules->obstacle_goal_clearance &&
+      ClearanceAt(scene, {goal.x(), goal.y(), theta}) < *rules->obstacle_goal_clearance) {
     return "an obstacle within obstacle_goal_clearance of the goal";
   }
   return "";

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -14,6 +15,7 @@
 #include "config/node.h"
 #include "engine/scene.h"
 #include "sweep/random_value.h"
+#include "sweep/sweep_settings.h"
 
 namespace testbed::sweep {
 
@@ -47,19 +49,6 @@ struct RandomKey {
   RandomValue value;
 };
 
-// Rules a random draw must pass, else it is redrawn (at most kMaxAttempts times).
-struct RejectRules {
-  double min_start_goal_distance = 0.0;   // m, between the start and goal positions
-  double obstacle_start_clearance = -1e300;  // m, robot at the start to each obstacle at t = 0
-  double obstacle_goal_clearance = -1e300;   // m, robot at the goal (start heading) to each obstacle at t = 0
-  bool any = false;                       // a rule was given
-  config::Source place;
-};
-inline constexpr int kMaxAttempts = 1000;
-
-// Which runs keep their own metrics.json, trajectory.csv and scene.yaml.
-enum class Keep { kFailures, kAll, kNone };
-
 struct SweepDefinition {
   std::string name;
   std::string description;
@@ -74,7 +63,8 @@ struct SweepDefinition {
   std::vector<Axis> grid;
   std::int64_t samples = 1;
   std::vector<RandomKey> random;
-  RejectRules reject;
+  std::optional<RejectRules> reject;  // none: every draw is kept
+  config::Source reject_place;
   Keep keep = Keep::kFailures;
   config::Node base_document;      // the base scene's tree with `set` applied
 

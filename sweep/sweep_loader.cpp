@@ -20,8 +20,6 @@ namespace {
 using config::Fail;
 using config::Node;
 
-const std::vector<std::string> kTopKeys = {"name",   "description", "scene",  "seed",   "set",  "methods",
-                                           "groups", "grid",        "samples", "random", "reject", "keep"};
 constexpr std::int64_t kMaxRuns = std::int64_t{1} << 31;
 
 // A scene key path written as a key of the sweep file, checked against the scene schema.
@@ -130,36 +128,29 @@ std::vector<RandomKey> RandomKeys(const Node& map) {
   return out;
 }
 
-RejectRules Reject(const Node& map) {
-  RejectRules r;
-  r.place = map.source;
-  r.any = true;
-  for (const Node::Entry& e : MapOf(map, "reject", "a map of rejection rules").entries) {
-    const std::string key = config::ChildKey("reject", e.key);
-    const double v = config::ReadNumber(e.value, key, "m");
-    if (e.key == "min_start_goal_distance") {
-      if (v < 0) Fail(e.value, key, "a distance cannot be negative");
-      r.min_start_goal_distance = v;
-    } else if (e.key == "obstacle_start_clearance") {
-      r.obstacle_start_clearance = v;
-    } else if (e.key == "obstacle_goal_clearance") {
-      r.obstacle_goal_clearance = v;
-    } else {
-      Fail(e.key_source, key, "unknown rule '" + e.key + "' (rules: min_start_goal_distance, "
-                              "obstacle_start_clearance, obstacle_goal_clearance)" +
-                                  config::DidYouMean(e.key, {"min_start_goal_distance", "obstacle_start_clearance",
-                                                              "obstacle_goal_clearance"}));
-    }
-  }
-  return r;
+// The node a schema issue names below `map` (its first key), else the map.
+const Node& At(const Node& map, const std::string& key) {
+  const Node* n = map.IsMap() ? map.Find(key.substr(0, key.find_first_of(".["))) : nullptr;
+  return n ? *n : map;
 }
 
-Keep ReadKeep(const Node& n) {
-  const std::string s = config::ReadString(n, "keep");
-  if (s == "failures") return Keep::kFailures;
-  if (s == "all") return Keep::kAll;
-  if (s == "none") return Keep::kNone;
-  Fail(n, "keep", "expected failures, all or none, found '" + s + "'");
+// Reads a map through its schema and checks its bounds; problems at their nodes.
+template <class T>
+T ReadChecked(const Node& map, const std::string& path) {
+  const config::MapSchema<T>& schema = SchemaOf(config::Tag<T>{});
+  T value{};
+  config::ReadMap(schema, map, path, &value);
+  if (const config::MaybeIssue issue = schema.Check(value)) {
+    Fail(At(map, issue->key()), config::ChildKey(path, issue->key()), issue->message);
+  }
+  return value;
+}
+
+// Every top-level key: the settings' and the sections'.
+std::vector<std::string> TopKeys() {
+  std::vector<std::string> keys = SchemaOf(config::Tag<SweepSettings>{}).AllKeys();
+  keys.insert(keys.end(), SweepSectionKeys().begin(), SweepSectionKeys().end());
+  return keys;
 }
 
 // No key may be set by two of grid, groups and random (which value wins would be hidden).
@@ -175,8 +166,7 @@ void CheckDistinctKeys(const SweepDefinition& s) {
   for (const RandomKey& r : s.random) add(r.key, r.place, "random");
 }
 
-std::string ResolveScene(const Node& n, const std::string& file_label) {
-  const std::string given = config::ReadString(n, "scene");
+std::string ResolveScene(const Node& n, const std::string& given, const std::string& file_label) {
   if (given.empty()) Fail(n, "scene", "name the base scene file");
   const std::filesystem::path p(given);
   if (p.is_absolute() || file_label.empty() || file_label == "<stdin>") return given;
@@ -235,7 +225,7 @@ void CheckRun(const SweepDefinition& s, std::int64_t run, const config::Source& 
     const auto [place, key] = Culprit(s, run, e.key(), scene_place);
     throw config::SceneError(place, key, Describe(s, run) + " is not a valid scene: " + e.what());
   } catch (const RejectedDraws& e) {
-    throw config::SceneError(s.reject.place, "reject", e.what());
+    throw config::SceneError(s.reject_place, "reject", e.what());
   } catch (const std::invalid_argument& e) {
     throw config::SceneError(scene_place, "scene", Describe(s, run) + " is not a valid scene: " + e.what());
   }
@@ -257,29 +247,31 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   SweepDefinition s;
   s.file = file_label;
   s.sweep_hash = engine::Fnv1a64Hex(text);
+  const std::vector<std::string> top_keys = TopKeys();
   for (const Node::Entry& e : root.entries) {
-    if (std::find(kTopKeys.begin(), kTopKeys.end(), e.key) == kTopKeys.end()) {
-      Fail(e.key_source, e.key, "unknown key '" + e.key + "'" + config::DidYouMean(e.key, kTopKeys) +
-                                    " (a sweep has " + config::Join(kTopKeys) + ")");
+    if (std::find(top_keys.begin(), top_keys.end(), e.key) == top_keys.end()) {
+      Fail(e.key_source, e.key, "unknown key '" + e.key + "'" + config::DidYouMean(e.key, top_keys) +
+                                    " (a sweep has " + config::Join(top_keys) + ")");
     }
   }
-  const Node* name = root.Find("name");
+  Node fixed_keys = Node::Map(root.source);
+  for (const Node::Entry& e : root.entries) {
+    const auto& sections = SweepSectionKeys();
+    if (std::find(sections.begin(), sections.end(), e.key) == sections.end()) fixed_keys.entries.push_back(e);
+  }
+  for (const char* key : {"name", "scene"}) {
+    if (!root.Find(key)) {
+      Fail(root, key, std::string("missing required key '") + key + "' in the sweep (a sweep needs a name and a base scene)");
+    }
+  }
+  const SweepSettings settings = ReadChecked<SweepSettings>(fixed_keys, "");
+  s.name = settings.name;
+  if (!ValidName(s.name)) Fail(*root.Find("name"), "name", "a sweep name is 1 to 64 letters, digits, '_', '-' or '.'");
+  s.description = settings.description;
+  s.seed = static_cast<std::uint64_t>(settings.seed);
+  s.samples = settings.samples;
+  s.keep = settings.keep;
   const Node* scene = root.Find("scene");
-  if (!name) config::FailMissing(root, "", "name", "a sweep needs a name and a base scene");
-  if (!scene) config::FailMissing(root, "", "scene", "a sweep needs a name and a base scene");
-  s.name = config::ReadString(*name, "name");
-  if (!ValidName(s.name)) Fail(*name, "name", "a sweep name is 1 to 64 letters, digits, '_', '-' or '.'");
-  if (const Node* n = root.Find("description")) s.description = config::ReadString(*n, "description");
-  if (const Node* n = root.Find("seed")) {
-    const long seed = config::ReadInteger(*n, "seed");
-    if (seed < 0) Fail(*n, "seed", "a seed is a whole number ≥ 0");
-    s.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (const Node* n = root.Find("samples")) {
-    s.samples = config::ReadInteger(*n, "samples");
-    if (s.samples < 1 || s.samples > kMaxRuns) Fail(*n, "samples", "samples must lie in [1, 2^31]");
-  }
-  if (const Node* n = root.Find("keep")) s.keep = ReadKeep(*n);
   if (const Node* n = root.Find("set")) s.fixed = Assignments(*n, "set");
   if (const Node* n = root.Find("methods")) {
     s.methods = Methods(*n);
@@ -289,15 +281,18 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   if (const Node* n = root.Find("groups")) s.groups = Axes(*n, "groups", false);
   if (const Node* n = root.Find("grid")) s.grid = Axes(*n, "grid", true);
   if (const Node* n = root.Find("random")) s.random = RandomKeys(*n);
-  if (const Node* n = root.Find("reject")) s.reject = Reject(*n);
-  if (s.reject.any && s.random.empty()) Fail(*root.Find("reject"), "reject", "rejection rules need 'random' draws to redraw");
+  if (const Node* n = root.Find("reject")) {
+    s.reject = ReadChecked<RejectRules>(*n, "reject");
+    s.reject_place = n->source;
+    if (s.random.empty()) Fail(*n, "reject", "rejection rules need 'random' draws to redraw");
+  }
   CheckDistinctKeys(s);
 
   double runs = static_cast<double>(s.GridPoints()) * static_cast<double>(s.samples) *
                 static_cast<double>(s.GroupCombos()) * static_cast<double>(s.methods.size());
   if (runs > static_cast<double>(kMaxRuns)) Fail(root, "", "the sweep has more than 2^31 runs");
 
-  s.base_scene = ResolveScene(*scene, file_label);
+  s.base_scene = ResolveScene(*scene, settings.scene, file_label);
   std::string base_text;
   try {
     base_text = (read ? read : ReadFile(DefaultRead))(s.base_scene);

@@ -2,6 +2,9 @@
 // a shell command's exit code and output.
 #pragma once
 
+#include <algorithm>
+#include <vector>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -44,6 +47,22 @@ inline CommandResult Capture(const std::string& command) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// The YAML files under the repository's scenes/: the scenes (everything but the sweep
+// files directly in scenes/sweeps/; their base scenes lie in scenes/sweeps/bases/), or
+// the sweep files. Sorted.
+inline std::vector<std::filesystem::path> RepositoryYaml(const std::filesystem::path& source_dir, bool sweeps) {
+  std::vector<std::filesystem::path> files;
+  const std::filesystem::path root = source_dir / "scenes";
+  if (!std::filesystem::is_directory(root)) return files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".yaml") continue;
+    const bool sweep = entry.path().parent_path() == root / "sweeps";
+    if (sweep == sweeps) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace testbed::testing_files

@@ -43,9 +43,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 # seeds TARGET DIR: copies the target's seed inputs into DIR.
 seeds() {
   if [ "$1" = sweep ]; then
-    find "$root/scenes/sweeps" -name '*.yaml' -exec cp -n {} "$2/" \;
+    find "$root/scenes/sweeps" -maxdepth 1 -name '*.yaml' -exec cp -n {} "$2/" \;
   else
-    find "$root/scenes" -name '*.yaml' -not -path '*/sweeps/*' -exec cp -n {} "$2/" \;
+    find "$root/scenes" -name '*.yaml' -not -regex '.*/scenes/sweeps/[^/]*\.yaml' -exec cp -n {} "$2/" \;
   fi
 }
 reproducer_dir() { if [ "$1" = sweep ]; then echo "$root/tests/fuzz/sweep-reproducers"; else echo "$root/tests/fuzz/reproducers"; fi; }

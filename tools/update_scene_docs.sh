@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Writes the schema's tables (`testbed schema`) into docs/scene-format.md: the text between
-# each `<!-- schema: PATH -->` marker and the next `<!-- /schema -->` becomes that table.
+# Writes the schema's tables into the docs: `testbed schema` into docs/scene-format.md and
+# `testbed sweep schema` into docs/sweep-format.md. The text between each
+# `<!-- schema: PATH -->` marker and the next `<!-- /schema -->` becomes that table.
 # Tables the page has no marker for are listed, and the page is left as it was; so is it
 # when a marker names no table. Run after changing a schema declaration (the docs test
 # fails until then).
@@ -9,15 +10,19 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 testbed=${1:-$root/build/testbed}
-page=$root/docs/scene-format.md
 [[ -x $testbed ]] || { echo "update_scene_docs: $testbed not found; build first (bash tools/setup.sh)" >&2; exit 2; }
+
+# update PAGE COMMAND...: the tables COMMAND prints into PAGE.
+update() {
+page=$root/docs/$1
+shift
 
 tables=$(mktemp)
 updated=$(mktemp)
 trap 'rm -f "$tables" "$updated"' EXIT
-"$testbed" schema >"$tables"
+"$testbed" "$@" >"$tables"
 
-awk -v tables="$tables" '
+awk -v tables="$tables" -v page="$page" '
   BEGIN {
     while ((getline line < tables) > 0) {
       if (line ~ /^<!-- schema: /) { key = line; body[key] = ""; order[++n] = key }
@@ -33,7 +38,7 @@ awk -v tables="$tables" '
   !skipping { print }
   END {
     for (i = 1; i <= n; ++i) if (!(order[i] in seen)) {
-      printf "update_scene_docs: docs/scene-format.md has no marker for %s\n", order[i] > "/dev/stderr"; bad = 1
+      printf "update_scene_docs: %s has no marker for %s\n", page, order[i] > "/dev/stderr"; bad = 1
     }
     exit bad
   }
@@ -44,3 +49,8 @@ else
   cp "$updated" "$page"
   echo "update_scene_docs: wrote the schema's tables into $page"
 fi
+rm -f "$tables" "$updated"
+}
+
+update scene-format.md schema
+update sweep-format.md sweep schema

@@ -3,7 +3,7 @@
 # Figures and summary: docs/studies/random-methods-dynamic/ (the README gives the command).
 name: random-methods-dynamic
 description: "Four methods on the first 200 of the random-methods scenarios, dynamic plant."
-scene: random-base.yaml
+scene: bases/random.yaml
 set:
   plant: dynamic
 seed: 20261217

@@ -5,7 +5,7 @@
 # Figures and summary: docs/studies/random-methods/ (the README gives the command).
 name: random-methods
 description: "Four methods on 1,000 random multi-obstacle scenarios, kinematic plant."
-scene: random-base.yaml
+scene: bases/random.yaml
 seed: 20261217
 keep: none
 methods:

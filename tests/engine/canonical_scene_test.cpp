@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_files.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,12 +16,7 @@ namespace testbed::engine {
 namespace {
 
 std::vector<std::filesystem::path> RepositoryScenes() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(
-           std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes")) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  return files;
+  return testing_files::RepositoryYaml(TESTBED_SOURCE_DIR, false);
 }
 
 void ExpectRoundTrip(const Scene& scene, const std::string& what) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_files.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -884,16 +886,8 @@ TEST(SceneLoader, EnumSpellingsComeFromTheirNameTables) {
 // The scene files in the repository.
 
 TEST(SceneLoader, EveryRepositorySceneLoads) {
-  const std::filesystem::path root = std::filesystem::path(TESTBED_SOURCE_DIR) / "scenes";
-  std::vector<std::filesystem::path> files;
-  if (std::filesystem::is_directory(root)) {
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
-        files.push_back(entry.path());
-      }
-    }
-  }
-  if (files.empty()) GTEST_SKIP() << "no scene files under " << root << " yet";
+  const std::vector<std::filesystem::path> files = testing_files::RepositoryYaml(TESTBED_SOURCE_DIR, false);
+  ASSERT_FALSE(files.empty());
   for (const auto& file : files) {
     try {
       const Scene s = LoadScene(file.string());

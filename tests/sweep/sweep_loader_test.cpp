@@ -79,11 +79,14 @@ TEST(SweepLoader, KeysTheSceneLacksAreErrorsAtTheKey) {
             ":4:3: grid.controller.apf.x: the scene format has no key 'controller.apf.x'");
   EXPECT_EQ(LoadError("top", "sampels: 3\n"),
             ":3:1: sampels: unknown key 'sampels' (did you mean 'samples'?) (a sweep has name, description, scene, "
-            "seed, set, methods, groups, grid, samples, random, reject, keep)");
+            "seed, samples, keep, set, methods, groups, grid, random, reject)");
   EXPECT_NE(LoadError("twice", "grid:\n  goal.x: [1]\ngroups:\n  goal.x: [2]\n").find("'goal.x' is varied twice"),
             std::string::npos);
   EXPECT_NE(LoadError("fixed", "samples: 2\nrandom:\n  goal.x: 3\n").find("draws nothing"), std::string::npos);
-  EXPECT_NE(LoadError("keep", "keep: some\n").find("expected failures, all or none"), std::string::npos);
+  EXPECT_EQ(LoadError("keep", "keep: some\n"), ":3:7: keep: unknown keep 'some'; expected one of: failures, all, none");
+  EXPECT_EQ(LoadError("seed", "seed: -1\n"), ":3:7: seed: must be an integer >= 0, found -1");
+  EXPECT_EQ(LoadError("reject", "samples: 2\nrandom: {goal.x: {uniform: [1, 2]}}\nreject: {min_start_goal_distance: -1}\n"),
+            ":5:35: reject.min_start_goal_distance: must be >= 0 m, found -1 m");
   EXPECT_NE(LoadError("scene", "grid:\n  name: [a]\n").find("a sweep names its runs itself"), std::string::npos);
 }
 
@@ -144,6 +147,25 @@ TEST(SweepLoader, RejectedDrawsAreRedrawnUntilTheRulesHold) {
                                "  goal.y: {uniform: [3, 3]}\nreject:\n  min_start_goal_distance: 1\n")
                 .find("the rejection rules refused 1000 draws of run 0"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace testbed::sweep
+
+namespace testbed::sweep {
+namespace {
+
+TEST(SweepLoader, EveryRepositorySweepLoads) {
+  const std::vector<std::filesystem::path> files = testing_files::RepositoryYaml(TESTBED_SOURCE_DIR, true);
+  ASSERT_GE(files.size(), 7u);
+  for (const auto& file : files) {
+    try {
+      const SweepDefinition s = LoadSweep(file.string());
+      EXPECT_GT(s.RunCount(), 0) << file;
+    } catch (const config::SceneError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
 }
 
 }  // namespace

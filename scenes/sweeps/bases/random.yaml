@@ -1,4 +1,4 @@
-# The base scene of the random-scenario studies (random-methods*.yaml): the robot at rest at
+# The base scene of the random-scenario studies (../random-methods*.yaml): the robot at rest at
 # the origin facing +x; the sweeps draw the goal and 1-5 moving obstacles. Not a study by
 # itself: `testbed run` on it drives to (6, 0) with no obstacle.
 name: random-base
