@@ -33,10 +33,11 @@ run() {
   local out=out/studies/$name
   echo "== $name" >&2
   mkdir -p out/studies
-  "$testbed" sweep run "$1" --out "$out" --resume "${jobs[@]}" | tee "$out.summary.txt"
+  "$testbed" sweep run "$1" --out "$out" --resume "${jobs[@]}"
   mkdir -p "$2"
+  # The table without the run's wall time: the same bytes for the same results.
+  "$testbed" sweep summary "$out" --no-plots >"$2/summary.txt"
   cp "$out/summary.json" "$2/summary.json"
-  mv "$out.summary.txt" "$2/summary.txt"
   cp "$out"/plots/*.png "$2/"
 }
 
