@@ -288,9 +288,14 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   }
   CheckDistinctKeys(s);
 
-  double runs = static_cast<double>(s.GridPoints()) * static_cast<double>(s.samples) *
-                static_cast<double>(s.GroupCombos()) * static_cast<double>(s.methods.size());
-  if (runs > static_cast<double>(kMaxRuns)) Fail(root, "", "the sweep has more than 2^31 runs");
+  // Counted in doubles: the integer product of many long axes could overflow.
+  double runs = static_cast<double>(s.samples) * static_cast<double>(s.methods.size());
+  for (const auto* axes : {&s.grid, &s.groups}) {
+    for (const Axis& a : *axes) runs *= static_cast<double>(a.values.size());
+  }
+  if (runs > static_cast<double>(kMaxRuns)) {
+    Fail(root, "runs", "the sweep has more than 2^31 runs (grid points x samples x group values x methods)");
+  }
 
   s.base_scene = ResolveScene(*scene, settings.scene, file_label);
   std::string base_text;

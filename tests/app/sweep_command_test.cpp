@@ -125,4 +125,36 @@ TEST(SweepCli, TheSlurmArrayScriptRunsAShardPerTaskAndTheMergeJoinsThem) {
   EXPECT_NE(bare.out.find("submit as a job array"), std::string::npos) << bare.out;
 }
 
+TEST(SweepCli, SubmitSubmitsTheArrayAndAMergeThatWaitsForIt) {
+  // A stand-in sbatch on PATH records its arguments and answers with a job id.
+  const fs::path dir = Dir("submit");
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "sbatch") << "#!/bin/bash\necho \"$*\" >> " << (dir / "sbatch.log").string()
+                                << "\nif [[ \"$*\" == *--array* ]]; then echo 4242; else echo 4243; fi\n";
+  fs::permissions(bin / "sbatch", fs::perms::owner_all);
+  const fs::path sweep = WriteSweep(dir);
+  const Result r = Capture("PATH=" + bin.string() + ":$PATH TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource +
+                           "/tools/cluster/submit.sh " + sweep.string() + " " + (dir / "out").string() +
+                           " 3 --cpus-per-task=2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string log = Slurp(dir / "sbatch.log");
+  const size_t nl = log.find('\n');
+  const std::string array = log.substr(0, nl), merge = log.substr(nl + 1);
+  EXPECT_NE(array.find("--array=0-2"), std::string::npos) << array;
+  EXPECT_NE(array.find("--cpus-per-task=2"), std::string::npos) << array;
+  EXPECT_NE(array.find("SWEEP=" + sweep.string()), std::string::npos) << array;
+  EXPECT_NE(array.find("tools/cluster/sweep.sbatch"), std::string::npos) << array;
+  EXPECT_NE(merge.find("--dependency=afterok:4242"), std::string::npos) << merge;
+  EXPECT_NE(merge.find("SHARDS=3"), std::string::npos) << merge;
+  EXPECT_NE(merge.find("tools/cluster/merge.sbatch"), std::string::npos) << merge;
+  // A bad sweep file fails before anything is submitted.
+  fs::remove(dir / "sbatch.log");
+  std::ofstream(dir / "bad.yaml") << "name: b\n";
+  const Result bad = Capture("PATH=" + bin.string() + ":$PATH TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource +
+                             "/tools/cluster/submit.sh " + (dir / "bad.yaml").string() + " " + (dir / "out2").string() + " 3");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_FALSE(fs::exists(dir / "sbatch.log"));
+}
+
 }  // namespace
