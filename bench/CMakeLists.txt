@@ -51,3 +51,7 @@ target_link_libraries(scale_bench PRIVATE testbed_engine)
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE testbed_sweep)
 target_compile_definitions(sweep_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- qp_bench: the safety filter's dense QP solver on filter-shaped problems -------------
+add_executable(qp_bench qp_bench.cpp)
+target_link_libraries(qp_bench PRIVATE testbed_math)
