@@ -108,6 +108,12 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   merged.shard_runs = merged.runs;
   merged.complete = true;
   fs::create_directories(out);
+  // The kept runs' directories, copied (each run is in exactly one shard).
+  for (const fs::path* dir : by_index) {
+    if (fs::is_directory(*dir / kRunsDirName)) {
+      fs::copy(*dir / kRunsDirName, out / kRunsDirName, fs::copy_options::recursive);
+    }
+  }
   common::WriteFileAtomically(out / kResultsName, results);
   common::WriteFileAtomically(out / kTimingsName, timing_text);
   common::WriteFileAtomically(out / kManifestName, merged.Json());

@@ -1,7 +1,8 @@
 // `testbed sweep merge`: shard directories of one sweep (each complete, every shard
 // 0..N-1 once) joined into the directory the unsharded sweep writes: results.csv and
-// timings.csv in run-index order, sweep.json as shard 0/1. Mismatched, missing,
-// repeated or unfinished shards are config::InputErrors, and nothing is written.
+// timings.csv in run-index order, sweep.json as shard 0/1, and the kept runs'
+// directories copied into runs/. Mismatched, missing, repeated or unfinished shards are
+// config::InputErrors, and nothing is written.
 #pragma once
 
 #include <filesystem>

@@ -18,6 +18,7 @@ using outputs::NumberText;
 constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",
                                     "#000000"};
 constexpr int kHistogramBins = 20;
+constexpr size_t kMaxLabelledCells = 144;  // heat-map cells that get their rate as text
 
 const std::vector<engine::PlotFormat> kFormats = {engine::PlotFormat::kPng, engine::PlotFormat::kSvg,
                                                   engine::PlotFormat::kPdf};
@@ -90,7 +91,12 @@ void HeatMaps(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet*
       << "  set ytics " << Tics(ys) << "\n"
       << "  set cbrange [0:1]\n  set cblabel 'success rate'\n  set palette defined (0 '#D55E00', 0.5 '#F0E442', 1 '#009E73')\n"
       << "  set xrange [-0.5:" << NumberText(static_cast<double>(xs.size()) - 0.5) << "]\n  set yrange [-0.5:" << NumberText(static_cast<double>(ys.size()) - 0.5) << "]\n"
-      << "  unset grid\n  plot '" << name << ".dat' using 1:2:3 with image notitle\n";
+      << "  unset grid\n  plot '" << name << ".dat' using 1:2:3 with image notitle";
+    // Each cell's rate written on it, while the cells are large enough to hold it.
+    if (xs.size() * ys.size() <= kMaxLabelledCells) {
+      b << ", '' using 1:2:(sprintf('%.0f%%', 100 * $3)) with labels font ',8' notitle";
+    }
+    b << "\n";
     set->scripts.emplace_back(name, outputs::FigureScript(Frame(name, m), b.str()));
   }
 }

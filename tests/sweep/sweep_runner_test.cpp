@@ -61,6 +61,7 @@ TEST(SweepRunner, MergedShardsEqualTheWholeSweep) {
   }
   const fs::path merged = Dir("merged");
   MergeShards(shards, merged);
+  EXPECT_FALSE(fs::exists(merged / kRunsDirName));  // keep: none
   EXPECT_EQ(Slurp(merged / kResultsName), Slurp(whole / kResultsName));
   EXPECT_EQ(Slurp(merged / kManifestName), Slurp(whole / kManifestName));
   const SweepManifest m = *ReadManifest(whole);
@@ -125,6 +126,23 @@ TEST(SweepRunner, ARunThatThrowsIsAnErrorRowWithItsReason) {
   EXPECT_EQ(cells[1], "lqr");
   EXPECT_EQ(cells[cells.size() - 2], "error");
   EXPECT_NE(cells.back().find("radius"), std::string::npos) << cells.back();
+}
+
+TEST(SweepRunner, MergeGathersTheKeptRunsOfEveryShard) {
+  SweepDefinition s = Small();
+  s.keep = Keep::kAll;
+  std::vector<fs::path> shards;
+  for (std::int64_t k = 0; k < 2; ++k) {
+    shards.push_back(Dir("kept_shard" + std::to_string(k)));
+    RunInto(s, shards.back(), 1, {k, 2});
+  }
+  const fs::path merged = Dir("kept_merged");
+  MergeShards(shards, merged);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(Slurp(merged / kRunsDirName / std::to_string(i) / "metrics.json"),
+              Slurp(shards[static_cast<size_t>(i % 2)] / kRunsDirName / std::to_string(i) / "metrics.json"))
+        << i;
+  }
 }
 
 TEST(SweepRunner, KeepsTheOutputsOfTheRunsKeepSelects) {
