@@ -98,7 +98,8 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
 
   const fs::path timings = dir / kTimingsName;
   std::string timing_text = "index,wall_s\n";
-  const std::vector<std::string_view> timing_lines = CompleteLines(ReadText(timings));
+  const std::string old_timings = ReadText(timings);  // the views below point into it
+  const std::vector<std::string_view> timing_lines = CompleteLines(old_timings);
   for (size_t k = 1; k < timing_lines.size() && static_cast<std::int64_t>(k) <= done; ++k) {
     timing_text += std::string(timing_lines[k]) + "\n";
   }
