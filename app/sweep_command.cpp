@@ -37,11 +37,12 @@ int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const S
                 sweep::kSummaryName, sweep::kTimingsName, sweep::kManifestName,
                 args.no_plots ? "" : (" and " + (dir / sweep::kPlotsDirName).string() + "/").c_str());
   }
+  // The table is complete: runs that could not run are results too (their rows say why),
+  // and a job array or a pipeline must go on to the merge.
   const std::int64_t errors = summary["all"]["outcomes"]["error"].get<std::int64_t>();
   if (errors > 0) {
-    std::fprintf(stderr, "%lld run(s) could not run (outcome error; their reason is in results.csv)\n",
+    std::fprintf(stderr, "warning: %lld run(s) could not run (outcome error; results.csv's reason says why)\n",
                  static_cast<long long>(errors));
-    return kExitFailed;
   }
   return kExitOk;
 }

@@ -133,7 +133,9 @@ std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line) {
 
 size_t ResultsTable::Column(const std::string& name) const {
   const auto it = std::find(header.begin(), header.end(), name);
-  if (it == header.end()) throw std::out_of_range("results.csv has no column '" + name + "'");
+  if (it == header.end()) {
+    throw config::InputError("results.csv has no column '" + name + "': not the results of this sweep");
+  }
   return static_cast<size_t>(it - header.begin());
 }
 

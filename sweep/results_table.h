@@ -44,7 +44,7 @@ std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line);
 struct ResultsTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
-  // The index of column `name`; throws std::out_of_range when absent.
+  // The index of column `name`; throws config::InputError when absent.
   size_t Column(const std::string& name) const;
 };
 

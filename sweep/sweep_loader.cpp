@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 
 #include "config/config_issue.h"
 #include "config/overrides.h"
@@ -153,13 +152,28 @@ std::vector<std::string> TopKeys() {
   return keys;
 }
 
-// No key may be set by two of grid, groups and random (which value wins would be hidden).
+// Whether key path `a` is `b` or lies inside it, or the other way round.
+bool Overlaps(const std::string& a, const std::string& b) {
+  const auto inside = [](const std::string& x, const std::string& y) {
+    return x.size() >= y.size() && x.compare(0, y.size(), y) == 0 &&
+           (x.size() == y.size() || x[y.size()] == '.' || x[y.size()] == '[');
+  };
+  return inside(a, b) || inside(b, a);
+}
+
+// No key may be varied by two of grid, groups and random, nor lie inside another varied
+// key (which value wins would be hidden, and two columns would share a name).
 void CheckDistinctKeys(const SweepDefinition& s) {
-  std::set<std::string> seen;
+  std::vector<std::pair<std::string, std::string>> seen;  // key, section
   const auto add = [&seen](const std::string& key, const config::Source& place, const std::string& section) {
-    if (!seen.insert(key).second) {
-      Fail(place, config::ChildKey(section, key), "'" + key + "' is varied twice (by grid, groups or random)");
+    for (const auto& [other, other_section] : seen) {
+      if (Overlaps(key, other)) {
+        Fail(place, config::ChildKey(section, key),
+             "'" + key + "' overlaps '" + other + "' of " + other_section +
+                 ": a key may be varied once (by grid, groups or random), and not inside another varied key");
+      }
     }
+    seen.emplace_back(key, section);
   };
   for (const Axis& a : s.groups) add(a.key, a.place, "groups");
   for (const Axis& a : s.grid) add(a.key, a.place, "grid");
@@ -174,15 +188,6 @@ std::string ResolveScene(const Node& n, const std::string& given, const std::str
 }
 
 std::string DefaultRead(const std::string& path) { return config::ReadDocumentFile(path, "scene"); }
-
-// Whether key path `a` is `b` or lies inside it, or the other way round.
-bool Overlaps(const std::string& a, const std::string& b) {
-  const auto inside = [](const std::string& x, const std::string& y) {
-    return x.size() >= y.size() && x.compare(0, y.size(), y) == 0 &&
-           (x.size() == y.size() || x[y.size()] == '.' || x[y.size()] == '[');
-  };
-  return inside(a, b) || inside(b, a);
-}
 
 // "grid point 3 (controller.alpha=[0.5, 0.5, 0.5]), method ppf"
 std::string Describe(const SweepDefinition& s, std::int64_t run) {

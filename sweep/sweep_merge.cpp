@@ -101,7 +101,19 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
                                " is not run " + std::to_string(i));
     }
     results += row;
-    if (position < timings[shard].size()) timing_text += timings[shard][position];
+  }
+  // Timings by their index (a shard killed between a row and its timing lacks that one).
+  std::vector<const std::string*> timing_of(static_cast<size_t>(manifests.front().runs), nullptr);
+  for (const auto& lines : timings) {
+    for (const std::string& line : lines) {
+      const std::string index = line.substr(0, line.find(','));
+      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) continue;
+      const auto i = static_cast<size_t>(std::stoll(index));
+      if (i < timing_of.size()) timing_of[i] = &line;
+    }
+  }
+  for (const std::string* line : timing_of) {
+    if (line) timing_text += *line;
   }
   SweepManifest merged = manifests.front();
   merged.shard = {0, 1};

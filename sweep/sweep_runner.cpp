@@ -78,7 +78,11 @@ std::vector<std::string_view> CompleteLines(std::string_view text) {
 std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const Shard& shard) {
   const fs::path results = dir / kResultsName;
   const std::string text = ReadText(results);
-  if (text.empty()) return 0;
+  if (text.empty()) {  // killed before its header was written, or removed: start over
+    common::WriteFileAtomically(results, header);
+    common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
+    return 0;
+  }
   const std::vector<std::string_view> lines = CompleteLines(text);
   if (lines.empty() || std::string(lines[0]) + "\n" != header) {
     throw config::InputError(results.string() + ": its header is not this sweep's; the directory holds other results");
@@ -100,8 +104,14 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   std::string timing_text = "index,wall_s\n";
   const std::string old_timings = ReadText(timings);  // the views below point into it
   const std::vector<std::string_view> timing_lines = CompleteLines(old_timings);
-  for (size_t k = 1; k < timing_lines.size() && static_cast<std::int64_t>(k) <= done; ++k) {
-    timing_text += std::string(timing_lines[k]) + "\n";
+  // Those of done runs (a kill between a row and its timing leaves one missing).
+  const std::int64_t last_done = shard.index + (done - 1) * shard.count;
+  for (size_t k = 1; k < timing_lines.size(); ++k) {
+    const std::string_view index = timing_lines[k].substr(0, timing_lines[k].find(','));
+    if (!index.empty() && index.find_first_not_of("0123456789") == std::string_view::npos &&
+        std::stoll(std::string(index)) <= last_done) {
+      timing_text += std::string(timing_lines[k]) + "\n";
+    }
   }
   common::WriteFileAtomically(timings, timing_text);
   return done;
@@ -184,13 +194,21 @@ class OrderedRows {
               const std::function<void(std::int64_t, std::int64_t)>& progress)
       : results_(dir / kResultsName), timings_(dir / kTimingsName), next_(next), total_(total), progress_(progress) {}
 
+  // Throws std::runtime_error when a file cannot be written; every later call then
+  // writes nothing (a row half written must stay the last bytes of the file).
   void Put(std::int64_t position, std::int64_t run, RunRow row) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (broken_) return;
     pending_.emplace(position, Pending{run, std::move(row)});
     while (!pending_.empty() && pending_.begin()->first == next_) {
       const Pending& p = pending_.begin()->second;
-      results_.Write(p.row.line);
-      timings_.Write(std::to_string(p.run) + "," + WallText(p.row.wall_s) + "\n");
+      try {
+        results_.Write(p.row.line);
+        timings_.Write(std::to_string(p.run) + "," + WallText(p.row.wall_s) + "\n");
+      } catch (...) {
+        broken_ = true;
+        throw;
+      }
       ++outcomes_[static_cast<size_t>(p.row.outcome)];
       pending_.erase(pending_.begin());
       ++next_;
@@ -205,6 +223,7 @@ class OrderedRows {
     RunRow row;
   };
   std::mutex mutex_;
+  bool broken_ = false;
   AppendFile results_;
   AppendFile timings_;
   std::map<std::int64_t, Pending> pending_;
@@ -220,20 +239,21 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
   const Clock::time_point t0 = Clock::now();
   RunRow row;
   std::vector<std::string> cells = {std::to_string(run)};
+  struct KeptRun {
+    engine::Scene scene;
+    engine::RunResult result;
+  };
+  std::optional<KeptRun> keep;
   try {
     const MaterializedRun m = Materialize(sweep, run);
-    const engine::RunResult result = engine::RunScene(m.scene);
+    engine::RunResult result = engine::RunScene(m.scene);
     row.outcome = OutcomeOf(result.metrics);
     cells.insert(cells.end(), m.cells.begin(), m.cells.end());
     const std::vector<std::string> metrics = MetricCells(result.metrics);
     cells.insert(cells.end(), metrics.begin(), metrics.end());
     cells.push_back(OutcomeName(row.outcome));
     cells.push_back(result.metrics.numerical_failure.value_or(""));
-    if (keep_dir && Kept(sweep.keep, row.outcome)) {
-      outputs::OutputRequest request;
-      request.runs.push_back({*keep_dir / std::to_string(run), &m.scene, &result, ""});
-      outputs::WriteOutputs(request);
-    }
+    if (keep_dir && Kept(sweep.keep, row.outcome)) keep = KeptRun{m.scene, std::move(result)};
   } catch (const std::exception& e) {
     row.outcome = Outcome::kError;
     cells = {std::to_string(run)};
@@ -244,6 +264,13 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
     cells.push_back(e.what());
   }
   row.line = CsvLine(cells);
+  // Outside the run's try: an output that cannot be written stops the sweep (the run
+  // itself ran; calling it an error would hide a full disk).
+  if (keep) {
+    outputs::OutputRequest request;
+    request.runs.push_back({*keep_dir / std::to_string(run), &keep->scene, &keep->result, ""});
+    outputs::WriteOutputs(request);
+  }
   row.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return row;
 }

@@ -45,7 +45,8 @@ struct RunReport {
 RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& options);
 
 // One run: its results row (a CSV line) and outcome, its wall time (s), and with
-// `keep_dir` its outputs there when `keep` selects it. Never throws for a failing run.
+// `keep_dir` its outputs there when `keep` selects it. Never throws for a failing run;
+// throws std::runtime_error when its kept outputs cannot be written.
 struct RunRow {
   std::string line;
   Outcome outcome = Outcome::kError;

@@ -80,8 +80,11 @@ TEST(SweepLoader, KeysTheSceneLacksAreErrorsAtTheKey) {
   EXPECT_EQ(LoadError("top", "sampels: 3\n"),
             ":3:1: sampels: unknown key 'sampels' (did you mean 'samples'?) (a sweep has name, description, scene, "
             "seed, samples, keep, set, methods, groups, grid, random, reject)");
-  EXPECT_NE(LoadError("twice", "grid:\n  goal.x: [1]\ngroups:\n  goal.x: [2]\n").find("'goal.x' is varied twice"),
+  EXPECT_NE(LoadError("twice", "grid:\n  goal.x: [1]\ngroups:\n  goal.x: [2]\n").find("'goal.x' overlaps 'goal.x' of groups"),
             std::string::npos);
+  EXPECT_EQ(LoadError("inside", "grid:\n  goal.x: [5, 6]\nsamples: 2\nrandom:\n  goal: {x: {uniform: [1, 2]}, y: 0}\n"),
+            ":7:3: random.goal: 'goal' overlaps 'goal.x' of grid: a key may be varied once (by grid, groups or "
+            "random), and not inside another varied key");
   EXPECT_NE(LoadError("fixed", "samples: 2\nrandom:\n  goal.x: 3\n").find("draws nothing"), std::string::npos);
   EXPECT_EQ(LoadError("keep", "keep: some\n"), ":3:7: keep: unknown keep 'some'; expected one of: failures, all, none");
   EXPECT_EQ(LoadError("seed", "seed: -1\n"), ":3:7: seed: must be an integer >= 0, found -1");

@@ -64,6 +64,9 @@ TEST(SweepRunner, MergedShardsEqualTheWholeSweep) {
   EXPECT_FALSE(fs::exists(merged / kRunsDirName));  // keep: none
   EXPECT_EQ(Slurp(merged / kResultsName), Slurp(whole / kResultsName));
   EXPECT_EQ(Slurp(merged / kManifestName), Slurp(whole / kManifestName));
+  const ResultsTable timings = ReadResults(merged / kTimingsName);
+  ASSERT_EQ(timings.rows.size(), 20u);
+  for (size_t k = 0; k < timings.rows.size(); ++k) EXPECT_EQ(timings.rows[k][0], std::to_string(k));
   const SweepManifest m = *ReadManifest(whole);
   EXPECT_EQ(Summarize(m, ReadResults(merged / kResultsName)).dump(), Summarize(m, ReadResults(whole / kResultsName)).dump());
   // Missing, repeated and mismatched shards are refused, and nothing is written.
@@ -96,6 +99,41 @@ TEST(SweepRunner, ResumeFinishesAKilledSweepWithoutRedoingRuns) {
   EXPECT_EQ(Slurp(killed / kManifestName), Slurp(whole / kManifestName));
   const std::string timings = Slurp(killed / kTimingsName);
   EXPECT_EQ(std::count(timings.begin(), timings.end(), '\n'), 21);
+}
+
+TEST(SweepRunner, ResumeStartsOverWhenTheResultsFileIsGone) {
+  const SweepDefinition s = Small();
+  const fs::path whole = Dir("gone_whole"), gone = Dir("gone");
+  RunInto(s, whole, 2);
+  RunInto(s, gone, 2);
+  fs::remove(gone / kResultsName);
+  EXPECT_EQ(RunInto(s, gone, 2, {}, true).ran, 20);
+  EXPECT_EQ(Slurp(gone / kResultsName), Slurp(whole / kResultsName));
+}
+
+TEST(SweepRunner, AKeptRunThatCannotBeWrittenStopsTheSweep) {
+  SweepDefinition s = Small();
+  s.keep = Keep::kAll;
+  const fs::path dir = Dir("unwritable");
+  RunInto(s, dir, 1);
+  const std::string results = Slurp(dir / kResultsName);
+  size_t cut = 0;
+  for (int line = 0; line < 5; ++line) cut = results.find('\n', cut) + 1;
+  std::ofstream(dir / kResultsName, std::ios::trunc) << results.substr(0, cut);
+  fs::remove_all(dir / kRunsDirName);
+  std::ofstream(dir / kRunsDirName) << "a file where runs/ should be";
+  try {
+    RunInto(s, dir, 2, {}, true);
+    ADD_FAILURE() << "the sweep went on";
+  } catch (const config::InputError& e) {
+    ADD_FAILURE() << "a failed write is not bad input: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(kRunsDirName), std::string::npos) << e.what();
+  }
+  // What was written are whole rows of the runs that came before.
+  const ResultsTable t = ReadResults(dir / kResultsName);
+  for (size_t k = 0; k < t.rows.size(); ++k) EXPECT_EQ(t.rows[k][0], std::to_string(k));
+  EXPECT_LT(t.rows.size(), 20u);
 }
 
 TEST(SweepRunner, RefusesAnotherSweepsDirectoryAndChangesNothing) {

@@ -8,4 +8,8 @@ set -euo pipefail
 : "${OUT:?set OUT to the results directory}" "${SHARDS:?set SHARDS to the number of shards}"
 shards=()
 for ((k = 0; k < SHARDS; k++)); do shards+=("$OUT/shard-$k-of-$SHARDS"); done
+if [ -e "$OUT/merged/sweep.json" ]; then  # a requeued merge that had finished
+  echo "merge.sbatch: $OUT/merged already holds the merged results"
+  exit 0
+fi
 exec "${TESTBED:-testbed}" sweep merge "${shards[@]}" --out "$OUT/merged"

@@ -9,9 +9,11 @@ if [ $# -lt 3 ]; then
   sed -n '2,6p' "$0" >&2
   exit 2
 fi
-sweep=$1 out=$2 shards=$3 threads=${4:-1}
+# Absolute paths: with -S the commands run in the remote home directory.
+sweep=$(realpath "$1") out=$(realpath -m "$2") shards=$3 threads=${4:-1}
 case $shards in '' | *[!0-9]* | 0) echo "parallel.sh: SHARDS must be a whole number >= 1, not '$shards'" >&2; exit 2 ;; esac
 testbed=${TESTBED:-testbed}
+[[ $testbed == */* ]] && testbed=$(realpath "$testbed")
 "$testbed" sweep check "$sweep" >/dev/null
 mkdir -p "$out"
 # shellcheck disable=SC2086  # PARALLEL_OPTS is a list of options
@@ -19,4 +21,8 @@ seq 0 $((shards - 1)) | parallel --halt now,fail=1 ${PARALLEL_OPTS:-} \
   "$testbed" sweep run "$sweep" --out "$out/shard-{}-of-$shards" --shard "{}/$shards" -j "$threads" --resume --no-plots -q
 shard_dirs=()
 for ((k = 0; k < shards; k++)); do shard_dirs+=("$out/shard-$k-of-$shards"); done
-"$testbed" sweep merge "${shard_dirs[@]}" --out "$out/merged"
+if [ -e "$out/merged/sweep.json" ]; then
+  echo "parallel.sh: $out/merged already holds the merged results"
+else
+  "$testbed" sweep merge "${shard_dirs[@]}" --out "$out/merged"
+fi

@@ -13,11 +13,13 @@ sweep=$(realpath "$1") out=$(realpath -m "$2") shards=$3
 shift 3
 case $shards in '' | *[!0-9]* | 0) echo "submit.sh: SHARDS must be a whole number >= 1, not '$shards'" >&2; exit 2 ;; esac
 here=$(dirname "$(realpath "$0")")
-"${TESTBED:-testbed}" sweep check "$sweep" >/dev/null  # a bad sweep file fails here, not on the cluster
+testbed=${TESTBED:-testbed}
+[[ $testbed == */* ]] && testbed=$(realpath "$testbed")  # the jobs run in $out, not here
+"$testbed" sweep check "$sweep" >/dev/null  # a bad sweep file fails here, not on the cluster
 mkdir -p "$out"
 array=$(sbatch --parsable --array=0-$((shards - 1)) --chdir="$out" \
-  --export=ALL,SWEEP="$sweep",OUT="$out",TESTBED="${TESTBED:-testbed}" "$@" "$here/sweep.sbatch")
+  --export=ALL,SWEEP="$sweep",OUT="$out",TESTBED="$testbed" "$@" "$here/sweep.sbatch")
 array=${array%%;*}
 merge=$(sbatch --parsable --dependency=afterok:"$array" --chdir="$out" \
-  --export=ALL,OUT="$out",SHARDS="$shards",TESTBED="${TESTBED:-testbed}" "$here/merge.sbatch")
+  --export=ALL,OUT="$out",SHARDS="$shards",TESTBED="$testbed" "$here/merge.sbatch")
 echo "submitted array job $array ($shards shards) and merge job $merge; results in $out/merged"
