@@ -2,8 +2,9 @@
 // outputs (metrics, trajectory, plots, and with --render frames and video); `check` runs
 // scenes against their `expect:` blocks; `compare` runs one scene on both plants and
 // writes both runs (rendered too with --render) and their comparison; `export` prints the
-// effective scene. Every command takes --set KEY=VALUE / --unset KEY overrides. Exit codes:
-// 0 success, 1 a run failed or an expectation did not hold, 2 bad input, 3 a bug.
+// effective scene; `sweep` runs studies over many runs (app/sweep_command.h). The scene
+// commands take --set KEY=VALUE / --unset KEY overrides. Exit codes: 0 success, 1 a run
+// failed or an expectation did not hold, 2 bad input, 3 a bug.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
