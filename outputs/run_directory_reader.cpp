@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/file_text.h"
 #include "config/config_issue.h"
 #include "engine/scene_loader.h"
 #include "outputs/trajectory_csv.h"
@@ -22,11 +23,9 @@ namespace fs = std::filesystem;
 using config::InputError;
 
 std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read it (is this a run's output directory?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::optional<std::string> text = common::ReadFileText(path);
+  if (!text) throw InputError(path.string() + ": cannot read it (is this a run's output directory?)");
+  return std::move(*text);
 }
 
 std::vector<std::string_view> Cells(std::string_view line) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
+#include "common/file_text.h"
 #include "config/config_issue.h"
 
 #include "outputs/number_text.h"
@@ -139,13 +139,30 @@ size_t ResultsTable::Column(const std::string& name) const {
   return static_cast<size_t>(it - header.begin());
 }
 
+std::vector<std::string_view> CompleteLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  size_t at = 0;
+  for (size_t nl; (nl = text.find('\n', at)) != std::string_view::npos; at = nl + 1) {
+    lines.push_back(text.substr(at, nl - at));
+  }
+  return lines;
+}
+
+std::optional<std::int64_t> RowIndex(std::string_view line) {
+  const std::string_view cell = line.substr(0, line.find(','));
+  if (cell.empty() || cell.size() > 18 || cell.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  return std::stoll(std::string(cell));
+}
+
 ResultsTable ReadResults(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError("cannot read " + path.string());
+  const std::optional<std::string> text = common::ReadFileText(path);
+  if (!text) throw config::InputError("cannot read " + path.string());
   ResultsTable t;
-  std::string line;
-  for (long number = 1; std::getline(in, line); ++number) {
-    if (in.eof()) break;  // no newline: a row cut off, not a row
+  long number = 0;
+  for (const std::string_view line : CompleteLines(*text)) {
+    ++number;
     std::optional<std::vector<std::string>> cells = ParseCsvLine(line);
     if (!cells || (number > 1 && cells->size() != t.header.size())) {
       throw config::InputError(path.string() + ":" + std::to_string(number) + ": not a row of " +

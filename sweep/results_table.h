@@ -4,6 +4,7 @@
 // line breaks in reasons become spaces), so a complete row is a complete line.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -39,6 +40,13 @@ std::string CsvLine(const std::vector<std::string>& cells);
 
 // The cells of one line (without its newline). Returns nothing for malformed quoting.
 std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line);
+
+// The complete lines of `text` (each ending in '\n'), without their newlines: a line cut
+// off by a kill is not one.
+std::vector<std::string_view> CompleteLines(std::string_view text);
+
+// The run index a results.csv or timings.csv row starts with; nothing for another cell.
+std::optional<std::int64_t> RowIndex(std::string_view line);
 
 // A results.csv read back: its header and complete rows.
 struct ResultsTable {

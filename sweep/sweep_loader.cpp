@@ -12,6 +12,7 @@
 #include "config/yaml_document.h"
 #include "engine/canonical_scene.h"
 #include "engine/scene_loader.h"
+#include "engine/scene_validation.h"
 
 namespace testbed::sweep {
 namespace {
@@ -97,19 +98,21 @@ std::vector<Axis> Axes(const Node& map, const std::string& section, bool allow_s
   return out;
 }
 
-bool ValidName(const std::string& s) {
-  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-         });
+// A sweep's or a method's name: a name as a scene's (engine::ValidateName: it names
+// files and columns), of at most 64 bytes so that a run's `<name>-<index>` is one too.
+constexpr size_t kMaxSweepNameBytes = 64;
+void CheckName(const std::string& name, const config::Source& at, const std::string& key) {
+  if (const config::MaybeIssue issue = engine::ValidateName(name, key)) Fail(at, key, issue->message);
+  if (name.size() > kMaxSweepNameBytes) {
+    Fail(at, key, "name is " + std::to_string(name.size()) + " bytes long; at most " +
+                      std::to_string(kMaxSweepNameBytes) + " (its runs are named <name>-<index>)");
+  }
 }
 
 std::vector<Method> Methods(const Node& map) {
   std::vector<Method> out;
   for (const Node::Entry& e : MapOf(map, "methods", "a map of method names to the scene keys they set").entries) {
-    if (!ValidName(e.key)) {
-      Fail(e.key_source, config::ChildKey("methods", e.key),
-           "a method name is 1 to 64 letters, digits, '_', '-' or '.'");
-    }
+    CheckName(e.key, e.key_source, config::ChildKey("methods", e.key));
     out.push_back({e.key, e.key_source, Assignments(e.value, config::ChildKey("methods", e.key))});
   }
   if (out.empty()) Fail(map, "methods", "name at least one method (or leave 'methods' out)");
@@ -271,7 +274,7 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   }
   const SweepSettings settings = ReadChecked<SweepSettings>(fixed_keys, "");
   s.name = settings.name;
-  if (!ValidName(s.name)) Fail(*root.Find("name"), "name", "a sweep name is 1 to 64 letters, digits, '_', '-' or '.'");
+  CheckName(s.name, root.Find("name")->source, "name");
   s.description = settings.description;
   s.seed = static_cast<std::uint64_t>(settings.seed);
   s.samples = settings.samples;

@@ -1,9 +1,8 @@
 #include "sweep/sweep_manifest.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "common/file_text.h"
 #include "config/config_issue.h"
 
 namespace testbed::sweep {
@@ -76,12 +75,10 @@ bool SweepManifest::SameSweep(const SweepManifest& o) const {
 
 std::optional<SweepManifest> ReadManifest(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kManifestName;
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = common::ReadFileText(file);
+  if (!text) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text.str());
+    const nlohmann::json j = nlohmann::json::parse(*text);
     SweepManifest m;
     m.name = j.at("sweep").get<std::string>();
     m.sweep_file = j.at("sweep_file").get<std::string>();

@@ -1,10 +1,11 @@
 #include "sweep/sweep_merge.h"
 
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "common/atomic_file.h"
+#include "common/file_text.h"
 #include "config/config_issue.h"
 #include "sweep/results_table.h"
 #include "sweep/sweep_runner.h"
@@ -14,21 +15,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The lines of a file after its header, each with its newline.
+// The complete lines of a file after its header, each with its newline.
 std::vector<std::string> BodyLines(const fs::path& path, std::string* header) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError("cannot read " + path.string());
+  const std::optional<std::string> text = common::ReadFileText(path);
+  if (!text) throw config::InputError("cannot read " + path.string());
   std::vector<std::string> lines;
-  std::string line;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (in.eof()) break;  // a cut-off line
-    if (first) {
-      *header = line + "\n";
-      first = false;
-    } else {
-      lines.push_back(line + "\n");
-    }
+  for (const std::string_view line : CompleteLines(*text)) lines.push_back(std::string(line) + "\n");
+  if (!lines.empty()) {
+    *header = lines.front();
+    lines.erase(lines.begin());
   }
   return lines;
 }
@@ -96,7 +91,7 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   for (std::int64_t i = 0; i < manifests.front().runs; ++i) {
     const auto shard = static_cast<size_t>(i % n), position = static_cast<size_t>(i / n);
     const std::string& row = rows[shard][position];
-    if (row.compare(0, row.find(','), std::to_string(i)) != 0) {
+    if (RowIndex(row) != i) {
       throw config::InputError(by_index[shard]->string() + ": row " + std::to_string(position + 1) +
                                " is not run " + std::to_string(i));
     }
@@ -106,10 +101,8 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   std::vector<const std::string*> timing_of(static_cast<size_t>(manifests.front().runs), nullptr);
   for (const auto& lines : timings) {
     for (const std::string& line : lines) {
-      const std::string index = line.substr(0, line.find(','));
-      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) continue;
-      const auto i = static_cast<size_t>(std::stoll(index));
-      if (i < timing_of.size()) timing_of[i] = &line;
+      const std::optional<std::int64_t> i = RowIndex(line);
+      if (i && *i < manifests.front().runs) timing_of[static_cast<size_t>(*i)] = &line;
     }
   }
   for (const std::string* line : timing_of) {

@@ -8,15 +8,14 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/file_text.h"
 #include "config/config_issue.h"
 #include "engine/simulation.h"
 #include "outputs/output_stage.h"
@@ -56,28 +55,11 @@ class AppendFile {
   int fd_ = -1;
 };
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The complete lines of `text` (each ending in '\n'), without their newlines.
-std::vector<std::string_view> CompleteLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  size_t at = 0;
-  for (size_t nl; (nl = text.find('\n', at)) != std::string_view::npos; at = nl + 1) {
-    lines.push_back(text.substr(at, nl - at));
-  }
-  return lines;
-}
-
 // How many rows of the shard results.csv already holds (checked to be the shard's first
 // rows in order); the file is cut after them and timings.csv rewritten to match.
 std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const Shard& shard) {
   const fs::path results = dir / kResultsName;
-  const std::string text = ReadText(results);
+  const std::string text = common::ReadFileText(results).value_or("");
   if (text.empty()) {  // killed before its header was written, or removed: start over
     common::WriteFileAtomically(results, header);
     common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
@@ -89,11 +71,10 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   }
   std::int64_t done = 0;
   for (size_t k = 1; k < lines.size(); ++k, ++done) {
-    const std::string expected = std::to_string(shard.index + done * shard.count);
-    const std::string_view line = lines[k];
-    if (line.substr(0, line.find(',')) != expected) {
+    const std::int64_t expected = shard.index + done * shard.count;
+    if (RowIndex(lines[k]) != expected) {
       throw config::InputError(results.string() + ":" + std::to_string(k + 1) + ": expected the row of run " +
-                               expected + "; the file is not this shard's results in order");
+                               std::to_string(expected) + "; the file is not this shard's results in order");
     }
   }
   size_t kept = 0;
@@ -102,14 +83,13 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
 
   const fs::path timings = dir / kTimingsName;
   std::string timing_text = "index,wall_s\n";
-  const std::string old_timings = ReadText(timings);  // the views below point into it
+  const std::string old_timings = common::ReadFileText(timings).value_or("");  // the views below point into it
   const std::vector<std::string_view> timing_lines = CompleteLines(old_timings);
   // Those of done runs (a kill between a row and its timing leaves one missing).
   const std::int64_t last_done = shard.index + (done - 1) * shard.count;
   for (size_t k = 1; k < timing_lines.size(); ++k) {
-    const std::string_view index = timing_lines[k].substr(0, timing_lines[k].find(','));
-    if (!index.empty() && index.find_first_not_of("0123456789") == std::string_view::npos &&
-        std::stoll(std::string(index)) <= last_done) {
+    const std::optional<std::int64_t> index = RowIndex(timing_lines[k]);
+    if (index && *index <= last_done) {
       timing_text += std::string(timing_lines[k]) + "\n";
     }
   }

@@ -93,6 +93,20 @@ TEST(SweepLoader, KeysTheSceneLacksAreErrorsAtTheKey) {
   EXPECT_NE(LoadError("scene", "grid:\n  name: [a]\n").find("a sweep names its runs itself"), std::string::npos);
 }
 
+TEST(SweepLoader, NamesFollowTheScenesRuleAndLeaveRoomForTheRunIndex) {
+  EXPECT_EQ(LoadError("method_name", "methods:\n  a b: {}\n"),
+            ":4:3: methods.a b: name 'a b' must be non-empty and use only letters, digits, '_', '.' and '-' (it "
+            "becomes part of output file and column names)");
+  const std::filesystem::path dir = Dir("long_name");
+  std::ofstream(dir / "sweep.yaml") << "name: " << std::string(65, 'a') << "\nscene: " << testing::kBaseScene << "\n";
+  try {
+    LoadSweep((dir / "sweep.yaml").string());
+    FAIL();
+  } catch (const config::SceneError& e) {
+    EXPECT_EQ(e.message(), "name is 65 bytes long; at most 64 (its runs are named <name>-<index>)");
+  }
+}
+
 TEST(SweepLoader, AMissingBaseSceneIsAnErrorAtTheSceneKey) {
   const std::filesystem::path dir = Dir("missing");
   std::ofstream(dir / "sweep.yaml") << "name: m\nscene: nowhere.yaml\n";

@@ -27,6 +27,15 @@ SweepDefinition Small() {
   return LoadSweep(file.string());
 }
 
+// `dir`'s results.csv cut to its header and `rows` rows (and `extra` bytes more), as a
+// kill leaves it.
+void CutResults(const fs::path& dir, int rows, size_t extra = 0) {
+  const std::string results = Slurp(dir / kResultsName);
+  size_t cut = 0;
+  for (int line = 0; line <= rows; ++line) cut = results.find('\n', cut) + 1;
+  std::ofstream(dir / kResultsName, std::ios::trunc) << results.substr(0, cut + extra);
+}
+
 RunReport RunInto(const SweepDefinition& s, const fs::path& out, int threads, Shard shard = {}, bool resume = false) {
   RunOptions o;
   o.out = out;
@@ -84,9 +93,7 @@ TEST(SweepRunner, ResumeFinishesAKilledSweepWithoutRedoingRuns) {
   RunInto(s, killed, 2);
   // As a kill leaves it: 7 complete rows, half of the 8th, the manifest incomplete.
   const std::string results = Slurp(whole / kResultsName);
-  size_t cut = 0;
-  for (int line = 0; line < 8; ++line) cut = results.find('\n', cut) + 1;
-  std::ofstream(killed / kResultsName, std::ios::trunc) << results.substr(0, cut + 10);
+  CutResults(killed, 7, 10);
   std::string manifest = Slurp(killed / kManifestName);
   manifest.replace(manifest.find("\"complete\": true"), 16, "\"complete\": false");
   std::ofstream(killed / kManifestName, std::ios::trunc) << manifest;
@@ -116,10 +123,7 @@ TEST(SweepRunner, AKeptRunThatCannotBeWrittenStopsTheSweep) {
   s.keep = Keep::kAll;
   const fs::path dir = Dir("unwritable");
   RunInto(s, dir, 1);
-  const std::string results = Slurp(dir / kResultsName);
-  size_t cut = 0;
-  for (int line = 0; line < 5; ++line) cut = results.find('\n', cut) + 1;
-  std::ofstream(dir / kResultsName, std::ios::trunc) << results.substr(0, cut);
+  CutResults(dir, 4);
   fs::remove_all(dir / kRunsDirName);
   std::ofstream(dir / kRunsDirName) << "a file where runs/ should be";
   try {
