@@ -94,6 +94,25 @@ void PrintSummary(const Scene& scene, const RunMetrics& m, double wall_s) {
               wall_s > 0 ? m.simulated_time / wall_s : 0.0);
 }
 
+// The safety filter's line: what it did (as in metrics.json) and its time per step,
+// which is printed only (it differs between runs).
+void PrintFilterSummary(const testbed::engine::RunResult& run) {
+  if (!run.metrics.filter) return;
+  const testbed::engine::FilterMetrics& f = *run.metrics.filter;
+  std::printf("  safety filter   barrier active %ld, input bound %ld, limit %ld steps; slack %ld steps (max %.3g m/s^2)\n",
+              f.barrier_active_steps, f.input_bound_active_steps, f.limit_active_steps, f.slack_steps, f.max_slack);
+  if (std::isfinite(f.min_barrier)) {
+    std::printf("                  min barrier %.4f m at t=%.3f s\n", f.min_barrier, f.min_barrier_time);
+  }
+  if (f.failures > 0) std::printf("  FILTER: %ld steps with an unsolved QP (u = u_nom clamped)\n", f.failures);
+  std::vector<double> us;
+  for (const testbed::engine::ControlSample& s : run.trajectory) us.push_back(s.filter.seconds * 1e6);
+  if (us.empty()) return;
+  std::sort(us.begin(), us.end());
+  const auto at = [&us](double p) { return us[static_cast<size_t>(p * static_cast<double>(us.size() - 1))]; };
+  std::printf("  filter time     median %.1f us, p99 %.1f us, max %.1f us per step\n", at(0.5), at(0.99), us.back());
+}
+
 struct Timed {
   testbed::engine::RunResult result;
   double wall_s;
@@ -197,7 +216,10 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
   request.plots_dir = dir.staging() / "plots";
   request.written = [&](const testbed::outputs::OutputReport&) {
-    if (!quiet) PrintSummary(scene, run.result.metrics, run.wall_s);
+    if (!quiet) {
+      PrintSummary(scene, run.result.metrics, run.wall_s);
+      PrintFilterSummary(run.result);
+    }
   };
   if (recorder) {
     request.render = [&](const testbed::outputs::RunArtefacts& r) {

@@ -1,6 +1,8 @@
 #include "controllers/control_stack.h"
 
 #include <stdexcept>
+
+#include "controllers/cbf_filter.h"
 #include <utility>
 
 namespace testbed::controllers {
@@ -37,8 +39,13 @@ ControlOutput ControlStack::DoCompute(const Observation& obs, ControllerState* s
   return out;
 }
 
-ControlStack MakeControlStack(const ControllerConfig& config, double wheelbase) {
-  return ControlStack(MakeController(config, wheelbase));
+ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting) {
+  std::vector<std::unique_ptr<InputFilter>> filters;
+  if (const auto* cbf = std::get_if<CbfFilterConfig>(&config.safety_filter)) {
+    filters.push_back(
+        std::make_unique<CbfFilter>(*cbf, setting.limits, setting.wheelbase, setting.control_period));
+  }
+  return ControlStack(MakeController(config, setting.wheelbase), std::move(filters));
 }
 
 }  // namespace testbed::controllers

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
+#include "controllers/input_limits.h"
 
 namespace testbed::controllers {
 
@@ -35,8 +36,15 @@ class ControlStack final : public Controller {
   std::vector<std::unique_ptr<InputFilter>> filters_;
 };
 
-// The scene's controller block as a stack: its nominal law (MakeController) and, as the
-// configuration gains them, its filters. Throws config::ConfigError like MakeController.
-ControlStack MakeControlStack(const ControllerConfig& config, double wheelbase);
+// What a stack needs of the robot and of the loop that steps it.
+struct StackSetting {
+  double wheelbase = 0.5;        // L (m)
+  InputLimits limits;            // what a safety filter enforces
+  double control_period = 0.01;  // s
+};
+
+// The scene's controller block as a stack: its nominal law (MakeController) and its
+// safety filter, if any. Throws config::ConfigError like MakeController.
+ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting);
 
 }  // namespace testbed::controllers

@@ -20,6 +20,19 @@ class ControllerState {
   virtual ~ControllerState() = default;
 };
 
+// What a safety filter did at one control step (zeros when the stack has none).
+struct FilterStep {
+  bool present = false;             // a safety filter ran
+  int obstacle_rows = 0;            // obstacle barrier rows (obstacles within range)
+  int active_obstacle_rows = 0;     // of those, in the QP's active set
+  bool input_bound_active = false;  // |a| = max_accel or |ω| = max_steer_rate held u
+  bool limit_active = false;        // a speed or steering-angle row held u
+  double max_slack = 0.0;           // largest slack δ on an obstacle row (m/s²)
+  double min_barrier = 0.0;         // smallest barrier h among the rows (m); +inf without rows
+  bool failed = false;              // the QP was not solved: u = u_nom clamped (counted)
+  double seconds = 0.0;             // wall time of the filter (printed, never written)
+};
+
 struct ControlOutput {
   InputVector u = InputVector::Zero();                          // commanded (a, ω)
   InputVector u_nominal = InputVector::Zero();  // the nominal law's u, before any filter
@@ -28,6 +41,7 @@ struct ControlOutput {
   bool fallback = false;          // u came from the documented fallback (counted as a failure)
   bool warm_solve = false;        // the warm-started Riccati path answered
   double relative_residual = 0.0; // this step's Riccati residual (dimensionless)
+  FilterStep filter;
 };
 
 class Controller {

@@ -137,7 +137,10 @@ const MapSchema<ControllerConfig>& SchemaOf(Tag<ControllerConfig>) {
              {.unit = "s⁴/m², s²/rad²",
               .range = {0.0, true, config::kPositive.hi, false, {}, "R must be positive definite"},
               .doc = "input weights", .shape = "[Ra, Romega]"})
-      .Map("riccati", &C::riccati, RiccatiSchema(), {.doc = "acceptance thresholds of the Riccati solver"});
+      .Map("riccati", &C::riccati, RiccatiSchema(), {.doc = "acceptance thresholds of the Riccati solver"})
+      .Field("safety_filter", &C::safety_filter,
+             {.doc = "changes the nominal input as little as possible to keep barrier conditions "
+                     "(docs/cbf.md), e.g. {type: cbf}"});
   return schema;
 }
 

@@ -11,6 +11,7 @@
 
 #include "config/config_issue.h"
 #include "config/schema_fwd.h"
+#include "controllers/safety_filter_config.h"
 #include "math/care_options.h"
 
 namespace testbed::controllers {
@@ -71,6 +72,7 @@ struct ControllerConfig {
   Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};
   Eigen::Vector2d r_diag = {5.0, 5.0};  // R_a (s⁴/m²), R_ω (s²/rad²)
   math::CareOptions riccati;            // acceptance thresholds of the Riccati solver
+  SafetyFilterConfig safety_filter;     // applied to the nominal law's input
 };
 
 std::string_view LawName(const LawConfig& law);    // "sdre", "lqr"
@@ -88,7 +90,7 @@ const config::MapSchema<Rostami2018Cost>& SchemaOf(config::Tag<Rostami2018Cost>)
 const config::MapSchema<NoCost>& SchemaOf(config::Tag<NoCost>);
 
 // Every rule of the controller block, for a robot of this wheelbase (m): the declared
-// bounds, α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
+// bounds (the safety filter's rule on the control period is ValidateSafetyFilter's), α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
 // solution at the working point. Keys relative to `controller`.
 config::MaybeIssue ValidateController(const ControllerConfig& config, double wheelbase);
 

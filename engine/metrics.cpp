@@ -9,6 +9,11 @@ namespace testbed::engine {
 using controllers::InputVector;
 using controllers::StateVector;
 
+namespace {
+// A slack below this (m/s²) is the QP's rounding, not a relaxed barrier row.
+constexpr double kSlackNeeded = 1e-9;
+}  // namespace
+
 const char* LimitName(Limit limit) {
   static constexpr const char* kNames[kLimitCount] = {"a", "omega", "v", "phi"};
   return kNames[static_cast<int>(limit)];
@@ -27,6 +32,10 @@ MetricsAccumulator::MetricsAccumulator(const Scene& scene)
   m_.limits[static_cast<int>(Limit::kSteerRate)].limit = r.max_steer_rate;
   m_.limits[static_cast<int>(Limit::kSpeed)].limit = r.max_speed;
   m_.limits[static_cast<int>(Limit::kSteer)].limit = r.max_steer;
+  if (!std::holds_alternative<controllers::NoFilter>(scene.controller.safety_filter)) {
+    m_.filter.emplace();
+    m_.filter->min_barrier = std::numeric_limits<double>::infinity();
+  }
 }
 
 void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,
@@ -42,6 +51,21 @@ void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool ri
     m_.total_variation_omega += std::abs(u[controllers::kSteerRate] - (*last_u_)[controllers::kSteerRate]);
   }
   last_u_ = u;
+}
+
+void MetricsAccumulator::OnFilter(double t, const controllers::FilterStep& step) {
+  if (!step.present || !m_.filter) return;
+  FilterMetrics& f = *m_.filter;
+  if (step.active_obstacle_rows > 0) ++f.barrier_active_steps;
+  if (step.input_bound_active) ++f.input_bound_active_steps;
+  if (step.limit_active) ++f.limit_active_steps;
+  if (step.max_slack > kSlackNeeded) ++f.slack_steps;
+  f.max_slack = std::max(f.max_slack, step.max_slack);
+  if (step.min_barrier < f.min_barrier) {
+    f.min_barrier = step.min_barrier;
+    f.min_barrier_time = t;
+  }
+  if (step.failed) ++f.failures;
 }
 
 void MetricsAccumulator::OnState(double t, const StateVector& s, const InputVector& applied) {

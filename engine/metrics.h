@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/controller.h"
 #include "engine/plant.h"
 #include "engine/scene.h"
 
@@ -36,6 +37,18 @@ inline constexpr int kLimitCount = 4;
 const char* LimitName(Limit limit);  // "a", "omega", "v", "phi"
 const char* LimitUnit(Limit limit);  // "m/s^2", "rad/s", "m/s", "rad"
 
+// What the safety filter did over a run (only with one): steps are control steps.
+struct FilterMetrics {
+  long barrier_active_steps = 0;      // an obstacle barrier row was active
+  long input_bound_active_steps = 0;  // |a| = max_accel or |ω| = max_steer_rate held u
+  long limit_active_steps = 0;        // a speed or steering-angle row held u
+  long slack_steps = 0;               // an obstacle row needed its slack
+  double max_slack = 0.0;             // the largest slack (m/s²)
+  double min_barrier = 0.0;           // smallest barrier h at a control step (m); +inf without obstacles
+  double min_barrier_time = 0.0;      // s
+  long failures = 0;                  // steps whose QP was not solved (u = u_nom clamped)
+};
+
 struct RunMetrics {
   bool collision = false;
   std::vector<CollisionEvent> collisions;   // first contact per obstacle, in time order
@@ -61,6 +74,7 @@ struct RunMetrics {
   double max_tilt_time = 0.0;               // s
   double simulated_time = 0.0;              // s actually simulated
   bool stopped_early = false;               // collision stop or numerical failure
+  std::optional<FilterMetrics> filter;      // with a safety filter
 };
 
 // Feeds RunMetrics from the simulation loop; finish() completes the derived metrics.
@@ -72,6 +86,7 @@ class MetricsAccumulator {
                  bool warm_solve);
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
+  void OnFilter(double t, const controllers::FilterStep& step);
   void OnContact(double t, const PlantContact& contact);
   // True once every obstacle has had its first contact: later contacts change nothing.
   bool AllObstaclesHit() const { return m_.collisions.size() == hit_.size(); }

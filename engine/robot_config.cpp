@@ -7,4 +7,8 @@ controllers::RobotGeometry GeometryOf(const RobotConfig& r) {
           r.body.width, r.body.height, r.body.rear_overhang};
 }
 
+controllers::InputLimits InputLimitsOf(const RobotConfig& r) {
+  return {r.max_accel, r.max_steer_rate, r.max_speed, r.max_steer};
+}
+
 }  // namespace testbed::engine

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "config/enum_names.h"
+#include "controllers/input_limits.h"
 #include "controllers/robot_geometry.h"
 
 namespace testbed::engine {
@@ -40,6 +41,8 @@ struct RobotConfig {
 // The robot's geometry as the plants, the collision world, the renderer and the
 // controllers' observation use it.
 controllers::RobotGeometry GeometryOf(const RobotConfig& robot);
+// The robot's limits as a safety filter enforces them.
+controllers::InputLimits InputLimitsOf(const RobotConfig& robot);
 
 // Which wheels the dynamic plant drives.
 enum class DriveType { kRear, kFront, kAll };

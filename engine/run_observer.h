@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/controller.h"
 #include "controllers/observation.h"
 #include "controllers/robot_geometry.h"
 #include "math/care_options.h"
@@ -26,6 +27,8 @@ struct ControlSample {
   math::CareStatus status = math::CareStatus::kOk;
   double relative_residual = 0.0;
   bool fallback = false;
+  controllers::InputVector nominal = controllers::InputVector::Zero();  // before the filter
+  controllers::FilterStep filter;                                 // what the filter did
 };
 
 // Receives the run as it happens (renderers, live plots). Default: ignore everything.

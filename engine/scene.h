@@ -45,9 +45,10 @@ struct ExpectConfig {
   std::optional<double> final_error_below;   // final_error ≤ this (m)
   std::optional<long> max_riccati_failures;  // riccati_failures ≤ this
   std::optional<bool> admissible;            // admissible equals this
+  std::optional<bool> filter_slack;          // the safety filter needed its slack / never did
   bool empty() const {
     return !collision && !reach_within && !min_clearance_above && !final_error_below &&
-           !max_riccati_failures && !admissible;
+           !max_riccati_failures && !admissible && !filter_slack;
   }
 };
 

@@ -244,6 +244,39 @@ MaybeIssue ValidateObstacles(const std::vector<ObstacleConfig>& obstacles) {
   return std::nullopt;
 }
 
+namespace {
+
+// The CBF filter bounds a box by the disc through its corners: a long box would block far
+// more than itself (a 4:1 box's disc has 3.3 times its area), so longer ones are refused.
+constexpr double kMaxFilterBoxAspect = 4.0;
+
+MaybeIssue ValidateSafetyFilterScene(const Scene& s) {
+  const std::string at = "controller.safety_filter";
+  if (MaybeIssue issue = Prefixed(at, controllers::ValidateSafetyFilter(s.controller.safety_filter, s.control_period))) {
+    return issue;
+  }
+  if (!std::holds_alternative<controllers::CbfFilterConfig>(s.controller.safety_filter)) {
+    if (!s.expect.filter_slack) return std::nullopt;
+    return Issue(std::vector<std::string>{"expect.filter_slack"},
+                 "expect.filter_slack needs a safety filter, and controller.safety_filter is none");
+  }
+  for (size_t i = 0; i < s.obstacles.size(); ++i) {
+    const ShapeConfig& shape = s.obstacles[i].shape;
+    if (shape.type != ShapeType::kBox) continue;
+    const double aspect = shape.size.head<2>().maxCoeff() / shape.size.head<2>().minCoeff();
+    if (aspect <= kMaxFilterBoxAspect) continue;
+    return Issue(std::vector<std::string>{config::ChildKey(config::IndexKey("obstacles", i), "shape.size"),
+                                          config::ChildKey(at, "type")},
+                 "the cbf safety filter bounds a box by the disc through its corners, and this box is " +
+                     config::MessageNumber(aspect) + " times longer than wide (at most " +
+                     config::MessageNumber(kMaxFilterBoxAspect) +
+                     " is supported: the disc would block far more than the box); split it into shorter boxes");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 MaybeIssue ValidateScene(const Scene& s) {
   // The top level's own fields first (nested blocks below, each by its function).
   if (MaybeIssue issue = SchemaOf(Tag<Scene>{}).Check(s, false)) return issue;
@@ -260,6 +293,7 @@ MaybeIssue ValidateScene(const Scene& s) {
   if (MaybeIssue issue = Prefixed("controller", controllers::ValidateController(s.controller, s.robot.wheelbase))) {
     return issue;
   }
+  if (MaybeIssue issue = ValidateSafetyFilterScene(s)) return issue;
   if (MaybeIssue issue = Prefixed("output", SchemaOf(Tag<OutputConfig>{}).Check(s.output, false))) return issue;
   if (MaybeIssue issue = Prefixed("output.render", config::ValidateRenderOutput(s.output.render))) return issue;
   if (MaybeIssue issue = Prefixed("output.plots", ValidatePlotOutput(s.output.plots))) return issue;

@@ -96,7 +96,8 @@ struct RunState {
 
   explicit RunState(const Scene& scene)
       : plant(MakePlant(scene)),
-        controller(controllers::MakeControlStack(scene.controller, scene.robot.wheelbase)),
+        controller(controllers::MakeControlStack(
+            scene.controller, {scene.robot.wheelbase, InputLimitsOf(scene.robot), scene.control_period})),
         controller_state(controller.MakeState()),
         observation(ObservationTemplate(scene)),
         world(scene.robot, scene.obstacles),
@@ -172,7 +173,10 @@ void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observ
   sample.status = out.status;
   sample.relative_residual = out.relative_residual;
   sample.fallback = out.fallback;
+  sample.nominal = out.u_nominal;
+  sample.filter = out.filter;
   rs->metrics.OnControl(sample.commanded, saturated, out.fallback, out.warm_solve);
+  rs->metrics.OnFilter(t, out.filter);
   rs->applied = sample.applied;
   if (observer) observer->OnControlStep(sample);
   rs->result.trajectory.push_back(std::move(sample));

@@ -70,6 +70,12 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
     s << ")";
     fail(s);
   }
+  if (e.filter_slack && m.filter && *e.filter_slack != (m.filter->slack_steps > 0)) {
+    std::ostringstream s;
+    s << "expected filter_slack: " << (*e.filter_slack ? "true" : "false") << ", got " << m.filter->slack_steps
+      << " control steps with slack (largest " << m.filter->max_slack << " m/s^2)";
+    fail(s);
+  }
   if (m.numerical_failure) failures.push_back("run stopped: " + *m.numerical_failure);
   return failures;
 }

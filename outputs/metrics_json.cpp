@@ -27,6 +27,20 @@ const char* RobotPartName(int part) {
   return part >= 0 && part < 4 ? kWheels[part] : "chassis";
 }
 
+nlohmann::ordered_json FilterJson(const std::optional<engine::FilterMetrics>& f) {
+  if (!f) return nullptr;
+  return {{"type", "cbf"},
+          {"barrier_active_steps", f->barrier_active_steps},
+          {"input_bound_active_steps", f->input_bound_active_steps},
+          {"limit_active_steps", f->limit_active_steps},
+          {"slack_steps", f->slack_steps},
+          {"max_slack", f->max_slack},
+          {"min_barrier", Finite(f->min_barrier)},
+          {"min_barrier_time", std::isfinite(f->min_barrier) ? nlohmann::ordered_json(f->min_barrier_time)
+                                                              : nlohmann::ordered_json(nullptr)},
+          {"failures", f->failures}};
+}
+
 }  // namespace
 
 nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
@@ -81,6 +95,7 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["max_tilt_time"] = m.max_tilt_time;
   j["simulated_time"] = m.simulated_time;
   j["stopped_early"] = m.stopped_early;
+  j["safety_filter"] = FilterJson(m.filter);
   return j;
 }
 

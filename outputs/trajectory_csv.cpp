@@ -1,7 +1,9 @@
 #include "outputs/trajectory_csv.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <variant>
 
 #include "outputs/number_text.h"
 
@@ -13,7 +15,27 @@ using engine::Scene;
 
 namespace {
 
-void AppendRow(std::string* out, const ControlSample& s) {
+bool HasFilter(const Scene& scene) {
+  return !std::holds_alternative<controllers::NoFilter>(scene.controller.safety_filter);
+}
+
+// The safety filter's columns (before the newline): the nominal input and what the filter did.
+void AppendFilterCells(std::string* out, const ControlSample& s) {
+  const controllers::FilterStep& f = s.filter;
+  for (int i = 0; i < 2; ++i) {
+    out->push_back(',');
+    AppendNumber(out, s.nominal[i]);
+  }
+  out->append("," + std::to_string(f.obstacle_rows) + "," + std::to_string(f.active_obstacle_rows) + ",");
+  if (std::isfinite(f.min_barrier)) AppendNumber(out, f.min_barrier);  // else empty: no obstacle
+  out->push_back(',');
+  AppendNumber(out, f.max_slack);
+  out->append(f.input_bound_active ? ",1" : ",0");
+  out->append(f.limit_active ? ",1" : ",0");
+  out->append(f.failed ? ",1" : ",0");
+}
+
+void AppendRow(std::string* out, const ControlSample& s, bool filter) {
   auto field = [out](double v) {
     AppendNumber(out, v);
     out->push_back(',');
@@ -36,7 +58,9 @@ void AppendRow(std::string* out, const ControlSample& s) {
   out->append(math::ToString(s.status));
   out->push_back(',');
   AppendNumber(out, s.relative_residual);
-  out->append(s.fallback ? ",1\n" : ",0\n");
+  out->append(s.fallback ? ",1" : ",0");
+  if (filter) AppendFilterCells(out, s);
+  out->push_back('\n');
 }
 
 }  // namespace
@@ -55,9 +79,14 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
   for (const ObstacleConfig& ob : scene.obstacles) {
     for (const char* field : {"x", "y", "clearance"}) out += ObstacleColumn(ob.name, field) + ",";
   }
-  out += "q_x,q_y,q_theta,q_v,q_phi,riccati_status,riccati_residual,fallback\n";
-  out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size()));
-  for (const ControlSample& s : trajectory) AppendRow(&out, s);
+  out += "q_x,q_y,q_theta,q_v,q_phi,riccati_status,riccati_residual,fallback";
+  const bool filter = HasFilter(scene);
+  if (filter) {
+    out += ",a_nom,omega_nom,cbf_rows,cbf_active_rows,cbf_min_barrier,cbf_slack,cbf_input_bound,cbf_limit,cbf_failed";
+  }
+  out += "\n";
+  out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size() + (filter ? 80 : 0)));
+  for (const ControlSample& s : trajectory) AppendRow(&out, s, filter);
   return out;
 }
 

@@ -44,14 +44,17 @@ const std::vector<std::string>& MetricColumns() {
       "path_length",      "final_error",          "max_abs_a",                "max_abs_omega",
       "total_variation_a", "total_variation_omega", "admissible",             "inadmissible_control_steps",
       "riccati_failures", "control_steps",        "saturated_steps",          "max_tilt",
-      "simulated_time",   "stopped_early"};
+      "simulated_time",   "stopped_early",
+      // The safety filter's (empty cells without one).
+      "filter_barrier_active_steps", "filter_input_bound_active_steps", "filter_limit_active_steps",
+      "filter_slack_steps", "filter_max_slack", "filter_min_barrier", "filter_failures"};
   return columns;
 }
 
 std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
   const bool hit = !m.collisions.empty();
   const bool clearance = std::isfinite(m.min_clearance);
-  return {Bool(m.collision),
+  std::vector<std::string> cells = {Bool(m.collision),
           hit ? Number(m.collisions.front().time) : "",
           hit ? m.collisions.front().name : "",
           std::to_string(m.collisions.size()),
@@ -73,6 +76,19 @@ std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
           Number(m.max_tilt),
           Number(m.simulated_time),
           Bool(m.stopped_early)};
+  const std::optional<engine::FilterMetrics>& f = m.filter;
+  if (!f) {
+    cells.resize(MetricColumns().size());
+    return cells;
+  }
+  cells.push_back(std::to_string(f->barrier_active_steps));
+  cells.push_back(std::to_string(f->input_bound_active_steps));
+  cells.push_back(std::to_string(f->limit_active_steps));
+  cells.push_back(std::to_string(f->slack_steps));
+  cells.push_back(Number(f->max_slack));
+  cells.push_back(std::isfinite(f->min_barrier) ? Number(f->min_barrier) : "");
+  cells.push_back(std::to_string(f->failures));
+  return cells;
 }
 
 std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied) {

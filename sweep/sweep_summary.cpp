@@ -22,17 +22,23 @@ struct Tally {
   std::int64_t riccati = 0;       // runs with a Riccati failure
   std::int64_t claim = 0;         // success with admissible inputs
   std::vector<double> reach, clearance;
+  // Runs with a safety filter: those that needed the slack or had an unsolved QP, and
+  // their barrier-active steps and smallest barrier values.
+  std::int64_t filtered = 0, slack = 0, filter_failed = 0;
+  std::vector<double> barrier_active, min_barrier;
 };
 
 // The columns the summary reads.
 struct Columns {
   size_t method, outcome, reach, clearance, admissible, riccati;
+  size_t barrier_active, slack, min_barrier, filter_failures;
   std::vector<size_t> groups, grid;
 };
 
 Columns ColumnsOf(const SweepManifest& m, const ResultsTable& t) {
   Columns c{t.Column("method"), t.Column("outcome"), t.Column("reach_time"), t.Column("min_clearance"),
-            t.Column("admissible"), t.Column("riccati_failures"), {}, {}};
+            t.Column("admissible"), t.Column("riccati_failures"), t.Column("filter_barrier_active_steps"),
+            t.Column("filter_slack_steps"), t.Column("filter_min_barrier"), t.Column("filter_failures"), {}, {}};
   for (const std::string& g : m.groups) c.groups.push_back(t.Column(g));
   for (const std::string& g : m.grid) c.grid.push_back(t.Column(g));
   return c;
@@ -50,6 +56,12 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
   t->claim += outcome == Outcome::kSuccess && admissible;
   if (!row[c.reach].empty()) t->reach.push_back(std::stod(row[c.reach]));
   if (!row[c.clearance].empty()) t->clearance.push_back(std::stod(row[c.clearance]));
+  if (row[c.slack].empty()) return;  // no safety filter
+  ++t->filtered;
+  t->slack += row[c.slack] != "0";
+  t->filter_failed += row[c.filter_failures] != "0";
+  t->barrier_active.push_back(std::stod(row[c.barrier_active]));
+  if (!row[c.min_barrier].empty()) t->min_barrier.push_back(std::stod(row[c.min_barrier]));
 }
 
 double Rate(std::int64_t k, std::int64_t n) { return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0; }
@@ -85,6 +97,14 @@ Json TallyJson(const Tally& t) {
   j["numerical_failures"] = t.outcomes[static_cast<size_t>(Outcome::kNumericalFailure)];
   j["reach_time_s"] = Quantiles(t.reach, {0.1, 0.5, 0.9}, "p");
   j["min_clearance_m"] = Quantiles(t.clearance, {0.05, 0.5, 0.95}, "p");
+  if (t.filtered > 0) {
+    j["safety_filter"] = {{"runs", t.filtered},
+                          {"runs_with_slack", t.slack},
+                          {"slack_rate", Rate(t.slack, t.filtered)},
+                          {"runs_with_unsolved_qp", t.filter_failed},
+                          {"barrier_active_steps", Quantiles(t.barrier_active, {0.1, 0.5, 0.9}, "p")},
+                          {"min_barrier_m", Quantiles(t.min_barrier, {0.05, 0.5, 0.95}, "p")}};
+  }
   return j;
 }
 

@@ -51,7 +51,7 @@ TEST(ControlStack, FiltersApplyInOrderToTheNominalInput) {
 }
 
 TEST(ControlStack, WithoutFiltersItIsTheNominalController) {
-  const ControlStack stack = MakeControlStack(ControllerConfig{}, 0.5);
+  const ControlStack stack = MakeControlStack(ControllerConfig{}, StackSetting{});
   const SdreController alone(ControllerConfig{}, 0.5);
   const auto a = stack.MakeState(), b = alone.MakeState();
   const StateVector s(-3, 3, 0.2, 0.5, 0.1);

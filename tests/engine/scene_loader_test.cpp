@@ -543,7 +543,7 @@ std::vector<BadCase> BadCases() {
        "controller.working_point.phi", "must be < pi/2 rad (tan phi is singular there), found 1.6 rad"},
       // Keys the chosen controller type or cost does not use are errors (no paper scene sets one).
       {"LqrWithCost", H("controller: {type: lqr, cost: ppf}\n"), 4, 25, "controller.cost",
-       "'cost' is not used by controller type 'lqr' (it uses: working_point, Q, R, riccati)"},
+       "'cost' is not used by controller type 'lqr' (it uses: working_point, Q, R, riccati, safety_filter)"},
       {"LqrWithApf", H("controller: {type: lqr, apf: {w: 3}}\n"), 4, 25, "controller.apf",
        "'apf' is not used by controller type 'lqr'"},
       {"LqrWithAlpha", H("controller: {type: lqr, alpha: [0.3, 0.7, 0.5]}\n"), 4, 25,

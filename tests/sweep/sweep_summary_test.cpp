@@ -51,11 +51,13 @@ TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
   m.groups = {"plant"};
   m.runs = 4;
   ResultsTable t;
-  t.header = {"index", "method", "plant", "reach_time", "min_clearance", "admissible", "riccati_failures", "outcome"};
-  t.rows = {{"0", "a", "kinematic", "2", "0.5", "true", "0", "success"},
-            {"1", "b", "kinematic", "", "-0.1", "true", "0", "collision"},
-            {"2", "a", "dynamic", "3", "0.25", "false", "2", "success"},
-            {"3", "b", "dynamic", "", "", "true", "0", "error"}};
+  t.header = {"index", "method", "plant", "reach_time", "min_clearance", "admissible", "riccati_failures",
+              "filter_barrier_active_steps", "filter_slack_steps", "filter_min_barrier", "filter_failures", "outcome"};
+  // Method b runs a safety filter: its rows fill the filter's cells (an error row has none).
+  t.rows = {{"0", "a", "kinematic", "2", "0.5", "true", "0", "", "", "", "", "success"},
+            {"1", "b", "kinematic", "", "-0.1", "true", "0", "40", "3", "-0.2", "0", "collision"},
+            {"2", "a", "dynamic", "3", "0.25", "false", "2", "", "", "", "", "success"},
+            {"3", "b", "dynamic", "", "", "true", "0", "", "", "", "", "error"}};
   const nlohmann::ordered_json s = Summarize(m, t);
   EXPECT_EQ(s["methods"][0]["method"], "a");
   EXPECT_EQ(s["methods"][0]["success_rate"], 1.0);
@@ -65,6 +67,10 @@ TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
   EXPECT_EQ(s["methods"][1]["collision_rate"], 0.5);
   EXPECT_EQ(s["methods"][1]["outcomes"]["error"], 1);
   EXPECT_EQ(s["methods"][1]["inadmissible_rate"], 0.0);    // errors have no metrics to count
+  EXPECT_FALSE(s["methods"][0].contains("safety_filter"));
+  EXPECT_EQ(s["methods"][1]["safety_filter"]["runs"], 1);
+  EXPECT_EQ(s["methods"][1]["safety_filter"]["slack_rate"], 1.0);
+  EXPECT_EQ(s["methods"][1]["safety_filter"]["min_barrier_m"]["p50"], -0.2);
   ASSERT_EQ(s["by_group"].size(), 4u);
   EXPECT_EQ(s["by_group"][1]["groups"]["plant"], "dynamic");
   EXPECT_EQ(s["by_group"][1]["min_clearance_m"]["p50"], 0.25);

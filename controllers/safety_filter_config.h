@@ -1,0 +1,45 @@
+// The safety filter of a scene's controller block as plain configuration: none, or the
+// control-barrier-function filter of docs/cbf.md (a QP that changes the nominal input as
+// little as possible so that one barrier condition per nearby obstacle, the speed and
+// steering limits and the input bounds hold).
+#pragma once
+
+#include <Eigen/Core>
+#include <string_view>
+#include <variant>
+
+#include "config/config_issue.h"
+#include "config/schema_fwd.h"
+
+namespace testbed::controllers {
+
+struct NoFilter {
+  static constexpr std::string_view kName = "none";
+};
+
+struct CbfFilterConfig {
+  static constexpr std::string_view kName = "cbf";
+  double range = 3.0;                       // obstacles whose barrier h ≤ range get a row (m)
+  Eigen::Vector2d gains = {2.0, 2.0};       // class-K gains k1, k2 of the HOCBF (1/s)
+  double obstacle_accel_bound = 1.0;        // assumed bound on |obstacle acceleration| (m/s²)
+  double margin = 0.05;                     // added to the two discs' radii (m)
+  double limit_gain = 10.0;                 // class-K gain of the speed and steering rows (1/s)
+  Eigen::Vector2d weights = {1.0, 1.0};     // W of ‖u − u_nom‖²_W: (s⁴/m², s²/rad²)
+  double slack_weight = 1e6;                // ρ of ρ‖δ‖² (s⁴/m²)
+};
+
+using SafetyFilterConfig = std::variant<NoFilter, CbfFilterConfig>;
+
+std::string_view FilterName(const SafetyFilterConfig& filter);  // "none", "cbf"
+
+const config::MapSchema<SafetyFilterConfig>& SchemaOf(config::Tag<SafetyFilterConfig>);
+const config::MapSchema<NoFilter>& SchemaOf(config::Tag<NoFilter>);
+const config::MapSchema<CbfFilterConfig>& SchemaOf(config::Tag<CbfFilterConfig>);
+
+// Every rule of the filter block for a controller stepped every control_period (s): the
+// declared bounds, and limit_gain · control_period ≤ 1 (so that the sampled speed and
+// steering rows keep |v| and |φ| within their limits, docs/cbf.md). Keys relative to
+// `safety_filter`.
+config::MaybeIssue ValidateSafetyFilter(const SafetyFilterConfig& filter, double control_period);
+
+}  // namespace testbed::controllers

@@ -1,0 +1,22 @@
+# Appendix 1 case 2, Table 1 of Asgari & Nokhbe Foghahayee (2020), method ppf with the CBF safety filter (not in the paper).
+# Reported, not asserted: compare metrics.json with ../shared/spec/paper-scenarios.md.
+name: fixed-near-goal-ppf-cbf
+description: "Paper Appendix 1 case 2, Table 1: ppf plus the cbf safety filter (docs/cbf.md, its defaults) on the fixed-near-goal scenario. Paper values; choices the paper leaves open (robot size, alpha, w/s/r_ob, theta0=0) are the spec's defaults."
+duration: 15
+dt: 0.001
+control_period: 0.01
+plant: kinematic
+start: {x: -2, y: -2, theta: 0, v: 0, phi: 0}
+goal: {x: 5, y: 5, tolerance: 0.1}
+obstacles:
+  - name: obstacle
+    shape: {type: cylinder, radius: 0.25, height: 1.0}
+    motion:
+      type: fixed
+      start: [4.5, 5]
+controller:
+  type: sdre
+  cost: ppf
+  Q: [50, 50, 1, 1, 30]
+  R: [5, 5]
+  safety_filter: {type: cbf}
