@@ -52,6 +52,10 @@ add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE testbed_sweep)
 target_compile_definitions(sweep_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# --- cbf_bench: the CBF safety filter per control step on a recorded 5-obstacle run ------
+add_executable(cbf_bench cbf_bench.cpp)
+target_link_libraries(cbf_bench PRIVATE testbed_engine)
+
 # --- qp_bench: the safety filter's dense QP solver on filter-shaped problems -------------
 add_executable(qp_bench qp_bench.cpp)
 target_link_libraries(qp_bench PRIVATE testbed_math)
