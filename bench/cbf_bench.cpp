@@ -64,7 +64,7 @@ int main() {
   constexpr int kPasses = 5;
   const size_t steps = std::min<size_t>(rec.observations.size(), 1000);
   std::vector<double> medians, p99s, qp_medians, qp_p99s;
-  size_t qp_steps = 0, rows = 0;
+  size_t qp_steps = 0, slack_steps = 0, rows = 0;
   for (int pass = 0; pass < kPasses; ++pass) {
     std::vector<double> all, qp;
     for (size_t k = 1; k < steps; ++k) {
@@ -78,6 +78,7 @@ int main() {
       if (solved) qp.push_back(us);
       if (pass == 0) {
         qp_steps += solved;
+        slack_steps += out.filter.max_slack > 0;
         rows += static_cast<size_t>(out.filter.obstacle_rows);
       }
     }
@@ -86,9 +87,9 @@ int main() {
     qp_medians.push_back(Median(qp));
     qp_p99s.push_back(Percentile(qp, 0.99));
   }
-  std::printf("cbf_bench: %zu steps of a recorded 5-obstacle run (%zu changed by the QP, %.2f obstacle rows per step), "
-              "%d passes\n",
-              steps - 1, qp_steps, static_cast<double>(rows) / static_cast<double>(steps - 1), kPasses);
+  std::printf("cbf_bench: %zu steps of a recorded 5-obstacle run (%zu changed by the QP, %zu of them with slack; "
+              "%.2f obstacle rows per step), %d passes\n",
+              steps - 1, qp_steps, slack_steps, static_cast<double>(rows) / static_cast<double>(steps - 1), kPasses);
   std::printf("  all steps:  median of medians %.2f us, median of p99s %.2f us\n", Median(medians), Median(p99s));
   std::printf("  QP steps:   median of medians %.2f us, median of p99s %.2f us\n", Median(qp_medians),
               Median(qp_p99s));

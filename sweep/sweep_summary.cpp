@@ -279,6 +279,20 @@ std::string SummaryText(const Json& s) {
     }
     out += "\n";
   }
+  for (const Json& e : s["methods"]) {
+    if (!e.contains("safety_filter")) continue;
+    const Json& f = e["safety_filter"];
+    const Json& low = f["min_barrier_m"]["p05"];
+    char barrier[32] = "-";
+    if (!low.is_null()) std::snprintf(barrier, sizeof barrier, "%.3g m", low.get<double>());
+    std::snprintf(line, sizeof line,
+                  "%s: safety filter needed its slack in %lld of %lld runs (%.1f%%), unsolved QP in %lld; "
+                  "min barrier p05 %s\n",
+                  e["method"].get<std::string>().c_str(), f["runs_with_slack"].get<long long>(),
+                  f["runs"].get<long long>(), 100.0 * f["slack_rate"].get<double>(),
+                  f["runs_with_unsolved_qp"].get<long long>(), barrier);
+    out += line;
+  }
   return out;
 }
 

@@ -1,8 +1,8 @@
 # Study 2, dynamic subset: the first 200 scenarios of random-methods.yaml (same seed, same
-# random block, so the same draws) on the Bullet plant, every method.
+# random block, so the same draws) on the Bullet plant, every method (ppf-cbf included).
 # Figures and summary: docs/studies/random-methods-dynamic/ (the README gives the command).
 name: random-methods-dynamic
-description: "Four methods on the first 200 of the random-methods scenarios, dynamic plant."
+description: "Five methods (the paper's four and ppf with the cbf safety filter) on the first 200 of the random-methods scenarios, dynamic plant."
 scene: bases/random.yaml
 set:
   plant: dynamic
@@ -13,6 +13,7 @@ methods:
   ppf: {controller.cost: ppf}
   mohammadi2016: {controller.cost: mohammadi2016}
   rostami2018: {controller.cost: rostami2018}
+  ppf-cbf: {controller.cost: ppf, controller.safety_filter: {type: cbf}}
 samples: 200
 random:
   goal.x: {uniform: [4, 8]}

@@ -1,10 +1,11 @@
-# Study 2 of the sweep issue: every SDRE-APF cost of the paper and LQR on the same 1,000
+# Study 2 of the sweep issue: every SDRE-APF cost of the paper, LQR and ppf with the CBF
+# safety filter (issue 17, docs/cbf.md) on the same 1,000
 # random scenarios (kinematic plant): a goal 4-9 m away, 1-5 obstacles, each fixed, at
 # constant velocity, accelerating or circling. The dynamic subset is
 # random-methods-dynamic.yaml: the same seed and draws, its first 200 samples.
 # Figures and summary: docs/studies/random-methods/ (the README gives the command).
 name: random-methods
-description: "Four methods on 1,000 random multi-obstacle scenarios, kinematic plant."
+description: "Five methods (the paper's four and ppf with the cbf safety filter) on 1,000 random multi-obstacle scenarios, kinematic plant."
 scene: bases/random.yaml
 seed: 20261217
 keep: none
@@ -13,6 +14,7 @@ methods:
   ppf: {controller.cost: ppf}
   mohammadi2016: {controller.cost: mohammadi2016}
   rostami2018: {controller.cost: rostami2018}
+  ppf-cbf: {controller.cost: ppf, controller.safety_filter: {type: cbf}}
 samples: 1000
 random:
   goal.x: {uniform: [4, 8]}

@@ -142,6 +142,72 @@ TEST(Simulation, InadmissibleInputsAreReported) {
   EXPECT_FALSE(r.metrics.limits[static_cast<int>(Limit::kSteer)].first_time);
 }
 
+// The safety filter in a run: its metrics are its steps' sums, the commanded input is the
+// nominal one bit for bit wherever no row held it, a filtered run is admissible, and a
+// scene without obstacles only gets the limits enforced.
+// The filtered steps' counts summed, and the steps no row held (u must be u_nom there).
+struct FilterTally {
+  long active = 0, bound = 0, limit = 0, left_alone = 0;
+  double min_barrier = INFINITY;
+};
+
+FilterTally TallyFilterSteps(const RunResult& r) {
+  FilterTally t;
+  for (const ControlSample& s : r.trajectory) {
+    EXPECT_TRUE(s.filter.present);
+    t.active += s.filter.active_obstacle_rows > 0;
+    t.bound += s.filter.input_bound_active;
+    t.limit += s.filter.limit_active;
+    t.min_barrier = std::min(t.min_barrier, s.filter.min_barrier);
+    if (s.filter.active_obstacle_rows == 0 && !s.filter.input_bound_active && !s.filter.limit_active) {
+      ++t.left_alone;
+      EXPECT_TRUE((s.commanded.array() == s.nominal.array()).all()) << "t = " << s.time;
+    }
+  }
+  return t;
+}
+
+TEST(Simulation, SafetyFilterMetricsAreItsStepsSums) {
+  long left_alone = 0;
+  // ppf drives into an obstacle on its line unfiltered; plain SDRE passes one 1 m off it.
+  for (const auto& [y, cost] : {std::pair<double, controllers::CostConfig>{0.0, controllers::PpfCost{}},
+                                {1.0, controllers::NoCost{}}}) {
+    Scene scene = StraightRun(y, cost);
+    scene.controller.safety_filter = controllers::CbfFilterConfig{};
+    const RunResult r = RunScene(scene);
+    ASSERT_TRUE(r.metrics.filter);
+    const FilterMetrics& f = *r.metrics.filter;
+    const FilterTally t = TallyFilterSteps(r);
+    left_alone += t.left_alone;
+    EXPECT_EQ(f.barrier_active_steps, t.active);
+    EXPECT_EQ(f.input_bound_active_steps, t.bound);
+    EXPECT_EQ(f.limit_active_steps, t.limit);
+    EXPECT_EQ(f.min_barrier, t.min_barrier);
+    EXPECT_EQ(f.slack_steps, 0);
+    EXPECT_EQ(f.failures, 0);
+    EXPECT_FALSE(r.metrics.collision) << "obstacle at y = " << y;
+    EXPECT_TRUE(r.metrics.admissible);
+  }
+  EXPECT_GT(left_alone, 0);
+  EXPECT_TRUE(RunScene(StraightRun(0.0, controllers::PpfCost{})).metrics.collision);
+  EXPECT_FALSE(RunScene(StraightRun(0.0, controllers::PpfCost{})).metrics.filter);
+}
+
+TEST(Simulation, SafetyFilterWithoutObstaclesOnlyEnforcesTheLimits) {
+  Scene scene;
+  scene.name = "bare";
+  scene.duration = 3.0;
+  scene.goal.position = {6, 0};
+  scene.controller.safety_filter = controllers::CbfFilterConfig{};
+  const RunResult r = RunScene(scene);
+  ASSERT_TRUE(r.metrics.filter);
+  EXPECT_EQ(r.metrics.filter->barrier_active_steps, 0);
+  EXPECT_GT(r.metrics.filter->input_bound_active_steps, 0);  // the SDRE asks for more than 5 m/s²
+  EXPECT_TRUE(std::isinf(r.metrics.filter->min_barrier));
+  EXPECT_TRUE(r.metrics.admissible);
+  EXPECT_LE(r.metrics.max_abs_a, scene.robot.max_accel);
+}
+
 // Times on the step grid are the doubles nearest to their decimal values: 1 ms steps
 // sum to 0.01 s per control step exactly as 0.01 is written, never 0.010000000000000002.
 TEST(Simulation, TimesLieOnTheDecimalGrid) {

@@ -30,6 +30,20 @@ TEST(Expectations, EachFailureIsOneReadableLine) {
   EXPECT_TRUE(CheckExpectations(ExpectConfig{}, RunMetrics{}).empty());
 }
 
+TEST(Expectations, FilterSlackSaysHowMuchWasNeeded) {
+  RunMetrics m;
+  m.filter.emplace();
+  m.filter->slack_steps = 12;
+  m.filter->max_slack = 2.5;
+  ExpectConfig e;
+  e.filter_slack = false;
+  const auto failures = CheckExpectations(e, m);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0], "expected filter_slack: false, got 12 control steps with slack (largest 2.5 m/s^2)");
+  e.filter_slack = true;
+  EXPECT_TRUE(CheckExpectations(e, m).empty());
+}
+
 TEST(Expectations, AnInadmissibleRunFailsAdmissibleTrue) {
   engine::Scene scene;
   scene.name = "t";

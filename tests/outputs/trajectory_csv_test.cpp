@@ -25,6 +25,37 @@ std::vector<std::string> Split(const std::string& line) {
   return cells;
 }
 
+// A trajectory.csv read back: its header and rows of cells.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  size_t Column(const std::string& name) const {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return static_cast<size_t>(at - header.begin());
+  }
+};
+
+Table Read(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string line;
+  Table t;
+  std::getline(in, line);
+  t.header = Split(line);
+  while (std::getline(in, line)) t.rows.push_back(Split(line));
+  return t;
+}
+
+// check(cells, sample) for every row, with the run's sample of that row.
+template <class Check>
+void ForEachRow(const Table& t, const engine::RunResult& r, Check check) {
+  ASSERT_EQ(t.rows.size(), r.trajectory.size());
+  for (size_t row = 0; row < t.rows.size(); ++row) {
+    ASSERT_EQ(t.rows[row].size(), t.header.size());
+    check(t.rows[row], r.trajectory[row]);
+  }
+}
+
 engine::Scene TwoObstacles() {
   engine::Scene scene;
   scene.name = "csv";
@@ -55,27 +86,16 @@ TEST(TrajectoryCsv, ColumnNamesAreUniqueAndNamedOnce) {
 TEST(TrajectoryCsv, ClearanceColumnsHoldTheLeastAndEachObstaclesClearance) {
   const engine::Scene scene = TwoObstacles();
   const engine::RunResult r = engine::RunScene(scene);
-  std::stringstream in(TrajectoryCsv(scene, r.trajectory));
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = Split(line);
-  const auto column = [&header](const std::string& name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  size_t row = 0;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = Split(line);
-    ASSERT_EQ(cells.size(), header.size());
-    const engine::ControlSample& s = r.trajectory[row++];
-    EXPECT_EQ(std::strtod(cells[column("t")].c_str(), nullptr), s.time);
-    const double q = std::strtod(cells[column("obstacle.q.clearance")].c_str(), nullptr);
-    const double qx = std::strtod(cells[column("obstacle.q_x.clearance")].c_str(), nullptr);
+  const Table t = Read(TrajectoryCsv(scene, r.trajectory));
+  ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
+    EXPECT_EQ(std::strtod(cells[t.Column("t")].c_str(), nullptr), s.time);
+    const double q = std::strtod(cells[t.Column("obstacle.q.clearance")].c_str(), nullptr);
+    const double qx = std::strtod(cells[t.Column("obstacle.q_x.clearance")].c_str(), nullptr);
     EXPECT_EQ(q, s.clearances[0]);
     EXPECT_EQ(qx, s.clearances[1]);
-    EXPECT_EQ(std::strtod(cells[column("clearance")].c_str(), nullptr), std::min(q, qx));
-    EXPECT_EQ(std::strtod(cells[column("x")].c_str(), nullptr), s.state[0]);  // exactly
-  }
-  EXPECT_EQ(row, r.trajectory.size());
+    EXPECT_EQ(std::strtod(cells[t.Column("clearance")].c_str(), nullptr), std::min(q, qx));
+    EXPECT_EQ(std::strtod(cells[t.Column("x")].c_str(), nullptr), s.state[0]);  // exactly
+  });
 }
 
 TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
@@ -91,6 +111,21 @@ TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
   ASSERT_LT(at, header.size());
   std::getline(in, line);
   EXPECT_EQ(Split(line)[at], "");
+}
+
+TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
+  engine::Scene scene = TwoObstacles();
+  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
+  EXPECT_EQ(plain.substr(0, plain.find('\n')).find("a_nom"), std::string::npos);
+  scene.controller.safety_filter = controllers::CbfFilterConfig{};
+  const engine::RunResult r = engine::RunScene(scene);
+  const Table t = Read(TrajectoryCsv(scene, r.trajectory));
+  ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
+    EXPECT_EQ(std::strtod(cells[t.Column("a_nom")].c_str(), nullptr), s.nominal[0]);
+    EXPECT_EQ(std::strtod(cells[t.Column("cbf_min_barrier")].c_str(), nullptr), s.filter.min_barrier);
+    EXPECT_EQ(cells[t.Column("cbf_rows")], std::to_string(s.filter.obstacle_rows));
+    EXPECT_EQ(cells[t.Column("cbf_failed")], "0");
+  });
 }
 
 }  // namespace

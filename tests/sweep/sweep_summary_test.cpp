@@ -75,6 +75,9 @@ TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
   EXPECT_EQ(s["by_group"][1]["groups"]["plant"], "dynamic");
   EXPECT_EQ(s["by_group"][1]["min_clearance_m"]["p50"], 0.25);
   EXPECT_NE(SummaryText(s).find("  a plant=dynamic"), std::string::npos) << SummaryText(s);
+  EXPECT_NE(SummaryText(s).find("b: safety filter needed its slack in 1 of 1 runs (100.0%), unsolved QP in 0; min barrier p05 -0.2 m"),
+            std::string::npos)
+      << SummaryText(s);
 }
 
 }  // namespace
