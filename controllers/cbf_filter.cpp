@@ -106,6 +106,14 @@ std::unique_ptr<ControllerState> CbfFilter::MakeState() const { return std::make
 void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerState* /*state*/) const {
   const auto start = std::chrono::steady_clock::now();
   const StateVector& s = obs.state;
+  FilterStep& step = out->filter;
+  step = FilterStep{};
+  step.present = true;
+  step.min_barrier = std::numeric_limits<double>::infinity();
+  if (!s.allFinite()) {  // nothing to build rows from: the nominal's fallback stands, counted
+    step.failed = true;
+    return;
+  }
   Rows rows;
   rows.inputs[kAccel] = IntervalOf(limits_.max_accel, limits_.max_speed, s[kV], config_.limit_gain);
   rows.inputs[kSteerRate] = IntervalOf(limits_.max_steer_rate, limits_.max_steer, s[kPhi], config_.limit_gain);
@@ -116,6 +124,7 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
   std::array<BarrierRow, kMaxObstacleRows + 1> kept;  // the nearest, sorted by h
   int count = 0;
   for (const ObstacleObservation& ob : obs.obstacles) {
+    if (!ob.centre.allFinite() || !ob.velocity.allFinite()) continue;  // the runner stops such runs first
     params.distance = disc.radius + FootprintDiscRadius(ob.footprint) + config_.margin;
     const std::optional<BarrierRow> row = ObstacleBarrierRow(motion, ob.centre, ob.velocity, params);
     const double h = row ? row->h : -params.distance;  // coincident centres: deepest overlap
@@ -132,9 +141,6 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
   rows.obstacle_count = count;
   std::copy_n(kept.begin(), count, rows.obstacles.begin());
 
-  FilterStep& step = out->filter;
-  step = FilterStep{};
-  step.present = true;
   step.obstacle_rows = count;
   step.min_barrier = rows.min_barrier;
   if (!Satisfies(rows, out->u)) {

@@ -227,6 +227,17 @@ TEST(CbfFilter, KeepsOnlyObstaclesWithinRange) {
   EXPECT_LT(out.filter.min_barrier, 1.0);
 }
 
+TEST(CbfFilter, ANonFiniteStateLeavesTheFallbackAndIsCounted) {
+  const CbfFilter filter(CbfFilterConfig{}, InputLimits{}, kL, kT);
+  Observation obs;
+  obs.state = At(0, 0, 0, 1.0);
+  obs.state[kV] = std::numeric_limits<double>::quiet_NaN();
+  ControlOutput out;  // the nominal's fallback: u = 0
+  filter.Filter(obs, &out, filter.MakeState().get());
+  EXPECT_TRUE(out.filter.failed);
+  EXPECT_EQ(out.u, InputVector::Zero());
+}
+
 TEST(CbfFilter, RejectsWhatValidateSafetyFilterRejects) {
   CbfFilterConfig c;
   c.gains = {-1.0, 2.0};
