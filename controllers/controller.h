@@ -29,7 +29,7 @@ struct FilterStep {
   bool limit_active = false;        // a speed or steering-angle row held u
   double max_slack = 0.0;           // largest slack δ on an obstacle row (m/s²)
   double min_barrier = 0.0;         // smallest barrier h among the rows (m); +inf without rows
-  bool failed = false;              // the QP was not solved: u = u_nom clamped (counted)
+  bool failed = false;              // not solved (QP unsolved: u_nom clamped; state not finite: u_nom)
   double seconds = 0.0;             // wall time of the filter (printed, never written)
 };
 

@@ -46,7 +46,7 @@ struct FilterMetrics {
   double max_slack = 0.0;             // the largest slack (m/s²)
   double min_barrier = 0.0;           // smallest barrier h at a control step (m); +inf without obstacles
   double min_barrier_time = 0.0;      // s
-  long failures = 0;                  // steps whose QP was not solved (u = u_nom clamped)
+  long failures = 0;                  // steps the filter could not solve (QP unsolved, state not finite)
 };
 
 struct RunMetrics {

@@ -27,9 +27,9 @@ const char* RobotPartName(int part) {
   return part >= 0 && part < 4 ? kWheels[part] : "chassis";
 }
 
-nlohmann::ordered_json FilterJson(const std::optional<engine::FilterMetrics>& f) {
+nlohmann::ordered_json FilterJson(const Scene& scene, const std::optional<engine::FilterMetrics>& f) {
   if (!f) return nullptr;
-  return {{"type", "cbf"},
+  return {{"type", controllers::FilterName(scene.controller.safety_filter)},
           {"barrier_active_steps", f->barrier_active_steps},
           {"input_bound_active_steps", f->input_bound_active_steps},
           {"limit_active_steps", f->limit_active_steps},
@@ -95,7 +95,7 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["max_tilt_time"] = m.max_tilt_time;
   j["simulated_time"] = m.simulated_time;
   j["stopped_early"] = m.stopped_early;
-  j["safety_filter"] = FilterJson(m.filter);
+  j["safety_filter"] = FilterJson(scene, m.filter);
   return j;
 }
 
