@@ -14,6 +14,9 @@ namespace {
 // The filter keeps nothing between steps.
 struct NoState final : ControllerState {};
 
+// A slack at or below this (m/s²) is the QP's rounding, not a relaxed row: reported as 0.
+constexpr double kSlackRounding = 1e-9;
+
 // The rows on one input alone, lo ≤ u_i ≤ hi: the hard bound and the limit row of degree
 // one (u_i ≤ k·(max − x) and u_i ≥ −k·(max + x)) clamped into it, so that the two never
 // contradict the hard bound (a state beyond its limit gets the bound that brings it back).
@@ -143,7 +146,10 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
 
   step.obstacle_rows = count;
   step.min_barrier = rows.min_barrier;
-  if (!Satisfies(rows, out->u)) {
+  if (!out->u.allFinite()) {  // a nominal law's bug, not the filter's: hold still, counted
+    step.failed = true;
+    out->u = ClampToInputRows(rows, InputVector::Zero());
+  } else if (!Satisfies(rows, out->u)) {
     // The slack is for rows that cannot all hold: first without it (the limit ρ → ∞ of
     // the slack QP, and only two variables), then with it when that is infeasible.
     math::QpSolution sol = math::SolveQp(BuildQp(rows, out->u, config_, false));
@@ -155,7 +161,7 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
       out->u = ClampToInputRows(rows, sol.x.head<2>());
       for (int j = 0; j < count; ++j) {
         if (sol.lambda[8 + j] > 0.0) ++step.active_obstacle_rows;
-        if (slack) step.max_slack = std::max(step.max_slack, sol.x[2 + j]);
+        if (slack && sol.x[2 + j] > kSlackRounding) step.max_slack = std::max(step.max_slack, sol.x[2 + j]);
       }
       for (int i = 0; i < 2; ++i) {
         if (!(sol.lambda.segment<4>(4 * i).maxCoeff() > 0.0)) continue;

@@ -27,7 +27,7 @@ struct FilterStep {
   int active_obstacle_rows = 0;     // of those, in the QP's active set
   bool input_bound_active = false;  // |a| = max_accel or |ω| = max_steer_rate held u
   bool limit_active = false;        // a speed or steering-angle row held u
-  double max_slack = 0.0;           // largest slack δ on an obstacle row (m/s²)
+  double max_slack = 0.0;           // largest slack δ on an obstacle row (m/s²); 0: none needed
   double min_barrier = 0.0;         // smallest barrier h among the rows (m); +inf without rows
   bool failed = false;              // not solved (QP unsolved: u_nom clamped; state not finite: u_nom)
   double seconds = 0.0;             // wall time of the filter (printed, never written)

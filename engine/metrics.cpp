@@ -9,10 +9,6 @@ namespace testbed::engine {
 using controllers::InputVector;
 using controllers::StateVector;
 
-namespace {
-// A slack below this (m/s²) is the QP's rounding, not a relaxed barrier row.
-constexpr double kSlackNeeded = 1e-9;
-}  // namespace
 
 const char* LimitName(Limit limit) {
   static constexpr const char* kNames[kLimitCount] = {"a", "omega", "v", "phi"};
@@ -59,7 +55,7 @@ void MetricsAccumulator::OnFilter(double t, const controllers::FilterStep& step)
   if (step.active_obstacle_rows > 0) ++f.barrier_active_steps;
   if (step.input_bound_active) ++f.input_bound_active_steps;
   if (step.limit_active) ++f.limit_active_steps;
-  if (step.max_slack > kSlackNeeded) ++f.slack_steps;
+  if (step.max_slack > 0.0) ++f.slack_steps;
   f.max_slack = std::max(f.max_slack, step.max_slack);
   if (step.min_barrier < f.min_barrier) {
     f.min_barrier = step.min_barrier;

@@ -76,6 +76,11 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
       << " control steps with slack (largest " << m.filter->max_slack << " m/s^2)";
     fail(s);
   }
+  if (m.filter && m.filter->failures > 0) {
+    std::ostringstream s;
+    s << "safety filter could not solve " << m.filter->failures << " control steps (see metrics.json)";
+    fail(s);
+  }
   if (m.numerical_failure) failures.push_back("run stopped: " + *m.numerical_failure);
   return failures;
 }

@@ -238,6 +238,48 @@ TEST(CbfFilter, ANonFiniteStateLeavesTheFallbackAndIsCounted) {
   EXPECT_EQ(out.u, InputVector::Zero());
 }
 
+TEST(CbfFilter, KeepsTheNearestRowsWhenManyObstaclesAreInRange) {
+  const CbfFilter filter(CbfFilterConfig{}, InputLimits{}, kL, kT);
+  Observation obs;
+  obs.state = At(0, 0, 0, 1.5);
+  // 20 obstacles on a ring ahead, 1.2 .. 3.1 m from the robot's disc centre, shuffled.
+  for (int k : {7, 0, 19, 3, 12, 5, 16, 1, 9, 14, 2, 18, 6, 11, 4, 17, 8, 13, 10, 15}) {
+    ObstacleObservation o;
+    const double d = 1.2 + 0.1 * k, angle = 0.15 * k - 1.4;
+    o.centre = Eigen::Vector2d(0.25, 0) + d * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    obs.obstacles.push_back(o);
+  }
+  ControlOutput out;
+  out.u = {5.0, 0.0};
+  filter.Filter(obs, &out, filter.MakeState().get());
+  EXPECT_EQ(out.filter.obstacle_rows, CbfFilter::kMaxObstacleRows);
+  const double nearest = 1.2 - (RobotDiscOf(RobotGeometry{}).radius + 0.25 + 0.05);
+  EXPECT_NEAR(out.filter.min_barrier, nearest, 1e-12);
+  EXPECT_FALSE(out.filter.failed);
+  // The same step with only the 14 nearest gives the same input: the farthest 6 did not count.
+  Observation near = obs;
+  near.obstacles.clear();
+  for (const ObstacleObservation& o : obs.obstacles) {
+    if ((o.centre - Eigen::Vector2d(0.25, 0)).norm() < 1.2 + 0.1 * 13.5) near.obstacles.push_back(o);
+  }
+  ASSERT_EQ(near.obstacles.size(), 14u);
+  ControlOutput again;
+  again.u = {5.0, 0.0};
+  filter.Filter(near, &again, filter.MakeState().get());
+  EXPECT_EQ(again.u, out.u);
+}
+
+TEST(CbfFilter, ANonFiniteNominalInputIsReplacedAndCounted) {
+  const CbfFilter filter(CbfFilterConfig{}, InputLimits{}, kL, kT);
+  Observation obs;
+  obs.state = At(0, 0, 0, 1.0);
+  ControlOutput out;
+  out.u = {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  filter.Filter(obs, &out, filter.MakeState().get());
+  EXPECT_TRUE(out.filter.failed);
+  EXPECT_TRUE(out.u.allFinite());
+}
+
 TEST(CbfFilter, RejectsWhatValidateSafetyFilterRejects) {
   CbfFilterConfig c;
   c.gains = {-1.0, 2.0};

@@ -558,6 +558,9 @@ std::vector<BadCase> BadCases() {
        H("obstacles:\n  - shape: {type: box, size: [5, 0.5, 1]}\n    motion: {type: fixed, start: [3, 3]}\n"
          "controller:\n  safety_filter: {type: cbf}\n"),
        5, 30, "obstacles[0].shape.size", "this box is 10 times longer than wide (at most 4 is supported"},
+      {"FilterBarrierPointOnTheAxle",
+       H("robot: {body: {rear_overhang: 0.35}}\ncontroller:\n  safety_filter: {type: cbf}\n"), 4, 31,
+       "robot.body.rear_overhang", "(body.length / 2 - rear_overhang = 0 m here): on the axle steering"},
       {"FilterSlackWithoutFilter", H("expect: {filter_slack: true}\n"), 4, 24, "expect.filter_slack",
        "expect.filter_slack needs a safety filter"},
       // Keys the chosen controller type or cost does not use are errors (no paper scene sets one).

@@ -42,6 +42,9 @@ TEST(Expectations, FilterSlackSaysHowMuchWasNeeded) {
   EXPECT_EQ(failures[0], "expected filter_slack: false, got 12 control steps with slack (largest 2.5 m/s^2)");
   e.filter_slack = true;
   EXPECT_TRUE(CheckExpectations(e, m).empty());
+  m.filter->failures = 2;  // unsolved steps prove nothing about the filter: always a failure
+  ASSERT_EQ(CheckExpectations(e, m).size(), 1u);
+  EXPECT_EQ(CheckExpectations(e, m)[0], "safety filter could not solve 2 control steps (see metrics.json)");
 }
 
 TEST(Expectations, AnInadmissibleRunFailsAdmissibleTrue) {
