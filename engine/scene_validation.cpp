@@ -253,6 +253,8 @@ constexpr double kMaxFilterBoxAspect = 4.0;
 MaybeIssue ValidateSafetyFilterScene(const Scene& s) {
   const std::string at = "controller.safety_filter";
   if (MaybeIssue issue = Prefixed(at, controllers::ValidateSafetyFilter(s.controller.safety_filter, s.control_period))) {
+    // The period rule is between two keys: blame control_period when limit_gain was not set.
+    if (issue->key() == config::ChildKey(at, "limit_gain")) issue->keys.push_back("control_period");
     return issue;
   }
   if (!std::holds_alternative<controllers::CbfFilterConfig>(s.controller.safety_filter)) {

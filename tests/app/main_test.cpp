@@ -97,6 +97,25 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
   }
 }
 
+// The safety filter's time per step is printed, and nothing timed reaches the files: two
+// runs of a filtered scene write the same bytes.
+TEST(Cli, FilterTimeIsPrintedNeverWritten) {
+  const std::string scene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf-cbf.yaml";
+  const fs::path a = TempDir("cbf_a"), b = TempDir("cbf_b");
+  const Result r = RunCli("run --no-plots " + scene + " --out " + a.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("  safety filter   barrier active "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  filter time     median "), std::string::npos) << r.out;
+  ASSERT_EQ(RunCli("run -q --no-plots " + scene + " --out " + b.string()).code, 0);
+  for (const char* f : {"scene.yaml", "metrics.json", "trajectory.csv"}) {
+    EXPECT_TRUE(Slurp(a / f) == Slurp(b / f)) << f << " differs between two runs";
+  }
+  EXPECT_NE(Slurp(a / "metrics.json").find("\"safety_filter\": {"), std::string::npos);
+  EXPECT_EQ(Slurp(a / "metrics.json").find("time_us"), std::string::npos);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // ffprobe's count of decoded video frames and the size, "W,H,N".
 std::string Probe(const fs::path& video) {
   std::string out = Capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
