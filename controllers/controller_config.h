@@ -90,8 +90,9 @@ const config::MapSchema<Rostami2018Cost>& SchemaOf(config::Tag<Rostami2018Cost>)
 const config::MapSchema<NoCost>& SchemaOf(config::Tag<NoCost>);
 
 // Every rule of the controller block, for a robot of this wheelbase (m): the declared
-// bounds (the safety filter's rule on the control period is ValidateSafetyFilter's), α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
-// solution at the working point. Keys relative to `controller`.
+// bounds, α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
+// solution at the working point (the safety filter's rule on the control period is
+// ValidateSafetyFilter's). Keys relative to `controller`.
 config::MaybeIssue ValidateController(const ControllerConfig& config, double wheelbase);
 
 }  // namespace testbed::controllers
