@@ -72,7 +72,7 @@ math::QpProblem BuildQp(const Rows& rows, const InputVector& u_nom, const CbfFil
     qp.H(i, i) = 2.0 * c.weights[i];
     qp.g[i] = -2.0 * c.weights[i] * u_nom[i];
   }
-  for (int j = 0; j < m; ++j) qp.H(2 + j, 2 + j) = 2.0 * c.slack_weight;
+  for (int j = 2; j < n; ++j) qp.H(j, j) = 2.0 * c.slack_weight;  // the slacks, if any
   const int rows_total = slack ? 8 + 2 * m : 8 + m;
   qp.C = math::QpRows::Zero(rows_total, n);
   qp.d = math::QpRowVector::Zero(rows_total);
