@@ -35,6 +35,7 @@
 #include "outputs/output_stage.h"
 #include "outputs/run_directory_reader.h"
 #include "outputs/run_plots.h"
+#include "sweep/sweep_summary.h"
 
 namespace {
 
@@ -109,8 +110,8 @@ void PrintFilterSummary(const testbed::engine::RunResult& run) {
   for (const testbed::engine::ControlSample& s : run.trajectory) us.push_back(s.filter.seconds * 1e6);
   if (us.empty()) return;
   std::sort(us.begin(), us.end());
-  const auto at = [&us](double p) { return us[static_cast<size_t>(p * static_cast<double>(us.size() - 1))]; };
-  std::printf("  filter time     median %.1f us, p99 %.1f us, max %.1f us per step\n", at(0.5), at(0.99), us.back());
+  std::printf("  filter time     median %.1f us, p99 %.1f us, max %.1f us per step\n",
+              testbed::sweep::Quantile(us, 0.5), testbed::sweep::Quantile(us, 0.99), us.back());
 }
 
 struct Timed {

@@ -5,12 +5,7 @@
 namespace testbed::controllers {
 
 RobotDisc RobotDiscOf(const RobotGeometry& g) {
-  const double half_length = 0.5 * g.body_length;
-  return {half_length - g.body_rear_overhang, std::hypot(half_length, 0.5 * g.body_width)};
-}
-
-double FootprintDiscRadius(const ObstacleFootprint& f) {
-  return f.kind == ObstacleFootprint::Kind::kDisc ? f.radius : f.half_extents.norm();
+  return {BodyCentreInAxleFrame(g).x(), std::hypot(0.5 * g.body_length, 0.5 * g.body_width)};
 }
 
 DiscMotion DiscMotionAt(const StateVector& s, double wheelbase, double offset) {

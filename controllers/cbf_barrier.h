@@ -22,9 +22,6 @@ struct RobotDisc {
 };
 RobotDisc RobotDiscOf(const RobotGeometry& g);
 
-// The radius of the disc bounding an obstacle's footprint about its centre (m).
-double FootprintDiscRadius(const ObstacleFootprint& f);
-
 // The disc centre's motion at state s: position (m), velocity (m/s), and its acceleration
 // p̈ = G·u + drift (m/s²) for the input u = (a, ω).
 struct DiscMotion {

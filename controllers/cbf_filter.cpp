@@ -35,15 +35,15 @@ InputInterval IntervalOf(double bound, double max_state, double state, double ga
 
 struct Rows {
   std::array<InputInterval, 2> inputs;  // a, ω
-  std::array<BarrierRow, CbfFilter::kMaxObstacleRows> obstacles;
+  // The nearest obstacles' rows, sorted by h; one spare place for the insertion.
+  std::array<BarrierRow, CbfFilter::kMaxObstacleRows + 1> obstacles;
   int obstacle_count = 0;
   double min_barrier = std::numeric_limits<double>::infinity();
 };
 
 bool Satisfies(const Rows& rows, const InputVector& u) {
   for (int i = 0; i < 2; ++i) {
-    const InputInterval& in = rows.inputs[i];
-    if (!(u[i] >= std::max(-in.bound, in.limit_lo) && u[i] <= std::min(in.bound, in.limit_hi))) return false;
+    if (!(u[i] >= rows.inputs[i].limit_lo && u[i] <= rows.inputs[i].limit_hi)) return false;  // inside ±bound
   }
   for (int j = 0; j < rows.obstacle_count; ++j) {
     if (!(rows.obstacles[j].normal.dot(u) >= rows.obstacles[j].bound)) return false;
@@ -53,10 +53,7 @@ bool Satisfies(const Rows& rows, const InputVector& u) {
 
 // u clamped into the intervals of the input rows (the fallback, and rounding's guard).
 InputVector ClampToInputRows(const Rows& rows, InputVector u) {
-  for (int i = 0; i < 2; ++i) {
-    const InputInterval& in = rows.inputs[i];
-    u[i] = std::clamp(u[i], std::max(-in.bound, in.limit_lo), std::min(in.bound, in.limit_hi));
-  }
+  for (int i = 0; i < 2; ++i) u[i] = std::clamp(u[i], rows.inputs[i].limit_lo, rows.inputs[i].limit_hi);
   return u;
 }
 
@@ -124,8 +121,7 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
   const RobotDisc disc = RobotDiscOf(obs.robot);
   const DiscMotion motion = DiscMotionAt(s, wheelbase_, disc.offset);
   BarrierParameters params{0.0, config_.gains[0], config_.gains[1], config_.obstacle_accel_bound};
-  std::array<BarrierRow, kMaxObstacleRows + 1> kept;  // the nearest, sorted by h
-  int count = 0;
+  int& count = rows.obstacle_count;
   for (const ObstacleObservation& ob : obs.obstacles) {
     if (!ob.centre.allFinite() || !ob.velocity.allFinite()) continue;  // the runner stops such runs first
     params.distance = disc.radius + FootprintDiscRadius(ob.footprint) + config_.margin;
@@ -134,15 +130,13 @@ void CbfFilter::Filter(const Observation& obs, ControlOutput* out, ControllerSta
     rows.min_barrier = std::min(rows.min_barrier, h);
     if (!row || row->h > config_.range) continue;
     int at = count;
-    while (at > 0 && kept[at - 1].h > row->h) {
-      kept[at] = kept[at - 1];
+    while (at > 0 && rows.obstacles[at - 1].h > row->h) {
+      rows.obstacles[at] = rows.obstacles[at - 1];
       --at;
     }
-    kept[at] = *row;
+    rows.obstacles[at] = *row;
     count = std::min(count + 1, kMaxObstacleRows);
   }
-  rows.obstacle_count = count;
-  std::copy_n(kept.begin(), count, rows.obstacles.begin());
 
   step.obstacle_rows = count;
   step.min_barrier = rows.min_barrier;

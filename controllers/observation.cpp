@@ -1,6 +1,12 @@
 #include "controllers/observation.h"
 
+#include <cmath>
+
 namespace testbed::controllers {
+
+double FootprintDiscRadius(const ObstacleFootprint& f) {
+  return f.kind == ObstacleFootprint::Kind::kDisc ? f.radius : std::hypot(f.half_extents.x(), f.half_extents.y());
+}
 
 std::optional<Eigen::Vector2d> NearestObstacleCentre(const Eigen::Vector2d& xy,
                                                      const std::vector<ObstacleObservation>& obstacles) {

@@ -22,6 +22,9 @@ struct ObstacleFootprint {
   double yaw = 0.0;                                          // kBox orientation (rad)
 };
 
+// The radius of the disc bounding a footprint about its centre (m): a box's half diagonal.
+double FootprintDiscRadius(const ObstacleFootprint& f);
+
 struct ObstacleObservation {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();    // m
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s

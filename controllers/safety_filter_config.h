@@ -31,6 +31,7 @@ struct CbfFilterConfig {
 using SafetyFilterConfig = std::variant<NoFilter, CbfFilterConfig>;
 
 std::string_view FilterName(const SafetyFilterConfig& filter);  // "none", "cbf"
+inline bool HasFilter(const SafetyFilterConfig& filter) { return !std::holds_alternative<NoFilter>(filter); }
 
 const config::MapSchema<SafetyFilterConfig>& SchemaOf(config::Tag<SafetyFilterConfig>);
 const config::MapSchema<NoFilter>& SchemaOf(config::Tag<NoFilter>);

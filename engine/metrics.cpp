@@ -28,7 +28,7 @@ MetricsAccumulator::MetricsAccumulator(const Scene& scene)
   m_.limits[static_cast<int>(Limit::kSteerRate)].limit = r.max_steer_rate;
   m_.limits[static_cast<int>(Limit::kSpeed)].limit = r.max_speed;
   m_.limits[static_cast<int>(Limit::kSteer)].limit = r.max_steer;
-  if (!std::holds_alternative<controllers::NoFilter>(scene.controller.safety_filter)) {
+  if (controllers::HasFilter(scene.controller.safety_filter)) {
     m_.filter.emplace();
     m_.filter->min_barrier = std::numeric_limits<double>::infinity();
   }

@@ -13,10 +13,19 @@ double TopHeight(const ShapeConfig& shape) {
   return 0.0;
 }
 
-double FootprintRadius(const ShapeConfig& shape) {
-  if (shape.type == ShapeType::kBox) return 0.5 * std::hypot(shape.size.x(), shape.size.y());
-  return shape.radius;
+controllers::ObstacleFootprint FootprintOf(const ShapeConfig& shape) {
+  controllers::ObstacleFootprint f;
+  if (shape.type == ShapeType::kBox) {
+    f.kind = controllers::ObstacleFootprint::Kind::kBox;
+    f.half_extents = 0.5 * shape.size.head<2>();
+    f.yaw = shape.yaw;
+  } else {
+    f.radius = shape.radius;
+  }
+  return f;
 }
+
+double FootprintRadius(const ShapeConfig& shape) { return controllers::FootprintDiscRadius(FootprintOf(shape)); }
 
 std::string_view MotionName(const MotionConfig& motion) {
   return std::visit([](const auto& m) { return m.kName; }, motion);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "config/enum_names.h"
+#include "controllers/observation.h"
 
 namespace testbed::engine {
 
@@ -33,7 +34,11 @@ struct ShapeConfig {
 // Height of the obstacle's top above the ground (m).
 double TopHeight(const ShapeConfig& shape);
 
-// Radius of the bounding circle of the obstacle's footprint about its centre (m).
+// The obstacle's outline in the plane, as controllers see it.
+controllers::ObstacleFootprint FootprintOf(const ShapeConfig& shape);
+
+// Radius of the bounding circle of the obstacle's footprint about its centre (m):
+// controllers::FootprintDiscRadius of FootprintOf.
 double FootprintRadius(const ShapeConfig& shape);
 
 // Prescribed motions of an obstacle's centre in the plane (spec "Obstacle motions").

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "controllers/cbf_barrier.h"
 #include "engine/dynamic_plant.h"
 #include "engine/scene_limits.h"
 #include "engine/scene_schema.h"
@@ -262,12 +263,12 @@ MaybeIssue ValidateSafetyFilterScene(const Scene& s) {
     return Issue(std::vector<std::string>{"expect.filter_slack"},
                  "expect.filter_slack needs a safety filter, and controller.safety_filter is none");
   }
-  const BodyConfig& body = s.robot.body;
-  if (!(0.5 * body.length - body.rear_overhang > 0.0)) {
+  const double offset = controllers::RobotDiscOf(GeometryOf(s.robot)).offset;
+  if (!(offset > 0.0)) {
     return Issue(std::vector<std::string>{"robot.body.rear_overhang", config::ChildKey(at, "type")},
                  "the cbf safety filter keeps apart a disc centred on the body box, which must lie ahead of "
                  "the rear axle (body.length / 2 - rear_overhang = " +
-                     WithUnit(0.5 * body.length - body.rear_overhang, "m") +
+                     WithUnit(offset, "m") +
                      " here): on the axle steering no longer enters the barrier rows and the filter can only brake");
   }
   for (size_t i = 0; i < s.obstacles.size(); ++i) {

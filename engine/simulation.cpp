@@ -55,18 +55,6 @@ bool Saturate(const RobotConfig& robot, InputVector* u) {
   return *u != before;
 }
 
-controllers::ObstacleFootprint FootprintOf(const ShapeConfig& shape) {
-  controllers::ObstacleFootprint f;
-  if (shape.type == ShapeType::kBox) {
-    f.kind = controllers::ObstacleFootprint::Kind::kBox;
-    f.half_extents = 0.5 * shape.size.head<2>();
-    f.yaw = shape.yaw;
-  } else {
-    f.radius = shape.radius;
-  }
-  return f;
-}
-
 // What the controller is given every control step besides the measurements.
 controllers::Observation ObservationTemplate(const Scene& scene) {
   controllers::Observation obs;

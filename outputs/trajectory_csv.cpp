@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <variant>
 
 #include "outputs/number_text.h"
 
@@ -14,10 +13,6 @@ using engine::ObstacleConfig;
 using engine::Scene;
 
 namespace {
-
-bool HasFilter(const Scene& scene) {
-  return !std::holds_alternative<controllers::NoFilter>(scene.controller.safety_filter);
-}
 
 // The safety filter's columns (before the newline): the nominal input and what the filter did.
 void AppendFilterCells(std::string* out, const ControlSample& s) {
@@ -80,7 +75,7 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
     for (const char* field : {"x", "y", "clearance"}) out += ObstacleColumn(ob.name, field) + ",";
   }
   out += "q_x,q_y,q_theta,q_v,q_phi,riccati_status,riccati_residual,fallback";
-  const bool filter = HasFilter(scene);
+  const bool filter = controllers::HasFilter(scene.controller.safety_filter);
   if (filter) {
     out += ",a_nom,omega_nom,cbf_rows,cbf_active_rows,cbf_min_barrier,cbf_slack,cbf_input_bound,cbf_limit,cbf_failed";
   }
