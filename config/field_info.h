@@ -26,6 +26,9 @@ struct FieldInfo {
   // Maps: a scalar given instead of the map stands for `{scalar_key: scalar}` (so that
   // `plots: false` means `plots: {enabled: false}`).
   std::string_view scalar_key;
+  // The canonical writer leaves the key out while its value writes as the default's does:
+  // a key added later then leaves older scenes' canonical form (and scene_hash) as it was.
+  bool omit_default = false;
 };
 
 struct VariantInfo {

@@ -60,4 +60,21 @@ Node Node::Sequence(Source source) {
   return n;
 }
 
+bool SameValue(const Node& a, const Node& b) {
+  if (a.kind != b.kind || a.text != b.text || a.quoted != b.quoted) return false;
+  if (a.items.size() != b.items.size() || a.entries.size() != b.entries.size()) return false;
+  for (size_t i = 0; i < a.items.size(); ++i) {
+    if (!SameValue(a.items[i], b.items[i])) return false;
+  }
+  for (size_t i = 0; i < a.entries.size(); ++i) {
+    if (a.entries[i].key != b.entries[i].key || !SameValue(a.entries[i].value, b.entries[i].value)) return false;
+  }
+  return true;
+}
+
+bool SameValue(const std::optional<Node>& a, const std::optional<Node>& b) {
+  if (!a || !b) return !a && !b;
+  return SameValue(*a, *b);
+}
+
 }  // namespace testbed::config

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,5 +51,10 @@ struct Node::Entry {
   Source key_source;
   Node value;
 };
+
+// Whether two trees hold the same values (kinds, texts, quoting, keys in order), wherever
+// they came from; an absent tree equals only an absent one.
+bool SameValue(const Node& a, const Node& b);
+bool SameValue(const std::optional<Node>& a, const std::optional<Node>& b);
 
 }  // namespace testbed::config

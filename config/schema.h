@@ -102,7 +102,7 @@ class MapSchema {
   }
   void WriteFields(const S& s, Node* map) const {
     for (const auto& e : entries_) {
-      if (e->Active(s, *this)) e->Write(s, map);
+      if (e->Active(s, *this)) e->Write(s, defaults_, map);
     }
   }
   // The first value outside its declared range; keys relative to this map. With
@@ -160,7 +160,7 @@ class MapSchema {
                          const MapSchema& self, KeySets* keys) const = 0;
     virtual void CollectAll(const std::string& excluded_by, KeySets* keys) const = 0;
     virtual void Read(const Node& map, const std::string& path, S* out) const = 0;
-    virtual void Write(const S& s, Node* map) const = 0;
+    virtual void Write(const S& s, const S& defaults, Node* map) const = 0;
     virtual MaybeIssue Check(const S& s, bool nested) const = 0;
     // Appends this key's row to (*tables)[table], then any tables of the maps below it.
     virtual void Document(const std::string& path, const S& defaults, size_t table,
@@ -212,8 +212,9 @@ class MapSchema {
       }
       codec_.Read(e->value, ChildKey(path, this->key), info_, &get_(*out));
     }
-    void Write(const S& s, Node* map) const override {
+    void Write(const S& s, const S& defaults, Node* map) const override {
       if (std::optional<Node> n = codec_.Write(Value(s), info_)) {
+        if (info_.omit_default && SameValue(n, codec_.Write(Value(defaults), info_))) return;
         map->entries.push_back({this->key, {}, std::move(*n)});
       }
     }
@@ -315,7 +316,7 @@ class MapSchema {
       CheckKeys(fields, child_path, keys);
       alts_[chosen].read_fields(fields, child_path, &v);
     }
-    void Write(const S& s, Node* map) const override {
+    void Write(const S& s, const S&, Node* map) const override {
       const V& v = Value(s);
       const Alternative& a = alts_[v.index()];
       map->entries.push_back({this->key, {}, Node::Scalar(std::string(a.name), false, {})});

@@ -13,7 +13,6 @@ std::optional<Eigen::Vector2d> NearestObstacleCentre(const Eigen::Vector2d& xy,
   std::optional<Eigen::Vector2d> best;
   double best_d2 = 0.0;
   for (const ObstacleObservation& ob : obstacles) {
-    if (!ob.seen) continue;
     const double d2 = (ob.centre - xy).squaredNorm();
     if (!best || d2 < best_d2) {
       best = ob.centre;

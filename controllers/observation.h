@@ -1,7 +1,8 @@
 // What a controller sees at a control step: time, the robot's measured state and its
-// geometry, the goal, and per obstacle its measured centre, velocity and footprint, whether
-// it is seen and how old its measurement is. Until sensing models exist every obstacle is
-// seen, exactly and freshly.
+// geometry, the goal, and per known obstacle its measured centre, velocity and footprint,
+// whether this step's measurement holds it and how old the one used is. Without a sensing
+// block every obstacle is there, exactly and freshly; with one (engine/sensing_model.h),
+// obstacles never measured or now out of range or view are left out.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,7 +30,7 @@ struct ObstacleObservation {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();    // m
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
   ObstacleFootprint footprint;
-  bool seen = true;   // false: centre and velocity are the last ones seen
+  bool seen = true;   // false: this step's measurement was lost; the last one, held or extrapolated
   double age = 0.0;   // time since the measurement was taken (s)
 };
 
@@ -41,7 +42,8 @@ struct Observation {
   RobotGeometry robot;
 };
 
-// The centre of the seen obstacle nearest to `xy` (m), or nothing when none is seen.
+// The centre of the obstacle nearest to `xy` (m), held ones included, or nothing when the
+// observation has none.
 std::optional<Eigen::Vector2d> NearestObstacleCentre(const Eigen::Vector2d& xy,
                                                      const std::vector<ObstacleObservation>& obstacles);
 

@@ -4,6 +4,7 @@ testbed_add_library(engine
   obstacle_config.cpp
   robot_config.cpp
   plot_output_config.cpp
+  sensing_config.cpp
   scene_schema.cpp
   scene_validation.cpp
   scene_loader.cpp
@@ -14,6 +15,7 @@ testbed_add_library(engine
   collision_world.cpp
   dynamic_plant.cpp
   metrics.cpp
+  sensing_model.cpp
   divergence.cpp
   simulation.cpp)
 # Bullet is private (only the .cpp files and engine/bullet_shapes.h, which is not

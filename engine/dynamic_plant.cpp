@@ -148,6 +148,7 @@ struct DynamicPlant::Impl {
   int driven_mask = 0;
   int driven_count = 0;
   DriveState drive;
+  Eigen::Vector2d disturbance = Eigen::Vector2d::Zero();  // (m/s², rad/s), see SetDisturbance
   std::array<double, kWheelCount> torque{};
   std::vector<PlantContact> contacts;
   StateVector measured = StateVector::Zero();  // read back after every step
@@ -567,11 +568,20 @@ void DynamicPlant::Step(const InputVector& u) {
     m.wheels[i]->applyTorque(tau);
     m.chassis->applyTorque(-tau);
   }
+  if (m.disturbance.x() != 0.0 || m.disturbance.y() != 0.0) {
+    const btVector3 heading = m.chassis->getWorldTransform().getBasis().getColumn(0);
+    m.chassis->applyCentralForce(heading * static_cast<btScalar>(r.mass * m.disturbance.x()));
+    const double yaw_inertia = 1.0 / static_cast<double>(m.chassis->getInvInertiaDiagLocal().z());
+    m.chassis->applyTorque(
+        btVector3(0, 0, static_cast<btScalar>(yaw_inertia * m.disturbance.y() / m.model.yaw_disturbance_time)));
+  }
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation, no dropped time.
   m.world.stepSimulation(static_cast<btScalar>(dt), 0);
   ++m.step;
   m.measured = m.Measure();
 }
+
+void DynamicPlant::SetDisturbance(const Eigen::Vector2d& disturbance) { impl_->disturbance = disturbance; }
 
 StateVector DynamicPlant::Measured() const { return impl_->measured; }
 

@@ -31,6 +31,7 @@ struct DynamicPlantModel {
   DynamicsConfig dynamics;
   std::vector<ObstacleConfig> obstacles;
   double dt = 0.001;  // physics step (s)
+  double yaw_disturbance_time = 0.01;  // the yaw torque is I_z · yaw rate / this (s): the control period
 };
 
 // The scene's rules for what the model holds (scene_validation.h: the physics step, the
@@ -70,6 +71,10 @@ class DynamicPlant final : public Plant {
   //   speed_ref ← speed_ref + a·dt; total wheel force F = m_eff·(a + k_v·(speed_ref − v)),
   //   m_eff = total mass + Σ wheel inertia / r²; each of the n driven wheels gets torque
   //   F·r/n, clamped to ±max_wheel_torque, with the reaction on the chassis.
+  // The disturbance acts on the chassis during each step: a force of robot.mass · its
+  // acceleration along the chassis' heading, and a yaw torque I_z · its yaw rate /
+  // model.yaw_disturbance_time (I_z the chassis' yaw inertia; docs/sensing.md says why).
+  void SetDisturbance(const Eigen::Vector2d& disturbance) override;
   void Step(const controllers::InputVector& u) override;
   controllers::StateVector Measured() const override;
   double time() const override;

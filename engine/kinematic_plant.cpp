@@ -14,14 +14,19 @@ using controllers::StateVector;
 
 // Bicycle dynamics with the steering joint's end stop: ω pushing past ±φ_max is void.
 StateVector LimitedDynamics(const KinematicPlantModel& m, const StateVector& s,
-                            const InputVector& u) {
+                            const InputVector& u, const Eigen::Vector2d& disturbance) {
   InputVector u_eff = u;
   const double phi = s[controllers::kPhi];
   const double omega = u[controllers::kSteerRate];
   if ((phi >= m.max_steer && omega > 0) || (phi <= -m.max_steer && omega < 0)) {
     u_eff[controllers::kSteerRate] = 0.0;
   }
-  return controllers::BicycleDynamics(s, u_eff, m.wheelbase);
+  StateVector ds = controllers::BicycleDynamics(s, u_eff, m.wheelbase);
+  if (disturbance.x() != 0.0 || disturbance.y() != 0.0) {  // skipped at zero: bit for bit as without
+    ds[controllers::kV] += disturbance.x();
+    ds[controllers::kTheta] += disturbance.y();
+  }
+  return ds;
 }
 
 
@@ -40,13 +45,13 @@ config::MaybeIssue ValidateKinematicModel(const KinematicPlantModel& m) {
 }
 
 void StepKinematic(const KinematicPlantModel& m, const InputVector& u,
-                   KinematicPlantState* state) {
+                   KinematicPlantState* state, const Eigen::Vector2d& d) {
   const StateVector& s = state->s;
   const double h = m.dt;
-  const StateVector k1 = LimitedDynamics(m, s, u);
-  const StateVector k2 = LimitedDynamics(m, s + 0.5 * h * k1, u);
-  const StateVector k3 = LimitedDynamics(m, s + 0.5 * h * k2, u);
-  const StateVector k4 = LimitedDynamics(m, s + h * k3, u);
+  const StateVector k1 = LimitedDynamics(m, s, u, d);
+  const StateVector k2 = LimitedDynamics(m, s + 0.5 * h * k1, u, d);
+  const StateVector k3 = LimitedDynamics(m, s + 0.5 * h * k2, u, d);
+  const StateVector k4 = LimitedDynamics(m, s + h * k3, u, d);
   state->s = s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   state->s[controllers::kPhi] = std::clamp(state->s[controllers::kPhi], -m.max_steer, m.max_steer);
   ++state->step;

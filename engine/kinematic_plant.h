@@ -24,14 +24,17 @@ struct KinematicPlantState {
 config::MaybeIssue ValidateKinematicModel(const KinematicPlantModel& model);
 
 // One RK4 step of dt. ω is not integrated past the steering limit (φ' = 0 there) and φ
-// is clamped to [−φ_max, φ_max] afterwards.
+// is clamped to [−φ_max, φ_max] afterwards. The disturbance (m/s², rad/s) is added to v̇
+// and θ̇.
 void StepKinematic(const KinematicPlantModel& model, const controllers::InputVector& u,
-                   KinematicPlantState* state);
+                   KinematicPlantState* state,
+                   const Eigen::Vector2d& disturbance = Eigen::Vector2d::Zero());
 
 class KinematicPlant final : public Plant {
  public:
   KinematicPlant(const KinematicPlantModel& model, const controllers::StateVector& s0);
-  void Step(const controllers::InputVector& u) override { StepKinematic(model_, u, &state_); }
+  void SetDisturbance(const Eigen::Vector2d& disturbance) override { disturbance_ = disturbance; }
+  void Step(const controllers::InputVector& u) override { StepKinematic(model_, u, &state_, disturbance_); }
   controllers::StateVector Measured() const override { return state_.s; }
   double time() const override { return static_cast<double>(state_.step) * model_.dt; }
   const KinematicPlantState& state() const { return state_; }
@@ -39,6 +42,7 @@ class KinematicPlant final : public Plant {
  private:
   KinematicPlantModel model_;
   KinematicPlantState state_;
+  Eigen::Vector2d disturbance_ = Eigen::Vector2d::Zero();  // (m/s², rad/s)
 };
 
 }  // namespace testbed::engine

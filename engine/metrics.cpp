@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace testbed::engine {
 
@@ -32,6 +33,7 @@ MetricsAccumulator::MetricsAccumulator(const Scene& scene)
     m_.filter.emplace();
     m_.filter->min_barrier = std::numeric_limits<double>::infinity();
   }
+  if (HasSensing(scene.sensing)) m_.sensing.emplace();
 }
 
 void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,
@@ -122,7 +124,46 @@ void MetricsAccumulator::OnNumericalFailure(double t, const std::string& what) {
   m_.stopped_early = true;
 }
 
+void MetricsAccumulator::OnSensing(const StateVector& s, const std::vector<Eigen::Vector2d>& centres,
+                                   const std::vector<Eigen::Vector2d>& velocities, const SensingSample& shown) {
+  if (!m_.sensing) return;
+  SensingMetrics& m = *m_.sensing;
+  for (MeasurementStatus status : shown.taken) {
+    ++m.measurements;
+    if (status == MeasurementStatus::kDropped) ++m.dropped;
+    if (status == MeasurementStatus::kOutOfRange) ++m.out_of_range;
+    if (status == MeasurementStatus::kOutOfView) ++m.out_of_view;
+  }
+  for (size_t i = 0; i < shown.obstacles.size(); ++i) {
+    const ShownObstacle& o = shown.obstacles[i];
+    if (!o.present) {
+      ++m.absent_pairs;
+      continue;
+    }
+    ++m.shown_pairs;
+    if (!o.fresh) ++m.held_pairs;
+    const double dp = (o.centre - centres[i]).norm();
+    const double dv = (o.velocity - velocities[i]).norm();
+    position_error_sq_ += dp * dp;
+    velocity_error_sq_ += dv * dv;
+    m.position_error_max = std::max(m.position_error_max, dp);
+    m.velocity_error_max = std::max(m.velocity_error_max, dv);
+  }
+  StateVector e = shown.state - s;
+  e[controllers::kTheta] = std::remainder(e[controllers::kTheta], 2.0 * std::numbers::pi);
+  state_error_sq_ += e.cwiseAbs2();
+  m.state_error_max = m.state_error_max.cwiseMax(e.cwiseAbs());
+}
+
 RunMetrics MetricsAccumulator::Finish() {
+  if (m_.sensing) {
+    SensingMetrics& m = *m_.sensing;
+    if (m.shown_pairs > 0) {
+      m.position_error_rms = std::sqrt(position_error_sq_ / static_cast<double>(m.shown_pairs));
+      m.velocity_error_rms = std::sqrt(velocity_error_sq_ / static_cast<double>(m.shown_pairs));
+    }
+    if (m_.control_steps > 0) m.state_error_rms = (state_error_sq_ / static_cast<double>(m_.control_steps)).cwiseSqrt();
+  }
   m_.settle_time = inside_since_;
   return m_;
 }

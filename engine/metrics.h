@@ -13,6 +13,7 @@
 #include "controllers/controller.h"
 #include "engine/plant.h"
 #include "engine/scene.h"
+#include "engine/sensing_sample.h"
 
 namespace testbed::engine {
 
@@ -49,6 +50,25 @@ struct FilterMetrics {
   long failures = 0;                  // steps the filter could not solve (QP unsolved, state not finite)
 };
 
+// What the sensing model did over a run (only with a `sensing` block). Errors compare
+// what the controller was shown at a control step with the truth at that step, so latency
+// and held measurements count in them; pairs are (control step, obstacle).
+struct SensingMetrics {
+  long measurements = 0;       // obstacle measurements attempted (sensing steps × obstacles)
+  long dropped = 0;            // lost to dropout
+  long out_of_range = 0;       // centre beyond `range`
+  long out_of_view = 0;        // centre outside the field of view
+  long shown_pairs = 0;        // pairs in the observation
+  long held_pairs = 0;         // of those, shown from an older measurement (dropped since)
+  long absent_pairs = 0;       // pairs not in the observation
+  double position_error_rms = 0.0;  // |shown − true centre| over shown pairs (m); 0 without any
+  double position_error_max = 0.0;  // m
+  double velocity_error_rms = 0.0;  // |shown − true velocity| (m/s)
+  double velocity_error_max = 0.0;  // m/s
+  controllers::StateVector state_error_rms = controllers::StateVector::Zero();  // per component, θ wrapped
+  controllers::StateVector state_error_max = controllers::StateVector::Zero();  // (m, m, rad, m/s, rad)
+};
+
 struct RunMetrics {
   bool collision = false;
   std::vector<CollisionEvent> collisions;   // first contact per obstacle, in time order
@@ -75,6 +95,7 @@ struct RunMetrics {
   double simulated_time = 0.0;              // s actually simulated
   bool stopped_early = false;               // collision stop or numerical failure
   std::optional<FilterMetrics> filter;      // with a safety filter
+  std::optional<SensingMetrics> sensing;    // with a sensing block
 };
 
 // Feeds RunMetrics from the simulation loop; finish() completes the derived metrics.
@@ -87,6 +108,10 @@ class MetricsAccumulator {
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
   void OnFilter(double t, const controllers::FilterStep& step);
+  // At each control step with a sensing block: the true state, centres (m) and
+  // velocities (m/s), and what was shown.
+  void OnSensing(const controllers::StateVector& s, const std::vector<Eigen::Vector2d>& centres,
+                 const std::vector<Eigen::Vector2d>& velocities, const SensingSample& shown);
   void OnContact(double t, const PlantContact& contact);
   // True once every obstacle has had its first contact: later contacts change nothing.
   bool AllObstaclesHit() const { return m_.collisions.size() == hit_.size(); }
@@ -111,6 +136,10 @@ class MetricsAccumulator {
   std::vector<bool> hit_;
   long broken_in_ = -1;                          // last control step counted inadmissible
   std::array<long, kLimitCount> limit_broken_in_{-1, -1, -1, -1};  // the same, per limit
+  // Sums of squared errors for SensingMetrics' RMS values.
+  double position_error_sq_ = 0.0;
+  double velocity_error_sq_ = 0.0;
+  controllers::StateVector state_error_sq_ = controllers::StateVector::Zero();
 };
 
 }  // namespace testbed::engine

@@ -29,6 +29,9 @@ class Plant {
   // Plants without obstacle bodies ignore them.
   virtual void SetObstacles(const std::vector<Eigen::Vector2d>& /*centres*/,
                             const std::vector<Eigen::Vector2d>& /*velocities*/) {}
+  // A disturbance on the robot's motion during the following steps: a longitudinal
+  // acceleration (m/s²) and a yaw rate (rad/s), as each plant realises them. Zero at first.
+  virtual void SetDisturbance(const Eigen::Vector2d& disturbance) = 0;
   // Advances one physics step dt with the input held constant.
   virtual void Step(const controllers::InputVector& u) = 0;
   // The state the controller sees: (x, y) of the rear-axle midpoint (m), yaw (rad),

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "controllers/bicycle_model.h"
 #include "controllers/controller.h"
 #include "controllers/observation.h"
 #include "controllers/robot_geometry.h"
+#include "engine/sensing_sample.h"
 #include "math/care_options.h"
 
 namespace testbed::engine {
@@ -29,6 +31,7 @@ struct ControlSample {
   bool fallback = false;
   controllers::InputVector nominal = controllers::InputVector::Zero();  // before the filter
   controllers::FilterStep filter;                                 // what the filter did
+  std::optional<SensingSample> sensing;  // what the controller was shown, with a sensing block
 };
 
 // Receives the run as it happens (renderers, live plots). Default: ignore everything.

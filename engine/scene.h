@@ -17,6 +17,7 @@
 #include "engine/obstacle_config.h"
 #include "engine/plot_output_config.h"
 #include "engine/robot_config.h"
+#include "engine/sensing_config.h"
 
 namespace testbed::engine {
 
@@ -64,12 +65,14 @@ struct Scene {
   double control_period = 0.01;     // controller period, a multiple of dt (s)
   bool stop_on_collision = false;   // end the run at the first contact
   PlantType plant = PlantType::kKinematic;
+  long seed = 0;                    // the source of every random draw of the run (sensing)
   RobotConfig robot;
   DynamicsConfig dynamics;          // used by plant: dynamic
   controllers::StateVector start = controllers::StateVector::Zero();  // s at t = 0
   GoalConfig goal;
   std::vector<ObstacleConfig> obstacles;
   controllers::ControllerConfig controller;
+  SensingConfig sensing;            // imperfect sensing and actuation; ideal by default
   OutputConfig output;
   ExpectConfig expect;
 };

@@ -281,6 +281,10 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
       .Field("stop_on_collision", &Scene::stop_on_collision, {.doc = "end the run at the first contact"})
       .Field("plant", &Scene::plant,
              {.doc = "ideal bicycle model (RK4), or the Bullet four-wheeled robot; `--plant` overrides it"})
+      .Field("seed", &Scene::seed,
+             {.range = kNonNegative,
+              .doc = "the one source of the run's random draws (the `sensing` noise); a sweep sets it per run",
+              .omit_default = true})
       .Field("robot", &Scene::robot, {.doc = "see below"})
       .Field("dynamics", &Scene::dynamics,
              {.doc = "physics of the dynamic plant (ignored by the kinematic one)"})
@@ -289,6 +293,9 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
       .Field("goal", &Scene::goal, {.doc = "goal point {x, y, tolerance}", .required = true})
       .Field("obstacles", &Scene::obstacles, {.doc = "see below", .items = "obstacles"})
       .Field("controller", &Scene::controller, {.doc = "see below"})
+      .Field("sensing", &Scene::sensing,
+             {.doc = "imperfect sensing and actuation, all off by default (see below, docs/sensing.md)",
+              .omit_default = true})
       .Field("output", &Scene::output, {.doc = "see below"})
       .Field("expect", &Scene::expect, {.doc = "assertions of `testbed check`; none by default"});
   return schema;

@@ -13,6 +13,7 @@
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
 #include "engine/scene_validation.h"
+#include "engine/sensing_model.h"
 
 namespace testbed::engine {
 namespace {
@@ -79,6 +80,8 @@ struct RunState {
   std::vector<Eigen::Vector2d> obstacles;
   std::vector<Eigen::Vector2d> obstacle_velocities;
   InputVector applied = InputVector::Zero();
+  std::optional<SensingModel> sensing;  // with a sensing block only: otherwise the truth is shown
+  std::vector<controllers::ObstacleFootprint> footprints;
   RunResult result;
   double min_clearance;
 
@@ -90,7 +93,13 @@ struct RunState {
         observation(ObservationTemplate(scene)),
         world(scene.robot, scene.obstacles),
         metrics(scene),
-        min_clearance(std::numeric_limits<double>::infinity()) {}
+        min_clearance(std::numeric_limits<double>::infinity()) {
+    for (const controllers::ObstacleObservation& ob : observation.obstacles) footprints.push_back(ob.footprint);
+    if (HasSensing(scene.sensing)) {
+      sensing.emplace(scene.sensing, static_cast<std::uint64_t>(scene.seed), scene.control_period,
+                      scene.obstacles.size());
+    }
+  }
 };
 
 // The robot's state and the obstacles' centres at time t (after a physics step, or the
@@ -129,14 +138,22 @@ bool SenseContacts(double t, double t_contacts, RunState* rs) {
   return hit;
 }
 
-// The observation at time t: measured state, obstacle centres as sensed for the step,
-// their velocities (prescribed, or the free bodies' own).
-const controllers::Observation& Observe(const Scene& scene, double t, RunState* rs) {
+// The observation at control step j, time t: the measured state, the obstacle centres
+// and velocities (prescribed, or the free bodies' own), or what the sensing model makes of
+// them (then also recorded in *sample).
+const controllers::Observation& Observe(const Scene& scene, long j, double t, RunState* rs,
+                                        ControlSample* sample) {
   controllers::Observation& obs = rs->observation;
   obs.time = t;
   obs.state = rs->plant->Measured();
   ObstacleVelocities(scene, t, &rs->obstacle_velocities);
   rs->plant->FreeObstacleVelocities(&rs->obstacle_velocities);
+  if (rs->sensing) {
+    sample->sensing.emplace();
+    rs->sensing->Observe(j, t, obs.state, rs->obstacles, rs->obstacle_velocities, rs->footprints, &obs,
+                         &*sample->sensing);
+    return obs;
+  }
   for (size_t i = 0; i < obs.obstacles.size(); ++i) {
     obs.obstacles[i].centre = rs->obstacles[i];
     obs.obstacles[i].velocity = rs->obstacle_velocities[i];
@@ -144,14 +161,14 @@ const controllers::Observation& Observe(const Scene& scene, double t, RunState* 
   return obs;
 }
 
-void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observer) {
+void ControlStep(const Scene& scene, long j, double t, RunState* rs, RunObserver* observer) {
   ControlSample sample;
   sample.time = t;
   sample.state = rs->plant->Measured();
   sample.obstacles = rs->obstacles;
   sample.clearances.resize(rs->obstacles.size());
   for (size_t i = 0; i < rs->obstacles.size(); ++i) sample.clearances[i] = rs->world.Clearance(static_cast<int>(i));
-  const controllers::Observation& obs = Observe(scene, t, rs);
+  const controllers::Observation& obs = Observe(scene, j, t, rs, &sample);
   if (observer) observer->OnObservation(obs);
   const controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
   sample.commanded = out.u;
@@ -165,6 +182,10 @@ void ControlStep(const Scene& scene, double t, RunState* rs, RunObserver* observ
   sample.filter = out.filter;
   rs->metrics.OnControl(sample.commanded, saturated, out.fallback, out.warm_solve);
   rs->metrics.OnFilter(t, out.filter);
+  if (rs->sensing) {
+    sample.applied = rs->sensing->Delay(sample.applied);
+    rs->metrics.OnSensing(sample.state, sample.obstacles, rs->obstacle_velocities, *sample.sensing);
+  }
   rs->applied = sample.applied;
   if (observer) observer->OnControlStep(sample);
   rs->result.trajectory.push_back(std::move(sample));
@@ -189,7 +210,8 @@ std::unique_ptr<Plant> MakePlant(const Scene& scene) {
           scene.start);
     case PlantType::kDynamic:
       return std::make_unique<DynamicPlant>(
-          DynamicPlantModel{scene.robot, scene.dynamics, scene.obstacles, scene.dt}, scene.start);
+          DynamicPlantModel{scene.robot, scene.dynamics, scene.obstacles, scene.dt, scene.control_period},
+          scene.start);
   }
   throw std::invalid_argument("MakePlant: unknown plant type " +
                               std::to_string(static_cast<int>(scene.plant)));
@@ -216,7 +238,8 @@ RunResult RunScene(const Scene& scene, RunObserver* observer) {
       break;
     }
     const double t = StepTime(k, scene.dt);
-    if (k % per_control == 0) ControlStep(scene, t, &rs, observer);
+    if (k % per_control == 0) ControlStep(scene, k / per_control, t, &rs, observer);
+    if (rs.sensing) rs.plant->SetDisturbance(rs.sensing->Disturbance(k));
     ObstacleVelocities(scene, t, &rs.obstacle_velocities);
     rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
     rs.plant->Step(rs.applied);

@@ -30,14 +30,15 @@ std::array<std::uint32_t, 4> Philox4x32(std::array<std::uint32_t, 4> c, std::arr
   return c;
 }
 
+std::array<std::uint32_t, 4> CounterRng::Block(std::uint64_t block) const {
+  return Philox4x32({static_cast<std::uint32_t>(block), static_cast<std::uint32_t>(block >> 32),
+                     static_cast<std::uint32_t>(stream_), static_cast<std::uint32_t>(stream_ >> 32)},
+                    {static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32)});
+}
+
 std::uint64_t CounterRng::Next() {
   const std::uint64_t n = next_++;
-  if (n % 2 == 0) {
-    const std::uint64_t block = n / 2;
-    block_ = Philox4x32({static_cast<std::uint32_t>(block), static_cast<std::uint32_t>(block >> 32),
-                         static_cast<std::uint32_t>(stream_), static_cast<std::uint32_t>(stream_ >> 32)},
-                        {static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32)});
-  }
+  if (n % 2 == 0) block_ = Block(n / 2);
   const std::size_t half = 2 * static_cast<std::size_t>(n % 2);
   return (std::uint64_t{block_[half + 1]} << 32) | block_[half];
 }

@@ -17,12 +17,19 @@ std::array<std::uint32_t, 4> Philox4x32(std::array<std::uint32_t, 4> counter, st
 class CounterRng {
  public:
   CounterRng(std::uint64_t seed, std::uint64_t stream) : seed_(seed), stream_(stream) {}
+  // The same stream from draw `first` on (draw n of the stream is the same either way).
+  CounterRng(std::uint64_t seed, std::uint64_t stream, std::uint64_t first)
+      : seed_(seed), stream_(stream), next_(first) {
+    if (first % 2 == 1) block_ = Block(first / 2);
+  }
 
   std::uint64_t Next();  // the next 64 random bits
   double NextUnit();     // uniform on [0, 1), 53 random bits
   std::uint64_t draws() const { return next_; }
 
  private:
+  std::array<std::uint32_t, 4> Block(std::uint64_t block) const;
+
   std::uint64_t seed_;
   std::uint64_t stream_;
   std::uint64_t next_ = 0;  // index of the next 64-bit draw

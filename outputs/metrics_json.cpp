@@ -41,6 +41,27 @@ nlohmann::ordered_json FilterJson(const Scene& scene, const std::optional<engine
           {"failures", f->failures}};
 }
 
+nlohmann::ordered_json Vector(const controllers::StateVector& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::ordered_json SensingJson(const engine::SensingMetrics& m) {
+  return {{"obstacle_measurements", m.measurements},
+          {"dropped", m.dropped},
+          {"out_of_range", m.out_of_range},
+          {"out_of_view", m.out_of_view},
+          {"shown_pairs", m.shown_pairs},
+          {"held_pairs", m.held_pairs},
+          {"absent_pairs", m.absent_pairs},
+          {"obstacle_position_error", {{"rms", m.position_error_rms}, {"max", m.position_error_max}}},
+          {"obstacle_velocity_error", {{"rms", m.velocity_error_rms}, {"max", m.velocity_error_max}}},
+          {"state_error", {{"components", {"x", "y", "theta", "v", "phi"}},
+                           {"rms", Vector(m.state_error_rms)},
+                           {"max", Vector(m.state_error_max)}}}};
+}
+
 }  // namespace
 
 nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
@@ -96,6 +117,7 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["simulated_time"] = m.simulated_time;
   j["stopped_early"] = m.stopped_early;
   j["safety_filter"] = FilterJson(scene, m.filter);
+  if (m.sensing) j["sensing"] = SensingJson(*m.sensing);  // absent without: older files stay as they were
   return j;
 }
 

@@ -71,7 +71,7 @@ TEST(SdreController, WarmStartIsUsedOnTheNextStep) {
   EXPECT_TRUE(sdre.Step(At(StateVector(-2.995, 3, 0.2, 0.5, 0.1))).warm_solve);
 }
 
-TEST(SdreController, CostUsesTheNearestSeenObstacle) {
+TEST(SdreController, CostUsesTheNearestObstacleHeldOnesIncluded) {
   Sdre a, b, c;
   const StateVector s(0, 0, 0.1, 0.5, 0.0);
   const Eigen::Vector2d near(0.5, 0.5), far(-4, 4);
@@ -79,11 +79,13 @@ TEST(SdreController, CostUsesTheNearestSeenObstacle) {
   const ControlOutput only_near = b.Step(At(s, {near}));
   EXPECT_EQ(both.q_diag, only_near.q_diag);
   EXPECT_EQ(both.u, only_near.u);
-  Observation near_unseen = At(s, {far, near});
-  near_unseen.obstacles[1].seen = false;
-  EXPECT_NE(c.Step(near_unseen).q_diag, both.q_diag);
+  // A held measurement (this step's was lost) is still the best estimate there is.
+  Observation near_held = At(s, {far, near});
+  near_held.obstacles[1].seen = false;
+  near_held.obstacles[1].age = 0.05;
+  EXPECT_EQ(c.Step(near_held).q_diag, both.q_diag);
   EXPECT_EQ(NearestObstacleCentre(Eigen::Vector2d(0, 0), At(s, {far, near}).obstacles), near);
-  EXPECT_EQ(NearestObstacleCentre(Eigen::Vector2d(0, 0), near_unseen.obstacles), far);
+  EXPECT_EQ(NearestObstacleCentre(Eigen::Vector2d(0, 0), near_held.obstacles), near);
   EXPECT_FALSE(NearestObstacleCentre(Eigen::Vector2d(0, 0), {}).has_value());
 }
 

@@ -26,6 +26,14 @@ TEST(CounterRng, DrawNIsThePureFunctionOfSeedStreamAndN) {
   EXPECT_EQ(a.draws(), 6u);
 }
 
+TEST(CounterRng, StartingAtDrawNGivesTheStreamsDrawsFromN) {
+  for (std::uint64_t first : {0u, 1u, 2u, 7u}) {
+    CounterRng whole(9, 4), from(9, 4, first);
+    for (std::uint64_t i = 0; i < first; ++i) whole.Next();
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(from.Next(), whole.Next()) << "first " << first << ", draw " << i;
+  }
+}
+
 TEST(CounterRng, DrawsAreTheHalvesOfPhiloxBlocks) {
   CounterRng rng(0x0000000200000001ull, 0x0000000400000003ull);
   const auto block = Philox4x32({1, 0, 3, 4}, {1, 2});
