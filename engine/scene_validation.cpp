@@ -305,11 +305,7 @@ MaybeIssue ValidateScene(const Scene& s) {
     return issue;
   }
   if (MaybeIssue issue = ValidateSafetyFilterScene(s)) return issue;
-  if (MaybeIssue issue = Prefixed("sensing", ValidateSensing(s.sensing, s.control_period))) {
-    // A time that is no whole number of control periods: control_period may be the key set.
-    if (issue->message.find("multiple of control_period") != std::string::npos) issue->keys.push_back("control_period");
-    return issue;
-  }
+  if (MaybeIssue issue = Prefixed("sensing", ValidateSensing(s.sensing, s.control_period))) return issue;
   if (MaybeIssue issue = Prefixed("output", SchemaOf(Tag<OutputConfig>{}).Check(s.output, false))) return issue;
   if (MaybeIssue issue = Prefixed("output.render", config::ValidateRenderOutput(s.output.render))) return issue;
   if (MaybeIssue issue = Prefixed("output.plots", ValidatePlotOutput(s.output.plots))) return issue;

@@ -19,10 +19,12 @@ constexpr config::Range kProbability{0.0, false, 1.0, false};
 constexpr config::Range kFieldOfView{0.0, true, 2.0 * std::numbers::pi, false, "2*pi"};
 
 // A time of the block that is not a whole number of control periods, as an issue at `key`.
+// (Each time is 0 or control_period by default, so the key at fault is always one written.)
 config::MaybeIssue CheckPeriods(double time, double control_period, const std::string& key) {
   const double ratio = time / control_period;
   if (std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(ratio, 1.0)) return std::nullopt;
-  return config::Issue(key, key + " = " + config::MessageNumber(time) + " s is not a whole multiple of control_period = " +
+  const std::string leaf = key.substr(key.rfind('.') + 1);
+  return config::Issue(key, leaf + " = " + config::MessageNumber(time) + " s is not a whole multiple of control_period = " +
                            config::MessageNumber(control_period) + " s (ratio " + config::MessageNumber(ratio) + ")");
 }
 
@@ -44,11 +46,12 @@ const MapSchema<ObstacleSensingConfig>& SchemaOf(Tag<ObstacleSensingConfig>) {
               .default_doc = "unlimited"})
       .Field("field_of_view", &O::field_of_view,
              {.unit = "rad", .range = kFieldOfView,
-              .doc = "full angle, centred on the robot's true heading, in which centres are seen"})
+              .doc = "full angle, centred on the robot's true heading, in which centres are seen",
+              .default_doc = "2π (all round)"})
       .Field("dropout", &O::dropout,
              {.range = kProbability, .doc = "probability that one obstacle's measurement is lost"})
       .Field("on_dropout", &O::on_dropout,
-             {.doc = "a lost or unseen measurement: `hold` the last one, or `extrapolate` it at its velocity"})
+             {.doc = "a lost measurement: `hold` the last one, or `extrapolate` it at its velocity"})
       .Field("latency", &O::latency,
              {.unit = "s", .range = kNonNegative,
               .doc = "the controller sees the measurement taken this long ago (the t = 0 one before it); a "

@@ -30,6 +30,26 @@ void AppendFilterCells(std::string* out, const ControlSample& s) {
   out->append(f.failed ? ",1" : ",0");
 }
 
+// The sensing model's columns (before the newline): the state shown, then per obstacle the
+// measurement shown, its age and whether it is this step's; empty cells when not shown.
+void AppendSensingCells(std::string* out, const engine::SensingSample& m) {
+  for (int i = 0; i < 5; ++i) {
+    out->push_back(',');
+    AppendNumber(out, m.state[i]);
+  }
+  for (const engine::ShownObstacle& o : m.obstacles) {
+    if (!o.present) {
+      out->append(",,,,,,");
+      continue;
+    }
+    for (double v : {o.centre.x(), o.centre.y(), o.velocity.x(), o.velocity.y(), o.age}) {
+      out->push_back(',');
+      AppendNumber(out, v);
+    }
+    out->append(o.fresh ? ",1" : ",0");
+  }
+}
+
 void AppendRow(std::string* out, const ControlSample& s, bool filter) {
   auto field = [out](double v) {
     AppendNumber(out, v);
@@ -55,6 +75,7 @@ void AppendRow(std::string* out, const ControlSample& s, bool filter) {
   AppendNumber(out, s.relative_residual);
   out->append(s.fallback ? ",1" : ",0");
   if (filter) AppendFilterCells(out, s);
+  if (s.sensing) AppendSensingCells(out, *s.sensing);
   out->push_back('\n');
 }
 
@@ -79,8 +100,17 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
   if (filter) {
     out += ",a_nom,omega_nom,cbf_rows,cbf_active_rows,cbf_min_barrier,cbf_slack,cbf_input_bound,cbf_limit,cbf_failed";
   }
+  const bool sensing = engine::HasSensing(scene.sensing);
+  if (sensing) {
+    out += ",x_meas,y_meas,theta_meas,v_meas,phi_meas";
+    for (const ObstacleConfig& ob : scene.obstacles) {
+      for (const char* field : {"x_meas", "y_meas", "vx_meas", "vy_meas", "meas_age", "meas_fresh"}) {
+        out += "," + ObstacleColumn(ob.name, field);
+      }
+    }
+  }
   out += "\n";
-  out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size() + (filter ? 80 : 0)));
+  out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size() + (filter ? 80 : 0) + (sensing ? 60 + 90 * scene.obstacles.size() : 0)));
   for (const ControlSample& s : trajectory) AppendRow(&out, s, filter);
   return out;
 }

@@ -39,6 +39,7 @@ dt: 0.002
 control_period: 0.02
 stop_on_collision: true
 plant: dynamic
+seed: 42
 robot: {wheelbase: 0.6, track: 0.45, wheel_radius: 0.09, wheel_width: 0.06, mass: 25,
         max_steer: 0.5, max_speed: 2.5, max_accel: 4, max_steer_rate: 3, saturate_inputs: true,
         body: {length: 0.8, width: 0.5, height: 0.25, rear_overhang: 0.15}}
@@ -57,6 +58,11 @@ controller: {type: sdre, cost: mohammadi2016, apf: {w: 0.1, r_ob: 0.3}, alpha: [
              epsilon: 0.002, v_floor: 0.02, Q: [40, 41, 2, 3, 20], R: [10, 6],
              riccati: {residual_tolerance: 1e-8, stability_margin: 1e-7, max_newton_iterations: 20,
                        max_sign_iterations: 80}}
+sensing:
+  obstacles: {position_std: 0.1, velocity_std: 0.2, position_bias: [0.01, -0.02], velocity_bias: [0, 0.1],
+              range: 4, field_of_view: 3, dropout: 0.25, on_dropout: extrapolate, latency: 0.04, period: 0.06}
+  state: {noise_std: [0.01, 0.02, 0.003, 0.04, 0.005], latency: 0.02}
+  actuation: {input_delay: 0.04, disturbance: {accel: 0.1, accel_std: 0.2, yaw_rate: -0.01, yaw_rate_std: 0.02}}
 output: {trajectory: false, plots: false,
          render: {enabled: true, width: 320, height: 240, fps: 12.5, frames: every, every: 3, video: false,
                   camera: perspective, overlay: false, eye: [1, 2, 3], target: [0, 0, 0.5]}}
@@ -75,9 +81,27 @@ TEST(CanonicalScene, EveryKeyRoundTrips) {
   }
   // A different value anywhere is a different hash.
   for (const char* change : {"dt=0.001", "obstacles[4].motion.loop=false", "controller.apf.w=0.2",
-                             "output.render.eye=[1, 2, 4]", "expect.admissible=true"}) {
+                             "output.render.eye=[1, 2, 4]", "expect.admissible=true", "seed=43",
+                             "sensing.obstacles.on_dropout=hold", "sensing.actuation.disturbance.yaw_rate=0"}) {
     EXPECT_NE(SceneHash(LoadSceneFromString(kEverything, "every.yaml", {config::Set(change)})), SceneHash(s))
         << change;
+  }
+}
+
+// seed and sensing came later: at their defaults they are left out, so that older scenes
+// keep their canonical text and hash; anything else is written whole.
+TEST(CanonicalScene, SeedAndSensingAreLeftOutAtTheirDefaults) {
+  const std::string base = "name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n";
+  const Scene plain = LoadSceneFromString(base, "a.yaml");
+  const Scene spelled = LoadSceneFromString(
+      base + "seed: 0\nsensing: {obstacles: {dropout: 0, on_dropout: hold}, state: {latency: 0}}\n", "b.yaml");
+  EXPECT_EQ(CanonicalSceneYaml(spelled), CanonicalSceneYaml(plain));
+  EXPECT_EQ(CanonicalSceneYaml(plain).find("seed"), std::string::npos);
+  EXPECT_EQ(CanonicalSceneYaml(plain).find("sensing"), std::string::npos);
+  const std::string noisy =
+      CanonicalSceneYaml(LoadSceneFromString(base + "seed: 3\nsensing: {state: {latency: 0.01}}\n", "c.yaml"));
+  for (const char* line : {"seed: 3\n", "sensing:\n", "    position_std: 0\n", "    latency: 0.01\n"}) {
+    EXPECT_NE(noisy.find(line), std::string::npos) << line << "\nin\n" << noisy;
   }
 }
 

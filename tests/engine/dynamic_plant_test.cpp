@@ -81,6 +81,22 @@ TEST(DynamicPlant, SpeedFollowsConstantAccelerationCommand) {
 
 // Beyond the torque limit the drive saturates: the torque sits at the limit and the
 // speed stays below a·t (and below what the limit allows without losses).
+// The disturbance pushes the chassis: with zero input the robot is driven forward (against
+// the speed loop, which holds it near d_a / k_v) and turned the disturbance's way.
+TEST(DynamicPlant, DisturbanceForceAndTorqueMoveTheRobot) {
+  DynamicPlant plant(DefaultModel(), StateVector::Zero());
+  StepFor(&plant, InputVector::Zero(), 100);
+  plant.SetDisturbance(Eigen::Vector2d(1.0, 0.0));
+  StepFor(&plant, InputVector::Zero(), 2000);
+  EXPECT_GT(plant.Measured()[3], 0.05);
+  EXPECT_GT(plant.Measured()[0], 0.05);
+  EXPECT_NEAR(plant.Measured()[2], 0.0, 1e-3);
+  const double heading = plant.Measured()[2];
+  plant.SetDisturbance(Eigen::Vector2d(0.0, 0.1));
+  StepFor(&plant, InputVector::Zero(), 2000);
+  EXPECT_GT(plant.Measured()[2] - heading, 0.02);  // counter-clockwise (0.08 rad at rest)
+}
+
 TEST(DynamicPlant, TorqueLimitCapsTheAcceleration) {
   const DynamicPlantModel model = DefaultModel();
   DynamicPlant plant(model, StateVector::Zero());

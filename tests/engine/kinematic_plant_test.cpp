@@ -29,6 +29,18 @@ TEST(KinematicPlant, ConstantAccelerationOnALine) {
   EXPECT_NEAR(s[3], 2.4, 1e-12);
 }
 
+// A disturbance adds to v̇ and θ̇: from rest with zero input, v = d_a·t and θ = d_ω·t.
+TEST(KinematicPlant, DisturbanceAddsToTheSpeedAndYawRates) {
+  KinematicPlant plant(KinematicPlantModel{}, StateVector::Zero());
+  plant.SetDisturbance(Eigen::Vector2d(0.4, -0.2));
+  for (int i = 0; i < 2000; ++i) plant.Step(InputVector::Zero());
+  const StateVector s = plant.Measured();
+  EXPECT_NEAR(s[3], 0.8, 1e-12);
+  EXPECT_NEAR(s[2], -0.4, 1e-12);
+  EXPECT_GT(s[0], 0.0);
+  EXPECT_LT(s[1], 0.0);  // heading turned clockwise while it sped up
+}
+
 TEST(KinematicPlant, ConstantSteeringDrivesACircleOfRadiusLOverTanPhi) {
   KinematicPlantModel m;
   const double phi = 0.3, v = 1.0;

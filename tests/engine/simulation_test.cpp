@@ -230,6 +230,61 @@ TEST(Simulation, SameSceneGivesIdenticalRuns) {
   EXPECT_EQ(a.metrics.path_length, b.metrics.path_length);
 }
 
+// With a sensing block the controller sees measurements, but contacts and clearance come
+// from the truth: a filter shown the obstacle 3 m off the line drives into the real one.
+TEST(Simulation, CollisionsAndClearanceUseTheTruthNotTheMeasurement) {
+  Scene scene = StraightRun(0.0, controllers::PpfCost{});
+  scene.controller.safety_filter = controllers::CbfFilterConfig{};
+  ASSERT_FALSE(RunScene(scene).metrics.collision);
+  scene.sensing.obstacles.position_bias = {0.0, 3.0};
+  const RunResult r = RunScene(scene);
+  EXPECT_TRUE(r.metrics.collision);
+  EXPECT_LE(r.metrics.min_clearance, 0.0);
+  const ControlSample& last = r.trajectory.back();
+  EXPECT_EQ(last.obstacles[0], Eigen::Vector2d(3, 0));
+  ASSERT_TRUE(last.sensing);
+  EXPECT_EQ(last.sensing->obstacles[0].centre, Eigen::Vector2d(3, 3));
+  ASSERT_TRUE(r.metrics.sensing);
+  EXPECT_NEAR(r.metrics.sensing->position_error_max, 3.0, 1e-12);
+}
+
+TEST(Simulation, InputDelayHandsEachCommandKControlPeriodsLater) {
+  Scene scene = StraightRun(0.8, controllers::PpfCost{});
+  const long k = 3;
+  scene.sensing.actuation.input_delay = k * scene.control_period;
+  const RunResult r = RunScene(scene);
+  ASSERT_GT(r.trajectory.size(), 100u);
+  for (size_t j = 0; j < r.trajectory.size(); ++j) {
+    const controllers::InputVector expected =
+        j < static_cast<size_t>(k) ? controllers::InputVector::Zero() : r.trajectory[j - k].commanded;
+    EXPECT_EQ(r.trajectory[j].applied, expected) << "control step " << j;
+  }
+  EXPECT_NE(r.trajectory[60].commanded, r.trajectory[60].applied);
+}
+
+TEST(Simulation, NoisyRunsRepeatBitForBitAndTheSeedChangesThem) {
+  Scene scene = StraightRun(0.8, controllers::PpfCost{});
+  scene.sensing.obstacles.position_std = 0.05;
+  scene.sensing.state.noise_std.setConstant(0.001);
+  scene.sensing.actuation.disturbance.accel_std = 0.1;
+  const RunResult a = RunScene(scene), b = RunScene(scene);
+  scene.seed = 1;
+  const RunResult c = RunScene(scene);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t k = 0; k < a.trajectory.size(); ++k) EXPECT_EQ(a.trajectory[k].state, b.trajectory[k].state) << k;
+  EXPECT_NE(a.trajectory.back().state, c.trajectory.back().state);
+}
+
+TEST(Simulation, SensingAtItsDefaultsIsTheIdealRun) {
+  const Scene ideal = StraightRun(0.8, controllers::PpfCost{});
+  Scene seeded = ideal;
+  seeded.seed = 12;
+  const RunResult a = RunScene(ideal), b = RunScene(seeded);
+  EXPECT_FALSE(b.metrics.sensing);
+  EXPECT_FALSE(b.trajectory.back().sensing);
+  EXPECT_EQ(a.trajectory.back().state, b.trajectory.back().state);
+}
+
 TEST(Simulation, BadTimingIsRejectedWithTheValues) {
   Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.control_period = 0.0105;
