@@ -114,6 +114,13 @@ std::vector<std::string> FixedCells(const SweepDefinition& sweep, std::int64_t r
   return cells;
 }
 
+long RunSeed(std::uint64_t sweep_seed, std::int64_t sample) {
+  // A stream of its own: the random keys' streams are (attempt << 32 | sample), attempt small.
+  constexpr std::uint64_t kSeedStream = std::uint64_t{0xFFFFFFFF} << 32;
+  math::CounterRng rng(sweep_seed, kSeedStream | static_cast<std::uint32_t>(sample));
+  return static_cast<long>(rng.Next() >> 1);  // 63 bits: a non-negative scene seed
+}
+
 MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) {
   const RunCoordinates at = CoordinatesOf(sweep, run);
   config::Node fixed = sweep.base_document;
@@ -139,6 +146,7 @@ MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) {
       config::SetNode(r.path, r.value.Draw(&rng, r.key, sink), r.place, &root, engine::SceneOverrideSchema());
     }
     out.scene = engine::SceneFromDocument(root, sweep.base_scene);
+    if (engine::HasSensing(out.scene.sensing)) out.scene.seed = RunSeed(sweep.seed, at.sample);
     out.attempts = attempt + 1;
     last_reason = Rejection(sweep.reject, out.scene);
     if (last_reason.empty()) return out;

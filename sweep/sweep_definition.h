@@ -94,6 +94,11 @@ struct RunCoordinates {
 };
 RunCoordinates CoordinatesOf(const SweepDefinition& sweep, std::int64_t run);
 
+// The scene seed of every run of `sample` whose scene has a sensing block: a pure function
+// of (sweep seed, sample), so the methods, groups and grid points of one sample see the
+// same noise (common random numbers), and runs without sensing keep their scenes as they were.
+long RunSeed(std::uint64_t sweep_seed, std::int64_t sample);
+
 // Run i's scene and its cells of `columns`.
 struct MaterializedRun {
   engine::Scene scene;

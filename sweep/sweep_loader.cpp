@@ -31,6 +31,11 @@ config::KeyPath SceneKey(const Node::Entry& e, const std::string& section) {
   const std::string problem = config::UndeclaredKeyMessage(path, engine::SceneOverrideSchema());
   if (!problem.empty()) Fail(e.key_source, where, problem);
   if (path[0].key == "name") Fail(e.key_source, where, "a sweep names its runs itself (<sweep name>-<index>)");
+  if (path[0].key == "seed") {
+    Fail(e.key_source, where,
+         "a sweep seeds its runs itself, from its own seed and the run's sample (change the sweep's seed, or use "
+         "samples for more noise realisations)");
+  }
   return path;
 }
 

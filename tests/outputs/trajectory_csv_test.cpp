@@ -128,5 +128,30 @@ TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
   });
 }
 
+// Measured values beside the true ones, only with a sensing block; an obstacle not shown
+// (here: out of range, the second one) has empty cells, never NaN.
+TEST(TrajectoryCsv, TheMeasuredColumnsComeOnlyWithSensingAndAreEmptyWhenNothingIsShown) {
+  engine::Scene scene = TwoObstacles();
+  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
+  EXPECT_EQ(plain.find("_meas"), std::string::npos);
+  scene.obstacles[1].motion = engine::FixedMotion{{9, -1}};
+  scene.sensing.obstacles.range = 5.0;
+  scene.sensing.obstacles.position_std = 0.1;
+  scene.sensing.state.noise_std.setConstant(0.01);
+  const engine::RunResult r = engine::RunScene(scene);
+  const std::string csv = TrajectoryCsv(scene, r.trajectory);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  const Table t = Read(csv);
+  ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
+    ASSERT_TRUE(s.sensing);
+    EXPECT_EQ(std::strtod(cells[t.Column("theta_meas")].c_str(), nullptr), s.sensing->state[2]);
+    EXPECT_EQ(std::strtod(cells[t.Column("obstacle.q.x_meas")].c_str(), nullptr), s.sensing->obstacles[0].centre.x());
+    EXPECT_EQ(cells[t.Column("obstacle.q.meas_fresh")], "1");
+    for (const char* field : {"x_meas", "y_meas", "vx_meas", "vy_meas", "meas_age", "meas_fresh"}) {
+      EXPECT_EQ(cells[t.Column(ObstacleColumn("q_x", field))], "") << field;
+    }
+  });
+}
+
 }  // namespace
 }  // namespace testbed::outputs

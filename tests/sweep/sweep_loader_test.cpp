@@ -91,6 +91,7 @@ TEST(SweepLoader, KeysTheSceneLacksAreErrorsAtTheKey) {
   EXPECT_EQ(LoadError("reject", "samples: 2\nrandom: {goal.x: {uniform: [1, 2]}}\nreject: {min_start_goal_distance: -1}\n"),
             ":5:35: reject.min_start_goal_distance: must be >= 0 m, found -1 m");
   EXPECT_NE(LoadError("scene", "grid:\n  name: [a]\n").find("a sweep names its runs itself"), std::string::npos);
+  EXPECT_NE(LoadError("scene", "grid:\n  seed: [1, 2]\n").find("a sweep seeds its runs itself"), std::string::npos);
 }
 
 TEST(SweepLoader, NamesFollowTheScenesRuleAndLeaveRoomForTheRunIndex) {
@@ -135,6 +136,25 @@ TEST(SweepLoader, RunIIsAPureFunctionOfTheFileAndI) {
   const SweepDefinition c = Load("pure_c", kMethods + "seed: 12\nsamples: 20\nrandom:\n  goal.x: {uniform: [2, 4]}\n"
                                                       "  goal.y: {normal: {mean: 1, std: 0.5}}\n");
   EXPECT_NE(Materialize(c, 17).cells[3], Materialize(a, 17).cells[3]);
+}
+
+// With a sensing block each run's seed comes from (sweep seed, sample): the methods and
+// grid points of one sample share it, samples differ, and the export writes it. Without
+// one the seed stays unset, so such sweeps' scenes are as before.
+TEST(SweepLoader, RunsWithSensingAreSeededPerSample) {
+  const std::string sensing = "set:\n  sensing.obstacles.position_std: 0.1\n";
+  const SweepDefinition s = Load("seeded", kMethods + sensing + "seed: 5\nsamples: 3\ngrid:\n  goal.tolerance: [1, 2]\n");
+  const long seed = Materialize(s, 0).scene.seed;
+  EXPECT_EQ(seed, RunSeed(5, 0));
+  EXPECT_GT(seed, 0);
+  EXPECT_EQ(Materialize(s, 1).scene.seed, seed);  // the other method
+  EXPECT_EQ(Materialize(s, 6).scene.seed, seed);  // the other grid point, sample 0
+  EXPECT_NE(Materialize(s, 2).scene.seed, seed);  // sample 1
+  EXPECT_NE(ExportRun(s, 2).find("\nseed: " + std::to_string(RunSeed(5, 1)) + "\n"), std::string::npos);
+  EXPECT_NE(RunSeed(6, 0), seed);
+  const SweepDefinition plain = Load("unseeded", kMethods + "seed: 5\nsamples: 3\n");
+  EXPECT_EQ(Materialize(plain, 2).scene.seed, 0);
+  EXPECT_EQ(ExportRun(plain, 2).find("\nseed:"), std::string::npos);
 }
 
 TEST(SweepLoader, TheExportedSceneLoadsBackToTheSameScene) {
