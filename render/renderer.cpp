@@ -149,6 +149,7 @@ struct Renderer::Impl {
   void BeginFrame(const WorldSnapshot& world);
   void DrawGround();
   void DrawTrails(const WorldSnapshot& world);
+  void DrawGhosts(const WorldSnapshot& world);
   void DrawGoal();
   // Opaque obstacles, or (faded) those that hide the robot from the chase camera.
   void DrawObstacles(const WorldSnapshot& world, bool faded);
@@ -479,6 +480,24 @@ void Renderer::Impl::DrawTrails(const WorldSnapshot& world) {
   DrawTrail(&trails[0], world.trail, 0.01f, {0.0f, 0.45f, 0.70f});
 }
 
+// What the controller was shown of each obstacle (sensing): its footprint's bounding
+// circle on the ground at the measured centre, so that noise, latency and held
+// measurements are seen beside the true body.
+void Renderer::Impl::DrawGhosts(const WorldSnapshot& world) {
+  constexpr int kSegments = 48;
+  for (size_t j = 0; j < world.ghosts.size() && j < scene.obstacles.size(); ++j) {
+    if (!world.ghosts[j]) continue;
+    const double r = engine::FootprintRadius(scene.obstacles[j].shape);
+    std::vector<float> v;
+    for (int k = 0; k < kSegments; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / kSegments;
+      const Eigen::Vector2d p = *world.ghosts[j] + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), 0.012f, 0, 0, 1});
+    }
+    DrawLines(v, GL_LINE_LOOP, {0.80f, 0.20f, 0.60f});
+  }
+}
+
 // Drawn last and over everything: the robot parked on the goal never hides the ring.
 void Renderer::Impl::DrawGoal() {
   controllers::BodyPose pose;
@@ -585,6 +604,7 @@ Image Renderer::Render(const WorldSnapshot& world) {
   m.BeginFrame(world);
   m.DrawGround();
   m.DrawTrails(world);
+  m.DrawGhosts(world);
   m.DrawObstacles(world, false);
   m.DrawRobot(world);
   m.DrawObstacles(world, true);

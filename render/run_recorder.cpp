@@ -53,7 +53,7 @@ void RunRecorder::OnPhysicsStep(double t, const controllers::StateVector& s,
                                 const std::vector<Eigen::Vector2d>& obstacles) {
   while (frames_.size() < max_frames_ &&
          t >= static_cast<double>(frames_.size()) / fps_ - 0.5 * dt_) {
-    frames_.push_back({t, s, obstacles, std::nullopt, input_, touching_});
+    frames_.push_back({t, s, obstacles, std::nullopt, input_, touching_, ghosts_});
   }
 }
 
@@ -61,6 +61,11 @@ void RunRecorder::OnControlStep(const engine::ControlSample& sample) {
   input_ = sample.applied;
   touching_.assign(sample.clearances.size(), false);
   for (size_t j = 0; j < sample.clearances.size(); ++j) touching_[j] = sample.clearances[j] <= 0;
+  ghosts_.clear();
+  if (!sample.sensing) return;
+  for (const engine::ShownObstacle& o : sample.sensing->obstacles) {
+    ghosts_.push_back(o.present ? std::optional<Eigen::Vector2d>(o.centre) : std::nullopt);
+  }
 }
 
 // Poses belong to the frame just taken at the same physics step.
@@ -76,6 +81,7 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   w.time = f.time;
   w.speed = f.state[controllers::kV];
   w.touching = f.touching;
+  w.ghosts = f.ghosts;
   if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     controllers::BodyPose b;

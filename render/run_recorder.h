@@ -27,6 +27,7 @@ class RunRecorder final : public engine::RunObserver {
     std::optional<controllers::RobotBodyPoses> bodies;  // from plants with real bodies
     controllers::InputVector input = controllers::InputVector::Zero();  // applied (a, ω) in force
     std::vector<bool> touching;  // per obstacle: planar clearance ≤ 0 at the last control step
+    std::vector<std::optional<Eigen::Vector2d>> ghosts;  // per obstacle: shown centre (sensing only)
   };
 
   // Frames at the scene's output.render.fps, frame 0 the run's start (the runner shows
@@ -47,6 +48,7 @@ class RunRecorder final : public engine::RunObserver {
   std::vector<Frame> frames_;
   controllers::InputVector input_ = controllers::InputVector::Zero();
   std::vector<bool> touching_;
+  std::vector<std::optional<Eigen::Vector2d>> ghosts_;  // from the last control step
 };
 
 // The snapshot of frame k: the robot's bodies where the plant had them (the dynamic

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "controllers/robot_geometry.h"
@@ -19,6 +20,9 @@ struct WorldSnapshot {
   std::vector<bool> touching;                     // per obstacle: footprints overlapping (drawn red)
   std::vector<Eigen::Vector2d> trail;             // rear-axle path so far (m)
   std::vector<std::vector<Eigen::Vector2d>> obstacle_trails;  // centre paths so far (m)
+  // Per obstacle, the centre the controller was last shown (m) with a sensing block
+  // (drawn as a ghost outline); none when it was not shown, and empty without sensing.
+  std::vector<std::optional<Eigen::Vector2d>> ghosts;
 };
 
 // The snapshot of an upright robot whose rear-axle midpoint is at (x, y) (m) with heading

@@ -7,6 +7,7 @@
 
 #include "outputs/gnuplot_figures.h"
 #include "outputs/number_text.h"
+#include "sweep/sweep_summary.h"
 
 namespace testbed::sweep {
 namespace {
@@ -101,6 +102,45 @@ void HeatMaps(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet*
   }
 }
 
+// With one group key: each method's success rate against the key's values, with 95%
+// Wilson intervals (the curves of a noise or latency study).
+void SuccessByGroup(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet* set) {
+  if (m.groups.size() != 1) return;
+  const size_t cg = t.Column(m.groups[0]), cm = t.Column("method"), co = t.Column("outcome");
+  const std::vector<std::string> levels = Levels(t, cg);
+  std::string plots;
+  for (size_t k = 0; k < m.methods.size(); ++k) {
+    std::vector<std::pair<long, long>> cells(levels.size());  // successes, runs
+    for (const auto& row : t.rows) {
+      if (row[cm] != m.methods[k]) continue;
+      auto& [ok, n] = cells[static_cast<size_t>(std::find(levels.begin(), levels.end(), row[cg]) - levels.begin())];
+      ok += row[co] == "success";
+      ++n;
+    }
+    std::string data = "# level index, success rate, 95% interval low, high\n";
+    for (size_t x = 0; x < levels.size(); ++x) {
+      const auto [ok, n] = cells[x];
+      if (n == 0) continue;
+      const auto [lo, hi] = WilsonInterval(ok, n);
+      data += std::to_string(x) + " " + NumberText(static_cast<double>(ok) / static_cast<double>(n)) + " " +
+              NumberText(lo) + " " + NumberText(hi) + "\n";
+    }
+    const std::string file = "success-by-group-" + m.methods[k] + ".dat";
+    set->data.emplace_back(file, data);
+    plots += (plots.empty() ? "" : ", ") + ("'" + file + "' using ($1 + " +
+                                            NumberText(0.04 * (static_cast<double>(k) - 0.5 * static_cast<double>(m.methods.size() - 1))) +
+                                            "):2:3:4 with yerrorlines lw 2 pt 7 lc rgb '" + Colour(k) + "' title " +
+                                            GnuplotQuoted(GnuplotPlain(m.methods[k])));
+  }
+  std::ostringstream b;
+  b << "  set title " << GnuplotQuoted(GnuplotPlain(m.name + ": success rate against " + m.groups[0] + " (95% intervals)"))
+    << "\n  set xlabel " << GnuplotQuoted(GnuplotPlain(m.groups[0])) << "\n  set ylabel 'success rate'\n"
+    << "  set yrange [0:1]\n  set xtics " << Tics(levels) << "\n"
+    << "  set xrange [-0.3:" << NumberText(static_cast<double>(levels.size()) - 0.7) << "]\n  set key outside right\n"
+    << "  plot " << (plots.empty() ? "NaN notitle" : plots) << "\n";
+  set->scripts.emplace_back("success-by-group", outputs::FigureScript(Frame("success-by-group", m), b.str()));
+}
+
 void ClearanceCdf(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet* set) {
   const auto values = ByMethod(t, "min_clearance");
   std::ostringstream b;
@@ -165,6 +205,7 @@ std::vector<std::filesystem::path> WriteSweepPlots(const SweepManifest& m, const
   outputs::FigureSet set;
   set.formats = kFormats;
   HeatMaps(m, t, &set);
+  SuccessByGroup(m, t, &set);
   ClearanceCdf(m, t, &set);
   ReachHistogram(m, t, &set);
   return outputs::WriteFigures(set, dir);

@@ -1,6 +1,7 @@
 // A sweep's summary figures, drawn by gnuplot from results.csv (outputs/gnuplot_figures.h;
 // PNG, SVG and PDF, scripts and data beside them): the success rate over the first two
-// grid keys per method (a heat map, when the grid has two keys), the minimum clearance's
+// grid keys per method (a heat map, when the grid has two keys), the success rate against
+// the values of the group key with intervals (when there is one), the minimum clearance's
 // empirical CDF per method, and the reach time's histogram per method.
 #pragma once
 

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -120,6 +121,36 @@ TEST(Renderer, TheGoalRingShowsOverTheRobot) {
   const Image img = f.renderer->Render(parked);
   const Eigen::Vector2d ring = f.renderer->Project({3.0, 1.0 + 0.9 * 0.3, 0.02});
   EXPECT_TRUE(Greenish(img.Pixel(static_cast<int>(ring.x()), static_cast<int>(ring.y()))));
+}
+
+// A ghost (the centre the controller was shown) is an outline of the footprint's circle at
+// the measured centre: its rim's pixels change, its middle does not.
+bool Magenta(const std::uint8_t* p) { return p[0] > 120 && p[2] > 80 && p[1] < 0.6 * p[0]; }
+
+TEST(Renderer, AGhostOutlinesWhereTheControllerSawTheObstacle) {
+  Fixture f;
+  WorldSnapshot seen = f.world;
+  seen.ghosts = {Eigen::Vector2d(1.5, 3.0)};
+  const Image with = f.renderer->Render(seen);
+  const Image without = f.renderer->Render(f.world);
+  int rim = 0;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2.0 * std::numbers::pi * (k + 0.5) / 8;  // between two of the loop's vertices
+    const Eigen::Vector2d p = f.renderer->Project({1.5 + 0.25 * std::cos(a), 3.0 + 0.25 * std::sin(a), 0.012});
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (Magenta(with.Pixel(static_cast<int>(p.x()) + dx, static_cast<int>(p.y()) + dy))) {
+          ++rim;
+          dx = dy = 2;
+        }
+      }
+    }
+  }
+  EXPECT_GE(rim, 7);
+  const Eigen::Vector2d middle = f.renderer->Project({1.5, 3.0, 0.0});
+  const int mx = static_cast<int>(middle.x()), my = static_cast<int>(middle.y());
+  EXPECT_FALSE(Magenta(with.Pixel(mx, my)));
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(with.Pixel(mx, my)[c], without.Pixel(mx, my)[c]);
 }
 
 // A sphere is shaded as a ball (its disc seen from above holds many tones), a cylinder's
