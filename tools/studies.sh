@@ -4,12 +4,13 @@
 # finished one is only summarised again), and its summary.json, printed summary and PNG
 # figures are copied to docs/studies/<study>/. The raw results.csv stays in out/.
 #
-# usage: tools/studies.sh [paper-grid|random-methods|random-methods-dynamic|random-noise|random-latency|all] [-j N]
+# usage: tools/studies.sh [paper-grid|random-methods|random-methods-dynamic|random-noise|random-latency|random-blind|all] [-j N]
 #   paper-grid              the ppf cost over the paper's open choices, 5 scenarios
 #   random-methods          5 methods on 1,000 random scenarios, kinematic plant
 #   random-methods-dynamic  the first 200 of them on the dynamic plant
 #   random-noise            the 1,000 against obstacle-position noise (5 values of sigma)
 #   random-latency          the 1,000 against obstacle-measurement latency (5 values)
+#   random-blind            the 1,000 with no obstacle ever shown (the control experiment)
 # Needs ./build/testbed (tools/setup.sh). Timings on this 2-core machine: README. After a
 # sweep file changes, remove its out/studies/<name>: --resume refuses another sweep's results.
 set -euo pipefail
@@ -19,8 +20,8 @@ study=all jobs=()
 while (($#)); do
   case $1 in
     -j) jobs=(-j "$2"); shift ;;
-    paper-grid | random-methods | random-methods-dynamic | random-noise | random-latency | all) study=$1 ;;
-    -h | --help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    paper-grid | random-methods | random-methods-dynamic | random-noise | random-latency | random-blind | all) study=$1 ;;
+    -h | --help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "studies: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -54,7 +55,7 @@ fi
 if [ "$study" = random-methods-dynamic ] || [ "$study" = all ]; then
   run scenes/sweeps/random-methods-dynamic.yaml docs/studies/random-methods-dynamic
 fi
-for sensing in random-noise random-latency; do
+for sensing in random-noise random-latency random-blind; do
   if [ "$study" = $sensing ] || [ "$study" = all ]; then
     run scenes/sweeps/$sensing.yaml docs/studies/$sensing
   fi
