@@ -114,6 +114,18 @@ void PrintFilterSummary(const testbed::engine::RunResult& run) {
               testbed::sweep::Quantile(us, 0.5), testbed::sweep::Quantile(us, 0.99), us.back());
 }
 
+// The sensing model's lines (as in metrics.json), with a sensing block.
+void PrintSensingSummary(const testbed::engine::RunMetrics& m) {
+  if (!m.sensing) return;
+  const testbed::engine::SensingMetrics& s = *m.sensing;
+  std::printf("  sensing         %ld obstacle measurements: %ld dropped, %ld out of range, %ld out of view\n",
+              s.measurements, s.dropped, s.out_of_range, s.out_of_view);
+  std::printf("                  shown error: obstacle centre rms %.3g m (max %.3g), velocity rms %.3g m/s; "
+              "state x, y rms %.3g, %.3g m, theta %.3g rad\n",
+              s.position_error_rms, s.position_error_max, s.velocity_error_rms, s.state_error_rms[0],
+              s.state_error_rms[1], s.state_error_rms[2]);
+}
+
 struct Timed {
   testbed::engine::RunResult result;
   double wall_s;
@@ -220,6 +232,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     if (!quiet) {
       PrintSummary(scene, run.result.metrics, run.wall_s);
       PrintFilterSummary(run.result);
+      PrintSensingSummary(run.result.metrics);
     }
   };
   if (recorder) {

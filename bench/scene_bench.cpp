@@ -2,7 +2,9 @@
 // simulated, 1 ms physics step, 10 ms control), reported as a real-time factor. The
 // plant-only runs of the same scene (controller and collision queries replaced by a fixed
 // input) are the references in the same process, so the ratios tell what control and
-// collision detection cost on top of each plant.
+// collision detection cost on top of each plant. The same kinematic scene with every
+// sensing and actuation source on (docs/sensing.md) against the ideal one tells what the
+// sensing model costs.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -25,6 +27,31 @@ void BM_PaperScene(benchmark::State& state, const std::string& id,
                    testbed::engine::PlantType plant) {
   Scene scene = Load(id);
   scene.plant = plant;
+  double simulated = 0;
+  for (auto _ : state) {
+    const auto result = testbed::engine::RunScene(scene);
+    simulated += result.metrics.simulated_time;
+    benchmark::DoNotOptimize(result.metrics.path_length);
+  }
+  state.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+// constant-velocity-ppf, kinematic, with every source of the sensing block on.
+void BM_PaperSceneWithSensing(benchmark::State& state) {
+  Scene scene = Load("constant-velocity-ppf");
+  testbed::engine::SensingConfig& c = scene.sensing;
+  c.obstacles.position_std = 0.05;
+  c.obstacles.velocity_std = 0.05;
+  c.obstacles.range = 8.0;
+  c.obstacles.field_of_view = 3.0;
+  c.obstacles.dropout = 0.1;
+  c.obstacles.on_dropout = testbed::engine::DropoutPolicy::kExtrapolate;
+  c.obstacles.latency = 0.05;
+  c.state.noise_std.setConstant(0.001);
+  c.state.latency = 0.02;
+  c.actuation.input_delay = 0.02;
+  c.actuation.disturbance.accel_std = 0.1;
+  c.actuation.disturbance.yaw_rate_std = 0.01;
   double simulated = 0;
   for (auto _ : state) {
     const auto result = testbed::engine::RunScene(scene);
@@ -81,6 +108,7 @@ PAPER_SCENE(constant_velocity_ppf, "constant-velocity-ppf");
 PAPER_SCENE(constant_acceleration_ppf, "constant-acceleration-ppf");
 PAPER_SCENE(circular_ppf, "circular-ppf");
 PAPER_SCENE(constant_velocity_lqr, "constant-velocity-lqr");
+BENCHMARK(BM_PaperSceneWithSensing)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlantOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DynamicPlantOnly)->Unit(benchmark::kMillisecond);
 
