@@ -23,10 +23,8 @@ Scene Load(const std::string& id) {
   return testbed::engine::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/" + id + ".yaml");
 }
 
-void BM_PaperScene(benchmark::State& state, const std::string& id,
-                   testbed::engine::PlantType plant) {
-  Scene scene = Load(id);
-  scene.plant = plant;
+// Runs the scene once per iteration; the counter is simulated time per wall second.
+void TimeRuns(benchmark::State& state, const Scene& scene) {
   double simulated = 0;
   for (auto _ : state) {
     const auto result = testbed::engine::RunScene(scene);
@@ -34,6 +32,13 @@ void BM_PaperScene(benchmark::State& state, const std::string& id,
     benchmark::DoNotOptimize(result.metrics.path_length);
   }
   state.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+void BM_PaperScene(benchmark::State& state, const std::string& id,
+                   testbed::engine::PlantType plant) {
+  Scene scene = Load(id);
+  scene.plant = plant;
+  TimeRuns(state, scene);
 }
 
 // constant-velocity-ppf, kinematic, with every source of the sensing block on.
@@ -52,13 +57,7 @@ void BM_PaperSceneWithSensing(benchmark::State& state) {
   c.actuation.input_delay = 0.02;
   c.actuation.disturbance.accel_std = 0.1;
   c.actuation.disturbance.yaw_rate_std = 0.01;
-  double simulated = 0;
-  for (auto _ : state) {
-    const auto result = testbed::engine::RunScene(scene);
-    simulated += result.metrics.simulated_time;
-    benchmark::DoNotOptimize(result.metrics.path_length);
-  }
-  state.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  TimeRuns(state, scene);
 }
 
 void BM_PlantOnly(benchmark::State& state) {
