@@ -1,5 +1,6 @@
 #include "engine/sensing_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>

@@ -33,6 +33,21 @@ double Bearing(const Eigen::Vector2d& rel, double theta) {
   return std::remainder(std::atan2(rel.y(), rel.x()) - theta, 2.0 * std::numbers::pi);
 }
 
+// The measurements of one sensing step arrive: each obstacle's track takes its status
+// and, when it was measured, its values.
+void Arrive(const SensingState::Taken& taken, std::vector<SensingState::Track>* tracks) {
+  for (size_t i = 0; i < tracks->size(); ++i) {
+    SensingState::Track& track = (*tracks)[i];
+    const SensingState::Measurement& m = taken.obstacles[i];
+    track.latest = m.status;
+    if (m.status != MeasurementStatus::kMeasured) continue;
+    track.measured = true;
+    track.centre = m.centre;
+    track.velocity = m.velocity;
+    track.time = taken.time;
+  }
+}
+
 }  // namespace
 
 double StandardNormal(std::uint64_t seed, NoiseSource source, std::uint32_t obstacle, std::uint64_t step, int index) {
@@ -49,22 +64,30 @@ SensingModel::SensingModel(const SensingConfig& config, std::uint64_t seed, doub
                            size_t obstacles)
     : config_(config),
       seed_(seed),
+      obstacles_(obstacles),
       obstacle_latency_(ControlPeriods(config.obstacles.latency, control_period)),
       obstacle_period_(ControlPeriods(config.obstacles.period.value_or(control_period), control_period)),
       state_latency_(ControlPeriods(config.state.latency, control_period)),
-      input_delay_(ControlPeriods(config.actuation.input_delay, control_period)),
-      tracks_(obstacles) {}
+      input_delay_(ControlPeriods(config.actuation.input_delay, control_period)) {}
 
-SensingModel::Taken SensingModel::Measure(long j, double t, const StateVector& s,
+SensingState SensingModel::MakeState() const {
+  SensingState state;
+  state.tracks.resize(obstacles_);
+  return state;
+}
+
+
+
+SensingState::Taken SensingModel::Measure(long j, double t, const StateVector& s,
                                           const std::vector<Eigen::Vector2d>& centres,
                                           const std::vector<Eigen::Vector2d>& velocities) const {
   const ObstacleSensingConfig& c = config_.obstacles;
   const Eigen::Vector2d axle(s[controllers::kX], s[controllers::kY]);
   const bool all_round = c.field_of_view >= 2.0 * std::numbers::pi;
   const auto step = static_cast<std::uint64_t>(j);
-  Taken taken{j, t, std::vector<Measurement>(centres.size())};
+  SensingState::Taken taken{j, t, std::vector<SensingState::Measurement>(centres.size())};
   for (size_t i = 0; i < centres.size(); ++i) {
-    Measurement& m = taken.obstacles[i];
+    SensingState::Measurement& m = taken.obstacles[i];
     const auto id = static_cast<std::uint32_t>(i);
     const Eigen::Vector2d rel = centres[i] - axle;
     if (c.range && rel.norm() > *c.range) {
@@ -86,19 +109,6 @@ SensingModel::Taken SensingModel::Measure(long j, double t, const StateVector& s
   return taken;
 }
 
-void SensingModel::Arrive(const Taken& taken) {
-  for (size_t i = 0; i < tracks_.size(); ++i) {
-    Track& track = tracks_[i];
-    const Measurement& m = taken.obstacles[i];
-    track.latest = m.status;
-    if (m.status != MeasurementStatus::kMeasured) continue;
-    track.measured = true;
-    track.centre = m.centre;
-    track.velocity = m.velocity;
-    track.time = taken.time;
-  }
-}
-
 StateVector SensingModel::MeasureState(long j, const StateVector& s) const {
   StateVector out = s;
   for (int c = 0; c < 5; ++c) {
@@ -109,29 +119,29 @@ StateVector SensingModel::MeasureState(long j, const StateVector& s) const {
 
 void SensingModel::Observe(long j, double t, const StateVector& s, const std::vector<Eigen::Vector2d>& centres,
                            const std::vector<Eigen::Vector2d>& velocities,
-                           const std::vector<controllers::ObstacleFootprint>& footprints,
-                           controllers::Observation* obs, SensingSample* sample) {
+                           const std::vector<controllers::ObstacleFootprint>& footprints, SensingState* state,
+                           controllers::Observation* obs, SensingSample* sample) const {
   sample->taken.clear();
   if (j % obstacle_period_ == 0) {
-    in_flight_.push_back(Measure(j, t, s, centres, velocities));
-    for (const Measurement& m : in_flight_.back().obstacles) sample->taken.push_back(m.status);
+    state->in_flight.push_back(Measure(j, t, s, centres, velocities));
+    for (const SensingState::Measurement& m : state->in_flight.back().obstacles) sample->taken.push_back(m.status);
   }
   // The measurement taken latency ago has arrived; before that, the t = 0 one.
   const long arrived = std::max(j - obstacle_latency_, 0L);
-  while (!in_flight_.empty() && in_flight_.front().step <= arrived) {
-    Arrive(in_flight_.front());
-    in_flight_.pop_front();
+  while (!state->in_flight.empty() && state->in_flight.front().step <= arrived) {
+    Arrive(state->in_flight.front(), &state->tracks);
+    state->in_flight.pop_front();
   }
 
-  states_.push_back(MeasureState(j, s));
-  while (static_cast<long>(states_.size()) > state_latency_ + 1) states_.pop_front();
-  obs->state = states_.front();
+  state->states.push_back(MeasureState(j, s));
+  while (static_cast<long>(state->states.size()) > state_latency_ + 1) state->states.pop_front();
+  obs->state = state->states.front();
   sample->state = obs->state;
 
   obs->obstacles.clear();
-  sample->obstacles.assign(tracks_.size(), ShownObstacle{});
-  for (size_t i = 0; i < tracks_.size(); ++i) {
-    const Track& track = tracks_[i];
+  sample->obstacles.assign(state->tracks.size(), ShownObstacle{});
+  for (size_t i = 0; i < state->tracks.size(); ++i) {
+    const SensingState::Track& track = state->tracks[i];
     const bool in_sight = track.latest != MeasurementStatus::kOutOfRange && track.latest != MeasurementStatus::kOutOfView;
     if (!track.measured || !in_sight) continue;
     ShownObstacle& shown = sample->obstacles[i];
@@ -153,11 +163,11 @@ void SensingModel::Observe(long j, double t, const StateVector& s, const std::ve
   }
 }
 
-InputVector SensingModel::Delay(const InputVector& command) {
-  commands_.push_back(command);
-  if (static_cast<long>(commands_.size()) <= input_delay_) return InputVector::Zero();
-  const InputVector u = commands_.front();
-  commands_.pop_front();
+InputVector SensingModel::Delay(const InputVector& command, SensingState* state) const {
+  state->commands.push_back(command);
+  if (static_cast<long>(state->commands.size()) <= input_delay_) return InputVector::Zero();
+  const InputVector u = state->commands.front();
+  state->commands.pop_front();
   return u;
 }
 

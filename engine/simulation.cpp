@@ -81,6 +81,7 @@ struct RunState {
   std::vector<Eigen::Vector2d> obstacle_velocities;
   InputVector applied = InputVector::Zero();
   std::optional<SensingModel> sensing;  // with a sensing block only: otherwise the truth is shown
+  SensingState sensing_state;
   std::vector<controllers::ObstacleFootprint> footprints;
   RunResult result;
   double min_clearance;
@@ -98,6 +99,7 @@ struct RunState {
     if (HasSensing(scene.sensing)) {
       sensing.emplace(scene.sensing, static_cast<std::uint64_t>(scene.seed), scene.control_period,
                       scene.obstacles.size());
+      sensing_state = sensing->MakeState();
     }
   }
 };
@@ -150,8 +152,8 @@ const controllers::Observation& Observe(const Scene& scene, long j, double t, Ru
   rs->plant->FreeObstacleVelocities(&rs->obstacle_velocities);
   if (rs->sensing) {
     sample->sensing.emplace();
-    rs->sensing->Observe(j, t, obs.state, rs->obstacles, rs->obstacle_velocities, rs->footprints, &obs,
-                         &*sample->sensing);
+    rs->sensing->Observe(j, t, obs.state, rs->obstacles, rs->obstacle_velocities, rs->footprints,
+                         &rs->sensing_state, &obs, &*sample->sensing);
     return obs;
   }
   for (size_t i = 0; i < obs.obstacles.size(); ++i) {
@@ -183,7 +185,7 @@ void ControlStep(const Scene& scene, long j, double t, RunState* rs, RunObserver
   rs->metrics.OnControl(sample.commanded, saturated, out.fallback, out.warm_solve);
   rs->metrics.OnFilter(t, out.filter);
   if (rs->sensing) {
-    sample.applied = rs->sensing->Delay(sample.applied);
+    sample.applied = rs->sensing->Delay(sample.applied, &rs->sensing_state);
     rs->metrics.OnSensing(sample.state, sample.obstacles, rs->obstacle_velocities, *sample.sensing);
   }
   rs->applied = sample.applied;

@@ -33,11 +33,12 @@ struct Step {
 
 // Runs the model for `steps` control steps at a fixed robot state.
 std::vector<Step> Observe(const SensingConfig& config, long steps, std::uint64_t seed = 7) {
-  SensingModel model(config, seed, kPeriod, 2);
+  const SensingModel model(config, seed, kPeriod, 2);
+  SensingState state = model.MakeState();
   std::vector<Step> out(static_cast<size_t>(steps));
   for (long j = 0; j < steps; ++j) {
     const double t = static_cast<double>(j) * kPeriod;
-    model.Observe(j, t, kState, Centres(t), kVelocities, kFootprints, &out[j].obs, &out[j].sample);
+    model.Observe(j, t, kState, Centres(t), kVelocities, kFootprints, &state, &out[j].obs, &out[j].sample);
   }
   return out;
 }
@@ -222,9 +223,10 @@ TEST(SensingModel, AnotherSeedGivesOtherDraws) {
 TEST(SensingModel, InputDelayOfKPeriodsHandsOnTheCommandKStepsLater) {
   SensingConfig c;
   c.actuation.input_delay = 2 * kPeriod;
-  SensingModel model(c, 0, kPeriod, 0);
+  const SensingModel model(c, 0, kPeriod, 0);
+  SensingState state = model.MakeState();
   for (int j = 0; j < 6; ++j) {
-    const controllers::InputVector u = model.Delay(controllers::InputVector(j + 1.0, -j - 1.0));
+    const controllers::InputVector u = model.Delay(controllers::InputVector(j + 1.0, -j - 1.0), &state);
     if (j < 2) {
       EXPECT_EQ(u, controllers::InputVector::Zero()) << j;
     } else {
