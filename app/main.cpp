@@ -120,9 +120,13 @@ void PrintSensingSummary(const testbed::engine::RunMetrics& m) {
   const testbed::engine::SensingMetrics& s = *m.sensing;
   std::printf("  sensing         %ld obstacle measurements: %ld dropped, %ld out of range, %ld out of view\n",
               s.measurements, s.dropped, s.out_of_range, s.out_of_view);
-  std::printf("                  shown error: obstacle centre rms %.3g m (max %.3g), velocity rms %.3g m/s; "
-              "state x, y rms %.3g, %.3g m, theta %.3g rad\n",
-              s.position_error_rms, s.position_error_max, s.velocity_error_rms, s.state_error_rms[0],
+  if (s.shown_pairs > 0) {
+    std::printf("                  shown error: obstacle centre rms %.3g m (max %.3g), velocity rms %.3g m/s\n",
+                s.position_error_rms, s.position_error_max, s.velocity_error_rms);
+  } else {
+    std::printf("                  no obstacle was ever shown to the controller\n");
+  }
+  std::printf("                  shown error: state x, y rms %.3g, %.3g m, theta %.3g rad\n", s.state_error_rms[0],
               s.state_error_rms[1], s.state_error_rms[2]);
 }
 

@@ -61,7 +61,7 @@ struct SensingMetrics {
   long shown_pairs = 0;        // pairs in the observation
   long held_pairs = 0;         // of those, shown from an older measurement (dropped since)
   long absent_pairs = 0;       // pairs not in the observation
-  double position_error_rms = 0.0;  // |shown − true centre| over shown pairs (m); 0 without any
+  double position_error_rms = 0.0;  // |shown − true centre| over shown pairs (m); 0 (null in JSON) without any
   double position_error_max = 0.0;  // m
   double velocity_error_rms = 0.0;  // |shown − true velocity| (m/s)
   double velocity_error_max = 0.0;  // m/s

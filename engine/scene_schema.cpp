@@ -283,7 +283,7 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
              {.doc = "ideal bicycle model (RK4), or the Bullet four-wheeled robot; `--plant` overrides it"})
       .Field("seed", &Scene::seed,
              {.range = kNonNegative,
-              .doc = "the one source of the run's random draws (the `sensing` noise); a sweep sets it per run",
+              .doc = "at most 2^63 − 1; the one source of the run's random draws (the `sensing` noise); a sweep sets it per run",
               .omit_default = true})
       .Field("robot", &Scene::robot, {.doc = "see below"})
       .Field("dynamics", &Scene::dynamics,

@@ -48,6 +48,10 @@ nlohmann::ordered_json Vector(const controllers::StateVector& v) {
 }
 
 nlohmann::ordered_json SensingJson(const engine::SensingMetrics& m) {
+  // No obstacle ever shown: no error to speak of (null, not a perfect 0).
+  const auto error = [&m](double v) {
+    return m.shown_pairs > 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
   return {{"obstacle_measurements", m.measurements},
           {"dropped", m.dropped},
           {"out_of_range", m.out_of_range},
@@ -55,8 +59,8 @@ nlohmann::ordered_json SensingJson(const engine::SensingMetrics& m) {
           {"shown_pairs", m.shown_pairs},
           {"held_pairs", m.held_pairs},
           {"absent_pairs", m.absent_pairs},
-          {"obstacle_position_error", {{"rms", m.position_error_rms}, {"max", m.position_error_max}}},
-          {"obstacle_velocity_error", {{"rms", m.velocity_error_rms}, {"max", m.velocity_error_max}}},
+          {"obstacle_position_error", {{"rms", error(m.position_error_rms)}, {"max", error(m.position_error_max)}}},
+          {"obstacle_velocity_error", {{"rms", error(m.velocity_error_rms)}, {"max", error(m.velocity_error_max)}}},
           {"state_error", {{"components", {"x", "y", "theta", "v", "phi"}},
                            {"rms", Vector(m.state_error_rms)},
                            {"max", Vector(m.state_error_max)}}}};

@@ -1,6 +1,6 @@
 # Regression scene: the outcome is physically obvious and asserted by `testbed check`.
 name: crossing-cbf-noisy
-description: "No collision: crossing-cbf with imperfect sensing well inside the filter's margins (noise 2 cm on the obstacle's centre and 2 cm/s on its velocity, a fifth of the measurements lost and extrapolated, 50 ms latency, a 20 ms input delay, a noisy disturbance); the filter still lets the obstacle pass and the goal is reached."
+description: "No collision: crossing-cbf with imperfect sensing well inside the filter's margins (noise 2 cm on the obstacle's centre and 2 cm/s on its velocity, a fifth of the measurements lost and extrapolated, 50 ms latency, a 20 ms input delay, a noisy disturbance); the filter still lets the obstacle pass and the goal is reached. Not asserted: admissibility (the disturbance carries v 0.002 m/s past max_speed)."
 duration: 15
 seed: 1
 start: {x: 0, y: 0, theta: 0, v: 0, phi: 0}

@@ -38,6 +38,12 @@ TEST(MetricsJson, TheSensingBlockComesOnlyWithSensing) {
   EXPECT_GT(m.sensing->position_error_rms, 0.1);
   EXPECT_EQ(j["state_error"]["rms"][2], m.sensing->state_error_rms[2]);
   EXPECT_EQ(j["state_error"]["rms"][0], 0.0);  // no noise on x
+  // Nothing ever shown: the obstacle errors are null, not a perfect 0.
+  scene.sensing.obstacles.range = 0.5;
+  const nlohmann::ordered_json blind = MetricsJson(scene, engine::RunScene(scene).metrics)["sensing"];
+  EXPECT_EQ(blind["shown_pairs"], 0);
+  EXPECT_TRUE(blind["obstacle_position_error"]["rms"].is_null());
+  EXPECT_TRUE(blind["obstacle_velocity_error"]["max"].is_null());
 }
 
 }  // namespace
