@@ -3,11 +3,20 @@
 // the scene's rules read them; docs/scene-format.md lists them).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include "config/range.h"
 
 namespace testbed::engine {
+
+// "A whole multiple" (duration and control_period of dt, the sensing block's times of
+// control_period) within this relative tolerance: ratio = time / period is a whole number
+// when |ratio − round(ratio)| ≤ 1e-9 · ratio (so 0 is, and 1e-12 is not).
+inline constexpr double kWholeMultipleTolerance = 1e-9;
+inline bool IsWholeRatio(double ratio) {
+  return !(std::abs(ratio - std::round(ratio)) > kWholeMultipleTolerance * ratio);
+}
 
 inline constexpr config::Range kPhysicsStepRange{1e-6, false, 0.1, false, "", "Bullet skips shorter steps"};  // s
 inline constexpr config::Range kDurationRange{0.0, true, 1e7, false};                                         // s

@@ -140,12 +140,12 @@ MaybeIssue ValidateTiming(double duration, double dt, double control_period) {
   }
   const std::vector<std::string> blame = {"control_period", "dt"};
   const std::string period = "control_period = " + WithUnit(control_period, "s");
-  if (control_period < dt * (1.0 - 1e-9)) {
+  if (control_period < dt * (1.0 - kWholeMultipleTolerance)) {
     return Issue(blame, period + " is shorter than dt = " + WithUnit(dt, "s") +
                             "; it must be a whole multiple of dt");
   }
   const double ratio = control_period / dt;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+  if (!IsWholeRatio(ratio)) {
     return Issue(blame, period + " is not a whole multiple of dt = " + WithUnit(dt, "s") + " (ratio " +
                             Num(ratio) + ")");
   }
@@ -155,7 +155,7 @@ MaybeIssue ValidateTiming(double duration, double dt, double control_period) {
                  "duration / dt = " + Num(steps) + " physics steps; at most " + Num(kMaxPhysicsSteps) +
                      " (a longer run would not fit in memory)");
   }
-  if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+  if (!IsWholeRatio(steps)) {
     return Issue(std::vector<std::string>{"duration", "dt"},
                  "duration = " + WithUnit(duration, "s") + " is not a whole multiple of dt = " +
                      WithUnit(dt, "s") + " (ratio " + Num(steps) + ")");

@@ -1,12 +1,12 @@
 #include "engine/sensing_config.h"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "config/schema.h"
+#include "engine/scene_limits.h"
 
 namespace testbed::engine {
 namespace {
@@ -21,9 +21,10 @@ constexpr config::Range kFieldOfView{0.0, true, 2.0 * std::numbers::pi, false, "
 
 // A time of the block that is not a whole number of control periods, as an issue at `key`.
 // (Each time is 0 or control_period by default, so the key at fault is always one written.)
+// The scene's own rule (scene_limits.h), so that 1e-12 s is not taken for 0 periods.
 config::MaybeIssue CheckPeriods(double time, double control_period, const std::string& key) {
   const double ratio = time / control_period;
-  if (std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(ratio, 1.0)) return std::nullopt;
+  if (IsWholeRatio(ratio)) return std::nullopt;
   const std::string leaf = key.substr(key.rfind('.') + 1);
   return config::Issue(key, leaf + " = " + config::MessageNumber(time) + " s is not a whole multiple of control_period = " +
                            config::MessageNumber(control_period) + " s (ratio " + config::MessageNumber(ratio) + ")");

@@ -76,8 +76,6 @@ SensingState SensingModel::MakeState() const {
   return state;
 }
 
-
-
 SensingState::Taken SensingModel::Measure(long j, double t, const StateVector& s,
                                           const std::vector<Eigen::Vector2d>& centres,
                                           const std::vector<Eigen::Vector2d>& velocities) const {

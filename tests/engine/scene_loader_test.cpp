@@ -570,6 +570,8 @@ std::vector<BadCase> BadCases() {
        "sensing.state.noise_std[2]", "must be >= 0 rad, found -1 rad"},
       {"SensingLatencyOffTheGrid", H("sensing:\n  obstacles: {latency: 0.015}\n"), 5, 24,
        "sensing.obstacles.latency", "0.015 s is not a whole multiple of control_period = 0.01 s (ratio 1.5)"},
+      {"SensingLatencyFarBelowOnePeriod", H("sensing:\n  obstacles: {latency: 1e-12}\n"), 5, 24,
+       "sensing.obstacles.latency", "latency = 1e-12 s is not a whole multiple of control_period"},
       {"SensingPeriodOffTheGrid", H("sensing:\n  obstacles: {period: 0.025}\n"), 5, 23,
        "sensing.obstacles.period", "is not a whole multiple of control_period"},
       {"SensingInputDelayOffTheSetGrid", H("control_period: 0.02\nsensing:\n  actuation: {input_delay: 0.01}\n"),
