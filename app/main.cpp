@@ -158,6 +158,14 @@ std::string PlotsLine(const Scene& scene, const testbed::outputs::OutputReport& 
   return "  plots           " + plots.string() + "/{" + names + "}.{" + formats + "} (and .gp, .dat)\n";
 }
 
+// What a run writes into its directory: its files, and with `drawn` its plots, frames and video.
+std::vector<std::string> RunNames(bool drawn) {
+  std::vector<std::string> names = {testbed::outputs::kSceneFile, testbed::outputs::kTrajectoryFile,
+                                    testbed::outputs::kMetricsFile};
+  if (drawn) names.insert(names.end(), {testbed::outputs::kPlotsDir, testbed::render::kFramesDir, testbed::render::kVideoFile});
+  return names;
+}
+
 // Puts a run's outputs in place; says so when an earlier run's directory kept files the
 // testbed did not write.
 void Commit(OutputDirectory& dir) {
@@ -227,11 +235,11 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
     session = testbed::app::OpenRenderSession(scene, assets);  // a bad mesh: exit 2, nothing run
     recorder = session->MakeRecorder(scene);
   }
-  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
+  OutputDirectory dir = OutputDirectory::Claim(out, RunNames(true));  // refused: exit 2, nothing run
   const Timed run = RunTimed(scene, progress, "simulating", recorder.get());
   testbed::outputs::OutputRequest request;
   request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
-  request.plots_dir = dir.staging() / "plots";
+  request.plots_dir = dir.staging() / testbed::outputs::kPlotsDir;
   request.written = [&](const testbed::outputs::OutputReport&) {
     if (!quiet) {
       PrintSummary(scene, run.result.metrics, run.wall_s);
@@ -248,7 +256,7 @@ int RunCommand(const std::string& scene_path, const Overrides& overrides, const 
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
-                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out / "plots").c_str(),
+                scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out / testbed::outputs::kPlotsDir).c_str(),
                 report.rendered.c_str());
   }
   return run.result.metrics.numerical_failure ? kExitFailed : 0;
@@ -294,7 +302,8 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
     kin_rec = session->MakeRecorder(kin);
     dyn_rec = session->MakeRecorder(dyn);
   }
-  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing run
+  OutputDirectory dir = OutputDirectory::Claim(out, {"kinematic", "dynamic", testbed::outputs::kComparisonFile,
+                                                      testbed::outputs::kPlotsDir});  // refused: exit 2, nothing run
   const std::filesystem::path& staging = dir.staging();
   if (!quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
   const Timed k = RunTimed(kin, progress, "kinematic", kin_rec.get());
@@ -303,9 +312,9 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   testbed::outputs::OutputRequest request;
   request.runs = {{staging / "kinematic", &kin, &k.result, "kinematic"},
                   {staging / "dynamic", &dyn, &d.result, "dynamic"}};
-  request.comparison_file = staging / "comparison.json";
+  request.comparison_file = staging / testbed::outputs::kComparisonFile;
   request.comparison_scene = &scene;
-  request.plots_dir = staging / "plots";
+  request.plots_dir = staging / testbed::outputs::kPlotsDir;
   request.written = [&](const testbed::outputs::OutputReport& written) {
     if (quiet) return;
     std::printf("scene %s: kinematic %.1f ms, dynamic %.1f ms wall\n", scene.name.c_str(),
@@ -321,7 +330,7 @@ int CompareCommand(const std::string& scene_path, const Overrides& overrides, co
   Commit(dir);
   if (!quiet) {
     std::printf("  outputs         %s/{comparison.json,kinematic/,dynamic/}\n%s%s", out.string().c_str(),
-                PlotsLine(scene, report, out / "plots").c_str(), report.rendered.c_str());
+                PlotsLine(scene, report, out / testbed::outputs::kPlotsDir).c_str(), report.rendered.c_str());
   }
   const bool failed = k.result.metrics.numerical_failure || d.result.metrics.numerical_failure;
   return failed ? kExitFailed : 0;
@@ -344,7 +353,9 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
   }
   std::vector<OutputDirectory> dirs;  // claimed before any run: a refusal is exit 2
   if (!out_dir.empty()) {
-    for (const Scene& scene : loaded) dirs.push_back(OutputDirectory::Claim(std::filesystem::path(out_dir) / scene.name));
+    for (const Scene& scene : loaded) {
+      dirs.push_back(OutputDirectory::Claim(std::filesystem::path(out_dir) / scene.name, RunNames(false)));
+    }
   }
   int failed = 0;
   for (size_t i = 0; i < scenes.size(); ++i) {
@@ -394,7 +405,7 @@ int OverlayCommand(const std::vector<std::string>& run_dirs, const std::string& 
   }
   const std::filesystem::path out =
       out_dir.empty() ? std::filesystem::path("out") / ("overlay-" + first_name) : std::filesystem::path(out_dir);
-  OutputDirectory dir = OutputDirectory::Claim(out);  // refused: exit 2, nothing drawn
+  OutputDirectory dir = OutputDirectory::Claim(out, testbed::outputs::PlotFileNames(scene, plotted));  // refused: exit 2
   Writing(dir, [&] { return testbed::outputs::WritePlots(scene, plotted, dir.staging()); });
   Commit(dir);
   if (!quiet) {

@@ -10,8 +10,10 @@
 #include "app/exit_code.h"
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
+#include "common/directory_lock.h"
 #include "config/config_issue.h"
 #include "config/schema_docs.h"
+#include "sweep/results_check.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_merge.h"
 #include "sweep/sweep_plots.h"
@@ -27,7 +29,7 @@ using sweep::SweepDefinition;
 
 // summary.json, the printed table and (unless --no-plots) the figures of a results directory.
 int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const SweepArgs& args) {
-  const sweep::ResultsTable table = sweep::ReadResults(dir / sweep::kResultsName);
+  const sweep::ResultsTable table = sweep::ReadCheckedResults(dir, manifest);
   const nlohmann::ordered_json summary = sweep::Summarize(manifest, table);
   common::WriteFileAtomically(dir / sweep::kSummaryName, summary.dump(2) + "\n");
   if (!args.no_plots) sweep::WriteSweepPlots(manifest, table, dir / sweep::kPlotsDirName);
@@ -74,14 +76,18 @@ int Run(const SweepArgs& args) {
   const std::int64_t total = sweep::ShardRuns(s.RunCount(), options.shard);
   ProgressBar bar("sweep " + s.name, static_cast<double>(total), "runs", mode);
   options.progress = [&bar](std::int64_t done, std::int64_t) { bar.Update(static_cast<double>(done)); };
-  const sweep::RunReport report = sweep::RunSweep(s, options);
-  bar.Finish();
-  if (!args.quiet) {
-    std::printf("sweep %s, shard %s: %lld runs (%lld resumed), %d threads, %.1f s\n", s.name.c_str(),
-                args.shard.c_str(), static_cast<long long>(report.shard_runs), static_cast<long long>(report.resumed),
-                options.threads, report.wall_s);
-  }
-  return Summarize(sweep::ManifestOf(s, options.shard), options.out, args);
+  int code = kExitOk;
+  options.finish = [&](const sweep::RunReport& report) {
+    bar.Finish();
+    if (!args.quiet) {
+      std::printf("sweep %s, shard %s: %lld runs (%lld resumed), %d threads, %.1f s\n", s.name.c_str(),
+                  args.shard.c_str(), static_cast<long long>(report.shard_runs),
+                  static_cast<long long>(report.resumed), options.threads, report.wall_s);
+    }
+    code = Summarize(sweep::ManifestOf(s, options.shard), options.out, args);
+  };
+  sweep::RunSweep(s, options);
+  return code;
 }
 
 int Export(const SweepArgs& args) {
@@ -97,13 +103,19 @@ int Export(const SweepArgs& args) {
 int Merge(const SweepArgs& args) {
   std::vector<fs::path> dirs(args.dirs.begin(), args.dirs.end());
   if (args.out.empty()) throw config::InputError("sweep merge: name the merged directory with --out");
-  const sweep::SweepManifest merged = sweep::MergeShards(dirs, args.out);
-  if (!args.quiet) std::printf("merged %zu shards of sweep %s into %s\n", dirs.size(), merged.name.c_str(), args.out.c_str());
-  return Summarize(merged, args.out, args);
+  int code = kExitOk;
+  sweep::MergeShards(dirs, args.out, [&](const sweep::SweepManifest& merged) {
+    if (!args.quiet) {
+      std::printf("merged %zu shards of sweep %s into %s\n", dirs.size(), merged.name.c_str(), args.out.c_str());
+    }
+    code = Summarize(merged, args.out, args);
+  });
+  return code;
 }
 
 int Summary(const SweepArgs& args) {
   const fs::path dir = args.dirs.front();
+  const common::DirectoryLock lock = sweep::LockResultsDirectory(dir);  // no run may write it meanwhile
   const std::optional<sweep::SweepManifest> manifest = sweep::ReadManifest(dir);
   if (!manifest) throw config::InputError(dir.string() + " holds no sweep (no " + sweep::kManifestName + ")");
   return Summarize(*manifest, dir, args);

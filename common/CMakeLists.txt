@@ -1,3 +1,4 @@
-# Small pieces every layer above may use: whole-or-nothing files, reading a whole file, child processes
+# Small pieces every layer above may use: whole-or-nothing files, reading a whole file, directory
+# locks, the names of output directories' hidden siblings, child processes
 # started without a shell.
-testbed_add_library(common atomic_file.cpp file_text.cpp subprocess.cpp)
+testbed_add_library(common atomic_file.cpp directory_lock.cpp file_text.cpp output_names.cpp subprocess.cpp)

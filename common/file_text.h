@@ -8,7 +8,8 @@
 
 namespace testbed::common {
 
-// The bytes of `path`; nothing when it cannot be opened (absent, a directory, no permission).
+// The bytes of `path`; nothing when it cannot be read (absent, no permission) or is not a
+// regular file (a directory, a FIFO or a device: never blocks).
 std::optional<std::string> ReadFileText(const std::filesystem::path& path);
 
 }  // namespace testbed::common

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <string_view>
 
 extern char** environ;
 
@@ -39,6 +40,23 @@ class IgnoreSigpipe {
   void (*previous_)(int);
 };
 
+// Ours with `overrides` (NAME=VALUE) in place of the entries of the same names.
+std::vector<std::string> Environment(const std::vector<std::string>& overrides) {
+  std::vector<std::string> env;
+  const auto overridden = [&overrides](std::string_view entry) {
+    const std::string_view name = entry.substr(0, entry.find('='));
+    for (const std::string& o : overrides) {
+      if (std::string_view(o).substr(0, o.find('=')) == name) return true;
+    }
+    return false;
+  };
+  for (char** e = environ; *e; ++e) {
+    if (!overridden(*e)) env.emplace_back(*e);
+  }
+  env.insert(env.end(), overrides.begin(), overrides.end());
+  return env;
+}
+
 }  // namespace
 
 Subprocess::Subprocess(const Options& options) {
@@ -68,7 +86,11 @@ Subprocess::Subprocess(const Options& options) {
   std::vector<char*> argv;
   for (const std::string& a : options.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const int failed = posix_spawnp(&pid_, argv[0], actions.get(), nullptr, argv.data(), environ);
+  const std::vector<std::string> env_text = Environment(options.environment);
+  std::vector<char*> env;
+  for (const std::string& e : env_text) env.push_back(const_cast<char*>(e.c_str()));
+  env.push_back(nullptr);
+  const int failed = posix_spawnp(&pid_, argv[0], actions.get(), nullptr, argv.data(), env.data());
   if (options.pipe_stdin) close(pipe_fds[0]);
   if (failed != 0) {
     if (options.pipe_stdin) close(pipe_fds[1]);

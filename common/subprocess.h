@@ -28,6 +28,8 @@ class Subprocess {
     std::optional<std::filesystem::path> stdout_file;  // nothing: inherited
     std::optional<std::filesystem::path> stderr_file;  // nothing: inherited
     std::optional<std::filesystem::path> working_dir;  // nothing: ours
+    // NAME=VALUE entries set in the child's environment over ours (e.g. TZ=UTC).
+    std::vector<std::string> environment;
   };
 
   // Throws ProgramNotFound, or std::runtime_error for any other failure to start.

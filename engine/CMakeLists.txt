@@ -22,5 +22,5 @@ testbed_add_library(engine
 # installed, include it); its headers are not ours to keep warning-free.
 target_include_directories(testbed_engine SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PRIVATE ${BULLET_DEFINITIONS})
-target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config
+target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config testbed_common
   PRIVATE ${BULLET_LIBRARIES})

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "common/output_names.h"
 #include "controllers/cbf_barrier.h"
 #include "engine/dynamic_plant.h"
 #include "engine/scene_limits.h"
@@ -122,6 +123,13 @@ MaybeIssue ValidateName(const std::string& name, const std::string& key) {
   if (ok) return std::nullopt;
   return Issue(key, "name " + config::Quoted(name) + " must be non-empty and use only letters, digits, '_', '.' "
                     "and '-' (it becomes part of output file and column names)");
+}
+
+MaybeIssue ValidateSceneName(const std::string& name, const std::string& key) {
+  if (MaybeIssue issue = ValidateName(name, key)) return issue;
+  const std::string problem = common::ReservedNameProblem(name);
+  if (problem.empty()) return std::nullopt;
+  return Issue(key, "name " + config::Quoted(name) + " " + problem + "; it names the output directory");
 }
 
 MaybeIssue ValidatePhysicsStep(double dt) {
@@ -291,7 +299,7 @@ MaybeIssue ValidateSafetyFilterScene(const Scene& s) {
 MaybeIssue ValidateScene(const Scene& s) {
   // The top level's own fields first (nested blocks below, each by its function).
   if (MaybeIssue issue = SchemaOf(Tag<Scene>{}).Check(s, false)) return issue;
-  if (MaybeIssue issue = ValidateName(s.name, "name")) return issue;
+  if (MaybeIssue issue = ValidateSceneName(s.name, "name")) return issue;
   if (MaybeIssue issue = ValidateTiming(s.duration, s.dt, s.control_period)) return issue;
   if (MaybeIssue issue = ValidateRobot(s.robot)) return issue;
   const MaybeIssue dynamics = s.plant == PlantType::kDynamic

@@ -16,6 +16,11 @@ namespace testbed::engine {
 // A name that becomes part of file and column names: non-empty, `A–Z a–z 0–9 _ . -`.
 config::MaybeIssue ValidateName(const std::string& name, const std::string& key);
 
+// A scene's name, which names its output directory: a name as above that
+// common::ReservedNameProblem also accepts (no leading '.', no suffix of the testbed's
+// hidden directories).
+config::MaybeIssue ValidateSceneName(const std::string& name, const std::string& key);
+
 // duration and dt (> 0), control_period a whole multiple of dt (relative tolerance 1e-9).
 config::MaybeIssue ValidateTiming(double duration, double dt, double control_period);
 // dt > 0 alone, for a plant that has no control period.

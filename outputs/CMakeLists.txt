@@ -10,6 +10,7 @@ testbed_add_library(outputs
   run_plots.cpp
   plant_comparison.cpp
   expectations.cpp
+  output_mark.cpp
   output_directory.cpp
   output_stage.cpp)
 target_link_libraries(testbed_outputs PUBLIC testbed_engine testbed_common nlohmann_json::nlohmann_json)

@@ -1,6 +1,10 @@
 #include "outputs/gnuplot_figures.h"
 
+#include <stdlib.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -58,7 +62,9 @@ void RunGnuplot(const fs::path& dir, const std::vector<std::string>& argv) {
   const fs::path log = dir / "gnuplot.log";
   int code = 0;
   try {
-    common::Subprocess gnuplot({argv, false, fs::path("/dev/null"), log, dir});
+    // cairo writes the creation date in local time (its length varies with the offset)
+    // and gnuplot may read the locale: the same bytes in every time zone and locale.
+    common::Subprocess gnuplot({argv, false, fs::path("/dev/null"), log, dir, {"TZ=UTC", "LC_ALL=C"}});
     code = gnuplot.Wait();
   } catch (const common::ProgramNotFound& e) {
     throw std::runtime_error(std::string("plots need gnuplot: ") + e.what() +
@@ -138,24 +144,31 @@ std::string FigureScript(const FigureFrame& f, const std::string& body) {
   return s.str();
 }
 
+std::vector<std::string> FigureFileNames(const FigureSet& set) {
+  std::vector<std::string> names;  // figures last: they are moved into place last
+  for (const auto& [name, text] : set.data) names.push_back(name);
+  for (const auto& [name, text] : set.scripts) names.push_back(name + ".gp");
+  for (const auto& [name, text] : set.scripts) {
+    for (const engine::PlotFormat f : set.formats) names.push_back(name + Extension(f));
+  }
+  return names;
+}
+
 std::vector<fs::path> WriteFigures(const FigureSet& set, const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create plot directory '" + dir.string() + "'");
-  const fs::path scratch = fs::absolute(dir).lexically_normal().string() + ".partial";
-  fs::remove_all(scratch, ec);
-  fs::create_directories(scratch, ec);
-  if (ec) throw std::runtime_error("cannot create '" + scratch.string() + "'");
+  // A scratch directory of its own inside `dir` (never one that was there before).
+  std::string pattern = (dir / ".gnuplot-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) {
+    throw std::runtime_error("cannot create a scratch directory in '" + dir.string() + "': " + std::strerror(errno));
+  }
+  const fs::path scratch = pattern;
   try {
-    std::vector<std::string> names;  // every file to move, figures last
-    for (const auto& [name, text] : set.data) {
-      WriteText(scratch / name, text);
-      names.push_back(name);
-    }
+    for (const auto& [name, text] : set.data) WriteText(scratch / name, text);
     std::vector<std::string> argv = {"gnuplot"};
     for (const auto& [name, text] : set.scripts) {
       WriteText(scratch / (name + ".gp"), text);
-      names.push_back(name + ".gp");
       argv.push_back(name + ".gp");
     }
     RunGnuplot(scratch, argv);
@@ -167,12 +180,11 @@ std::vector<fs::path> WriteFigures(const FigureSet& set, const fs::path& dir) {
                                    FullnessOf(scratch) + ")");
         }
         if (f == engine::PlotFormat::kPdf) FixPdfDate(figure);
-        names.push_back(figure.filename().string());
       }
     }
     std::vector<fs::path> written;
     try {
-      for (const std::string& name : names) {
+      for (const std::string& name : FigureFileNames(set)) {
         fs::rename(scratch / name, dir / name);
         written.push_back(dir / name);
       }

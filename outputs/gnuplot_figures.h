@@ -1,7 +1,8 @@
 // Figures drawn by gnuplot (Debian's gnuplot-nox) from scripts and data files that stay
-// beside them: one scratch directory, one gnuplot process for all scripts, every figure
-// checked to be whole (gnuplot exits 0 on a full disk), PDFs given a fixed creation date
-// (the same bytes every time), and the files moved into place all or none. Used by a
+// beside them: one scratch directory, one gnuplot process for all scripts (in UTC and the
+// C locale), every figure checked to be whole (gnuplot exits 0 on a full disk), PDFs given
+// a fixed creation date (the same bytes every time, in every time zone), and the files
+// moved into place all or none. Used by a
 // run's plots and a sweep's summary figures.
 #pragma once
 
@@ -33,8 +34,12 @@ struct FigureSet {
   std::vector<engine::PlotFormat> formats;                  // each script draws NAME.<format> for each
 };
 
-// Writes the data, the scripts and the figures into `dir` (created if needed); returns
-// their paths. Throws std::runtime_error when gnuplot is missing or fails (naming the
+// The files WriteFigures writes for `set`, in the order it moves them into place: the data,
+// the scripts, then the figures.
+std::vector<std::string> FigureFileNames(const FigureSet& set);
+
+// Writes the data, the scripts and the figures into `dir` (created if needed), gnuplot
+// working in a scratch directory of its own made inside `dir`; returns their paths. Throws std::runtime_error when gnuplot is missing or fails (naming the
 // command, its exit status and its last message) or a figure is not written whole.
 std::vector<std::filesystem::path> WriteFigures(const FigureSet& set, const std::filesystem::path& dir);
 

@@ -17,15 +17,15 @@ void WriteRun(const RunArtefacts& run, OutputReport* report) {
   std::filesystem::create_directories(run.dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + run.dir.string() + "'");
   // What ran, after --set and the plant of a comparison: `testbed run` on it runs it again.
-  const std::filesystem::path scene = run.dir / "scene.yaml";
+  const std::filesystem::path scene = run.dir / kSceneFile;
   common::WriteFileAtomically(scene, engine::CanonicalSceneYaml(*run.scene));
   report->files.push_back(scene);
   if (run.scene->output.trajectory) {
-    const std::filesystem::path csv = run.dir / "trajectory.csv";
+    const std::filesystem::path csv = run.dir / kTrajectoryFile;
     common::WriteFileAtomically(csv, TrajectoryCsv(*run.scene, run.result->trajectory));
     report->files.push_back(csv);
   }
-  const std::filesystem::path metrics = run.dir / "metrics.json";
+  const std::filesystem::path metrics = run.dir / kMetricsFile;
   common::WriteFileAtomically(metrics, MetricsJson(*run.scene, run.result->metrics).dump(2) + "\n");
   report->files.push_back(metrics);
 }

@@ -16,6 +16,13 @@
 
 namespace testbed::outputs {
 
+// What each run's directory holds, and the names a command gives its other outputs.
+inline constexpr const char* kSceneFile = "scene.yaml";
+inline constexpr const char* kTrajectoryFile = "trajectory.csv";
+inline constexpr const char* kMetricsFile = "metrics.json";
+inline constexpr const char* kComparisonFile = "comparison.json";
+inline constexpr const char* kPlotsDir = "plots";
+
 // One run's artefacts.
 struct RunArtefacts {
   std::filesystem::path dir;  // metrics.json, trajectory.csv (and what `render` writes)

@@ -14,6 +14,7 @@
 #include "common/file_text.h"
 #include "config/config_issue.h"
 #include "engine/scene_loader.h"
+#include "outputs/output_stage.h"
 #include "outputs/trajectory_csv.h"
 
 namespace testbed::outputs {
@@ -121,12 +122,12 @@ void ReadCollisions(const fs::path& file, const engine::Scene& scene, engine::Ru
 RunOnDisk ReadRunDirectory(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a run's output directory)");
   RunOnDisk run;
-  run.scene = engine::LoadScene((dir / "scene.yaml").string());
-  if (!fs::exists(dir / "trajectory.csv")) {
-    throw InputError((dir / "trajectory.csv").string() + ": missing (the run was made with output.trajectory: false)");
+  run.scene = engine::LoadScene((dir / kSceneFile).string());
+  if (!fs::exists(dir / kTrajectoryFile)) {
+    throw InputError((dir / kTrajectoryFile).string() + ": missing (the run was made with output.trajectory: false)");
   }
-  run.result.trajectory = ReadTrajectory(dir / "trajectory.csv", run.scene);
-  ReadCollisions(dir / "metrics.json", run.scene, &run.result.metrics);
+  run.result.trajectory = ReadTrajectory(dir / kTrajectoryFile, run.scene);
+  ReadCollisions(dir / kMetricsFile, run.scene, &run.result.metrics);
   return run;
 }
 

@@ -210,15 +210,28 @@ std::vector<std::pair<std::string, std::string>> PlotScripts(const Scene& scene,
   return Scripts(scene, runs, MakePlotData(scene, runs));
 }
 
-std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>& runs, const fs::path& dir) {
+namespace {
+
+FigureSet Figures(const Scene& scene, const std::vector<PlotRun>& runs) {
   if (runs.empty()) throw std::invalid_argument("WritePlots: no runs to draw");
   for (const PlotRun& r : runs) {
     if (!r.result || r.result->trajectory.empty()) {
       throw std::invalid_argument("WritePlots: run '" + r.label + "' has no trajectory");
     }
   }
-  const PlotData data = MakePlotData(scene, runs);
-  return WriteFigures({data.files, Scripts(scene, runs, data), scene.output.plots.formats}, dir);
+  PlotData data = MakePlotData(scene, runs);
+  std::vector<std::pair<std::string, std::string>> scripts = Scripts(scene, runs, data);
+  return {std::move(data.files), std::move(scripts), scene.output.plots.formats};
+}
+
+}  // namespace
+
+std::vector<std::string> PlotFileNames(const Scene& scene, const std::vector<PlotRun>& runs) {
+  return FigureFileNames(Figures(scene, runs));
+}
+
+std::vector<fs::path> WritePlots(const Scene& scene, const std::vector<PlotRun>& runs, const fs::path& dir) {
+  return WriteFigures(Figures(scene, runs), dir);
 }
 
 }  // namespace testbed::outputs

@@ -38,6 +38,9 @@ std::vector<std::pair<std::string, std::string>> PlotScripts(const engine::Scene
 // same bytes every time). Throws std::invalid_argument for no runs and std::runtime_error
 // when gnuplot is missing or fails (naming the command, its exit status and its first
 // error line).
+// The names of the files WritePlots writes for these runs (in `dir`).
+std::vector<std::string> PlotFileNames(const engine::Scene& scene, const std::vector<PlotRun>& runs);
+
 std::vector<std::filesystem::path> WritePlots(const engine::Scene& scene, const std::vector<PlotRun>& runs,
                                               const std::filesystem::path& dir);
 

@@ -16,6 +16,10 @@
 
 namespace testbed::render {
 
+// What a rendered run adds to its directory.
+inline constexpr const char* kFramesDir = "frames";
+inline constexpr const char* kVideoFile = "video.mp4";
+
 struct RenderReport {
   int frames = 0;                           // rendered
   std::vector<std::filesystem::path> pngs;  // frames/ kept

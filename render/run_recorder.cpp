@@ -150,8 +150,8 @@ void PrepareOutputDir(const config::RenderOutputConfig& rc, const fs::path& out_
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir.string() + "'");
   if (rc.frames != config::FrameOutput::kNone) {
-    fs::create_directories(out_dir / "frames", ec);
-    if (ec) throw std::runtime_error("cannot create '" + (out_dir / "frames").string() + "'");
+    fs::create_directories(out_dir / kFramesDir, ec);
+    if (ec) throw std::runtime_error("cannot create '" + (out_dir / kFramesDir).string() + "'");
   }
 }
 
@@ -227,7 +227,7 @@ void DrawNames(const engine::Scene& scene, const Renderer& renderer, const TextO
 fs::path FramePath(const fs::path& out_dir, size_t k) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.png", k);
-  return out_dir / "frames" / name;
+  return out_dir / kFramesDir / name;
 }
 
 }  // namespace
@@ -273,7 +273,7 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
   std::optional<TextOverlay> names;
   if (rc.names) names.emplace(DefaultOverlayFont(), std::clamp(rc.width / 100, 10, 16));
   std::optional<VideoEncoder> video;
-  if (rc.video) video.emplace(out_dir / "video.mp4", rc.width, rc.height, rc.fps);
+  if (rc.video) video.emplace(out_dir / kVideoFile, rc.width, rc.height, rc.fps);
   const auto t0 = std::chrono::steady_clock::now();
   double encode = 0;  // s
   const auto timed = [&encode](auto&& encode_step) {
@@ -298,7 +298,7 @@ RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, 
   }
   if (video) {
     timed([&] { video->Finish(); });
-    report.video = out_dir / "video.mp4";
+    report.video = out_dir / kVideoFile;
   }
   report.encode_seconds = encode;
   report.render_seconds = Seconds(t0) - encode;

@@ -8,6 +8,7 @@ testbed_add_library(sweep
   sweep_settings.cpp
   sweep_manifest.cpp
   results_table.cpp
+  results_check.cpp
   sweep_runner.cpp
   sweep_summary.cpp
   sweep_plots.cpp

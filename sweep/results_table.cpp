@@ -37,18 +37,49 @@ Outcome OutcomeOf(const engine::RunMetrics& m) {
   return Outcome::kSuccess;
 }
 
-const std::vector<std::string>& MetricColumns() {
-  static const std::vector<std::string> columns = {
-      "collision",        "first_collision_time", "first_collision_obstacle", "collided_obstacles",
-      "min_clearance",    "min_clearance_time",   "reach_time",               "settle_time",
-      "path_length",      "final_error",          "max_abs_a",                "max_abs_omega",
-      "total_variation_a", "total_variation_omega", "admissible",             "inadmissible_control_steps",
-      "riccati_failures", "control_steps",        "saturated_steps",          "max_tilt",
-      "simulated_time",   "stopped_early",
+const std::vector<MetricColumn>& MetricColumnKinds() {
+  using K = CellKind;
+  static const std::vector<MetricColumn> columns = {
+      {"collision", K::kBool, true},
+      {"first_collision_time", K::kNumber, false},
+      {"first_collision_obstacle", K::kText, false},
+      {"collided_obstacles", K::kCount, true},
+      {"min_clearance", K::kNumber, false},
+      {"min_clearance_time", K::kNumber, false},
+      {"reach_time", K::kNumber, false},
+      {"settle_time", K::kNumber, false},
+      {"path_length", K::kNumber, true},
+      {"final_error", K::kNumber, true},
+      {"max_abs_a", K::kNumber, true},
+      {"max_abs_omega", K::kNumber, true},
+      {"total_variation_a", K::kNumber, true},
+      {"total_variation_omega", K::kNumber, true},
+      {"admissible", K::kBool, true},
+      {"inadmissible_control_steps", K::kCount, true},
+      {"riccati_failures", K::kCount, true},
+      {"control_steps", K::kCount, true},
+      {"saturated_steps", K::kCount, true},
+      {"max_tilt", K::kNumber, true},
+      {"simulated_time", K::kNumber, true},
+      {"stopped_early", K::kBool, true},
       // The safety filter's (empty cells without one).
-      "filter_barrier_active_steps", "filter_input_bound_active_steps", "filter_limit_active_steps",
-      "filter_slack_steps", "filter_max_slack", "filter_min_barrier", "filter_failures"};
+      {"filter_barrier_active_steps", K::kCount, false},
+      {"filter_input_bound_active_steps", K::kCount, false},
+      {"filter_limit_active_steps", K::kCount, false},
+      {"filter_slack_steps", K::kCount, false},
+      {"filter_max_slack", K::kNumber, false},
+      {"filter_min_barrier", K::kNumber, false},
+      {"filter_failures", K::kCount, false}};
   return columns;
+}
+
+const std::vector<std::string>& MetricColumns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MetricColumn& c : MetricColumnKinds()) n.push_back(c.name);
+    return n;
+  }();
+  return names;
 }
 
 std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
@@ -175,13 +206,17 @@ std::optional<std::int64_t> RowIndex(std::string_view line) {
 ResultsTable ReadResults(const std::filesystem::path& path) {
   const std::optional<std::string> text = common::ReadFileText(path);
   if (!text) throw config::InputError("cannot read " + path.string());
+  return ParseResults(*text, path.string());
+}
+
+ResultsTable ParseResults(std::string_view text, const std::string& label) {
   ResultsTable t;
   long number = 0;
-  for (const std::string_view line : CompleteLines(*text)) {
+  for (const std::string_view line : CompleteLines(text)) {
     ++number;
     std::optional<std::vector<std::string>> cells = ParseCsvLine(line);
     if (!cells || (number > 1 && cells->size() != t.header.size())) {
-      throw config::InputError(path.string() + ":" + std::to_string(number) + ": not a row of " +
+      throw config::InputError(label + ":" + std::to_string(number) + ": not a row of " +
                                std::to_string(t.header.size()) + " cells");
     }
     if (number == 1) {

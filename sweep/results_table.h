@@ -26,8 +26,19 @@ inline constexpr int kOutcomeCount = 5;
 // reached; success: reached without a contact (admissibility has its own column).
 Outcome OutcomeOf(const engine::RunMetrics& metrics);
 
+// What a metric cell holds: true/false, a whole number >= 0, a number (std::from_chars,
+// "inf" and "nan" included), or any text.
+enum class CellKind { kBool, kCount, kNumber, kText };
+
+struct MetricColumn {
+  std::string name;
+  CellKind kind;
+  bool always;  // never empty in a run that ran (else empty where a run lacks it)
+};
+
 // The metric columns, in order, between the varied columns and `outcome`, `reason`.
-const std::vector<std::string>& MetricColumns();
+const std::vector<MetricColumn>& MetricColumnKinds();
+const std::vector<std::string>& MetricColumns();  // their names
 
 // The cells of MetricColumns() for a run's metrics.
 std::vector<std::string> MetricCells(const engine::RunMetrics& metrics);
@@ -59,5 +70,8 @@ struct ResultsTable {
 // Reads `path`; throws config::InputError naming the file and line when a row is
 // malformed or has another number of cells than the header.
 ResultsTable ReadResults(const std::filesystem::path& path);
+
+// The same from a file's text, `label` naming it in messages.
+ResultsTable ParseResults(std::string_view text, const std::string& label);
 
 }  // namespace testbed::sweep

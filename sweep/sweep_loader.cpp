@@ -103,11 +103,11 @@ std::vector<Axis> Axes(const Node& map, const std::string& section, bool allow_s
   return out;
 }
 
-// A sweep's or a method's name: a name as a scene's (engine::ValidateName: it names
+// A sweep's or a method's name: a name as a scene's (engine::ValidateSceneName: it names
 // files and columns), of at most 64 bytes so that a run's `<name>-<index>` is one too.
 constexpr size_t kMaxSweepNameBytes = 64;
 void CheckName(const std::string& name, const config::Source& at, const std::string& key) {
-  if (const config::MaybeIssue issue = engine::ValidateName(name, key)) Fail(at, key, issue->message);
+  if (const config::MaybeIssue issue = engine::ValidateSceneName(name, key)) Fail(at, key, issue->message);
   if (name.size() > kMaxSweepNameBytes) {
     Fail(at, key, "name is " + std::to_string(name.size()) + " bytes long; at most " +
                       std::to_string(kMaxSweepNameBytes) + " (its runs are named <name>-<index>)");

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "common/file_text.h"
 #include "config/config_issue.h"
 
@@ -73,31 +75,127 @@ bool SweepManifest::SameSweep(const SweepManifest& o) const {
          runs == o.runs && columns == o.columns && methods == o.methods && groups == o.groups && grid == o.grid;
 }
 
+namespace {
+
+// A manifest's fields read strictly: each of its type and bounds, no other field; a
+// problem is config::InputError naming the file and the field.
+class ManifestReader {
+ public:
+  ManifestReader(const nlohmann::json& j, std::string file) : j_(j), file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& message) const {
+    throw config::InputError(file_ + ": " + field + ": " + message + " (not a manifest the testbed wrote)");
+  }
+  const nlohmann::json& At(const nlohmann::json& parent, const std::string& key, const std::string& field) const {
+    if (!parent.contains(key)) Fail(field, "missing");
+    return parent.at(key);
+  }
+  std::string String(const std::string& key) const {
+    const nlohmann::json& v = At(j_, key, key);
+    if (!v.is_string()) Fail(key, "expected a string");
+    return v.get<std::string>();
+  }
+  std::string Hash(const std::string& key) const {
+    const std::string h = String(key);
+    if (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos) {
+      Fail(key, "expected 16 hexadecimal digits");
+    }
+    return h;
+  }
+  std::int64_t Integer(const nlohmann::json& parent, const std::string& key, const std::string& field,
+                       std::int64_t low, std::int64_t high) const {
+    const nlohmann::json& v = At(parent, key, field);
+    if (!v.is_number_integer()) Fail(field, "expected a whole number");
+    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(high) : v.get<std::int64_t>() > high) {
+      Fail(field, "above " + std::to_string(high));
+    }
+    const std::int64_t n = v.get<std::int64_t>();
+    if (n < low) Fail(field, std::to_string(n) + " is below " + std::to_string(low));
+    return n;
+  }
+  std::vector<std::string> Strings(const std::string& key) const {
+    const nlohmann::json& v = At(j_, key, key);
+    if (!v.is_array()) Fail(key, "expected a list of strings");
+    std::vector<std::string> out;
+    for (const nlohmann::json& item : v) {
+      if (!item.is_string()) Fail(key, "expected a list of strings");
+      out.push_back(item.get<std::string>());
+    }
+    return out;
+  }
+  bool Bool(const std::string& key) const {
+    const nlohmann::json& v = At(j_, key, key);
+    if (!v.is_boolean()) Fail(key, "expected true or false");
+    return v.get<bool>();
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::string file_;
+};
+
+constexpr std::int64_t kMaxManifestRuns = std::int64_t{1} << 31;  // the sweep loader's limit
+
+SweepManifest ManifestFrom(const nlohmann::json& j, const std::string& file) {
+  const ManifestReader r(j, file);
+  if (!j.is_object()) r.Fail("<root>", "expected an object");
+  static const std::vector<std::string> kFields = {
+      "sweep", "sweep_file", "sweep_hash", "base_scene", "base_scene_hash", "testbed_version", "runs", "shard",
+      "shard_runs", "columns", "methods", "groups", "grid", "complete"};
+  for (const auto& [key, value] : j.items()) {
+    if (std::find(kFields.begin(), kFields.end(), key) == kFields.end()) r.Fail(key, "unknown field");
+  }
+  SweepManifest m;
+  m.name = r.String("sweep");
+  m.sweep_file = r.String("sweep_file");
+  m.sweep_hash = r.Hash("sweep_hash");
+  m.base_scene = r.String("base_scene");
+  m.base_hash = r.Hash("base_scene_hash");
+  m.version = r.String("testbed_version");
+  m.runs = r.Integer(j, "runs", "runs", 1, kMaxManifestRuns);
+  const nlohmann::json& shard = r.At(j, "shard", "shard");
+  if (!shard.is_object() || shard.size() != 2) r.Fail("shard", "expected {index, count}");
+  m.shard.count = r.Integer(shard, "count", "shard.count", 1, kMaxManifestRuns);
+  m.shard.index = r.Integer(shard, "index", "shard.index", 0, kMaxManifestRuns);
+  if (m.shard.index >= m.shard.count) {
+    r.Fail("shard.index", std::to_string(m.shard.index) + " is not below shard.count " + std::to_string(m.shard.count));
+  }
+  m.shard_runs = r.Integer(j, "shard_runs", "shard_runs", 0, m.runs);
+  if (m.shard_runs != ShardRuns(m.runs, m.shard)) {
+    r.Fail("shard_runs", std::to_string(m.shard_runs) + " is not the " + std::to_string(ShardRuns(m.runs, m.shard)) +
+                             " runs of shard " + std::to_string(m.shard.index) + "/" + std::to_string(m.shard.count) +
+                             " of " + std::to_string(m.runs));
+  }
+  m.columns = r.Strings("columns");
+  m.methods = r.Strings("methods");
+  m.groups = r.Strings("groups");
+  m.grid = r.Strings("grid");
+  if (m.methods.empty()) r.Fail("methods", "a sweep has at least one method");
+  if (m.columns.empty() || m.columns.front() != "method") r.Fail("columns", "the first column is 'method'");
+  for (const auto* keys : {&m.groups, &m.grid}) {
+    for (const std::string& key : *keys) {
+      if (std::find(m.columns.begin(), m.columns.end(), key) == m.columns.end()) {
+        r.Fail(keys == &m.groups ? "groups" : "grid", "'" + key + "' is not one of the columns");
+      }
+    }
+  }
+  m.complete = r.Bool("complete");
+  return m;
+}
+
+}  // namespace
+
 std::optional<SweepManifest> ReadManifest(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kManifestName;
   const std::optional<std::string> text = common::ReadFileText(file);
   if (!text) return std::nullopt;
+  nlohmann::json j;
   try {
-    const nlohmann::json j = nlohmann::json::parse(*text);
-    SweepManifest m;
-    m.name = j.at("sweep").get<std::string>();
-    m.sweep_file = j.at("sweep_file").get<std::string>();
-    m.sweep_hash = j.at("sweep_hash").get<std::string>();
-    m.base_scene = j.at("base_scene").get<std::string>();
-    m.base_hash = j.at("base_scene_hash").get<std::string>();
-    m.version = j.at("testbed_version").get<std::string>();
-    m.runs = j.at("runs").get<std::int64_t>();
-    m.shard = {j.at("shard").at("index").get<std::int64_t>(), j.at("shard").at("count").get<std::int64_t>()};
-    m.shard_runs = j.at("shard_runs").get<std::int64_t>();
-    m.columns = j.at("columns").get<std::vector<std::string>>();
-    m.methods = j.at("methods").get<std::vector<std::string>>();
-    m.groups = j.at("groups").get<std::vector<std::string>>();
-    m.grid = j.at("grid").get<std::vector<std::string>>();
-    m.complete = j.at("complete").get<bool>();
-    return m;
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     throw config::InputError(file.string() + ": not a sweep manifest: " + e.what());
   }
+  return ManifestFrom(j, file.string());
 }
 
 }  // namespace testbed::sweep

@@ -53,7 +53,9 @@ SweepManifest ManifestOf(const SweepDefinition& sweep, const Shard& shard);
 // The runs of `shard` in a sweep of `runs`.
 std::int64_t ShardRuns(std::int64_t runs, const Shard& shard);
 
-// Reads DIR/sweep.json; nothing when absent; throws config::InputError when unreadable.
+// Reads DIR/sweep.json; nothing when absent; throws config::InputError naming the file and
+// the field when it is not JSON, lacks a field or has another, or a field is not of its
+// type and bounds (0 <= shard.index < shard.count, shard_runs the shard's, ...).
 std::optional<SweepManifest> ReadManifest(const std::filesystem::path& dir);
 
 }  // namespace testbed::sweep

@@ -6,13 +6,17 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "sweep/sweep_manifest.h"
 
 namespace testbed::sweep {
 
-// Returns the merged manifest.
-SweepManifest MergeShards(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out);
+// Returns the merged manifest; `finish` is called last, with `out` still locked (the
+// summary and its figures are written there). Every shard's sweep.json, results.csv and
+// timings.csv is checked (sweep/results_check.h) before anything is written.
+SweepManifest MergeShards(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out,
+                          const std::function<void(const SweepManifest&)>& finish = {});
 
 }  // namespace testbed::sweep

@@ -1,7 +1,6 @@
 #include "sweep/sweep_runner.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -15,9 +14,11 @@
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/directory_lock.h"
 #include "common/file_text.h"
 #include "config/config_issue.h"
 #include "engine/simulation.h"
+#include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
 
 namespace testbed::sweep {
@@ -97,48 +98,27 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   return done;
 }
 
-// An exclusive lock on the directory for the sweep's lifetime: a second process on the
-// same directory would interleave rows.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) {
-    fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd_ < 0) throw std::runtime_error(SystemError(dir, "open"));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw config::InputError(dir.string() + " is in use by another testbed process running a sweep into it");
-    }
-  }
-  ~DirectoryLock() { ::close(fd_); }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 // Claims the directory; returns the rows already done.
 std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const SweepManifest& manifest,
-                   const std::string& header, std::optional<DirectoryLock>* lock) {
+                   const std::string& header, std::optional<common::DirectoryLock>* lock) {
   const fs::path& dir = o.out;
+  outputs::CheckOutputPath(dir);  // as `run`'s --out: a link, a file, below a file, a name too long
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw config::InputError(dir.string() + " exists and is not a directory");
-  }
   const std::optional<SweepManifest> there = fs::exists(dir, ec) ? ReadManifest(dir) : std::nullopt;
   if (!there) {
     if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
       throw config::InputError(dir.string() + " is not empty and holds no sweep (no " + kManifestName +
                                "): a sweep writes only into a new or empty directory");
     }
-    fs::create_directories(dir);
-    lock->emplace(dir);
+    fs::create_directories(dir, ec);
+    if (ec) throw config::InputError("cannot create the results directory '" + dir.string() + "' (" + ec.message() + ")");
+    lock->emplace(LockResultsDirectory(dir));
     common::WriteFileAtomically(dir / kManifestName, manifest.Json());
     common::WriteFileAtomically(dir / kResultsName, header);
     common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
     return 0;
   }
-  lock->emplace(dir);
+  lock->emplace(LockResultsDirectory(dir));
   if (!there->SameSweep(manifest)) {
     throw config::InputError(dir.string() + " holds results of another sweep ('" + there->name + "', sweep hash " +
                              there->sweep_hash + ", base scene hash " + there->base_hash + ", testbed " +
@@ -215,6 +195,12 @@ class OrderedRows {
 
 }  // namespace
 
+common::DirectoryLock LockResultsDirectory(const fs::path& dir) {
+  std::optional<common::DirectoryLock> lock = common::DirectoryLock::TryLock(dir);
+  if (!lock) throw config::InputError(dir.string() + " is in use by another testbed process running a sweep into it");
+  return std::move(*lock);
+}
+
 RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* keep_dir) {
   const Clock::time_point t0 = Clock::now();
   RunRow row;
@@ -261,7 +247,7 @@ RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   const std::string header = CsvLine(HeaderColumns(sweep.columns));
   RunReport report;
   report.shard_runs = manifest.shard_runs;
-  std::optional<DirectoryLock> dir_lock;
+  std::optional<common::DirectoryLock> dir_lock;
   report.resumed = Claim(sweep, o, manifest, header, &dir_lock);
   const fs::path keep_dir = o.out / kRunsDirName;
 
@@ -292,6 +278,7 @@ RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   manifest.complete = true;
   common::WriteFileAtomically(o.out / kManifestName, manifest.Json());
   report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (o.finish) o.finish(report);  // still locked: the summary and figures are the sweep's too
   return report;
 }
 

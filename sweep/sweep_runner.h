@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "common/directory_lock.h"
 #include "sweep/results_table.h"
 #include "sweep/sweep_definition.h"
 #include "sweep/sweep_manifest.h"
@@ -22,6 +23,8 @@ inline constexpr const char* kResultsName = "results.csv";
 inline constexpr const char* kTimingsName = "timings.csv";
 inline constexpr const char* kRunsDirName = "runs";
 
+struct RunReport;
+
 struct RunOptions {
   std::filesystem::path out;
   int threads = 1;
@@ -29,6 +32,9 @@ struct RunOptions {
   bool resume = false;
   // After each row written: rows of the shard done (resumed ones included), and its total.
   std::function<void(std::int64_t done, std::int64_t total)> progress;
+  // Called once every row is written and the manifest is complete, with the directory
+  // still locked (the summary and its figures are written there).
+  std::function<void(const RunReport&)> finish;
 };
 
 struct RunReport {
@@ -40,9 +46,13 @@ struct RunReport {
 };
 
 // Claims `options.out` (new, empty, or with --resume a directory of the same sweep and
-// shard: else config::InputError, nothing written), writes sweep.json, runs what is left
-// and marks the manifest complete. Throws std::runtime_error when a file cannot be written.
+// shard: else config::InputError, nothing written) and locks it, writes sweep.json, runs
+// what is left, marks the manifest complete and calls `finish`; the lock is released last. Throws std::runtime_error when a file cannot be written.
 RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& options);
+
+// An exclusive lock on a results directory (a sweep's, a merge's, a summary's); throws
+// config::InputError when another testbed process holds it.
+common::DirectoryLock LockResultsDirectory(const std::filesystem::path& dir);
 
 // One run: its results row (a CSV line) and outcome, its wall time (s), and with
 // `keep_dir` its outputs there when `keep` selects it. Never throws for a failing run;

@@ -1,6 +1,7 @@
 # The layers, enforced: each source folder may include only the project headers of the
 # layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
 #   common, config, math  <-  controllers  <-  engine  <-  outputs, render  <-  app
+# (the engine uses common/output_names.h: a scene's name names its output directory)
 #                                                        outputs  <-  sweep  <-  app
 # (common, config and math are independent bottom layers; outputs and render are siblings;
 # sweep runs scenes and writes tables and figures, above outputs.)
@@ -13,7 +14,7 @@ set(allowed_common common)
 set(allowed_config config)
 set(allowed_math math)
 set(allowed_controllers controllers math config)
-set(allowed_engine engine controllers math config)
+set(allowed_engine engine controllers math config common)
 set(allowed_outputs outputs engine controllers math config common)
 set(allowed_render render engine controllers math config common)
 set(allowed_sweep sweep outputs engine controllers math config common)

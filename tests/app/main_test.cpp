@@ -7,7 +7,12 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 
 #include "tests/test_files.h"
 
@@ -446,6 +451,99 @@ TEST(CliOutputs, ARerunLeavesNoStaleFile) {
   for (const fs::directory_entry& e : fs::directory_iterator(out.parent_path())) {
     EXPECT_EQ(e.path().filename(), "run") << "left beside the outputs: " << e.path();
   }
+}
+
+// The attack of the reliability issue: a crafted mark lists paths outside --out.
+TEST(CliOutputs, ACraftedMarkDeletesNothingAndIsBadInput) {
+  const fs::path dir = TempDir("crafted");
+  std::ofstream(dir / "victim.txt") << "precious";
+  fs::create_directories(dir / "o");
+  std::ofstream(dir / "o" / ".testbed-output") << "#\n../victim.txt\n" << (dir / "victim.txt").string() << "\n";
+  const Result r = RunCli("run " + kShortScene + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find((dir / "o" / ".testbed-output").string() + ":2: '../victim.txt' is not a path inside"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("scene head-on"), std::string::npos) << "simulated: " << r.out;
+  EXPECT_EQ(Slurp(dir / "victim.txt"), "precious");
+  EXPECT_FALSE(fs::exists(dir / "o" / "metrics.json"));
+  EXPECT_FALSE(fs::exists(dir / ".o.testbed-staging"));
+}
+
+TEST(CliOutputs, HiddenSiblingNamesAreRefusedAsOutputDirectories) {
+  const fs::path dir = TempDir("sibling-names");
+  for (const std::string out : {".a.testbed-staging", ".a.testbed-old", "x.testbed-staging"}) {
+    const Result r = RunCli("run -q " + kShortScene + " --out " + (dir / out).string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("cannot be used: its name"), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(CliOutputs, AUserFileInTheOutputDirectoryStaysAtItsPath) {
+  const fs::path out = TempDir("user-file") / "run";
+  ASSERT_EQ(RunCli("run -q " + kShortScene + " --out " + out.string()).code, 0);
+  std::ofstream(out / "notes.txt") << "mine";
+  for (int k = 0; k < 2; ++k) {
+    const Result r = RunCli("run -q " + kShortScene + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out, "") << "a warning: " << r.out;
+    EXPECT_EQ(Slurp(out / "notes.txt"), "mine");
+  }
+  fs::create_directories(out / "frames");
+  std::ofstream(out / "frames" / "mine.png") << "mine";
+  const Result r = RunCli("run -q " + kShortScene + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find((out / "frames").string() + "' is not the testbed's"), std::string::npos) << r.out;
+  EXPECT_EQ(Slurp(out / "frames" / "mine.png"), "mine");
+}
+
+// While a run writes a directory (its staging locked), every command that writes one
+// refuses it at once; once the lock is gone they run.
+TEST(CliOutputs, EveryCommandRefusesADirectoryAnotherRunIsWriting) {
+  const fs::path dir = TempDir("busy");
+  const fs::path out = dir / "head-on-none";
+  ASSERT_EQ(RunCli("run -q " + kShortScene + " --no-plots --out " + out.string()).code, 0);
+  const fs::path staging = dir / ".head-on-none.testbed-staging";
+  fs::create_directories(staging);
+  std::ofstream(staging / ".testbed-staging") << "head-on-none\n";
+  const int fd = open(staging.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::vector<std::string> commands = {
+      "run -q " + kShortScene + " --out " + out.string(),
+      "compare -q " + kShortScene + " --no-plots --out " + out.string(),
+      "check " + kShortScene + " --out " + dir.string(),
+      "overlay -q " + out.string() + " --out " + out.string(),
+  };
+  for (const std::string& c : commands) {
+    const Result r = RunCli(c);
+    EXPECT_EQ(r.code, 2) << c << ": " << r.out;
+    EXPECT_NE(r.out.find("another run is writing '" + out.string() + "'"), std::string::npos) << c << ": " << r.out;
+  }
+  close(fd);  // the "run" ended (killed): its staging is a leftover now
+  EXPECT_EQ(RunCli(commands[0]).code, 0);
+  EXPECT_FALSE(fs::exists(staging));
+}
+
+// Two real runs into one --out, the second started while the first simulates.
+TEST(CliOutputs, TheSecondOfTwoConcurrentRunsRefusesAndTheFirstCompletes) {
+  const fs::path dir = TempDir("concurrent");
+  const fs::path out = dir / "o";
+  const std::string args = "run -q " + kShortScene + " --no-plots --set output.trajectory=false --set duration=3000 "
+                           "--out " + out.string();
+  const std::string first = "(" + std::string(TESTBED_CLI) + " " + args + "; echo $? > " + (dir / "code").string() +
+                            ") > " + (dir / "log").string() + " 2>&1 &";
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  const fs::path staging = dir / ".o.testbed-staging";
+  for (int k = 0; k < 2000 && !fs::exists(staging / ".testbed-staging"); ++k) usleep(5000);
+  ASSERT_TRUE(fs::exists(staging)) << Slurp(dir / "log");
+  const Result second = RunCli(args);
+  EXPECT_EQ(second.code, 2) << second.out;
+  EXPECT_NE(second.out.find("another run is writing"), std::string::npos) << second.out;
+  for (int k = 0; k < 12000 && !fs::exists(dir / "code"); ++k) usleep(5000);
+  usleep(20000);  // the code written whole
+  EXPECT_EQ(Slurp(dir / "code"), "0\n") << Slurp(dir / "log");
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_FALSE(fs::exists(staging));
 }
 
 TEST(CliOutputs, CheckRefusesTwoScenesOfOneNameBeforeRunningAny) {

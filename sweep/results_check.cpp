@@ -1,0 +1,139 @@
+#include "sweep/results_check.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "common/file_text.h"
+#include "config/config_issue.h"
+#include "sweep/sweep_runner.h"
+
+namespace testbed::sweep {
+namespace {
+
+[[noreturn]] void Refuse(const std::string& label, size_t line, const std::string& message) {
+  throw config::InputError(label + ":" + std::to_string(line) + ": " + message +
+                           " (not the results of this sweep as the testbed writes them)");
+}
+
+bool IsCount(std::string_view s) {
+  return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+bool IsNumber(std::string_view s) {
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+}
+
+bool Holds(CellKind kind, std::string_view cell) {
+  switch (kind) {
+    case CellKind::kBool: return cell == "true" || cell == "false";
+    case CellKind::kCount: return IsCount(cell);
+    case CellKind::kNumber: return IsNumber(cell);
+    case CellKind::kText: return true;
+  }
+  return false;
+}
+
+const char* KindName(CellKind kind) {
+  switch (kind) {
+    case CellKind::kBool: return "true or false";
+    case CellKind::kCount: return "a whole number";
+    case CellKind::kNumber: return "a number";
+    case CellKind::kText: return "text";
+  }
+  return "";
+}
+
+std::string Cell(std::string_view cell) { return config::Quoted(cell); }
+
+// One row: index, the varied cells, the metrics (all empty for an error), outcome, reason.
+void CheckRow(const std::vector<std::string>& row, std::int64_t index, const SweepManifest& m,
+              const std::string& label, size_t line) {
+  if (row[0] != std::to_string(index)) {
+    Refuse(label, line, "index " + Cell(row[0]) + " where the shard's row of run " + std::to_string(index) + " belongs");
+  }
+  const size_t varied = 1, metrics = varied + m.columns.size(), outcome_at = metrics + MetricColumnKinds().size();
+  for (size_t k = 0; k < m.columns.size(); ++k) {
+    const std::string& name = m.columns[k];
+    const std::string& cell = row[varied + k];
+    if (name == "method" && std::find(m.methods.begin(), m.methods.end(), cell) == m.methods.end()) {
+      Refuse(label, line, "column 'method': " + Cell(cell) + " is none of the sweep's methods");
+    }
+    if (name == "sample" && !IsCount(cell)) Refuse(label, line, "column 'sample': " + Cell(cell) + " is not a whole number");
+  }
+  const std::optional<Outcome> outcome = OutcomeFromName(row[outcome_at]);
+  if (!outcome) Refuse(label, line, "column 'outcome': " + Cell(row[outcome_at]) + " is not an outcome");
+  for (size_t k = 0; k < MetricColumnKinds().size(); ++k) {
+    const MetricColumn& c = MetricColumnKinds()[k];
+    const std::string& cell = row[metrics + k];
+    if (*outcome == Outcome::kError) {
+      if (!cell.empty()) Refuse(label, line, "column '" + c.name + "': a run that could not run has no metrics");
+      continue;
+    }
+    if (cell.empty() && c.always) Refuse(label, line, "column '" + c.name + "' is empty");
+    if (!cell.empty() && !Holds(c.kind, cell)) {
+      Refuse(label, line, "column '" + c.name + "': " + Cell(cell) + " is not " + KindName(c.kind));
+    }
+  }
+}
+
+}  // namespace
+
+ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::string& label) {
+  const std::vector<std::string> header = HeaderColumns(m.columns);
+  if (t.header != header) {
+    Refuse(label, 1, t.header.empty() ? "no header" : "another header than this sweep's (" + CsvLine(header).substr(0, 60) + "...)");
+  }
+  const auto rows = static_cast<std::int64_t>(t.rows.size());
+  if (rows > m.shard_runs || (m.complete && rows != m.shard_runs)) {
+    Refuse(label, t.rows.size() + 1, std::to_string(rows) + " rows where the shard " + (m.complete ? "has " : "has at most ") +
+                                         std::to_string(m.shard_runs) + " (sweep.json says it is " +
+                                         (m.complete ? "complete" : "unfinished") + ")");
+  }
+  for (size_t k = 0; k < t.rows.size(); ++k) {
+    CheckRow(t.rows[k], m.shard.index + static_cast<std::int64_t>(k) * m.shard.count, m, label, k + 2);
+  }
+  return t;
+}
+
+ResultsTable ReadCheckedResults(const std::filesystem::path& dir, const SweepManifest& m) {
+  const std::filesystem::path file = dir / kResultsName;
+  return CheckResults(ReadResults(file), m, file.string());
+}
+
+std::vector<TimingRow> ReadCheckedTimings(const std::filesystem::path& dir, const SweepManifest& m) {
+  const std::filesystem::path file = dir / kTimingsName;
+  const std::string label = file.string();
+  const std::optional<std::string> text = common::ReadFileText(file);
+  if (!text) throw config::InputError("cannot read " + label);
+  const std::vector<std::string_view> lines = CompleteLines(*text);
+  if (lines.empty() || lines[0] != "index,wall_s") Refuse(label, 1, "not the header 'index,wall_s'");
+  std::vector<TimingRow> out;
+  std::int64_t next = 0;  // the lowest position in the shard a row may have
+  for (size_t k = 1; k < lines.size(); ++k) {
+    const std::string_view line = lines[k];
+    const size_t comma = line.find(',');
+    const std::string_view index = line.substr(0, comma);
+    const std::string_view wall = comma == std::string_view::npos ? "" : line.substr(comma + 1);
+    if (!IsCount(index)) Refuse(label, k + 1, "index " + Cell(index) + " is not a whole number");
+    const std::int64_t i = std::stoll(std::string(index));
+    const std::int64_t position = (i - m.shard.index) / m.shard.count;
+    if (i < m.shard.index || (i - m.shard.index) % m.shard.count != 0 || position >= m.shard_runs || position < next) {
+      Refuse(label, k + 1, "run " + std::string(index) + " is not the shard's next run");
+    }
+    double seconds = 0;
+    const auto [ptr, ec] = std::from_chars(wall.data(), wall.data() + wall.size(), seconds);
+    if (wall.empty() || ec != std::errc() || ptr != wall.data() + wall.size() || !std::isfinite(seconds) || seconds < 0) {
+      Refuse(label, k + 1, "wall time " + Cell(wall) + " is not a finite number >= 0");
+    }
+    next = position + 1;
+    out.push_back({i, std::string(line) + "\n"});
+  }
+  return out;
+}
+
+}  // namespace testbed::sweep
