@@ -30,6 +30,13 @@ outputs::FigureFrame Frame(const std::string& name, const SweepManifest& m) {
 
 const char* Colour(size_t k) { return kColours[k % (sizeof kColours / sizeof *kColours)]; }
 
+// A figure with nothing to draw says why in its middle (gnuplot refuses to plot only
+// undefined points, so an empty figure plots a line outside its range).
+std::string EmptyPlot(const std::string& why) {
+  return "  unset key\n  unset xtics\n  unset ytics\n  set label 1 " + GnuplotQuoted(why) +
+         " at graph 0.5, 0.5 center\n  plot [0:1][0:1] -1 notitle\n";
+}
+
 // Values of one column for the rows of each method, where present.
 std::map<std::string, std::vector<double>> ByMethod(const ResultsTable& t, const std::string& column) {
   std::map<std::string, std::vector<double>> out;
@@ -64,9 +71,17 @@ void HeatMaps(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet*
                co = t.Column("outcome");
   const std::vector<std::string> xs = Levels(t, cx), ys = Levels(t, cy);
   for (size_t k = 0; k < m.methods.size(); ++k) {
+    const std::string name = "success-" + m.methods[k];
+    const std::string title =
+        "  set title " + GnuplotQuoted(GnuplotPlain(m.name + ": success rate, method " + m.methods[k])) + "\n";
+    const auto of_method = [&](const std::vector<std::string>& row) { return row[cm] == m.methods[k]; };
+    if (std::none_of(t.rows.begin(), t.rows.end(), of_method)) {  // a shard may hold none of its runs
+      set->scripts.emplace_back(name, outputs::FigureScript(Frame(name, m), title + EmptyPlot("no runs")));
+      continue;
+    }
     std::map<std::pair<size_t, size_t>, std::pair<long, long>> cells;  // successes, runs
     for (const auto& row : t.rows) {
-      if (row[cm] != m.methods[k]) continue;
+      if (!of_method(row)) continue;
       const auto x = static_cast<size_t>(std::find(xs.begin(), xs.end(), row[cx]) - xs.begin());
       const auto y = static_cast<size_t>(std::find(ys.begin(), ys.end(), row[cy]) - ys.begin());
       auto& [ok, n] = cells[{x, y}];
@@ -82,11 +97,9 @@ void HeatMaps(const SweepManifest& m, const ResultsTable& t, outputs::FigureSet*
       }
       data += "\n";
     }
-    const std::string name = "success-" + m.methods[k];
     set->data.emplace_back(name + ".dat", data);
     std::ostringstream b;
-    b << "  set title " << GnuplotQuoted(GnuplotPlain(m.name + ": success rate, method " + m.methods[k])) << "\n"
-      << "  set xlabel " << GnuplotQuoted(GnuplotPlain(m.grid[0])) << "\n"
+    b << title << "  set xlabel " << GnuplotQuoted(GnuplotPlain(m.grid[0])) << "\n"
       << "  set ylabel " << GnuplotQuoted(GnuplotPlain(m.grid[1])) << "\n"
       << "  set xtics " << Tics(xs) << " rotate by 45 right\n"
       << "  set ytics " << Tics(ys) << "\n"
@@ -136,8 +149,8 @@ void SuccessByGroup(const SweepManifest& m, const ResultsTable& t, outputs::Figu
   b << "  set title " << GnuplotQuoted(GnuplotPlain(m.name + ": success rate against " + m.groups[0] + " (95% intervals)"))
     << "\n  set xlabel " << GnuplotQuoted(GnuplotPlain(m.groups[0])) << "\n  set ylabel 'success rate'\n"
     << "  set yrange [0:1]\n  set xtics " << Tics(levels) << "\n"
-    << "  set xrange [-0.3:" << NumberText(static_cast<double>(levels.size()) - 0.7) << "]\n  set key outside right\n"
-    << "  plot " << (plots.empty() ? "NaN notitle" : plots) << "\n";
+    << "  set xrange [-0.3:" << NumberText(static_cast<double>(levels.size()) - 0.7) << "]\n  set key outside right\n";
+  b << (plots.empty() ? EmptyPlot("no runs") : "  plot " + plots + "\n");
   set->scripts.emplace_back("success-by-group", outputs::FigureScript(Frame("success-by-group", m), b.str()));
 }
 
@@ -161,7 +174,7 @@ void ClearanceCdf(const SweepManifest& m, const ResultsTable& t, outputs::Figure
                                             "' title " + GnuplotQuoted(GnuplotPlain(m.methods[k])));
   }
   if (plots.empty()) {
-    b << "  set label 1 'no run has obstacles' at graph 0.5, 0.5 center\n  plot [0:1] NaN notitle\n";
+    b << EmptyPlot(t.rows.empty() ? "no runs" : "no run has obstacles");
   } else {
     b << "  set arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb '#777777'\n  plot " << plots << "\n";
   }
@@ -191,7 +204,7 @@ void ReachHistogram(const SweepManifest& m, const ResultsTable& t, outputs::Figu
   }
   b << "  set boxwidth " << NumberText(width) << "\n";
   if (plots.empty()) {
-    b << "  set label 1 'no run reached the goal' at graph 0.5, 0.5 center\n  plot [0:1] NaN notitle\n";
+    b << EmptyPlot(t.rows.empty() ? "no runs" : "no run reached the goal");
   } else {
     b << "  set xrange [0:*]\n  set yrange [0:*]\n  plot " << plots << "\n";
   }
@@ -200,15 +213,19 @@ void ReachHistogram(const SweepManifest& m, const ResultsTable& t, outputs::Figu
 
 }  // namespace
 
-std::vector<std::filesystem::path> WriteSweepPlots(const SweepManifest& m, const ResultsTable& t,
-                                                   const std::filesystem::path& dir) {
+outputs::FigureSet SweepFigures(const SweepManifest& m, const ResultsTable& t) {
   outputs::FigureSet set;
   set.formats = kFormats;
   HeatMaps(m, t, &set);
   SuccessByGroup(m, t, &set);
   ClearanceCdf(m, t, &set);
   ReachHistogram(m, t, &set);
-  return outputs::WriteFigures(set, dir);
+  return set;
+}
+
+std::vector<std::filesystem::path> WriteSweepPlots(const SweepManifest& m, const ResultsTable& t,
+                                                   const std::filesystem::path& dir) {
+  return outputs::WriteFigures(SweepFigures(m, t), dir);
 }
 
 }  // namespace testbed::sweep

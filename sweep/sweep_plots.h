@@ -8,12 +8,18 @@
 #include <filesystem>
 #include <vector>
 
+#include "outputs/gnuplot_figures.h"
 #include "sweep/results_table.h"
 #include "sweep/sweep_manifest.h"
 
 namespace testbed::sweep {
 
 inline constexpr const char* kPlotsDirName = "plots";
+
+// The figures' data and scripts, for any results table this sweep's manifest accepts
+// (results_check.h): a figure with nothing to draw says so ("no run reached the goal",
+// "no runs").
+outputs::FigureSet SweepFigures(const SweepManifest& manifest, const ResultsTable& results);
 
 // Draws the figures into `dir`; returns the files written.
 std::vector<std::filesystem::path> WriteSweepPlots(const SweepManifest& manifest, const ResultsTable& results,

@@ -104,6 +104,35 @@ TEST(Cli, SameSceneSameBytesOnBothPlants) {
 
 // The safety filter's time per step is printed, and nothing timed reaches the files: two
 // runs of a filtered scene write the same bytes.
+// Item 11 of the reliability issue: the PDFs' fixed creation date once depended on the
+// time zone's offset (padded), so bytes differed between zones. Every figure file, every
+// zone and locale, the same bytes.
+TEST(Cli, PlotsAreTheSameBytesInEveryTimeZoneAndLocale) {
+  const std::string scene = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-none.yaml";
+  const auto plots = [&](const std::string& env, const std::string& name) {
+    const fs::path out = TempDir("tz-" + name);
+    const Result r = Capture(env + " " + TESTBED_CLI + " run -q " + scene +
+                             " --set 'output.plots.formats=[png, svg, pdf]' --out " + out.string());
+    EXPECT_EQ(r.code, 0) << env << ": " << r.out;
+    return out / "plots";
+  };
+  const fs::path utc = plots("TZ=UTC", "utc");
+  std::vector<std::pair<std::string, std::string>> envs = {{"TZ=Asia/Tokyo", "tokyo"},
+                                                           {"TZ=America/New_York", "new-york"}};
+  if (Capture("locale -a").out.find("de_DE.utf8") != std::string::npos) {
+    envs.emplace_back("TZ=Europe/Berlin LC_ALL=de_DE.UTF-8", "de");
+  }
+  for (const auto& [env, name] : envs) {
+    const fs::path other = plots(env, name);
+    size_t files = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(utc)) {
+      EXPECT_EQ(Slurp(e.path()), Slurp(other / e.path().filename())) << env << ": " << e.path().filename();
+      ++files;
+    }
+    EXPECT_GT(files, 15u);
+  }
+}
+
 TEST(Cli, FilterTimeIsPrintedNeverWritten) {
   const std::string scene = std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf-cbf.yaml";
   const fs::path a = TempDir("cbf_a"), b = TempDir("cbf_b");

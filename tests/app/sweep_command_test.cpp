@@ -64,6 +64,69 @@ TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(Cli("sweep export " + sweep.string() + " -1").code, 2);
 }
 
+// Item 5 of the reliability issue: figures for any table, exit 0. Runs of 0.1 s reach
+// nothing; a shard of LQR runs alone has no run of the other method.
+TEST(SweepCli, ASweepInWhichNoRunReachesDrawsEveryFigure) {
+  const fs::path dir = Dir("unreached");
+  const fs::path sweep = WriteSweep(dir, "grid:\n  obstacles[0].shape.radius: [0.1, 0.2]\n  goal.y: [0, 0.1]\n");
+  std::string text = Slurp(sweep);
+  text.replace(text.find("duration: 2"), 11, "duration: 0.1");
+  std::ofstream(sweep, std::ios::trunc) << text;
+  for (const std::string shard : {"0/1", "0/2"}) {  // shard 0/2 holds only lqr's runs
+    const fs::path out = dir / ("out" + shard.substr(0, 1) + shard.substr(2));
+    const Result r = Cli("sweep run -q " + sweep.string() + " --shard " + shard + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << shard << ": " << r.out;
+    for (const std::string figure : {"reach-time", "clearance-cdf", "success-lqr", "success-ppf"}) {
+      EXPECT_TRUE(fs::exists(out / "plots" / (figure + ".png"))) << shard << " " << figure;
+      EXPECT_TRUE(fs::exists(out / "plots" / (figure + ".pdf"))) << shard << " " << figure;
+    }
+    EXPECT_NE(Slurp(out / "plots" / "reach-time.gp").find("no run reached the goal"), std::string::npos);
+    EXPECT_EQ(Cli("sweep summary -q " + out.string()).code, 0);
+  }
+  EXPECT_NE(Slurp(dir / "out02" / "plots" / "success-ppf.gp").find("no runs"), std::string::npos);
+}
+
+TEST(SweepCli, SummaryChecksTheTableAgainstTheManifest) {
+  const fs::path dir = Dir("summary-check");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(Cli("sweep run -q --no-plots " + WriteSweep(dir).string() + " --out " + out.string()).code, 0);
+  const std::string results = Slurp(out / "results.csv");
+  std::ofstream(out / "results.csv", std::ios::trunc) << results.substr(0, results.find('\n') + 1);
+  Result r = Cli("sweep summary -q --no-plots " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find((out / "results.csv").string() + ":2: 0 rows where the shard has 16"), std::string::npos) << r.out;
+  std::string maybe = results;
+  const size_t cell = maybe.find(",false,", maybe.find("\n0,"));
+  maybe.replace(cell, 7, ",maybe,");
+  std::ofstream(out / "results.csv", std::ios::trunc) << maybe;
+  r = Cli("sweep summary -q --no-plots " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find((out / "results.csv").string() + ":2: column"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'maybe' is not true or false"), std::string::npos) << r.out;
+}
+
+// Item 12: sweep run's --out is checked as run's is, with the same messages.
+TEST(SweepCli, OutPathsAreCheckedAsRunChecksThem) {
+  const fs::path dir = Dir("out-paths");
+  const fs::path sweep = WriteSweep(dir);
+  std::ofstream(dir / "file") << "x";
+  fs::create_symlink(dir / "nowhere", dir / "dangling");
+  fs::create_directories(dir / "real");
+  fs::create_directory_symlink(dir / "real", dir / "linked");
+  const std::string scene = kSource + "/scenes/regression/head-on-none.yaml";
+  for (const std::string out : {(dir / "file" / "sub").string(), (dir / "dangling").string(),
+                                (dir / "linked").string(), (dir / std::string(250, 'n')).string()}) {
+    const Result swept = Cli("sweep run -q " + sweep.string() + " --out " + out);
+    const Result ran = Cli("run -q " + scene + " --out " + out);
+    EXPECT_EQ(swept.code, 2) << out << ": " << swept.out;
+    EXPECT_EQ(ran.code, 2) << out << ": " << ran.out;
+    EXPECT_EQ(swept.out, ran.out) << out;
+    EXPECT_EQ(swept.out.find("filesystem error"), std::string::npos) << swept.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "nowhere"));
+  EXPECT_TRUE(fs::is_empty(dir / "real"));
+}
+
 TEST(SweepCli, AnotherSweepsDirectoryIsRefusedUnchanged) {
   const fs::path dir = Dir("other");
   const fs::path out = dir / "out";

@@ -203,5 +203,113 @@ TEST(SweepRunner, KeepsTheOutputsOfTheRunsKeepSelects) {
   }
 }
 
+// Item 6 of the reliability issue: the summary is written while the sweep still holds
+// its directory, so that a --resume (or a summary) in between cannot share it.
+TEST(SweepRunner, TheDirectoryStaysLockedUntilFinishHasWrittenTheSummary) {
+  const SweepDefinition s = Small();
+  const fs::path out = Dir("locked");
+  RunOptions o;
+  o.out = out;
+  bool busy = false;
+  o.finish = [&](const RunReport&) {
+    try {
+      LockResultsDirectory(out);
+    } catch (const config::InputError& e) {
+      busy = std::string(e.what()).find("in use by another testbed process") != std::string::npos;
+    }
+  };
+  RunSweep(s, o);
+  EXPECT_TRUE(busy);
+  EXPECT_NO_THROW(LockResultsDirectory(out));  // released after
+}
+
+// Item 4: everything merge reads from a shard directory is checked, exit 2 naming the
+// file and the field or line; nothing is written.
+class MergeInputs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    s_ = Small();
+    for (int k = 0; k < 3; ++k) {
+      shards_.push_back(Dir("merge_in_" + std::to_string(k)));
+      RunInto(s_, shards_.back(), 1, {k, 3});
+    }
+  }
+  const fs::path& Shard(int k) const { return shards_[static_cast<size_t>(k)]; }
+  // The message of merging the three shards into a fresh directory, which must stay absent.
+  std::string Refusal() const {
+    const fs::path out = Dir("merge_out");
+    try {
+      MergeShards({Shard(0), Shard(1), Shard(2)}, out);
+    } catch (const config::InputError& e) {
+      EXPECT_FALSE(fs::exists(out));
+      return e.what();
+    }
+    return "";
+  }
+  void Replace(int shard, const std::string& file, const std::string& from, const std::string& to) const {
+    const fs::path p = Shard(shard) / file;
+    std::string text = Slurp(p);
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from << " in " << text;
+    text.replace(at, from.size(), to);
+    std::ofstream(p, std::ios::trunc) << text;
+  }
+  SweepDefinition s_;
+  std::vector<fs::path> shards_;
+};
+
+TEST_F(MergeInputs, ShardIndexAndCountOutOfBounds) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"\"index\": 1", "\"index\": 5"}, {"\"index\": 1", "\"index\": -1"}, {"\"count\": 3", "\"count\": 0"},
+      {"\"count\": 3", "\"count\": -1"}, {"\"index\": 1", "\"index\": 1.5"}, {"\"index\": 1", "\"index\": \"1\""},
+      {"\"count\": 3", "\"count\": 99999999999999999999"}};
+  for (const auto& [from, to] : cases) {
+    const std::string manifest = Slurp(Shard(1) / kManifestName);
+    Replace(1, kManifestName, from, to);
+    const std::string message = Refusal();
+    EXPECT_NE(message.find((Shard(1) / kManifestName).string() + ": shard."), std::string::npos) << to << ": " << message;
+    std::ofstream(Shard(1) / kManifestName, std::ios::trunc) << manifest;
+  }
+  EXPECT_EQ(Refusal(), "");  // restored, the merge works
+}
+
+TEST_F(MergeInputs, EveryManifestFieldIsChecked) {
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"\"shard_runs\": 6", "\"shard_runs\": 9", "shard_runs: 9 is not the 6 runs"},
+      {"\"runs\": 20", "\"runs\": 0", "runs: 0 is below 1"},
+      {"\"complete\": true", "\"complete\": 1", "complete: expected true or false"},
+      {"\"methods\": [", "\"surprise\": 1, \"methods\": [", "surprise: unknown field"},
+      {"\"sweep_hash\": \"", "\"sweep_hash\": \"zz", "sweep_hash: expected 16 hexadecimal digits"},
+  };
+  for (const auto& [from, to, want] : cases) {
+    const std::string manifest = Slurp(Shard(2) / kManifestName);
+    Replace(2, kManifestName, from, to);
+    const std::string message = Refusal();
+    EXPECT_NE(message.find(want), std::string::npos) << to << ": " << message;
+    std::ofstream(Shard(2) / kManifestName, std::ios::trunc) << manifest;
+  }
+}
+
+TEST_F(MergeInputs, ResultsAndTimingsAreChecked) {
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
+      {kResultsName, ",collision,\n", ",maybe,\n", "column 'outcome': 'maybe' is not an outcome"},
+      {kResultsName, "\n1,ppf,", "\n1,ghost,", "column 'method': 'ghost' is none of the sweep's methods"},
+      {kResultsName, "\n1,", "\n4,", "index '4' where the shard's row of run 1 belongs"},
+      {kResultsName, ",false,", ",maybe,", "is not true or false"},
+      {kTimingsName, "\n1,", "\n1,-", "is not a finite number >= 0"},
+      {kTimingsName, "\n1,", "\n2,", "run 2 is not the shard's next run"},
+  };
+  for (const auto& [file, from, to, want] : cases) {
+    const std::string text = Slurp(Shard(1) / file);
+    Replace(1, file, from, to);
+    const std::string message = Refusal();
+    EXPECT_NE(message.find((Shard(1) / file).string() + ":"), std::string::npos) << to << ": " << message;
+    EXPECT_NE(message.find(want), std::string::npos) << to << ": " << message;
+    std::ofstream(Shard(1) / file, std::ios::trunc) << text;
+  }
+  CutResults(Shard(0), 0);  // a complete shard with only its header
+  EXPECT_NE(Refusal().find("0 rows where the shard has 7"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace testbed::sweep
