@@ -51,6 +51,12 @@ int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const S
 
 int Check(const SweepArgs& args) {
   const SweepDefinition s = sweep::LoadSweep(args.sweep);
+  if (args.every_run) {
+    ProgressBar bar("checking " + s.name, static_cast<double>(s.RunCount()), "runs",
+                    args.progress ? ProgressBar::Mode::kForced : ProgressBar::Mode::kAuto);
+    sweep::CheckEveryRun(s, [&bar](std::int64_t done, std::int64_t) { bar.Update(static_cast<double>(done)); });
+    bar.Finish();
+  }
   std::printf("sweep %s: %lld runs (%lld grid points x %lld samples x %lld group values x %zu methods), "
               "base scene %s\n",
               s.name.c_str(), static_cast<long long>(s.RunCount()), static_cast<long long>(s.GridPoints()),
@@ -145,9 +151,14 @@ CLI::App* AddSweepCommand(CLI::App* app, SweepArgs* a) {
     c->add_flag("--no-plots", a->no_plots, "Do not draw the summary figures (gnuplot)");
     c->add_flag("--quiet,-q", a->quiet, "Print nothing on success (no progress either)");
   };
-  CLI::App* check = sweep->add_subcommand("check", "Load and check a sweep file (every grid point, group value, "
-                                                   "method and sample); print its run count and columns");
+  CLI::App* check = sweep->add_subcommand(
+      "check", "Load and check a sweep file (each method, group value and grid value, and each distribution's "
+               "support, against the base scene); print its run count and columns");
   add_file(check);
+  check->add_flag("--every-run", a->every_run,
+                  "Also build and check every run's scene before any runs (as many as the sweep has; without it an "
+                  "invalid run is its results row, outcome error)");
+  check->add_flag("--progress", a->progress, "With --every-run: show progress even when stderr is not a terminal");
   CLI::App* run = sweep->add_subcommand(
       "run", "Run a sweep (or one shard) into DIR: results.csv, timings.csv, sweep.json, summary.json, plots/");
   add_file(run);

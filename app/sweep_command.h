@@ -21,6 +21,7 @@ struct SweepArgs {
   bool no_plots = false;
   bool quiet = false;
   bool progress = false;           // --progress
+  bool every_run = false;          // check's --every-run
   long long index = 0;             // export's run
   std::vector<std::string> dirs;   // merge's shards, summary's directory
 };

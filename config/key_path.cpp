@@ -1,7 +1,9 @@
 #include "config/key_path.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <system_error>
 
 namespace testbed::config {
 namespace {
@@ -12,11 +14,13 @@ bool IsKeyChar(char c) {
 
 }  // namespace
 
-KeyPath ParseKeyPath(std::string_view text, int first_column, std::string* error) {
+KeyPath ParseKeyPath(std::string_view text, int first_column, std::string* error, int* error_column) {
   KeyPath path;
   size_t i = 0;
   const auto fail = [&](const std::string& what) {
-    *error = what + " at column " + std::to_string(first_column + static_cast<int>(i));
+    const int column = first_column + static_cast<int>(i);
+    *error = what + " at column " + std::to_string(column);
+    if (error_column) *error_column = column;
     return KeyPath{};
   };
   if (text.empty()) return fail("expected a key");
@@ -30,7 +34,12 @@ KeyPath ParseKeyPath(std::string_view text, int first_column, std::string* error
         return fail("expected an index [N] with N = 0, 1, ...");
       }
       KeySegment seg;
-      std::from_chars(text.data() + digits, text.data() + i, seg.index);
+      const std::from_chars_result r = std::from_chars(text.data() + digits, text.data() + i, seg.index);
+      if (r.ec != std::errc()) {
+        const std::string number(text.substr(digits, i - digits));
+        i = digits;  // the message points at the index
+        return fail("index " + number + " is too large");
+      }
       seg.column = first_column + static_cast<int>(open);
       path.push_back(seg);
       ++i;
@@ -62,6 +71,14 @@ std::string FormatKeyPath(const KeyPath& path, std::size_t end) {
     }
   }
   return out;
+}
+
+bool PathsOverlap(const KeyPath& a, const KeyPath& b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i].key != b[i].key || (a[i].is_index() && a[i].index != b[i].index)) return false;
+  }
+  return true;
 }
 
 }  // namespace testbed::config

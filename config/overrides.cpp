@@ -37,8 +37,9 @@ class Application {
 
 KeyPath ParsePath(const Application& app, std::string_view key_text) {
   std::string error;
-  KeyPath path = ParseKeyPath(key_text, app.Column(0), &error);
-  if (path.empty()) app.Fail(app.Column(0), "<option>", "bad key '" + std::string(key_text) + "': " + error);
+  int column = app.Column(0);
+  KeyPath path = ParseKeyPath(key_text, app.Column(0), &error, &column);
+  if (path.empty()) app.Fail(column, "<option>", "bad key '" + std::string(key_text) + "': " + error);
   return path;
 }
 

@@ -232,9 +232,10 @@ Node ParseYamlDocument(const std::string& text, const std::string& file_label,
                      "found a second YAML document; a " + noun + " file holds exactly one");
   }
   if (!root.IsMap()) {
+    // Not quoted: the file may be anything (a password file given as a base scene).
     throw SceneError(root.source, "<root>",
-                     "a " + noun + " must be a map of keys (" + std::string(keys_hint) +
-                         ", ...), found " + (root.IsSequence() ? "a sequence" : Quoted(root.text)));
+                     "a " + noun + " must be a map of keys (" + std::string(keys_hint) + ", ...), found " +
+                         (root.IsSequence() ? "a sequence" : "text (" + std::to_string(root.text.size()) + " bytes)"));
   }
   if (builder.first_key_error()) throw *builder.first_key_error();
   return std::move(root);

@@ -1,5 +1,9 @@
 #include "config/yaml_tree_builder.h"
 
+#include <cctype>
+#include <charconv>
+#include <string_view>
+#include <system_error>
 #include <utility>
 
 #include "config/config_issue.h"
@@ -27,7 +31,71 @@ std::size_t CountValues(const Node& n) {
 
 std::size_t Size(const Node& n) { return n.IsMap() ? n.entries.size() : n.items.size(); }
 
+constexpr const char* kYamlTagPrefix = "tag:yaml.org,2002:";
+constexpr const char* kAcceptedTags = "!!str, !!int, !!float, !!bool, !!null, !!map and !!seq";
+
+// How a message shows a tag: `!!int` for the core schema's, else as written.
+std::string ShownTag(const std::string& tag) {
+  const std::string prefix = kYamlTagPrefix;
+  return tag.compare(0, prefix.size(), prefix) == 0 ? "!!" + tag.substr(prefix.size()) : tag;
+}
+
+std::string Refused(const std::string& tag) {
+  return "the YAML tag " + ShownTag(tag) + " is not accepted (only " + kAcceptedTags +
+         ", each on a value of its type)";
+}
+
+std::string Mismatch(const std::string& tag, const std::string& found) {
+  return "the YAML tag " + ShownTag(tag) + " is on " + found + ", not a value of its type";
+}
+
+// Whether `text` reads as the scalar the core-schema tag names (as config/scalars.h reads it).
+bool ScalarOfType(const std::string& type, const std::string& text) {
+  if (type == "str") return true;
+  if (type == "null") return text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL";
+  if (type == "bool") return text == "true" || text == "false" || text == "True" || text == "False" ||
+                             text == "TRUE" || text == "FALSE";
+  std::string_view body = text;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
+  if (type == "int") return !body.empty() && body.find_first_not_of("0123456789") == std::string_view::npos;
+  if (type == "float") {
+    double v = 0;
+    const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
+    const std::string lower = [&] {
+      std::string l(body);
+      for (char& c : l) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return l;
+    }();
+    return (!body.empty() && ec == std::errc() && ptr == body.data() + body.size()) || lower == ".inf" || lower == ".nan";
+  }
+  return false;
+}
+
 }  // namespace
+
+// "?" is no tag, "!" the non-specific one (a quoted scalar).
+std::optional<std::string> YamlTreeBuilder::TagProblem(const std::string& tag, const std::string& text) {
+  if (tag == "?" || tag == "!" || tag.empty()) return std::nullopt;
+  const std::string prefix = kYamlTagPrefix;
+  if (tag.compare(0, prefix.size(), prefix) != 0) return Refused(tag);
+  const std::string type = tag.substr(prefix.size());
+  if (type == "map" || type == "seq") return Mismatch(tag, Quoted(text));
+  if (type != "str" && type != "int" && type != "float" && type != "bool" && type != "null") return Refused(tag);
+  if (!ScalarOfType(type, text)) return Mismatch(tag, Quoted(text));
+  return std::nullopt;
+}
+
+std::optional<std::string> YamlTreeBuilder::CollectionTagProblem(const std::string& tag, const std::string& kind) {
+  if (tag == "?" || tag == "!" || tag.empty() || tag == kYamlTagPrefix + kind) return std::nullopt;
+  const std::string prefix = kYamlTagPrefix;
+  if (tag.compare(0, prefix.size(), prefix) != 0) return Refused(tag);
+  const std::string type = tag.substr(prefix.size());
+  if (type == "str" || type == "int" || type == "float" || type == "bool" || type == "null" || type == "map" ||
+      type == "seq") {
+    return Mismatch(tag, kind == "map" ? "a map" : "a sequence");
+  }
+  return Refused(tag);
+}
 
 YamlTreeBuilder::YamlTreeBuilder(PlaceFn place, std::string root_path, Source empty_root_source)
     : place_(std::move(place)), root_path_(std::move(root_path)), empty_root_source_(std::move(empty_root_source)) {
@@ -50,21 +118,43 @@ void YamlTreeBuilder::OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) {
 void YamlTreeBuilder::OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                                const std::string& value) {
   Count(1, mark);
+  if (value.find('\0') != std::string::npos) {
+    RecordKeyError(SceneError(place_(mark), ValuePath(), "a NUL character in a value (it would cut a path or name short)"));
+  }
+  const std::optional<std::string> wrong = TagProblem(tag, value);
+  if (wrong) RecordKeyError(SceneError(place_(mark), ValuePath(), *wrong));
+  if (tag == kYamlTagPrefix + std::string("null")) {  // `!!null`, `!!null ~`: an empty value
+    Node null;
+    null.source = place_(mark);
+    Add(std::move(null), anchor);
+    return;
+  }
   // Quoted (the parser tags it "!"), or tagged as a string (`!!str 2`): never a number.
-  const bool quoted = tag == "!" || tag == "tag:yaml.org,2002:str";
+  const bool quoted = tag == "!" || tag == kYamlTagPrefix + std::string("str");
   Add(Node::Scalar(value, quoted, place_(mark)), anchor);
 }
 
-void YamlTreeBuilder::OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+void YamlTreeBuilder::OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                                       YAML::EmitterStyle::value) {
   Count(1, mark);
+  if (const std::optional<std::string> wrong = CollectionTagProblem(tag, "seq")) {
+    RecordKeyError(SceneError(place_(mark), ValuePath(), *wrong));
+  }
   Open(Node::Sequence(place_(mark)), anchor);
 }
 
-void YamlTreeBuilder::OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+void YamlTreeBuilder::OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                                  YAML::EmitterStyle::value) {
   Count(1, mark);
+  if (const std::optional<std::string> wrong = CollectionTagProblem(tag, "map")) {
+    RecordKeyError(SceneError(place_(mark), ValuePath(), *wrong));
+  }
   Open(Node::Map(place_(mark)), anchor);
+}
+
+std::string YamlTreeBuilder::ValuePath() const {
+  const std::string path = NextPath();
+  return path.empty() ? "<yaml>" : path;
 }
 
 void YamlTreeBuilder::OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) {

@@ -1,7 +1,8 @@
 // Builds a config::Node tree from yaml-cpp's parser events in one pass, with no yaml-cpp
 // node graph in between (its bookkeeping grows faster than the document). An alias becomes
 // a copy of what its anchor names; an alias inside the value it names is an error, and so
-// is a document that, aliases expanded, holds more than kMaxDocumentValues values.
+// is a document that, aliases expanded, holds more than kMaxDocumentValues values, a tag
+// other than the core schema's or on a value not of its type, and a NUL in a scalar.
 // Internal to config/ (not installed): it is the one place that sees yaml-cpp's events.
 #pragma once
 
@@ -36,7 +37,7 @@ class YamlTreeBuilder : public YAML::EventHandler {
 
   // After Parser::HandleNextDocument(*this): where the document started, its top value
   // (kNull when it is empty), and the first problem that yaml-cpp does not see (a key that
-  // is not a scalar, a repeated key), in document order. The caller throws that one after
+  // is not a scalar, a repeated key, a tag refused, a NUL), in document order. The caller throws that one after
   // any syntax error, so that the report is the one YAML::Load would have given first.
   const std::optional<YAML::Mark>& document_start() const { return start_; }
   Node& root() { return root_; }
@@ -88,6 +89,12 @@ class YamlTreeBuilder : public YAML::EventHandler {
   std::string CurrentPath() const;              // the key path of the container being built
   std::string NextPath() const;                 // the key path of the value to come
   void RecordKeyError(SceneError error);
+  std::string ValuePath() const;  // NextPath(), or "<yaml>" at the top
+  // Why a tag may not stand on this scalar or collection, or nothing: only the core
+  // schema's !!str, !!int, !!float, !!bool, !!null (scalars that read as their type),
+  // !!map and !!seq are accepted.
+  static std::optional<std::string> TagProblem(const std::string& tag, const std::string& text);
+  static std::optional<std::string> CollectionTagProblem(const std::string& tag, const std::string& kind);
 
   PlaceFn place_;
   std::string root_path_;

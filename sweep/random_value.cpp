@@ -27,6 +27,8 @@ struct RandomValue::Impl {
   std::vector<config::Source> key_sources;    // map: where each key was written
   bool scalar_options = false;                // choice: every option a plain scalar
   std::vector<std::shared_ptr<const Impl>> children;  // options, map values, items, repeat {count, item}
+  int id = -1;                                // a distribution's number in its value (Pin)
+  std::string path;                           // its key path in the sweep file
 };
 
 namespace {
@@ -37,7 +39,12 @@ using Kind = Impl::Kind;
 constexpr std::array<std::string_view, 5> kDistributions = {"uniform", "normal", "integer", "choice", "repeat"};
 constexpr std::int64_t kMaxRepeat = 10000;  // the scene format's obstacle limit
 
-std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path);
+// Numbers the distributions in the order they are parsed.
+struct ParseContext {
+  int next_id = 0;
+};
+
+std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path, ParseContext* context);
 
 bool IsRandom(const Impl& v) { return v.kind != Kind::kFixed; }
 
@@ -88,15 +95,15 @@ void ParseInteger(const Node& n, const std::string& path, Impl* v) {
 
 std::vector<std::string> ColumnsOf(const Impl& v, const std::string& key);
 
-void ParseChoice(const Node& n, const std::string& path, Impl* v) {
+void ParseChoice(const Node& n, const std::string& path, Impl* v, ParseContext* context) {
   if (n.IsSequence()) {
     for (size_t i = 0; i < n.items.size(); ++i) {
-      v->children.push_back(ParseImpl(n.items[i], config::IndexKey(path, i)));
+      v->children.push_back(ParseImpl(n.items[i], config::IndexKey(path, i), context));
       v->names.emplace_back();
     }
   } else if (n.IsMap()) {
     for (const Node::Entry& e : n.entries) {
-      v->children.push_back(ParseImpl(e.value, config::ChildKey(path, e.key)));
+      v->children.push_back(ParseImpl(e.value, config::ChildKey(path, e.key), context));
       v->names.push_back(e.key);
     }
   } else {
@@ -146,39 +153,58 @@ void CheckCount(const Impl& count, const std::string& path) {
   }
 }
 
-void ParseRepeat(const Node& n, const std::string& path, Impl* v) {
+// The most items a value's repeats can make: a repeat's largest count times its item's
+// (1 for a value without a repeat; the largest of a map's, a sequence's or a choice's
+// children, since each is a list of its own).
+std::int64_t ItemsBound(const Impl& v) {
+  if (v.kind == Kind::kRepeat) return MaxCountOf(*v.children[0]) * ItemsBound(*v.children[1]);
+  std::int64_t most = 1;
+  for (const auto& c : v.children) most = std::max(most, ItemsBound(*c));
+  return most;
+}
+
+void ParseRepeat(const Node& n, const std::string& path, Impl* v, ParseContext* context) {
   if (!n.IsMap() || !n.Find("count") || !n.Find("item") || n.entries.size() != 2) {
     config::Fail(n, path, "expected {count: N, item: VALUE} (N fixed, {integer: [low, high]} or {choice: [...]})");
   }
-  auto count = ParseImpl(*n.Find("count"), config::ChildKey(path, "count"));
+  auto count = ParseImpl(*n.Find("count"), config::ChildKey(path, "count"), context);
   CheckCount(*count, config::ChildKey(path, "count"));
-  v->children = {count, ParseImpl(*n.Find("item"), config::ChildKey(path, "item"))};
+  v->children = {count, ParseImpl(*n.Find("item"), config::ChildKey(path, "item"), context)};
+  // Repeats inside repeats multiply (100 x 10,000 would be a million obstacles).
+  const std::int64_t items = MaxCountOf(*count) * ItemsBound(*v->children[1]);
+  if (items > kMaxRepeat) {
+    config::Fail(n, path, "makes up to " + std::to_string(items) + " items (its counts multiplied); at most " +
+                              std::to_string(kMaxRepeat) + ", the scene format's obstacle limit");
+  }
 }
 
-std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path) {
+std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path, ParseContext* context) {
   auto v = std::make_shared<Impl>();
   v->node = node;
+  v->path = path;
   if (node.IsMap() && node.entries.size() == 1 &&
       std::find(kDistributions.begin(), kDistributions.end(), node.entries[0].key) != kDistributions.end()) {
     const Node::Entry& e = node.entries[0];
     const std::string sub = config::ChildKey(path, e.key);
+    v->path = sub;
+    if (e.key != "repeat") v->id = context->next_id++;
     if (e.key == "uniform") v->kind = Kind::kUniform, ParseUniform(e.value, sub, v.get());
     if (e.key == "normal") v->kind = Kind::kNormal, ParseNormal(e.value, sub, v.get());
     if (e.key == "integer") v->kind = Kind::kInteger, ParseInteger(e.value, sub, v.get());
-    if (e.key == "choice") v->kind = Kind::kChoice, ParseChoice(e.value, sub, v.get());
-    if (e.key == "repeat") v->kind = Kind::kRepeat, ParseRepeat(e.value, sub, v.get());
+    if (e.key == "choice") v->kind = Kind::kChoice, ParseChoice(e.value, sub, v.get(), context);
+    if (e.key == "repeat") v->kind = Kind::kRepeat, ParseRepeat(e.value, sub, v.get(), context);
     return v;
   }
   if (node.IsMap()) {
     for (const Node::Entry& e : node.entries) {
-      v->children.push_back(ParseImpl(e.value, config::ChildKey(path, e.key)));
+      v->children.push_back(ParseImpl(e.value, config::ChildKey(path, e.key), context));
       v->names.push_back(e.key);
       v->key_sources.push_back(e.key_source);
     }
     v->kind = Kind::kMap;
   } else if (node.IsSequence()) {
     for (size_t i = 0; i < node.items.size(); ++i) {
-      v->children.push_back(ParseImpl(node.items[i], config::IndexKey(path, i)));
+      v->children.push_back(ParseImpl(node.items[i], config::IndexKey(path, i), context));
     }
     v->kind = Kind::kSequence;
   }
@@ -230,50 +256,76 @@ std::vector<std::string> ColumnsOf(const Impl& v, const std::string& key) {
 
 Node NumberNode(double x, const Impl& v) { return Node::Scalar(config::FormatNumber(x), false, v.node.source); }
 
-Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, const CellSink& cells) {
+int VariantsOf(const Impl& v) {
+  switch (v.kind) {
+    case Kind::kUniform:
+    case Kind::kInteger: return 2;
+    case Kind::kNormal: return v.clip ? 2 : 1;
+    case Kind::kChoice: return static_cast<int>(v.children.size());
+    default: return 0;
+  }
+}
+
+// Every distribution below `v`, in the order of their numbers.
+void Distributions(const Impl& v, std::vector<const Impl*>* out) {
+  if (v.id >= 0) {
+    if (out->size() <= static_cast<size_t>(v.id)) out->resize(static_cast<size_t>(v.id) + 1, nullptr);
+    (*out)[static_cast<size_t>(v.id)] = &v;
+  }
+  for (const auto& c : v.children) Distributions(*c, out);
+}
+
+Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, const CellSink& cells,
+              const RandomValue::Pin* pin) {
+  const bool pinned = pin && pin->distribution == v.id;
+  const bool high = pinned && pin->variant == 1;
   switch (v.kind) {
     case Kind::kFixed: return v.node;
     case Kind::kUniform: {
-      const double x = math::UniformReal(rng, v.low, v.high);
+      const double x = pinned ? (high ? v.high : v.low) : math::UniformReal(rng, v.low, v.high);
       cells(key, config::FormatNumber(x));
       return NumberNode(x, v);
     }
     case Kind::kNormal: {
-      double x = math::Normal(rng, v.low, v.high);
+      double x = pinned ? (v.clip ? (*v.clip)[high ? 1 : 0] : v.low) : math::Normal(rng, v.low, v.high);
       if (v.clip) x = std::clamp(x, (*v.clip)[0], (*v.clip)[1]);
       cells(key, config::FormatNumber(x));
       return NumberNode(x, v);
     }
     case Kind::kInteger: {
-      const std::string text = std::to_string(math::UniformInteger(rng, v.first, v.last));
+      const std::int64_t n = pinned ? (high ? v.last : v.first) : math::UniformInteger(rng, v.first, v.last);
+      const std::string text = std::to_string(n);
       cells(key, text);
       return Node::Scalar(text, false, v.node.source);
     }
     case Kind::kChoice: {
-      const auto k = static_cast<size_t>(math::UniformInteger(rng, 0, static_cast<std::int64_t>(v.children.size()) - 1));
+      const auto k = pinned ? static_cast<size_t>(pin->variant)
+                            : static_cast<size_t>(math::UniformInteger(rng, 0, static_cast<std::int64_t>(v.children.size()) - 1));
       const Impl& option = *v.children[k];
       cells(key, !v.names[k].empty() ? v.names[k] : v.scalar_options ? option.node.text : std::to_string(k));
-      return DrawImpl(option, rng, key, cells);
+      return DrawImpl(option, rng, key, cells, pin);
     }
     case Kind::kRepeat: {
-      const Node count = DrawImpl(*v.children[0], rng, config::ChildKey(key, "count"), cells);
+      const Node count = DrawImpl(*v.children[0], rng, config::ChildKey(key, "count"), cells, pin);
       Node list = Node::Sequence(v.node.source);
       const long n = std::stol(count.text);
       for (long k = 0; k < n; ++k) {
-        list.items.push_back(DrawImpl(*v.children[1], rng, config::IndexKey(key, static_cast<size_t>(k)), cells));
+        list.items.push_back(DrawImpl(*v.children[1], rng, config::IndexKey(key, static_cast<size_t>(k)), cells, pin));
       }
       return list;
     }
     case Kind::kMap: {
       Node map = Node::Map(v.node.source);
       for (size_t i = 0; i < v.children.size(); ++i) {
-        map.entries.push_back({v.names[i], v.key_sources[i], DrawImpl(*v.children[i], rng, Child(key, v, i), cells)});
+        map.entries.push_back({v.names[i], v.key_sources[i], DrawImpl(*v.children[i], rng, Child(key, v, i), cells, pin)});
       }
       return map;
     }
     case Kind::kSequence: {
       Node seq = Node::Sequence(v.node.source);
-      for (size_t i = 0; i < v.children.size(); ++i) seq.items.push_back(DrawImpl(*v.children[i], rng, Child(key, v, i), cells));
+      for (size_t i = 0; i < v.children.size(); ++i) {
+        seq.items.push_back(DrawImpl(*v.children[i], rng, Child(key, v, i), cells, pin));
+      }
       return seq;
     }
   }
@@ -282,14 +334,54 @@ Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, cons
 
 }  // namespace
 
-RandomValue RandomValue::Parse(const Node& node, const std::string& path) { return RandomValue(ParseImpl(node, path)); }
+RandomValue RandomValue::Parse(const Node& node, const std::string& path) {
+  ParseContext context;
+  return RandomValue(ParseImpl(node, path, &context));
+}
+
+std::vector<int> RandomValue::PinVariants() const {
+  std::vector<const Impl*> all;
+  Distributions(*impl_, &all);
+  std::vector<int> variants;
+  for (const Impl* d : all) variants.push_back(VariantsOf(*d));
+  return variants;
+}
+
+std::string RandomValue::PinText(const Pin& pin) const {
+  std::vector<const Impl*> all;
+  Distributions(*impl_, &all);
+  const Impl& d = *all.at(static_cast<size_t>(pin.distribution));
+  const bool high = pin.variant == 1;
+  const std::string end = high ? "the high end of its support (" : "the low end of its support (";
+  switch (d.kind) {
+    case Kind::kUniform: return end + config::FormatNumber(high ? d.high : d.low) + ")";
+    case Kind::kInteger: return end + std::to_string(high ? d.last : d.first) + ")";
+    case Kind::kNormal:
+      return d.clip ? end + config::FormatNumber((*d.clip)[high ? 1 : 0]) + ")"
+                    : "its mean (" + config::FormatNumber(d.low) + ")";
+    case Kind::kChoice: {
+      const auto k = static_cast<size_t>(pin.variant);
+      const Impl& option = *d.children[k];
+      const std::string name = !d.names[k].empty() ? d.names[k] : option.node.IsScalar() ? option.node.text : "";
+      return "its option " + std::to_string(k) + (name.empty() ? "" : " (" + config::Quoted(name) + ")");
+    }
+    default: return "";
+  }
+}
+
+std::pair<config::Source, std::string> RandomValue::PinPlace(int distribution) const {
+  std::vector<const Impl*> all;
+  Distributions(*impl_, &all);
+  const Impl& d = *all.at(static_cast<size_t>(distribution));
+  return {d.node.source, d.path};
+}
 
 bool RandomValue::random() const { return IsRandom(*impl_); }
 
 std::vector<std::string> RandomValue::Columns(const std::string& key) const { return ColumnsOf(*impl_, key); }
 
-Node RandomValue::Draw(math::CounterRng* rng, const std::string& key, const CellSink& cells) const {
-  return DrawImpl(*impl_, rng, key, cells);
+Node RandomValue::Draw(math::CounterRng* rng, const std::string& key, const CellSink& cells, const Pin* pin) const {
+  return DrawImpl(*impl_, rng, key, cells, pin);
 }
 
 std::int64_t RandomValue::MaxCount() const {

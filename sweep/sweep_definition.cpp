@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "config/key_path.h"
 #include "config/overrides.h"
 #include "config/scene_error.h"
 #include "engine/canonical_scene.h"
@@ -121,7 +122,50 @@ long RunSeed(std::uint64_t sweep_seed, std::int64_t sample) {
   return static_cast<long>(rng.Next() >> 1);  // 63 bits: a non-negative scene seed
 }
 
-MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) {
+namespace {
+
+// "run 7 (method ppf, grid point 3: controller.alpha=[0.5, 0.5, 0.5], sample 1)"
+std::string Describe(const SweepDefinition& s, std::int64_t run) {
+  const RunCoordinates at = CoordinatesOf(s, run);
+  std::string text = "run " + std::to_string(run) + " (method " + s.methods[at.method].name;
+  for (size_t k = 0; k < s.groups.size(); ++k) text += ", " + s.groups[k].key + "=" + s.groups[k].texts[at.group_index[k]];
+  if (!s.grid.empty()) {
+    text += ", grid point " + std::to_string(at.grid_point) + ":";
+    for (size_t k = 0; k < s.grid.size(); ++k) text += " " + s.grid[k].key + "=" + s.grid[k].texts[at.grid_index[k]];
+  }
+  if (s.sampled()) text += ", sample " + std::to_string(at.sample);
+  return text + ")";
+}
+
+// The sweep entry to blame for an invalid run: the one varying the key the scene error
+// names (compared as parsed paths), else the base scene entry.
+std::pair<config::Source, std::string> Culprit(const SweepDefinition& s, std::int64_t run, const std::string& key) {
+  std::string error;
+  const config::KeyPath path = config::ParseKeyPath(key, 1, &error);
+  const RunCoordinates at = CoordinatesOf(s, run);
+  const auto overlaps = [&path](const config::KeyPath& other) { return !path.empty() && config::PathsOverlap(path, other); };
+  for (size_t k = 0; k < s.grid.size(); ++k) {
+    if (overlaps(s.grid[k].path)) return {s.grid[k].values[at.grid_index[k]].source, "grid." + s.grid[k].key};
+  }
+  for (size_t k = 0; k < s.groups.size(); ++k) {
+    if (overlaps(s.groups[k].path)) return {s.groups[k].values[at.group_index[k]].source, "groups." + s.groups[k].key};
+  }
+  for (const RandomKey& r : s.random) {
+    if (overlaps(r.path)) return {r.place, "random." + r.key};
+  }
+  const Method& m = s.methods[at.method];
+  for (const Assignment& a : m.sets) {
+    if (overlaps(a.path)) return {a.place, "methods." + m.name + "." + a.key};
+  }
+  for (const Assignment& a : s.fixed) {
+    if (overlaps(a.path)) return {a.place, "set." + a.key};
+  }
+  return {s.base_document.source, "scene"};
+}
+
+// Run i's scene; with `pin`, random key `pin_key`'s distribution held at a point of its
+// support and no rejection rules (a check of the support, not a draw).
+MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin_key, const RandomValue::Pin* pin) {
   const RunCoordinates at = CoordinatesOf(sweep, run);
   config::Node fixed = sweep.base_document;
   for (const Assignment& a : sweep.methods[at.method].sets) Set(a, &fixed);
@@ -142,18 +186,43 @@ MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) {
     const CellSink sink = [&sweep, &out](const std::string& column, std::string text) {
       out.cells[sweep.column_index.at(column)] = std::move(text);
     };
-    for (const RandomKey& r : sweep.random) {
-      config::SetNode(r.path, r.value.Draw(&rng, r.key, sink), r.place, &root, engine::SceneOverrideSchema());
+    for (size_t k = 0; k < sweep.random.size(); ++k) {
+      const RandomKey& r = sweep.random[k];
+      const RandomValue::Pin* held = k == pin_key ? pin : nullptr;
+      config::SetNode(r.path, r.value.Draw(&rng, r.key, sink, held), r.place, &root, engine::SceneOverrideSchema());
     }
     out.scene = engine::SceneFromDocument(root, sweep.base_scene);
     if (engine::HasSensing(out.scene.sensing)) out.scene.seed = RunSeed(sweep.seed, at.sample);
     out.attempts = attempt + 1;
-    last_reason = Rejection(sweep.reject, out.scene);
+    last_reason = pin ? "" : Rejection(sweep.reject, out.scene);
     if (last_reason.empty()) return out;
     if (sweep.random.empty()) break;  // nothing to redraw
   }
   throw RejectedDraws("the rejection rules refused " + std::to_string(out.attempts) + " draws of run " +
                       std::to_string(run) + " (the last: " + last_reason + ")");
+}
+
+// Build, with an invalid scene blamed on the sweep entry that made it (`pin_place` for a
+// held distribution).
+MaterializedRun Placed(const SweepDefinition& sweep, std::int64_t run, size_t pin_key, const RandomValue::Pin* pin,
+                       const std::string& what) {
+  const std::string described = Describe(sweep, run) + what + " is not a valid scene: ";
+  try {
+    return Build(sweep, run, pin_key, pin);
+  } catch (const config::SceneError& e) {
+    const auto [place, key] = pin ? sweep.random[pin_key].value.PinPlace(pin->distribution) : Culprit(sweep, run, e.key());
+    throw config::SceneError(place, key, described + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw config::SceneError(sweep.base_document.source, "scene", described + e.what());
+  }
+}
+
+}  // namespace
+
+MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) { return Placed(sweep, run, 0, nullptr, ""); }
+
+void CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin) {
+  Placed(sweep, 0, key, &pin, " with this distribution at " + sweep.random[key].value.PinText(pin));
 }
 
 std::string ExportRun(const SweepDefinition& sweep, std::int64_t run) {

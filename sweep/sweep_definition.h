@@ -113,8 +113,16 @@ std::vector<std::string> FixedCells(const SweepDefinition& sweep, std::int64_t r
 // Applies, in this order, the method's subtrees, the group values, the grid values and
 // the random draws of the run's sample (stream (seed, sample), redrawn on rejection) to
 // the base scene, names it "<sweep name>-<i>" and validates it. Throws config::SceneError
-// when the scene is invalid and RejectedDraws when every attempt was rejected.
+// when the scene is invalid, placed at the sweep entry that varies the key at fault
+// ("run 7 (method ppf, ...) is not a valid scene: ..."), and RejectedDraws when every
+// attempt was rejected.
 MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run);
+
+// Run 0's scene with distribution `pin` of random key `key` held at a point of its
+// support (RandomValue::Pin) and the rejection rules left out: the loader's check that
+// every value a distribution can give makes a valid scene. Throws config::SceneError
+// placed at the distribution.
+void CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin);
 
 // The canonical YAML of run i's scene, with a comment naming the sweep and the run.
 std::string ExportRun(const SweepDefinition& sweep, std::int64_t run);

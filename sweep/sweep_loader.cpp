@@ -23,11 +23,13 @@ using config::Node;
 constexpr std::int64_t kMaxRuns = std::int64_t{1} << 31;
 
 // A scene key path written as a key of the sweep file, checked against the scene schema.
+// Its text in columns and messages is FormatKeyPath's (`obstacles[0]` for `obstacles[00]`).
 config::KeyPath SceneKey(const Node::Entry& e, const std::string& section) {
   std::string error;
-  const config::KeyPath path = config::ParseKeyPath(e.key, e.key_source.column, &error);
+  config::Source at = e.key_source;  // moved to the fault: a key is one line
+  const config::KeyPath path = config::ParseKeyPath(e.key, e.key_source.column, &error, &at.column);
   const std::string where = config::ChildKey(section, e.key);
-  if (path.empty()) Fail(e.key_source, where, "bad scene key '" + e.key + "': " + error);
+  if (path.empty()) Fail(at, where, "bad scene key '" + e.key + "': " + error);
   const std::string problem = config::UndeclaredKeyMessage(path, engine::SceneOverrideSchema());
   if (!problem.empty()) Fail(e.key_source, where, problem);
   if (path[0].key == "name") Fail(e.key_source, where, "a sweep names its runs itself (<sweep name>-<index>)");
@@ -47,7 +49,8 @@ const Node& MapOf(const Node& n, const std::string& key, std::string_view what) 
 std::vector<Assignment> Assignments(const Node& map, const std::string& section) {
   std::vector<Assignment> out;
   for (const Node::Entry& e : MapOf(map, section, "a map of scene keys to values").entries) {
-    out.push_back({e.key, SceneKey(e, section), e.key_source, e.value});
+    config::KeyPath path = SceneKey(e, section);
+    out.push_back({config::FormatKeyPath(path, path.size()), std::move(path), e.key_source, e.value});
   }
   return out;
 }
@@ -76,7 +79,8 @@ std::vector<double> Spaced(const Node& spec, const std::string& key, bool logari
 
 Axis ReadAxis(const Node::Entry& e, const std::string& section, bool allow_spacing) {
   const std::string key = config::ChildKey(section, e.key);
-  Axis axis{e.key, SceneKey(e, section), e.key_source, {}, {}};
+  config::KeyPath path = SceneKey(e, section);
+  Axis axis{config::FormatKeyPath(path, path.size()), std::move(path), e.key_source, {}, {}};
   const Node& v = e.value;
   if (allow_spacing && v.IsMap() && v.entries.size() == 1 &&
       (v.entries[0].key == "linspace" || v.entries[0].key == "logspace")) {
@@ -120,15 +124,16 @@ std::vector<Method> Methods(const Node& map) {
     CheckName(e.key, e.key_source, config::ChildKey("methods", e.key));
     out.push_back({e.key, e.key_source, Assignments(e.value, config::ChildKey("methods", e.key))});
   }
-  if (out.empty()) Fail(map, "methods", "name at least one method (or leave 'methods' out)");
   return out;
 }
 
 std::vector<RandomKey> RandomKeys(const Node& map) {
   std::vector<RandomKey> out;
   for (const Node::Entry& e : MapOf(map, "random", "a map of scene keys to distributions").entries) {
-    const std::string key = config::ChildKey("random", e.key);
-    RandomKey r{e.key, SceneKey(e, "random"), e.key_source, RandomValue::Parse(e.value, key)};
+    config::KeyPath path = SceneKey(e, "random");
+    const std::string text = config::FormatKeyPath(path, path.size());
+    const std::string key = config::ChildKey("random", text);
+    RandomKey r{text, std::move(path), e.key_source, RandomValue::Parse(e.value, key)};
     if (!r.value.random()) Fail(e.value, key, "draws nothing (a fixed value belongs under 'set')");
     out.push_back(std::move(r));
   }
@@ -160,32 +165,58 @@ std::vector<std::string> TopKeys() {
   return keys;
 }
 
-// Whether key path `a` is `b` or lies inside it, or the other way round.
-bool Overlaps(const std::string& a, const std::string& b) {
-  const auto inside = [](const std::string& x, const std::string& y) {
-    return x.size() >= y.size() && x.compare(0, y.size(), y) == 0 &&
-           (x.size() == y.size() || x[y.size()] == '.' || x[y.size()] == '[');
-  };
-  return inside(a, b) || inside(b, a);
+// Whether `inner` lies strictly inside `outer` (`controller.cost` inside `controller`).
+bool Inside(const config::KeyPath& inner, const config::KeyPath& outer) {
+  return inner.size() > outer.size() && config::PathsOverlap(inner, outer);
 }
 
-// No key may be varied by two of grid, groups and random, nor lie inside another varied
-// key (which value wins would be hidden, and two columns would share a name).
+// Which value wins must never be hidden, and a varied key's column must say what ran.
+// Keys are compared as parsed paths (`obstacles[00]` is `obstacles[0]`), in the order
+// they are applied: set, then a method's, then groups, grid and random. A varied key
+// overlaps no other varied key (nor lies inside one: their columns would share a name);
+// no two entries of one section overlap; and a later entry may lie inside an earlier one
+// (the method sets `controller`, the grid varies `controller.apf.w`) but never replace it
+// or stand for it. The methods, each the alternative of the others, are compared only with
+// the other sections.
 void CheckDistinctKeys(const SweepDefinition& s) {
-  std::vector<std::pair<std::string, std::string>> seen;  // key, section
-  const auto add = [&seen](const std::string& key, const config::Source& place, const std::string& section) {
-    for (const auto& [other, other_section] : seen) {
-      if (Overlaps(key, other)) {
-        Fail(place, config::ChildKey(section, key),
-             "'" + key + "' overlaps '" + other + "' of " + other_section +
-                 ": a key may be varied once (by grid, groups or random), and not inside another varied key");
+  struct Seen {
+    const config::KeyPath* path;
+    std::string key, section;
+    int stage;             // 0 set, 1 a method, 2 groups, grid or random
+    const Method* method;  // the method setting it, or none
+  };
+  std::vector<Seen> seen;
+  const auto add = [&seen](const config::KeyPath& path, const std::string& key, const config::Source& place,
+                           const std::string& section, int stage, const Method* method) {
+    for (const Seen& earlier : seen) {
+      if ((method && earlier.method && method != earlier.method) || !config::PathsOverlap(path, *earlier.path)) {
+        continue;
+      }
+      const std::string where = config::ChildKey(section, key);
+      if (stage == 2 && earlier.stage == 2) {
+        Fail(place, where, "'" + key + "' overlaps '" + earlier.key + "' of " + earlier.section +
+                               ": a key may be varied once (by grid, groups or random), and not inside another "
+                               "varied key");
+      }
+      if (stage == earlier.stage) {
+        Fail(place, where, "'" + key + "' overlaps '" + earlier.key + "' of " + earlier.section +
+                               ": set each scene key once, and not inside another");
+      }
+      if (!Inside(path, *earlier.path)) {
+        Fail(place, where, "'" + key + "' would replace '" + earlier.key + "' of " + earlier.section +
+                               ", applied before it: a key set by set or a method may be varied or set again only "
+                               "inside it");
       }
     }
-    seen.emplace_back(key, section);
+    seen.push_back({&path, key, section, stage, method});
   };
-  for (const Axis& a : s.groups) add(a.key, a.place, "groups");
-  for (const Axis& a : s.grid) add(a.key, a.place, "grid");
-  for (const RandomKey& r : s.random) add(r.key, r.place, "random");
+  for (const Assignment& a : s.fixed) add(a.path, a.key, a.place, "set", 0, nullptr);
+  for (const Method& m : s.methods) {
+    for (const Assignment& a : m.sets) add(a.path, a.key, a.place, config::ChildKey("methods", m.name), 1, &m);
+  }
+  for (const Axis& a : s.groups) add(a.path, a.key, a.place, "groups", 2, nullptr);
+  for (const Axis& a : s.grid) add(a.path, a.key, a.place, "grid", 2, nullptr);
+  for (const RandomKey& r : s.random) add(r.path, r.key, r.place, "random", 2, nullptr);
 }
 
 std::string ResolveScene(const Node& n, const std::string& given, const std::string& file_label) {
@@ -197,62 +228,49 @@ std::string ResolveScene(const Node& n, const std::string& given, const std::str
 
 std::string DefaultRead(const std::string& path) { return config::ReadDocumentFile(path, "scene"); }
 
-// "grid point 3 (controller.alpha=[0.5, 0.5, 0.5]), method ppf"
-std::string Describe(const SweepDefinition& s, std::int64_t run) {
-  const RunCoordinates at = CoordinatesOf(s, run);
-  std::string text = "run " + std::to_string(run) + " (method " + s.methods[at.method].name;
-  for (size_t k = 0; k < s.groups.size(); ++k) text += ", " + s.groups[k].key + "=" + s.groups[k].texts[at.group_index[k]];
-  if (!s.grid.empty()) {
-    text += ", grid point " + std::to_string(at.grid_point) + ":";
-    for (size_t k = 0; k < s.grid.size(); ++k) text += " " + s.grid[k].key + "=" + s.grid[k].texts[at.grid_index[k]];
-  }
-  if (s.sampled()) text += ", sample " + std::to_string(at.sample);
-  return text + ")";
-}
-
-// The sweep entry to blame for an invalid run: the one varying the key the scene error
-// names, else the base scene entry.
-std::pair<config::Source, std::string> Culprit(const SweepDefinition& s, std::int64_t run, const std::string& key,
-                                               const config::Source& scene_place) {
-  const RunCoordinates at = CoordinatesOf(s, run);
-  for (size_t k = 0; k < s.grid.size(); ++k) {
-    if (Overlaps(key, s.grid[k].key)) return {s.grid[k].values[at.grid_index[k]].source, "grid." + s.grid[k].key};
-  }
-  for (size_t k = 0; k < s.groups.size(); ++k) {
-    if (Overlaps(key, s.groups[k].key)) return {s.groups[k].values[at.group_index[k]].source, "groups." + s.groups[k].key};
-  }
-  for (const RandomKey& r : s.random) {
-    if (Overlaps(key, r.key)) return {r.place, "random." + r.key};
-  }
-  const Method& m = s.methods[at.method];
-  for (const Assignment& a : m.sets) {
-    if (Overlaps(key, a.key)) return {a.place, "methods." + m.name + "." + a.key};
-  }
-  return {scene_place, "scene"};
-}
-
-void CheckRun(const SweepDefinition& s, std::int64_t run, const config::Source& scene_place) {
+// One run materialised: rejected draws are the rejection rules' fault.
+void CheckRun(const SweepDefinition& s, std::int64_t run) {
   try {
     Materialize(s, run);
-  } catch (const config::SceneError& e) {
-    const auto [place, key] = Culprit(s, run, e.key(), scene_place);
-    throw config::SceneError(place, key, Describe(s, run) + " is not a valid scene: " + e.what());
   } catch (const RejectedDraws& e) {
     throw config::SceneError(s.reject_place, "reject", e.what());
-  } catch (const std::invalid_argument& e) {
-    throw config::SceneError(scene_place, "scene", Describe(s, run) + " is not a valid scene: " + e.what());
   }
+}
+
+// The run with every index at 0 but digit `value` of axis `k` (the first axis outermost).
+std::int64_t AxisRun(const std::vector<Axis>& axes, size_t k, size_t value, std::int64_t stride) {
+  std::int64_t inner = 1;
+  for (size_t j = k + 1; j < axes.size(); ++j) inner *= static_cast<std::int64_t>(axes[j].values.size());
+  return static_cast<std::int64_t>(value) * inner * stride;
 }
 
 }  // namespace
 
 void CheckRuns(const SweepDefinition& s) {
-  const config::Source& scene_place = s.base_document.source;
-  const std::int64_t per_sample = s.GroupCombos() * static_cast<std::int64_t>(s.methods.size());
-  for (std::int64_t g = 0; g < s.GridPoints(); ++g) {
-    for (std::int64_t k = 0; k < per_sample; ++k) CheckRun(s, g * s.samples * per_sample + k, scene_place);
+  const auto methods = static_cast<std::int64_t>(s.methods.size());
+  CheckRun(s, 0);  // the base point: first of everything, sample 0 with the rejection rules
+  for (std::int64_t m = 1; m < methods; ++m) CheckRun(s, m);
+  for (size_t k = 0; k < s.groups.size(); ++k) {
+    for (size_t v = 1; v < s.groups[k].values.size(); ++v) CheckRun(s, AxisRun(s.groups, k, v, methods));
   }
-  for (std::int64_t sample = 1; sample < s.samples; ++sample) CheckRun(s, sample * per_sample, scene_place);
+  const std::int64_t per_point = s.samples * s.GroupCombos() * methods;
+  for (size_t k = 0; k < s.grid.size(); ++k) {
+    for (size_t v = 1; v < s.grid[k].values.size(); ++v) CheckRun(s, AxisRun(s.grid, k, v, per_point));
+  }
+  for (size_t key = 0; key < s.random.size(); ++key) {
+    const std::vector<int> variants = s.random[key].value.PinVariants();
+    for (size_t d = 0; d < variants.size(); ++d) {
+      for (int v = 0; v < variants[d]; ++v) CheckSupport(s, key, {static_cast<int>(d), v});
+    }
+  }
+}
+
+void CheckEveryRun(const SweepDefinition& s, const std::function<void(std::int64_t done, std::int64_t total)>& progress) {
+  const std::int64_t total = s.RunCount();
+  for (std::int64_t run = 0; run < total; ++run) {
+    CheckRun(s, run);
+    if (progress) progress(run + 1, total);
+  }
 }
 
 SweepDefinition ParseSweep(const std::string& text, const std::string& file_label, const ReadFile& read) {
@@ -270,7 +288,11 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   Node fixed_keys = Node::Map(root.source);
   for (const Node::Entry& e : root.entries) {
     const auto& sections = SweepSectionKeys();
-    if (std::find(sections.begin(), sections.end(), e.key) == sections.end()) fixed_keys.entries.push_back(e);
+    if (std::find(sections.begin(), sections.end(), e.key) == sections.end()) {
+      fixed_keys.entries.push_back(e);
+    } else if (e.value.IsMap() && e.value.entries.empty()) {
+      Fail(e.key_source, e.key, "'" + e.key + "' is empty: give it at least one entry, or leave it out");
+    }
   }
   for (const char* key : {"name", "scene"}) {
     if (!root.Find(key)) {
@@ -321,7 +343,11 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   s.base_document = engine::ParseSceneDocument(base_text, s.base_scene);
   s.base_document.source = scene->source;  // blame the sweep's `scene` entry for the scene as a whole
   for (const Assignment& a : s.fixed) {
-    config::SetNode(a.path, a.value, a.place, &s.base_document, engine::SceneOverrideSchema());
+    try {
+      config::SetNode(a.path, a.value, a.place, &s.base_document, engine::SceneOverrideSchema());
+    } catch (const config::SceneError& e) {  // named as the sweep file names it
+      throw config::SceneError(a.place, config::ChildKey("set", a.key), e.message());
+    }
   }
   ListColumns(&s);
   return s;

@@ -1,10 +1,10 @@
 // Reads a sweep file (docs/sweep-format.md) into a SweepDefinition, strictly like a scene:
-// unknown keys, scene keys the schema lacks, impossible distributions and invalid grid
-// points are config::SceneErrors naming the sweep file, line, column and key. Every
-// combination of grid point, group value and method is materialised with the first
-// sample, and every sample with the first of those, before anything runs.
+// unknown keys, empty sections, scene keys the schema lacks or that two entries set,
+// impossible distributions and invalid values are config::SceneErrors naming the sweep
+// file, line, column and key. What can fail on one axis is checked there (CheckRuns).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -21,10 +21,18 @@ SweepDefinition LoadSweep(const std::string& path);
 // scene's relative path; `read` reads the base scene (a file by default).
 SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read = {});
 
-// Materialises every run the loader checks (see above); throws config::SceneError at the
-// sweep entry that made a run invalid. LoadSweep* call it; exposed for the fuzz target,
-// which stops before it.
+// What loading checks, per axis (so that it costs the same for 10 runs or 2^31): the base
+// point (the first grid point, group values and method, sample 0, with the rejection
+// rules), each other method, each other group value and each other grid value with the
+// rest at the base point, and each distribution at the ends of its support (each option
+// of a choice) at the base point. Throws config::SceneError at the sweep entry that made
+// a run invalid. Every other run is checked as it runs: an invalid one is its results row
+// with outcome `error` and the reason. LoadSweep* call it; exposed for the fuzz target.
 void CheckRuns(const SweepDefinition& sweep);
+
+// Materialises every run in order (`sweep check --every-run`), calling `progress` after each.
+void CheckEveryRun(const SweepDefinition& sweep,
+                   const std::function<void(std::int64_t done, std::int64_t total)>& progress = {});
 
 // LoadSweepFromString without CheckRuns.
 SweepDefinition ParseSweep(const std::string& text, const std::string& file_label, const ReadFile& read = {});

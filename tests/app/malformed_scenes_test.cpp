@@ -13,52 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "tests/test_corpus.h"
 #include "tests/test_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Case {
-  std::string id, key, message, yaml;
-  int line = 0, column = 0;
-};
-
-std::string Trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
-  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
-// The place of the single '@' (removed) in the text.
-void Locate(Case* c) {
-  const size_t at = c->yaml.find('@');
-  ASSERT_NE(at, std::string::npos) << c->id;
-  c->line = 1 + static_cast<int>(std::count(c->yaml.begin(), c->yaml.begin() + static_cast<long>(at), '\n'));
-  const size_t line_start = c->yaml.rfind('\n', at);
-  c->column = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-  c->yaml.erase(at, 1);
-}
+using Case = testbed::testing_files::CorpusCase;
 
 std::vector<Case> Corpus() {
-  std::ifstream in(std::string(TESTBED_SOURCE_DIR) + "/tests/scenes/malformed_scenes.txt");
-  std::vector<Case> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) {
-      std::istringstream fields(line.substr(3));
-      Case c;
-      std::getline(fields, c.id, '|');
-      std::getline(fields, c.key, '|');
-      std::getline(fields, c.message);
-      c.id = Trim(c.id);
-      c.key = Trim(c.key);
-      c.message = Trim(c.message);
-      cases.push_back(c);
-    } else if (!cases.empty()) {
-      cases.back().yaml += line + "\n";
-    }
-  }
-  for (Case& c : cases) Locate(&c);
+  std::vector<Case> cases =
+      testbed::testing_files::ReadCorpus(std::string(TESTBED_SOURCE_DIR) + "/tests/scenes/malformed_scenes.txt");
+  for (const Case& c : cases) EXPECT_GT(c.line, 0) << c.id << " has no '@'";
   return cases;
 }
 
@@ -85,12 +52,12 @@ TEST(MalformedScenes, EachIsExitTwoAtItsPlaceWithNothingWritten) {
   const fs::path dir = testbed::testing_files::FreshDir("malformed", "corpus", true);
   for (const Case& c : Corpus()) {
     const fs::path scene = dir / (c.id + ".yaml");
-    std::ofstream(scene) << c.yaml;
+    std::ofstream(scene) << c.text;
     const Result r = RunTestbed(dir, scene.string());
     const std::string place = scene.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) +
                               ": " + c.key + ": ";
-    EXPECT_EQ(r.code, 2) << c.id << ":\n" << c.yaml << r.out;
-    EXPECT_NE(r.out.find(place), std::string::npos) << c.id << ": wanted " << place << "\n" << c.yaml << r.out;
+    EXPECT_EQ(r.code, 2) << c.id << ":\n" << c.text << r.out;
+    EXPECT_NE(r.out.find(place), std::string::npos) << c.id << ": wanted " << place << "\n" << c.text << r.out;
     EXPECT_NE(r.out.find(c.message), std::string::npos) << c.id << ": wanted " << c.message << "\n" << r.out;
     EXPECT_EQ(Others(dir, {scene.filename().string()}), std::vector<std::string>{}) << c.id << " wrote something";
     fs::remove(scene);

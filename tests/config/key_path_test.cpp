@@ -34,5 +34,20 @@ TEST(KeyPath, RejectsWhatIsNotAPath) {
   EXPECT_EQ(error, "expected a key (letters, digits, '_') at column 13");
 }
 
+// Item 9 of the reliability issue: an index past size_t once read as 0 (obstacle 0).
+TEST(KeyPath, AnIndexTooLargeIsAnErrorAtTheIndex) {
+  for (const std::string number : {"18446744073709551616", "99999999999999999999", "184467440737095516150"}) {
+    std::string error;
+    EXPECT_TRUE(ParseKeyPath("obstacles[" + number + "].shape.radius", 1, &error).empty()) << number;
+    EXPECT_EQ(error, "index " + number + " is too large at column 11") << number;
+  }
+  std::string error;
+  const KeyPath largest = ParseKeyPath("a[18446744073709551615]", 1, &error);
+  ASSERT_EQ(largest.size(), 2u) << error;
+  EXPECT_EQ(largest[1].index, 18446744073709551615u);
+  // Leading zeros are the same index: the sweep loader compares parsed paths.
+  EXPECT_EQ(ParseKeyPath("a[007]", 1, &error)[1].index, 7u);
+}
+
 }  // namespace
 }  // namespace testbed::config

@@ -857,7 +857,9 @@ std::vector<OptionCase> OptionCases() {
       {"CrossBlockRule", H("plant: dynamic\n"), Set("dynamics.wheel_mass=5"), 27, "dynamics.wheel_mass",
        "four wheels of 5 kg weigh 20 kg"},
       {"NoEquals", kHead, Set("duration"), 7, "<option>", "expected KEY=VALUE"},
-      {"BadKeySyntax", kHead, Set("robot..mass=3"), 7, "<option>", "bad key 'robot..mass'"},
+      {"BadKeySyntax", kHead, Set("robot..mass=3"), 13, "<option>", "bad key 'robot..mass'"},  // at the fault
+      {"IndexTooLarge", kHead, Set("obstacles[99999999999999999999].shape.radius=0.9"), 17, "<option>",
+       "index 99999999999999999999 is too large"},
       {"YamlSyntax", kHead, Set("controller.R=[5,"), 20, "controller.R", "YAML syntax error in the value"},
       {"EmptyValue", kHead, Set("description="), 7, "description", "expected a string, found an empty value"},
       {"IntoAScalar", H("duration: 10\n"), Set("duration.x=1"), 16, "duration.x",

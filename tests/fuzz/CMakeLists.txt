@@ -14,3 +14,16 @@ target_include_directories(sweep_loader_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sweep_loader_fuzz PRIVATE testbed_sweep)
 target_link_options(sweep_loader_fuzz PRIVATE -fsanitize=fuzzer)
 target_compile_definitions(sweep_loader_fuzz PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# results.csv read back: the check against sweep.json, the summary and the figure scripts;
+# its seeds come from running tests/fuzz/results-sweep.yaml (results_seeds, by tools/fuzz.sh).
+add_executable(results_summary_fuzz results_summary_fuzz.cpp)
+target_include_directories(results_summary_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(results_summary_fuzz PRIVATE testbed_sweep)
+target_link_options(results_summary_fuzz PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(results_summary_fuzz PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(results_seeds results_seeds.cpp)
+target_include_directories(results_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(results_seeds PRIVATE testbed_sweep)
+target_compile_definitions(results_seeds PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -207,3 +207,56 @@ TEST(SweepLoader, EveryRepositorySweepLoads) {
 
 }  // namespace
 }  // namespace testbed::sweep
+
+// Item 10 of the reliability issue: loading checks per axis, so it costs the same for any
+// run count (these took 38 h and 59 s when every run was built at load), and a run that is
+// invalid only in a combination the axes do not show is its error row, or found by
+// CheckEveryRun.
+namespace testbed::sweep {
+namespace {
+
+TEST(SweepLoader, LoadingDoesNotGrowWithTheRunCount) {
+  const SweepDefinition sampled = Load("huge_samples", "samples: 2147483648\nrandom:\n  goal.x: {uniform: [2, 4]}\n");
+  EXPECT_EQ(sampled.RunCount(), std::int64_t{1} << 31);
+  const SweepDefinition grid = Load("huge_grid", "grid:\n  goal.x: {linspace: [2, 4, 1000]}\n"
+                                                 "  goal.y: {linspace: [0, 1, 2000]}\n");
+  EXPECT_EQ(grid.RunCount(), 2000000);
+}
+
+TEST(SweepLoader, AnInvalidCombinationIsFoundWhenItsRunIsBuilt) {
+  // Each value is valid with the others at the base point; 3 ms is no whole number of 2 ms steps.
+  const std::string text = "grid:\n  dt: [0.001, 0.002]\n  control_period: [0.01, 0.003]\n";
+  const SweepDefinition s = Load("combination", text);
+  for (const std::int64_t run : {0, 1, 2}) EXPECT_NO_THROW(Materialize(s, run)) << run;
+  try {
+    Materialize(s, 3);
+    FAIL() << "run 3 is invalid";
+  } catch (const config::SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("run 3 (method base, grid point 3: dt=0.002 control_period=0.003) is not a valid scene"),
+              std::string::npos) << what;
+  }
+  try {
+    CheckEveryRun(s);
+    FAIL() << "CheckEveryRun passed an invalid run";
+  } catch (const config::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("run 3 ("), std::string::npos) << e.what();
+  }
+  std::int64_t seen = 0;
+  EXPECT_NO_THROW(CheckEveryRun(Load("every", "grid:\n  goal.x: [2, 3, 4]\n"),
+                                [&seen](std::int64_t done, std::int64_t) { seen = done; }));
+  EXPECT_EQ(seen, 3);
+}
+
+TEST(SweepLoader, EveryDistributionIsCheckedAtTheEndsOfItsSupport) {
+  // Sample 0's draw (seed 2) is a valid dropout; the support's high end is not.
+  EXPECT_NE(LoadError("support", "seed: 2\nsamples: 2\nrandom:\n  sensing.obstacles.dropout: {uniform: [0, 1.5]}\n")
+                .find("random.sensing.obstacles.dropout.uniform: run 0 (method base, sample 0) with this distribution "
+                      "at the high end of its support (1.5) is not a valid scene"),
+            std::string::npos);
+  // A support that the rejection rules would keep from being drawn is still the support.
+  EXPECT_NO_THROW(Load("support_ok", "samples: 2\nrandom:\n  sensing.obstacles.dropout: {uniform: [0, 1]}\n"));
+}
+
+}  // namespace
+}  // namespace testbed::sweep

@@ -223,6 +223,26 @@ TEST(SweepRunner, TheDirectoryStaysLockedUntilFinishHasWrittenTheSummary) {
   EXPECT_NO_THROW(LockResultsDirectory(out));  // released after
 }
 
+// Item 10: a run the load did not build is checked as it runs; an invalid one is its row,
+// outcome error, with the reason placed at the entry that made it.
+TEST(SweepRunner, AnInvalidRunIsItsErrorRowAndTheOthersRun) {
+  const fs::path file = testing::WriteSweep(testing_files::FreshDir("sweep_runner", "combo_file", true),
+                                            "keep: none\nset:\n  duration: 1\n"
+                                            "grid:\n  dt: [0.001, 0.002]\n  control_period: [0.01, 0.003]\n");
+  const SweepDefinition s = LoadSweep(file.string());
+  const fs::path out = Dir("combo");
+  const RunReport r = RunInto(s, out, 2);
+  EXPECT_EQ(r.outcomes[static_cast<size_t>(Outcome::kError)], 1);
+  const ResultsTable t = ReadResults(out / kResultsName);
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[3][t.Column("outcome")], "error");
+  const std::string reason = t.rows[3][t.Column("reason")];
+  EXPECT_NE(reason.find(file.string() + ":8:26: grid.control_period: "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("run 3 (method base, grid point 3: dt=0.002 control_period=0.003) is not a valid scene"),
+            std::string::npos) << reason;
+  for (size_t k = 0; k < 3; ++k) EXPECT_NE(t.rows[k][t.Column("outcome")], "error") << k;
+}
+
 // Item 4: everything merge reads from a shard directory is checked, exit 2 naming the
 // file and the field or line; nothing is written.
 class MergeInputs : public ::testing::Test {
