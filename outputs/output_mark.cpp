@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kMarkHeader =
     "# testbed output directory: every path listed below was written by the testbed, which\n"
-    "# replaces this directory on its next run here and deletes only these paths.\n";
+    "# replaces this directory whole on its next run here and deletes only these paths.\n";
 
 // A file descriptor, closed with its owner.
 class Fd {

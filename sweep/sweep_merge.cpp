@@ -89,6 +89,9 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   fs::create_directories(out, ec);
   if (ec) throw config::InputError("cannot create the results directory '" + out.string() + "' (" + ec.message() + ")");
   const common::DirectoryLock lock = LockResultsDirectory(out);
+  if (!fs::is_empty(out, ec)) {  // filled by another merge between the check above and the lock
+    throw config::InputError(out.string() + " was filled by another process meanwhile: merge writes into a new directory");
+  }
   // The kept runs' directories, copied (each run is in exactly one shard).
   for (const size_t k : by_index) {
     if (fs::is_directory(dirs[k] / kRunsDirName)) {

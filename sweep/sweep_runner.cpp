@@ -104,21 +104,22 @@ std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const Swee
   const fs::path& dir = o.out;
   outputs::CheckOutputPath(dir);  // as `run`'s --out: a link, a file, below a file, a name too long
   std::error_code ec;
-  const std::optional<SweepManifest> there = fs::exists(dir, ec) ? ReadManifest(dir) : std::nullopt;
+  if (!fs::exists(dir, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw config::InputError("cannot create the results directory '" + dir.string() + "' (" + ec.message() + ")");
+  }
+  lock->emplace(LockResultsDirectory(dir));  // first: what it holds is read under the lock
+  const std::optional<SweepManifest> there = ReadManifest(dir);
   if (!there) {
-    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+    if (!fs::is_empty(dir, ec)) {
       throw config::InputError(dir.string() + " is not empty and holds no sweep (no " + kManifestName +
                                "): a sweep writes only into a new or empty directory");
     }
-    fs::create_directories(dir, ec);
-    if (ec) throw config::InputError("cannot create the results directory '" + dir.string() + "' (" + ec.message() + ")");
-    lock->emplace(LockResultsDirectory(dir));
     common::WriteFileAtomically(dir / kManifestName, manifest.Json());
     common::WriteFileAtomically(dir / kResultsName, header);
     common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
     return 0;
   }
-  lock->emplace(LockResultsDirectory(dir));
   if (!there->SameSweep(manifest)) {
     throw config::InputError(dir.string() + " holds results of another sweep ('" + there->name + "', sweep hash " +
                              there->sweep_hash + ", base scene hash " + there->base_hash + ", testbed " +
