@@ -128,9 +128,14 @@ int main(int argc, char** argv) {
   const Clock::time_point t_load = Clock::now();
   const SweepDefinition s = testbed::sweep::LoadSweep(big.string());
   const double load_s = Seconds(t_load);
+  const Clock::time_point t_every = Clock::now();
+  testbed::sweep::CheckEveryRun(s);
+  const double every_s = Seconds(t_every);
   const auto [overhead_s, run_s] = Overhead(s, 300, dir);
   std::printf("sweep of %ld runs: constant-velocity-ppf, a grid over controller.apf.w\n", points);
-  std::printf("  load and check     %.2f s (every run's scene materialised once)\n", load_s);
+  std::printf("  load and check     %.3f s (per axis: each grid value once)\n", load_s);
+  std::printf("  every run checked  %.2f s (sweep check --every-run: every run's scene materialised once), %.0fx\n",
+              every_s, every_s / load_s);
   std::printf("  per-run overhead   %.1f us median (materialise + row) = %.1f%% of RunScene's median %.2f ms "
               "(target <= 10%%)\n",
               overhead_s * 1e6, 100 * overhead_s / run_s, run_s * 1e3);

@@ -202,8 +202,8 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
                       std::to_string(run) + " (the last: " + last_reason + ")");
 }
 
-// Build, with an invalid scene blamed on the sweep entry that made it (`pin_place` for a
-// held distribution).
+// Build, with an invalid scene blamed on the sweep entry that made it (the held
+// distribution, when one is held).
 MaterializedRun Placed(const SweepDefinition& sweep, std::int64_t run, size_t pin_key, const RandomValue::Pin* pin,
                        const std::string& what) {
   const std::string described = Describe(sweep, run) + what + " is not a valid scene: ";

@@ -20,6 +20,7 @@
 #include "engine/simulation.h"
 #include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
+#include "sweep/results_check.h"
 
 namespace testbed::sweep {
 namespace {
@@ -56,9 +57,11 @@ class AppendFile {
   int fd_ = -1;
 };
 
-// How many rows of the shard results.csv already holds (checked to be the shard's first
-// rows in order); the file is cut after them and timings.csv rewritten to match.
-std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const Shard& shard) {
+// How many rows of the shard results.csv already holds (checked as a summary checks them:
+// the shard's first rows in order, every cell of its kind); the file is cut after them and
+// timings.csv rewritten to match.
+std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const SweepManifest& manifest) {
+  const Shard& shard = manifest.shard;
   const fs::path results = dir / kResultsName;
   const std::string text = common::ReadFileText(results).value_or("");
   if (text.empty()) {  // killed before its header was written, or removed: start over
@@ -66,18 +69,11 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
     common::WriteFileAtomically(dir / kTimingsName, "index,wall_s\n");
     return 0;
   }
+  SweepManifest unfinished = manifest;
+  unfinished.complete = false;  // rows may be missing: they are what --resume runs
+  const std::int64_t done = static_cast<std::int64_t>(
+      CheckResults(ParseResults(text, results.string()), unfinished, results.string()).rows.size());
   const std::vector<std::string_view> lines = CompleteLines(text);
-  if (lines.empty() || std::string(lines[0]) + "\n" != header) {
-    throw config::InputError(results.string() + ": its header is not this sweep's; the directory holds other results");
-  }
-  std::int64_t done = 0;
-  for (size_t k = 1; k < lines.size(); ++k, ++done) {
-    const std::int64_t expected = shard.index + done * shard.count;
-    if (RowIndex(lines[k]) != expected) {
-      throw config::InputError(results.string() + ":" + std::to_string(k + 1) + ": expected the row of run " +
-                               std::to_string(expected) + "; the file is not this shard's results in order");
-    }
-  }
   size_t kept = 0;
   for (const std::string_view line : lines) kept += line.size() + 1;
   if (kept != text.size()) fs::resize_file(results, kept);  // a row cut off by a kill
@@ -135,7 +131,7 @@ std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const Swee
     throw config::InputError(dir.string() + " already holds " + (there->complete ? "the results" : "a part") +
                              " of this sweep: --resume finishes it, or choose another --out");
   }
-  return ResumePoint(dir, header, o.shard);
+  return ResumePoint(dir, header, manifest);
 }
 
 bool Kept(Keep keep, Outcome outcome) {

@@ -108,6 +108,25 @@ TEST(SweepRunner, ResumeFinishesAKilledSweepWithoutRedoingRuns) {
   EXPECT_EQ(std::count(timings.begin(), timings.end(), '\n'), 21);
 }
 
+// A results.csv read back by --resume is checked like a summary's input: a bad cell is
+// exit 2 before any run, and the file is left as it was.
+TEST(SweepRunner, ResumeRefusesARowItWouldKeepWrongly) {
+  const SweepDefinition s = Small();
+  const fs::path dir = Dir("resume_bad_cell");
+  RunInto(s, dir, 1);
+  CutResults(dir, 5);
+  std::string results = Slurp(dir / kResultsName);
+  results.replace(results.find(",false,"), 7, ",maybe,");
+  std::ofstream(dir / kResultsName, std::ios::trunc) << results;
+  try {
+    RunInto(s, dir, 1, {}, true);
+    FAIL() << "resumed over a bad row";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'maybe' is not true or false"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Slurp(dir / kResultsName), results);
+}
+
 TEST(SweepRunner, ResumeStartsOverWhenTheResultsFileIsGone) {
   const SweepDefinition s = Small();
   const fs::path whole = Dir("gone_whole"), gone = Dir("gone");
