@@ -62,7 +62,26 @@ ParsedNumber ParseNumber(std::string_view text) {
   return {NumberStatus::kOk, v};
 }
 
+// An integer's digits after an optional '+' (from_chars reads the '-').
+std::string_view IntegerBody(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  return text;
+}
+
 }  // namespace
+
+bool IsNumberText(std::string_view text) { return ParseNumber(text).status != NumberStatus::kNotANumber; }
+
+bool IsIntegerText(std::string_view text) {
+  std::string_view body = IntegerBody(text);
+  if (!body.empty() && body.front() == '-') body.remove_prefix(1);
+  return !body.empty() && body.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+bool IsBoolText(std::string_view text) {
+  const std::string word = Lower(text);
+  return word == "true" || word == "false";
+}
 
 void Fail(const Source& at, const std::string& path, const std::string& message) {
   throw SceneError(at, path, message);
@@ -92,8 +111,7 @@ long ReadInteger(const Node& n, const std::string& path) {
   const std::string expected = "expected an integer, found ";
   if (!n.IsScalar()) Fail(n, path, expected + n.Describe());
   if (n.quoted) Fail(n, path, expected + n.Describe() + "; remove the quotes");
-  std::string_view text = n.text;
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  const std::string_view text = IntegerBody(n.text);
   long v = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
@@ -105,8 +123,7 @@ long ReadInteger(const Node& n, const std::string& path) {
 bool ReadBool(const Node& n, const std::string& path) {
   if (n.IsScalar() && !n.quoted) {
     const std::string word = Lower(n.text);
-    if (word == "true") return true;
-    if (word == "false") return false;
+    if (IsBoolText(word)) return word == "true";
     if (word == "yes" || word == "no" || word == "on" || word == "off" || word == "y" ||
         word == "n") {
       Fail(n, path, "expected a boolean (true or false), found " + Quoted(n.text) +

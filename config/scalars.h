@@ -14,6 +14,13 @@ namespace testbed::config {
 [[noreturn]] void Fail(const Source& at, const std::string& path, const std::string& message);
 [[noreturn]] void Fail(const Node& at, const std::string& path, const std::string& message);
 
+// Whether a plain scalar's text is a number (finite or not: ReadNumber then refuses `.inf`),
+// an integer (in range or not) or a boolean, by the rules of the readers below: what a YAML
+// tag `!!float`, `!!int` or `!!bool` may stand on.
+bool IsNumberText(std::string_view text);
+bool IsIntegerText(std::string_view text);
+bool IsBoolText(std::string_view text);
+
 double ReadNumber(const Node& n, const std::string& path, std::string_view unit);
 long ReadInteger(const Node& n, const std::string& path);
 bool ReadBool(const Node& n, const std::string& path);

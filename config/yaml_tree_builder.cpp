@@ -1,12 +1,9 @@
 #include "config/yaml_tree_builder.h"
 
-#include <cctype>
-#include <charconv>
-#include <string_view>
-#include <system_error>
 #include <utility>
 
 #include "config/config_issue.h"
+#include "config/scalars.h"
 
 namespace testbed::config {
 namespace {
@@ -49,26 +46,13 @@ std::string Mismatch(const std::string& tag, const std::string& found) {
   return "the YAML tag " + ShownTag(tag) + " is on " + found + ", not a value of its type";
 }
 
-// Whether `text` reads as the scalar the core-schema tag names (as config/scalars.h reads it).
+// Whether `text` reads as the scalar the core-schema tag names, by config/scalars.h's rules.
 bool ScalarOfType(const std::string& type, const std::string& text) {
   if (type == "str") return true;
   if (type == "null") return text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL";
-  if (type == "bool") return text == "true" || text == "false" || text == "True" || text == "False" ||
-                             text == "TRUE" || text == "FALSE";
-  std::string_view body = text;
-  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
-  if (type == "int") return !body.empty() && body.find_first_not_of("0123456789") == std::string_view::npos;
-  if (type == "float") {
-    double v = 0;
-    const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
-    const std::string lower = [&] {
-      std::string l(body);
-      for (char& c : l) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      return l;
-    }();
-    return (!body.empty() && ec == std::errc() && ptr == body.data() + body.size()) || lower == ".inf" || lower == ".nan";
-  }
-  return false;
+  if (type == "bool") return IsBoolText(text);
+  if (type == "int") return IsIntegerText(text);
+  return type == "float" && IsNumberText(text);
 }
 
 }  // namespace
