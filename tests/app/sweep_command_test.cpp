@@ -114,7 +114,7 @@ TEST(SweepCli, OutPathsAreCheckedAsRunChecksThem) {
   fs::create_directories(dir / "real");
   fs::create_directory_symlink(dir / "real", dir / "linked");
   const std::string scene = kSource + "/scenes/regression/head-on-none.yaml";
-  for (const std::string out : {(dir / "file" / "sub").string(), (dir / "dangling").string(),
+  for (const std::string& out : {(dir / "file" / "sub").string(), (dir / "dangling").string(),
                                 (dir / "linked").string(), (dir / std::string(250, 'n')).string()}) {
     const Result swept = Cli("sweep run -q " + sweep.string() + " --out " + out);
     const Result ran = Cli("run -q " + scene + " --out " + out);
