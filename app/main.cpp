@@ -166,8 +166,8 @@ std::vector<std::string> RunNames(bool drawn) {
   return names;
 }
 
-// Puts a run's outputs in place; says so when an earlier run's directory kept files the
-// testbed did not write.
+// Puts a run's outputs in place; says so when something of the user's in the old directory
+// could not be put back at its path (it is kept, and named).
 void Commit(OutputDirectory& dir) {
   const std::string warning = dir.Commit();
   if (!warning.empty()) std::fprintf(stderr, "testbed: warning: %s\n", warning.c_str());

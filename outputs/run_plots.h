@@ -33,7 +33,7 @@ std::vector<std::pair<std::string, std::string>> PlotScripts(const engine::Scene
 
 // Writes every figure of PlotNames() in every format, with its NAME.gp and the *.dat
 // files, into `dir` (created if needed) and returns their paths. gnuplot runs in a scratch
-// directory beside `dir`; the files are moved into place only when every figure was
+// directory made inside `dir`; the files are moved into place only when every figure was
 // written whole, so `dir` gets all of them or none. PDFs carry a fixed creation date (the
 // same bytes every time). Throws std::invalid_argument for no runs and std::runtime_error
 // when gnuplot is missing or fails (naming the command, its exit status and its first
