@@ -47,7 +47,9 @@ struct ParsedNumber {
 ParsedNumber ParseNumber(std::string_view text) {
   std::string_view body = text;
   if (!body.empty() && body.front() == '+') body.remove_prefix(1);  // from_chars has no '+'
-  if (body.empty() || body.front() == '+') return {NumberStatus::kNotANumber};
+  if (body.empty() || body.front() == '+' || (body.size() < text.size() && body.front() == '-')) {
+    return {NumberStatus::kNotANumber};  // "++1", "+-1"
+  }
   std::string_view unsigned_body = body.front() == '-' ? body.substr(1) : body;
   const std::string word = Lower(unsigned_body);
   if (word == ".inf" || word == ".nan" || word == "inf" || word == "nan" || word == "infinity") {
@@ -62,10 +64,12 @@ ParsedNumber ParseNumber(std::string_view text) {
   return {NumberStatus::kOk, v};
 }
 
-// An integer's digits after an optional '+' (from_chars reads the '-').
+// An integer's text for from_chars (which reads a '-' but no '+'): without a leading '+',
+// and empty (no integer) for "+-5".
 std::string_view IntegerBody(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  return text;
+  if (text.empty() || text.front() != '+') return text;
+  text.remove_prefix(1);
+  return !text.empty() && text.front() == '-' ? std::string_view() : text;
 }
 
 }  // namespace

@@ -101,6 +101,21 @@ std::string Busy(const std::string& shown, const fs::path& sibling) {
          "); wait for it to finish, or choose another --out";
 }
 
+// Removes previous outputs whose listed paths are gone: their mark and markers, then the
+// directory. While anything else is left (a user's file that could not go back), the
+// previous marker stays, removed last, so that the next claim still knows to put it back.
+// Returns whether the directory is gone.
+bool RemovePrevious(const fs::path& previous) {
+  std::error_code ec;
+  fs::remove(previous / kOutputMark, ec);
+  fs::remove(previous / kStagingMarker, ec);
+  for (const fs::directory_entry& e : fs::directory_iterator(previous, ec)) {
+    if (e.path().filename() != kPreviousMarker) return false;
+  }
+  fs::remove(previous / kPreviousMarker, ec);
+  return ::rmdir(previous.c_str()) == 0;
+}
+
 // Swaps two directories' names atomically, or (on a file system without
 // RENAME_EXCHANGE) moves `b` aside to `aside` and `a` in its place. Returns where `b`'s
 // old contents are.
@@ -112,8 +127,13 @@ fs::path Exchange(const fs::path& a, const fs::path& b, const fs::path& aside) {
   }
   std::error_code ec;
   fs::rename(b, aside, ec);
-  if (!ec) fs::rename(a, b, ec);
   if (ec) throw std::runtime_error("cannot replace '" + b.string() + "' with the new outputs: " + ec.message());
+  fs::rename(a, b, ec);
+  if (ec) {
+    std::error_code back;
+    fs::rename(aside, b, back);  // the old outputs where they were
+    throw std::runtime_error("cannot replace '" + b.string() + "' with the new outputs: " + ec.message());
+  }
   return aside;
 }
 
@@ -138,8 +158,7 @@ void PutBack(const fs::path& previous, const fs::path& target, const std::string
     }
   }
   if (mark) RemoveListed(previous, *mark);
-  for (const std::string& own : OwnNames()) fs::remove(previous / own, ec);
-  if (::rmdir(previous.c_str()) != 0) {
+  if (!RemovePrevious(previous)) {
     Refuse(Quote(previous) + " holds what an interrupted run left and the testbed cannot place; move it by hand");
   }
 }
@@ -147,7 +166,7 @@ void PutBack(const fs::path& previous, const fs::path& target, const std::string
 // Clears the hidden sibling `path` of an interrupted run: a staging directory is removed,
 // previous outputs put back. Anything else there is not the testbed's: refused.
 void ClearLeftover(const fs::path& path, const fs::path& target, const std::string& name, const std::string& shown) {
-  const std::string not_ours = Quote(path) + " is in the way of the outputs and is not the testbed's; remove it";
+  const std::string not_ours = Quote(path) + " is in the way of the outputs and is not the testbed's; move it away";
   if (!IsDirectory(path)) Refuse(not_ours);
   std::optional<common::DirectoryLock> lock;
   try {
@@ -161,7 +180,7 @@ void ClearLeftover(const fs::path& path, const fs::path& target, const std::stri
   } else if (MarkerTarget(path, kStagingMarker) == name) {
     std::error_code ec;
     fs::remove_all(path, ec);  // all written by the run that was killed
-  } else {
+  } else if (::rmdir(path.c_str()) != 0) {  // an empty one (a kill before its marker) is no one's
     Refuse(not_ours);
   }
 }
@@ -171,10 +190,20 @@ common::DirectoryLock TakeStaging(const fs::path& staging, const fs::path& targe
                                   const std::string& shown) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (::mkdir(staging.c_str(), 0777) == 0) {
-      std::optional<common::DirectoryLock> lock = common::DirectoryLock::TryLock(staging);
+      std::optional<common::DirectoryLock> lock;
+      try {
+        lock = common::DirectoryLock::TryLock(staging);
+      } catch (const std::system_error&) {  // removed by another claim in between
+      }
       if (!lock || !lock->Holds(staging)) Refuse(Busy(shown, staging));
-      WriteMarker(staging, kStagingMarker, name);
-      common::WriteFileAtomically(staging / kOutputMark, OutputMarkText({}));
+      try {
+        WriteMarker(staging, kStagingMarker, name);
+        common::WriteFileAtomically(staging / kOutputMark, OutputMarkText({}));
+      } catch (...) {
+        std::error_code ec;
+        fs::remove_all(staging, ec);  // made and locked here: no unmarked staging is left behind
+        throw;
+      }
       return std::move(*lock);
     }
     if (errno != EEXIST) Refuse("cannot create the output directory " + shown + " (" + std::strerror(errno) + ")");
@@ -278,12 +307,12 @@ OutputDirectory OutputDirectory::Claim(const fs::path& dir, std::vector<std::str
   if (Exists(aside)) ClearLeftover(aside, target, name, shown);
   if (!IsDirectory(target)) return claimed;
   const std::optional<OutputMark> mark = ReadOutputMark(target, final_dir);
+  RemoveOwnMarkers(target, name);  // an interrupted swap's, even in a directory without a mark
   if (!mark) {
     if (IsEmptyDirectory(target)) return claimed;
     Refuse("the output directory " + shown + " is not empty and was not written by the testbed (it has no " +
            std::string(kOutputMark) + "); choose another --out, or empty it");
   }
-  RemoveOwnMarkers(target, name);
   for (const std::string& entry : UnlistedEntries(target, *mark, OwnNames())) {
     if (Declared(claimed.writes_, entry)) Refuse(InTheWay(final_dir, entry));
   }
@@ -336,7 +365,13 @@ std::string OutputDirectory::Commit() {
   }
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
-  common::WriteFileAtomically(staging_ / kOutputMark, OutputMarkText(paths));
+  const std::string mark = OutputMarkText(paths);
+  if (mark.size() > kMaxMarkBytes) {  // the next run would refuse it
+    throw std::runtime_error("the run wrote " + std::to_string(paths.size()) + " files into '" + final_.string() +
+                             "', more than its mark may list (" + std::to_string(kMaxMarkBytes >> 20) +
+                             " MiB); keep fewer frames (output.render.frames)");
+  }
+  common::WriteFileAtomically(staging_ / kOutputMark, mark);
 
   if (!replacing) {
     fs::rename(staging_, target_, ec);
@@ -357,9 +392,7 @@ std::string OutputDirectory::Commit() {
     if (!MoveEntry(previous / entry, target_ / entry)) kept.push_back(entry);
   }
   if (old) RemoveListed(previous, *old);
-  for (const std::string& own : OwnNames()) fs::remove(previous / own, ec);
-  if (::rmdir(previous.c_str()) == 0) return "";
-  WriteMarker(previous, kPreviousMarker, name);  // all left is theirs: the next claim puts it back
+  if (RemovePrevious(previous)) return "";
   std::string names;
   for (const std::string& k : kept) names += (names.empty() ? "" : ", ") + k;
   return "kept " + Quote(previous) + ": it holds what the testbed did not write and could not put back in " +

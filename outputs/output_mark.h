@@ -17,7 +17,7 @@
 namespace testbed::outputs {
 
 inline constexpr const char* kOutputMark = ".testbed-output";
-inline constexpr std::size_t kMaxMarkBytes = std::size_t{16} << 20;  // 16 MiB: ~700,000 frames
+inline constexpr std::size_t kMaxMarkBytes = std::size_t{64} << 20;  // 64 MiB: ~2.8 million frames
 
 struct OutputMark {
   std::vector<std::string> entries;  // relative paths, as listed

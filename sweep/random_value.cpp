@@ -28,6 +28,7 @@ struct RandomValue::Impl {
   bool scalar_options = false;                // choice: every option a plain scalar
   std::vector<std::shared_ptr<const Impl>> children;  // options, map values, items, repeat {count, item}
   int id = -1;                                // a distribution's number in its value (Pin)
+  int first_id = 0, end_id = 0;               // the numbers of the distributions in it, itself included
   std::string path;                           // its key path in the sweep file
 };
 
@@ -45,6 +46,7 @@ struct ParseContext {
 };
 
 std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path, ParseContext* context);
+std::shared_ptr<Impl> ParseBody(const Node& node, const std::string& path, ParseContext* context);
 
 bool IsRandom(const Impl& v) { return v.kind != Kind::kFixed; }
 
@@ -179,9 +181,16 @@ void ParseRepeat(const Node& n, const std::string& path, Impl* v, ParseContext* 
 }
 
 std::shared_ptr<const Impl> ParseImpl(const Node& node, const std::string& path, ParseContext* context) {
+  std::shared_ptr<Impl> v = ParseBody(node, path, context);
+  v->end_id = context->next_id;
+  return v;
+}
+
+std::shared_ptr<Impl> ParseBody(const Node& node, const std::string& path, ParseContext* context) {
   auto v = std::make_shared<Impl>();
   v->node = node;
   v->path = path;
+  v->first_id = context->next_id;
   if (node.IsMap() && node.entries.size() == 1 &&
       std::find(kDistributions.begin(), kDistributions.end(), node.entries[0].key) != kDistributions.end()) {
     const Node::Entry& e = node.entries[0];
@@ -275,6 +284,12 @@ void Distributions(const Impl& v, std::vector<const Impl*>* out) {
   for (const auto& c : v.children) Distributions(*c, out);
 }
 
+// Whether the pinned distribution lies in `v`: a choice then takes the option holding it
+// and a repeat makes at least one item, so that the pin is drawn.
+bool Holds(const Impl& v, const RandomValue::Pin* pin) {
+  return pin && v.first_id <= pin->distribution && pin->distribution < v.end_id;
+}
+
 Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, const CellSink& cells,
               const RandomValue::Pin* pin) {
   const bool pinned = pin && pin->distribution == v.id;
@@ -299,8 +314,11 @@ Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, cons
       return Node::Scalar(text, false, v.node.source);
     }
     case Kind::kChoice: {
-      const auto k = pinned ? static_cast<size_t>(pin->variant)
-                            : static_cast<size_t>(math::UniformInteger(rng, 0, static_cast<std::int64_t>(v.children.size()) - 1));
+      auto k = pinned ? static_cast<size_t>(pin->variant)
+                      : static_cast<size_t>(math::UniformInteger(rng, 0, static_cast<std::int64_t>(v.children.size()) - 1));
+      for (size_t o = 0; o < v.children.size() && !pinned && Holds(v, pin); ++o) {
+        if (Holds(*v.children[o], pin)) k = o;
+      }
       const Impl& option = *v.children[k];
       cells(key, !v.names[k].empty() ? v.names[k] : v.scalar_options ? option.node.text : std::to_string(k));
       return DrawImpl(option, rng, key, cells, pin);
@@ -308,7 +326,8 @@ Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, cons
     case Kind::kRepeat: {
       const Node count = DrawImpl(*v.children[0], rng, config::ChildKey(key, "count"), cells, pin);
       Node list = Node::Sequence(v.node.source);
-      const long n = std::stol(count.text);
+      long n = std::stol(count.text);
+      if (n == 0 && Holds(*v.children[1], pin) && MaxCountOf(*v.children[0]) > 0) n = 1;
       for (long k = 0; k < n; ++k) {
         list.items.push_back(DrawImpl(*v.children[1], rng, config::IndexKey(key, static_cast<size_t>(k)), cells, pin));
       }

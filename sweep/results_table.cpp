@@ -1,6 +1,7 @@
 #include "sweep/results_table.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -201,6 +202,13 @@ std::optional<std::int64_t> RowIndex(std::string_view line) {
     return std::nullopt;
   }
   return std::stoll(std::string(cell));
+}
+
+std::optional<double> FiniteCell(std::string_view cell) {
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 ResultsTable ReadResults(const std::filesystem::path& path) {

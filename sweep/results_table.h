@@ -56,6 +56,10 @@ std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line);
 // off by a kill is not one.
 std::vector<std::string_view> CompleteLines(std::string_view text);
 
+// The finite number a number cell holds (checked: results_check.h), or nothing for an
+// empty cell, "nan" or "inf" (left out of quantiles and figures).
+std::optional<double> FiniteCell(std::string_view cell);
+
 // The run index a results.csv or timings.csv row starts with; nothing for another cell.
 std::optional<std::int64_t> RowIndex(std::string_view line);
 

@@ -6,6 +6,7 @@
 
 #include "common/file_text.h"
 #include "config/config_issue.h"
+#include "sweep/results_table.h"
 
 namespace testbed::sweep {
 
@@ -172,6 +173,12 @@ SweepManifest ManifestFrom(const nlohmann::json& j, const std::string& file) {
   m.grid = r.Strings("grid");
   if (m.methods.empty()) r.Fail("methods", "a sweep has at least one method");
   if (m.columns.empty() || m.columns.front() != "method") r.Fail("columns", "the first column is 'method'");
+  std::vector<std::string> taken = {"index", "outcome", "reason"};  // results.csv's other columns
+  taken.insert(taken.end(), MetricColumns().begin(), MetricColumns().end());
+  for (const std::string& c : m.columns) {
+    if (std::find(taken.begin(), taken.end(), c) != taken.end()) r.Fail("columns", "'" + c + "' is there twice, or a fixed column's name");
+    taken.push_back(c);
+  }
   for (const auto* keys : {&m.groups, &m.grid}) {
     for (const std::string& key : *keys) {
       if (std::find(m.columns.begin(), m.columns.end(), key) == m.columns.end()) {

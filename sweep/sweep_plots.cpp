@@ -42,7 +42,7 @@ std::map<std::string, std::vector<double>> ByMethod(const ResultsTable& t, const
   std::map<std::string, std::vector<double>> out;
   const size_t method = t.Column("method"), c = t.Column(column);
   for (const auto& row : t.rows) {
-    if (!row[c].empty()) out[row[method]].push_back(std::stod(row[c]));
+    if (const auto v = FiniteCell(row[c])) out[row[method]].push_back(*v);
   }
   for (auto& [name, values] : out) std::sort(values.begin(), values.end());
   return out;

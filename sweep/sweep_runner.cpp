@@ -78,19 +78,17 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   for (const std::string_view line : lines) kept += line.size() + 1;
   if (kept != text.size()) fs::resize_file(results, kept);  // a row cut off by a kill
 
-  const fs::path timings = dir / kTimingsName;
+  // The timings of done runs, checked as a merge checks them (a kill between a row and its
+  // timing leaves one missing; a timing past the rows is of a run that is redone).
   std::string timing_text = "index,wall_s\n";
-  const std::string old_timings = common::ReadFileText(timings).value_or("");  // the views below point into it
-  const std::vector<std::string_view> timing_lines = CompleteLines(old_timings);
-  // Those of done runs (a kill between a row and its timing leaves one missing).
   const std::int64_t last_done = shard.index + (done - 1) * shard.count;
-  for (size_t k = 1; k < timing_lines.size(); ++k) {
-    const std::optional<std::int64_t> index = RowIndex(timing_lines[k]);
-    if (index && *index <= last_done) {
-      timing_text += std::string(timing_lines[k]) + "\n";
+  std::error_code ec;
+  if (fs::exists(dir / kTimingsName, ec)) {  // a kill right after results.csv's header leaves none
+    for (const TimingRow& row : ReadCheckedTimings(dir, unfinished)) {
+      if (row.index <= last_done) timing_text += row.line;
     }
   }
-  common::WriteFileAtomically(timings, timing_text);
+  common::WriteFileAtomically(dir / kTimingsName, timing_text);
   return done;
 }
 

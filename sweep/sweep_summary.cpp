@@ -54,14 +54,14 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
   t->inadmissible += !admissible;
   t->riccati += row[c.riccati] != "0";
   t->claim += outcome == Outcome::kSuccess && admissible;
-  if (!row[c.reach].empty()) t->reach.push_back(std::stod(row[c.reach]));
-  if (!row[c.clearance].empty()) t->clearance.push_back(std::stod(row[c.clearance]));
+  if (const auto v = FiniteCell(row[c.reach])) t->reach.push_back(*v);
+  if (const auto v = FiniteCell(row[c.clearance])) t->clearance.push_back(*v);
   if (row[c.slack].empty()) return;  // no safety filter
   ++t->filtered;
   t->slack += row[c.slack] != "0";
   t->filter_failed += row[c.filter_failures] != "0";
-  t->barrier_active.push_back(std::stod(row[c.barrier_active]));
-  if (!row[c.min_barrier].empty()) t->min_barrier.push_back(std::stod(row[c.min_barrier]));
+  if (const auto v = FiniteCell(row[c.barrier_active])) t->barrier_active.push_back(*v);
+  if (const auto v = FiniteCell(row[c.min_barrier])) t->min_barrier.push_back(*v);
 }
 
 double Rate(std::int64_t k, std::int64_t n) { return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0; }

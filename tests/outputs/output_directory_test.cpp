@@ -158,7 +158,7 @@ TEST(OutputDirectory, AMarkThatIsNoRegularFileIsRefused) {
   EXPECT_NE(ClaimRefusal(fifo).find("is not a regular file"), std::string::npos);  // and did not block
   const fs::path huge = base / "huge";
   Write(huge / kOutputMark, std::string(kMaxMarkBytes + 1, '#'));
-  EXPECT_NE(ClaimRefusal(huge).find("holds more than 16 MiB"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(huge).find("holds more than 64 MiB"), std::string::npos);
   EXPECT_EQ(Slurp(linked / "metrics.json"), "old");
 }
 
@@ -189,23 +189,23 @@ TEST(OutputDirectory, AHiddenSiblingIsRemovedOnlyWhenItsMarkerNamesThisDirectory
   // A user's directory at the staging name, even one an older testbed marked as its output.
   Write(StagingOf(out) / "thesis.tex", "precious");
   Write(StagingOf(out) / kOutputMark, "# testbed\nthesis.tex\n");
-  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; remove it"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; move it away"), std::string::npos);
   // A marker naming another directory is no better.
   Write(StagingOf(out) / ".testbed-staging", "b\n");
-  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; remove it"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; move it away"), std::string::npos);
   Write(StagingOf(out) / ".testbed-previous", "b\n");
-  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; remove it"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; move it away"), std::string::npos);
   EXPECT_EQ(Slurp(StagingOf(out) / "thesis.tex"), "precious");
   fs::remove_all(StagingOf(out));
   // The same at the rename fallback's name.
   Write(AsideOf(out) / "thesis.tex", "precious");
-  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; remove it"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; move it away"), std::string::npos);
   EXPECT_EQ(Slurp(AsideOf(out) / "thesis.tex"), "precious");
   EXPECT_FALSE(fs::exists(StagingOf(out)));
   // A file there is in the way too.
   fs::remove_all(AsideOf(out));
   Write(StagingOf(out), "a file");
-  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; remove it"), std::string::npos);
+  EXPECT_NE(ClaimRefusal(out).find("is not the testbed's; move it away"), std::string::npos);
   EXPECT_EQ(Slurp(StagingOf(out)), "a file");
 }
 
@@ -219,6 +219,31 @@ TEST(OutputDirectory, NamesOfTheHiddenSiblingsAreNoOutputDirectories) {
   }
   EXPECT_NE(ClaimRefusal(base / std::string(239, 'n')).find("at most 238"), std::string::npos);
   EXPECT_NO_THROW(OutputDirectory::Claim(base / std::string(238, 'n'), kWrites));
+}
+
+// A kill between the staging's mkdir and its marker leaves it empty and unmarked: no one's,
+// removed (rmdir removes nothing else), so that it blocks no later run.
+TEST(OutputDirectory, AnEmptyUnmarkedStagingIsNoOnesAndRemoved) {
+  const fs::path out = Scratch("empty_staging") / "run";
+  fs::create_directories(StagingOf(out));
+  OutputDirectory dir = OutputDirectory::Claim(out, kWrites);
+  Write(dir.staging() / "metrics.json", "new");
+  EXPECT_EQ(dir.Commit(), "");
+  EXPECT_EQ(Slurp(out / "metrics.json"), "new");
+}
+
+// A kill after the previous marker went into an empty directory without a mark (before
+// the swap) leaves only that marker: the directory is still the user's empty one.
+TEST(OutputDirectory, AStrayMarkerInAnUnmarkedDirectoryIsCleared) {
+  const fs::path out = Scratch("stray_marker") / "run";
+  Write(out / ".testbed-previous", "run\n");
+  {
+    OutputDirectory dir = OutputDirectory::Claim(out, kWrites);
+    EXPECT_FALSE(fs::exists(out / ".testbed-previous"));
+  }
+  Write(out / ".testbed-previous", "other\n");  // naming another directory: not this one's marker
+  EXPECT_NE(ClaimRefusal(out).find("not empty and was not written by the testbed"), std::string::npos);
+  EXPECT_EQ(Slurp(out / ".testbed-previous"), "other\n");
 }
 
 TEST(OutputDirectory, RemovesTheStagingOfAKilledRun) {
@@ -259,6 +284,24 @@ TEST(OutputDirectory, PutsBackWhatAKillDuringTheSwapLeft) {
   EXPECT_EQ(Slurp(out2 / "metrics.json"), "old");
   EXPECT_FALSE(fs::exists(AsideOf(out2)));
   EXPECT_FALSE(fs::exists(out2 / ".testbed-previous"));
+}
+
+// A file of the user's that cannot go back (something took its place) keeps its previous
+// outputs marked, so that a later claim, once the place is free, puts it back.
+TEST(OutputDirectory, WhatCannotGoBackStaysMarkedForTheNextClaim) {
+  const fs::path out = Scratch("cannot_go_back") / "run";
+  CommitRun(out, {"metrics.json"}, "new");
+  Write(out / "notes.txt", "in the way");
+  const fs::path previous = StagingOf(out);
+  Write(previous / "notes.txt", "mine");
+  Write(previous / kOutputMark, "# testbed\nmetrics.json\n");
+  Write(previous / ".testbed-previous", "run\n");
+  EXPECT_NE(ClaimRefusal(out).find("cannot go back"), std::string::npos);
+  EXPECT_EQ(Slurp(previous / "notes.txt"), "mine");
+  EXPECT_EQ(Slurp(previous / ".testbed-previous"), "run\n");
+  fs::rename(out / "notes.txt", out.parent_path() / "moved.txt");
+  OutputDirectory dir = OutputDirectory::Claim(out, kWrites);
+  EXPECT_EQ(Slurp(out / "notes.txt"), "mine");
 }
 
 // Item 3: what the user added stays at its path, run after run.

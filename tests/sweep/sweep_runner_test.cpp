@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "config/config_issue.h"
+#include "sweep/results_check.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_merge.h"
 #include "sweep/sweep_summary.h"
@@ -108,23 +111,28 @@ TEST(SweepRunner, ResumeFinishesAKilledSweepWithoutRedoingRuns) {
   EXPECT_EQ(std::count(timings.begin(), timings.end(), '\n'), 21);
 }
 
-// A results.csv read back by --resume is checked like a summary's input: a bad cell is
-// exit 2 before any run, and the file is left as it was.
+// What --resume keeps of results.csv and timings.csv is checked as a summary and a merge
+// check it: a bad cell is exit 2 before any run, and the file is left as it was.
 TEST(SweepRunner, ResumeRefusesARowItWouldKeepWrongly) {
   const SweepDefinition s = Small();
-  const fs::path dir = Dir("resume_bad_cell");
-  RunInto(s, dir, 1);
-  CutResults(dir, 5);
-  std::string results = Slurp(dir / kResultsName);
-  results.replace(results.find(",false,"), 7, ",maybe,");
-  std::ofstream(dir / kResultsName, std::ios::trunc) << results;
-  try {
-    RunInto(s, dir, 1, {}, true);
-    FAIL() << "resumed over a bad row";
-  } catch (const config::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'maybe' is not true or false"), std::string::npos) << e.what();
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
+      {kResultsName, ",false,", ",maybe,", "'maybe' is not true or false"},
+      {kTimingsName, "\n2,", "\n2,abc", "is not a finite number >= 0"}};
+  for (const auto& [file, from, to, want] : cases) {
+    const fs::path dir = Dir("resume_bad_" + file);
+    RunInto(s, dir, 1);
+    CutResults(dir, 5);
+    std::string text = Slurp(dir / file);
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir / file, std::ios::trunc) << text;
+    try {
+      RunInto(s, dir, 1, {}, true);
+      ADD_FAILURE() << "resumed over a bad row of " << file;
+    } catch (const config::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(Slurp(dir / file), text);
   }
-  EXPECT_EQ(Slurp(dir / kResultsName), results);
 }
 
 TEST(SweepRunner, ResumeStartsOverWhenTheResultsFileIsGone) {
@@ -327,6 +335,26 @@ TEST_F(MergeInputs, EveryManifestFieldIsChecked) {
     EXPECT_NE(message.find(want), std::string::npos) << to << ": " << message;
     std::ofstream(Shard(2) / kManifestName, std::ios::trunc) << manifest;
   }
+}
+
+TEST_F(MergeInputs, ColumnsMayNotRepeatOrTakeAFixedColumnsName) {
+  Replace(0, kManifestName, "\"sample\",", "\"reach_time\",");
+  EXPECT_NE(Refusal().find("columns: 'reach_time' is there twice, or a fixed column's name"), std::string::npos);
+}
+
+// Numbers the check accepts are read as the check reads them: a subnormal (std::stod
+// throws on it) and a NaN give a summary, the NaN left out of the quantiles.
+TEST_F(MergeInputs, EveryNumberTheCheckAcceptsSummarises) {
+  const std::optional<SweepManifest> m = ReadManifest(Shard(0));
+  ResultsTable t = ReadCheckedResults(Shard(0), *m);
+  const size_t clearance = t.Column("min_clearance");
+  t.rows[0][clearance] = "1e-310";
+  t.rows[1][clearance] = "nan";
+  t.rows[2][clearance] = "inf";
+  const ResultsTable checked = CheckResults(t, *m, "results.csv");
+  nlohmann::ordered_json summary;
+  EXPECT_NO_THROW(summary = Summarize(*m, checked));
+  EXPECT_EQ(summary["all"]["min_clearance_m"]["count"].get<int>(), 5);  // 7 rows, nan and inf left out
 }
 
 TEST_F(MergeInputs, ResultsAndTimingsAreChecked) {
