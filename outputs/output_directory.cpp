@@ -86,13 +86,16 @@ void RemoveOwnMarkers(const fs::path& dir, const std::string& name) {
   }
 }
 
+// Whether renameat2 failed for want of the flag on this file system (not for the paths).
+bool FlagUnsupported(int err) { return err == EINVAL || err == ENOSYS || err == ENOTSUP; }
+
 // Moves `from` to `to`, never over something there; creates `to`'s missing parents.
 // Returns whether it moved.
 bool MoveEntry(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return true;
-  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) return false;
+  if (!FlagUnsupported(errno)) return false;
   return !Exists(to) && ::rename(from.c_str(), to.c_str()) == 0;  // no RENAME_NOREPLACE here
 }
 
@@ -116,13 +119,28 @@ bool RemovePrevious(const fs::path& previous) {
   return ::rmdir(previous.c_str()) == 0;
 }
 
+// Ends previous outputs once the new ones are in `target`: moves `theirs` (their unlisted
+// entries) back to the same paths in `target`, deletes what `mark` lists, and removes
+// them. Returns the entries that could not go back; *gone says whether `previous` is.
+std::vector<std::string> EndPrevious(const fs::path& previous, const fs::path& target,
+                                     const std::optional<OutputMark>& mark, const std::vector<std::string>& theirs,
+                                     bool* gone) {
+  std::vector<std::string> kept;
+  for (const std::string& entry : theirs) {
+    if (!MoveEntry(previous / entry, target / entry)) kept.push_back(entry);
+  }
+  if (mark) RemoveListed(previous, *mark);
+  *gone = RemovePrevious(previous);
+  return kept;
+}
+
 // Swaps two directories' names atomically, or (on a file system without
 // RENAME_EXCHANGE) moves `b` aside to `aside` and `a` in its place. Returns where `b`'s
 // old contents are.
 fs::path Exchange(const fs::path& a, const fs::path& b, const fs::path& aside) {
   if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) return a;
   const int err = errno;
-  if (err != EINVAL && err != ENOSYS && err != ENOTSUP) {
+  if (!FlagUnsupported(err)) {
     throw std::runtime_error("cannot replace '" + b.string() + "' with the new outputs: " + std::strerror(err));
   }
   std::error_code ec;
@@ -151,16 +169,14 @@ void PutBack(const fs::path& previous, const fs::path& target, const std::string
     return;
   }
   const std::optional<OutputMark> mark = ReadOutputMark(previous, previous);
-  for (const std::string& entry : UnlistedEntries(previous, mark.value_or(OutputMark{}), OwnNames())) {
-    if (!MoveEntry(previous / entry, target / entry)) {
-      Refuse(Quote(previous / entry) + ", left by an interrupted run, is not the testbed's and cannot go back to " +
-             Quote(target / entry) + " (something is there); move it by hand");
-    }
+  bool gone = false;
+  const std::vector<std::string> kept =
+      EndPrevious(previous, target, mark, UnlistedEntries(previous, mark.value_or(OutputMark{}), OwnNames()), &gone);
+  if (!kept.empty()) {
+    Refuse(Quote(previous / kept.front()) + ", left by an interrupted run, is not the testbed's and cannot go back to " +
+           Quote(target / kept.front()) + " (something is there); move it by hand");
   }
-  if (mark) RemoveListed(previous, *mark);
-  if (!RemovePrevious(previous)) {
-    Refuse(Quote(previous) + " holds what an interrupted run left and the testbed cannot place; move it by hand");
-  }
+  if (!gone) Refuse(Quote(previous) + " holds what an interrupted run left and the testbed cannot place; move it by hand");
 }
 
 // Clears the hidden sibling `path` of an interrupted run: a staging directory is removed,
@@ -297,10 +313,8 @@ OutputDirectory OutputDirectory::Claim(const fs::path& dir, std::vector<std::str
   const std::string name = target.filename().string();
   const fs::path staging = target.parent_path() / common::StagingName(name);
   std::error_code ec;
-  if (!IsDirectory(target.parent_path())) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) Refuse("cannot create the output directory " + shown + " (" + ec.message() + ")");
-  }
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) Refuse("cannot create the output directory " + shown + " (" + ec.message() + ")");
   common::DirectoryLock lock = TakeStaging(staging, target, name, shown);
   OutputDirectory claimed(final_dir, target, staging, std::move(writes), std::move(lock));  // removes staging on a throw
   const fs::path aside = target.parent_path() / common::PreviousName(name);
@@ -387,12 +401,9 @@ std::string OutputDirectory::Commit() {
   const fs::path previous = Exchange(staging_, target_, target_.parent_path() / common::PreviousName(name));
   committed_ = true;
   fs::remove(target_ / kStagingMarker, ec);
-  std::vector<std::string> kept;
-  for (const std::string& entry : theirs) {
-    if (!MoveEntry(previous / entry, target_ / entry)) kept.push_back(entry);
-  }
-  if (old) RemoveListed(previous, *old);
-  if (RemovePrevious(previous)) return "";
+  bool gone = false;
+  const std::vector<std::string> kept = EndPrevious(previous, target_, old, theirs, &gone);
+  if (gone) return "";
   std::string names;
   for (const std::string& k : kept) names += (names.empty() ? "" : ", ") + k;
   return "kept " + Quote(previous) + ": it holds what the testbed did not write and could not put back in " +

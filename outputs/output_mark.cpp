@@ -155,7 +155,7 @@ std::string OutputMarkText(const std::vector<std::string>& entries) {
 
 std::optional<OutputMark> ReadOutputMark(const fs::path& dir, const fs::path& shown) {
   const std::string file = "'" + (shown / kOutputMark).string() + "'";
-  const Fd root(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  const Fd root = OpenDirectoryAt(AT_FDCWD, dir.c_str());
   if (!root.ok()) throw config::InputError("cannot open '" + shown.string() + "': " + std::strerror(errno));
   const Fd fd(::openat(root.get(), kOutputMark, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
   if (!fd.ok() && errno == ENOENT) return std::nullopt;
@@ -194,7 +194,7 @@ std::optional<OutputMark> ReadOutputMark(const fs::path& dir, const fs::path& sh
 
 std::vector<std::string> UnlistedEntries(const fs::path& dir, const OutputMark& mark,
                                          const std::vector<std::string>& own) {
-  const Fd root(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  const Fd root = OpenDirectoryAt(AT_FDCWD, dir.c_str());
   if (!root.ok()) throw std::system_error(errno, std::generic_category(), "cannot open '" + dir.string() + "'");
   const std::unordered_set<std::string> listed(mark.entries.begin(), mark.entries.end());
   std::vector<std::string> unlisted;
@@ -204,7 +204,7 @@ std::vector<std::string> UnlistedEntries(const fs::path& dir, const OutputMark& 
 }
 
 void RemoveListed(const fs::path& dir, const OutputMark& mark) {
-  const Fd root(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  const Fd root = OpenDirectoryAt(AT_FDCWD, dir.c_str());
   if (!root.ok()) return;
   std::vector<std::string> entries = mark.entries;
   std::sort(entries.rbegin(), entries.rend());  // "a/b" after "a" in order, so before it here

@@ -351,6 +351,13 @@ Node DrawImpl(const Impl& v, math::CounterRng* rng, const std::string& key, cons
   return v.node;
 }
 
+// Distribution `id` of the value rooted at `v`.
+const Impl& DistributionOf(const Impl& v, int id) {
+  std::vector<const Impl*> all;
+  Distributions(v, &all);
+  return *all.at(static_cast<size_t>(id));
+}
+
 }  // namespace
 
 RandomValue RandomValue::Parse(const Node& node, const std::string& path) {
@@ -367,9 +374,7 @@ std::vector<int> RandomValue::PinVariants() const {
 }
 
 std::string RandomValue::PinText(const Pin& pin) const {
-  std::vector<const Impl*> all;
-  Distributions(*impl_, &all);
-  const Impl& d = *all.at(static_cast<size_t>(pin.distribution));
+  const Impl& d = DistributionOf(*impl_, pin.distribution);
   const bool high = pin.variant == 1;
   const std::string end = high ? "the high end of its support (" : "the low end of its support (";
   switch (d.kind) {
@@ -389,9 +394,7 @@ std::string RandomValue::PinText(const Pin& pin) const {
 }
 
 std::pair<config::Source, std::string> RandomValue::PinPlace(int distribution) const {
-  std::vector<const Impl*> all;
-  Distributions(*impl_, &all);
-  const Impl& d = *all.at(static_cast<size_t>(distribution));
+  const Impl& d = DistributionOf(*impl_, distribution);
   return {d.node.source, d.path};
 }
 

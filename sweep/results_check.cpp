@@ -1,8 +1,6 @@
 #include "sweep/results_check.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -18,21 +16,11 @@ namespace {
                            " (not the results of this sweep as the testbed writes them)");
 }
 
-bool IsCount(std::string_view s) {
-  return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string_view::npos;
-}
-
-bool IsNumber(std::string_view s) {
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
-}
-
 bool Holds(CellKind kind, std::string_view cell) {
   switch (kind) {
     case CellKind::kBool: return cell == "true" || cell == "false";
-    case CellKind::kCount: return IsCount(cell);
-    case CellKind::kNumber: return IsNumber(cell);
+    case CellKind::kCount: return CountCell(cell).has_value();
+    case CellKind::kNumber: return NumberCell(cell).has_value();
     case CellKind::kText: return true;
   }
   return false;
@@ -63,7 +51,7 @@ void CheckRow(const std::vector<std::string>& row, std::int64_t index, const Swe
     if (name == "method" && std::find(m.methods.begin(), m.methods.end(), cell) == m.methods.end()) {
       Refuse(label, line, "column 'method': " + Cell(cell) + " is none of the sweep's methods");
     }
-    if (name == "sample" && !IsCount(cell)) Refuse(label, line, "column 'sample': " + Cell(cell) + " is not a whole number");
+    if (name == "sample" && !CountCell(cell)) Refuse(label, line, "column 'sample': " + Cell(cell) + " is not a whole number");
   }
   const std::optional<Outcome> outcome = OutcomeFromName(row[outcome_at]);
   if (!outcome) Refuse(label, line, "column 'outcome': " + Cell(row[outcome_at]) + " is not an outcome");
@@ -120,17 +108,15 @@ std::vector<TimingRow> ReadCheckedTimings(const std::filesystem::path& dir, cons
     const size_t comma = line.find(',');
     const std::string_view index = line.substr(0, comma);
     const std::string_view wall = comma == std::string_view::npos ? "" : line.substr(comma + 1);
-    if (!IsCount(index)) Refuse(label, k + 1, "index " + Cell(index) + " is not a whole number");
-    const std::int64_t i = std::stoll(std::string(index));
+    const std::optional<std::int64_t> run = CountCell(index);
+    if (!run) Refuse(label, k + 1, "index " + Cell(index) + " is not a whole number");
+    const std::int64_t i = *run;
     const std::int64_t position = (i - m.shard.index) / m.shard.count;
     if (i < m.shard.index || (i - m.shard.index) % m.shard.count != 0 || position >= m.shard_runs || position < next) {
       Refuse(label, k + 1, "run " + std::string(index) + " is not the shard's next run");
     }
-    double seconds = 0;
-    const auto [ptr, ec] = std::from_chars(wall.data(), wall.data() + wall.size(), seconds);
-    if (wall.empty() || ec != std::errc() || ptr != wall.data() + wall.size() || !std::isfinite(seconds) || seconds < 0) {
-      Refuse(label, k + 1, "wall time " + Cell(wall) + " is not a finite number >= 0");
-    }
+    const std::optional<double> seconds = FiniteCell(wall);
+    if (!seconds || *seconds < 0) Refuse(label, k + 1, "wall time " + Cell(wall) + " is not a finite number >= 0");
     next = position + 1;
     out.push_back({i, std::string(line) + "\n"});
   }

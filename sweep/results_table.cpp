@@ -196,20 +196,26 @@ std::vector<std::string_view> CompleteLines(std::string_view text) {
   return lines;
 }
 
-std::optional<std::int64_t> RowIndex(std::string_view line) {
-  const std::string_view cell = line.substr(0, line.find(','));
+std::optional<std::int64_t> CountCell(std::string_view cell) {
   if (cell.empty() || cell.size() > 18 || cell.find_first_not_of("0123456789") != std::string_view::npos) {
     return std::nullopt;
   }
   return std::stoll(std::string(cell));
 }
 
-std::optional<double> FiniteCell(std::string_view cell) {
+std::optional<double> NumberCell(std::string_view cell) {
   double v = 0;
   const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) return std::nullopt;
+  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size()) return std::nullopt;
   return v;
 }
+
+std::optional<double> FiniteCell(std::string_view cell) {
+  const std::optional<double> v = NumberCell(cell);
+  return v && std::isfinite(*v) ? v : std::nullopt;
+}
+
+std::optional<std::int64_t> RowIndex(std::string_view line) { return CountCell(line.substr(0, line.find(','))); }
 
 ResultsTable ReadResults(const std::filesystem::path& path) {
   const std::optional<std::string> text = common::ReadFileText(path);

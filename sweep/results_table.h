@@ -56,6 +56,12 @@ std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line);
 // off by a kill is not one.
 std::vector<std::string_view> CompleteLines(std::string_view text);
 
+// What a cell holds, read as the outputs write it: a whole number of at most 18 digits
+// (counts, indices), or a number (std::from_chars: "inf" and "nan" too); nothing for
+// another cell.
+std::optional<std::int64_t> CountCell(std::string_view cell);
+std::optional<double> NumberCell(std::string_view cell);
+
 // The finite number a number cell holds (checked: results_check.h), or nothing for an
 // empty cell, "nan" or "inf" (left out of quantiles and figures).
 std::optional<double> FiniteCell(std::string_view cell);

@@ -64,11 +64,7 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
     timings.push_back(ReadCheckedTimings(dirs[k], manifests[k]));
   }
 
-  outputs::CheckOutputPath(out);
-  std::error_code ec;
-  if (fs::exists(out, ec) && (!fs::is_directory(out, ec) || !fs::is_empty(out, ec))) {
-    throw config::InputError(out.string() + " exists and is not an empty directory: merge writes into a new one");
-  }
+  outputs::CheckOutputPath(out);  // not a file, a link, below a file
   const SweepManifest& first = manifests.front();
   std::string results = CsvLine(HeaderColumns(first.columns)), timing_text = "index,wall_s\n";
   for (std::int64_t i = 0; i < first.runs; ++i) {
@@ -86,11 +82,12 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   merged.shard = {0, 1};
   merged.shard_runs = merged.runs;
   merged.complete = true;
+  std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw config::InputError("cannot create the results directory '" + out.string() + "' (" + ec.message() + ")");
   const common::DirectoryLock lock = LockResultsDirectory(out);
-  if (!fs::is_empty(out, ec)) {  // filled by another merge between the check above and the lock
-    throw config::InputError(out.string() + " was filled by another process meanwhile: merge writes into a new directory");
+  if (!fs::is_empty(out, ec)) {  // checked under the lock: no other merge can fill it meanwhile
+    throw config::InputError(out.string() + " exists and is not an empty directory: merge writes into a new one");
   }
   // The kept runs' directories, copied (each run is in exactly one shard).
   for (const size_t k : by_index) {

@@ -73,9 +73,7 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   unfinished.complete = false;  // rows may be missing: they are what --resume runs
   const std::int64_t done = static_cast<std::int64_t>(
       CheckResults(ParseResults(text, results.string()), unfinished, results.string()).rows.size());
-  const std::vector<std::string_view> lines = CompleteLines(text);
-  size_t kept = 0;
-  for (const std::string_view line : lines) kept += line.size() + 1;
+  const size_t kept = text.rfind('\n') + 1;  // the complete lines (npos + 1 = 0: none)
   if (kept != text.size()) fs::resize_file(results, kept);  // a row cut off by a kill
 
   // The timings of done runs, checked as a merge checks them (a kill between a row and its
