@@ -206,14 +206,15 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
 // distribution, when one is held).
 MaterializedRun Placed(const SweepDefinition& sweep, std::int64_t run, size_t pin_key, const RandomValue::Pin* pin,
                        const std::string& what) {
-  const std::string described = Describe(sweep, run) + what + " is not a valid scene: ";
+  // Described only on failure: every run of a sweep comes through here.
+  const auto described = [&](const char* why) { return Describe(sweep, run) + what + " is not a valid scene: " + why; };
   try {
     return Build(sweep, run, pin_key, pin);
   } catch (const config::SceneError& e) {
     const auto [place, key] = pin ? sweep.random[pin_key].value.PinPlace(pin->distribution) : Culprit(sweep, run, e.key());
-    throw config::SceneError(place, key, described + e.what());
+    throw config::SceneError(place, key, described(e.what()));
   } catch (const std::invalid_argument& e) {
-    throw config::SceneError(sweep.base_document.source, "scene", described + e.what());
+    throw config::SceneError(sweep.base_document.source, "scene", described(e.what()));
   }
 }
 
