@@ -88,6 +88,7 @@ add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(math)
 add_subdirectory(controllers)
+add_subdirectory(scene)
 add_subdirectory(engine)
 add_subdirectory(outputs)
 add_subdirectory(render)
@@ -96,7 +97,7 @@ add_subdirectory(app)
 
 # --- installation: libraries, public headers, the command line, assets, CMake package ---
 # A header that needs a private dependency (Bullet, yaml-cpp) is not installed.
-install(DIRECTORY common config math controllers engine outputs render sweep app
+install(DIRECTORY common config math controllers scene engine outputs render sweep app
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/testbed
   FILES_MATCHING PATTERN "*.h"
   PATTERN "bullet_shapes.h" EXCLUDE

@@ -26,22 +26,22 @@
 #include "app/sweep_command.h"
 #include "config/overrides.h"
 #include "config/schema_docs.h"
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
-#include "engine/scene_schema.h"
 #include "engine/simulation.h"
 #include "outputs/expectations.h"
 #include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
 #include "outputs/run_directory_reader.h"
 #include "outputs/run_plots.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
+#include "scene/scene_schema.h"
 #include "sweep/sweep_summary.h"
 
 namespace {
 
 using testbed::config::Override;
 using testbed::engine::RunMetrics;
-using testbed::engine::Scene;
+using testbed::scene::Scene;
 using Overrides = std::vector<Override>;
 
 using testbed::app::kExitBadInput;
@@ -152,8 +152,8 @@ std::string PlotsLine(const Scene& scene, const testbed::outputs::OutputReport& 
   if (!report.plots) return "";
   std::string names, formats;
   for (const std::string& name : testbed::outputs::PlotNames()) names += (names.empty() ? "" : ",") + name;
-  for (const testbed::engine::PlotFormat f : scene.output.plots.formats) {
-    formats += (formats.empty() ? "" : ",") + std::string(testbed::engine::kPlotFormatNames.Name(f));
+  for (const testbed::scene::PlotFormat f : scene.output.plots.formats) {
+    formats += (formats.empty() ? "" : ",") + std::string(testbed::scene::kPlotFormatNames.Name(f));
   }
   return "  plots           " + plots.string() + "/{" + names + "}.{" + formats + "} (and .gp, .dat)\n";
 }
@@ -226,7 +226,7 @@ std::string Render(const testbed::outputs::RunArtefacts& run, const testbed::out
 
 int RunCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
                bool quiet, ProgressBar::Mode progress, const std::string& assets) {
-  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
+  const Scene scene = testbed::scene::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.name
                                                     : std::filesystem::path(out_dir);
   std::unique_ptr<testbed::render::RenderSession> session;
@@ -281,20 +281,20 @@ void PrintComparison(const testbed::outputs::PlantComparison& c) {
 }
 
 // The scene as the overrides make it, then on `plant`: each plant's rules are checked at load.
-Scene LoadOnPlant(const std::string& scene_path, Overrides overrides, testbed::engine::PlantType plant) {
+Scene LoadOnPlant(const std::string& scene_path, Overrides overrides, testbed::scene::PlantType plant) {
   const std::string name(ToString(plant));
   overrides.push_back(testbed::config::Set("plant=" + name, "compare (" + name + " plant): --set plant=" + name));
-  return testbed::engine::LoadScene(scene_path, overrides);
+  return testbed::scene::LoadScene(scene_path, overrides);
 }
 
 int CompareCommand(const std::string& scene_path, const Overrides& overrides, const std::string& out_dir,
                    bool quiet, ProgressBar::Mode progress, const std::string& assets) {
-  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
+  const Scene scene = testbed::scene::LoadScene(scene_path, overrides);
   const std::filesystem::path out = out_dir.empty()
                                         ? std::filesystem::path("out") / (scene.name + "-compare")
                                         : std::filesystem::path(out_dir);
-  const Scene kin = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kKinematic);
-  const Scene dyn = LoadOnPlant(scene_path, overrides, testbed::engine::PlantType::kDynamic);
+  const Scene kin = LoadOnPlant(scene_path, overrides, testbed::scene::PlantType::kKinematic);
+  const Scene dyn = LoadOnPlant(scene_path, overrides, testbed::scene::PlantType::kDynamic);
   std::unique_ptr<testbed::render::RenderSession> session;  // one mesh set for both plants
   std::unique_ptr<testbed::engine::RunObserver> kin_rec, dyn_rec;
   if (scene.output.render.enabled) {
@@ -342,7 +342,7 @@ int CheckCommand(const std::vector<std::string>& scenes, const Overrides& overri
   // written.
   std::vector<Scene> loaded;
   for (const std::string& path : scenes) {
-    loaded.push_back(testbed::engine::LoadScene(path, overrides));
+    loaded.push_back(testbed::scene::LoadScene(path, overrides));
     if (out_dir.empty()) continue;
     for (size_t k = 0; k + 1 < loaded.size(); ++k) {
       if (loaded[k].name != loaded.back().name) continue;
@@ -421,10 +421,10 @@ int OverlayCommand(const std::vector<std::string>& run_dirs, const std::string& 
 // The effective scene as canonical YAML on stdout: loading it gives the same scene, and its
 // FNV-1a hash is the scene_hash of the scene's metrics.json.
 int ExportCommand(const std::string& scene_path, const Overrides& overrides) {
-  const Scene scene = testbed::engine::LoadScene(scene_path, overrides);
+  const Scene scene = testbed::scene::LoadScene(scene_path, overrides);
   std::printf("# The effective scene of %s (testbed export); scene_hash %s\n%s", scene_path.c_str(),
-              testbed::engine::SceneHash(scene).c_str(),
-              testbed::engine::CanonicalSceneYaml(scene).c_str());
+              testbed::scene::SceneHash(scene).c_str(),
+              testbed::scene::CanonicalSceneYaml(scene).c_str());
   return 0;
 }
 
@@ -463,7 +463,7 @@ void AddPlantOption(CLI::App* command, Overrides* overrides) {
       ->each([overrides](const std::string& v) {
         overrides->push_back(testbed::config::Set("plant=" + v, "--plant " + v));
       })
-      ->check(CLI::IsMember(testbed::engine::kPlantTypeNames.Names()));
+      ->check(CLI::IsMember(testbed::scene::kPlantTypeNames.Names()));
 }
 
 // --render and --no-plots: shorthands for output keys.

@@ -47,7 +47,7 @@ OpenFn LoadEntryPoint() {
 
 }  // namespace
 
-std::unique_ptr<render::RenderSession> OpenRenderSession(const engine::Scene& scene,
+std::unique_ptr<render::RenderSession> OpenRenderSession(const scene::Scene& scene,
                                                          const std::filesystem::path& assets) {
   static const OpenFn open = LoadEntryPoint();
   return std::unique_ptr<render::RenderSession>(open(scene, assets));

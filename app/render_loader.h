@@ -6,15 +6,15 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/scene.h"
 #include "render/render_module.h"
+#include "scene/scene.h"
 
 namespace testbed::app {
 
 // A render session for `scene` from the module (loaded once per process, never
 // unloaded). Throws std::runtime_error naming the library when it cannot be loaded, and
 // whatever the module's entry point throws.
-std::unique_ptr<render::RenderSession> OpenRenderSession(const engine::Scene& scene,
+std::unique_ptr<render::RenderSession> OpenRenderSession(const scene::Scene& scene,
                                                          const std::filesystem::path& assets);
 
 }  // namespace testbed::app

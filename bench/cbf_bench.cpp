@@ -11,8 +11,8 @@
 
 #include "controllers/cbf_filter.h"
 #include "engine/run_observer.h"
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
+#include "scene/scene_loader.h"
 
 namespace {
 
@@ -54,11 +54,11 @@ double Median(std::vector<double> v) { return Percentile(std::move(v), 0.5); }
 }  // namespace
 
 int main() {
-  const testbed::engine::Scene scene = testbed::engine::LoadSceneFromString(kScene, "cbf_bench");
+  const testbed::scene::Scene scene = testbed::scene::LoadSceneFromString(kScene, "cbf_bench");
   Recorder rec;
   testbed::engine::RunScene(scene, &rec);
   const auto& cbf = std::get<testbed::controllers::CbfFilterConfig>(scene.controller.safety_filter);
-  const testbed::controllers::CbfFilter filter(cbf, testbed::engine::InputLimitsOf(scene.robot),
+  const testbed::controllers::CbfFilter filter(cbf, testbed::scene::InputLimitsOf(scene.robot),
                                                scene.robot.wheelbase, scene.control_period);
   const auto state = filter.MakeState();
   constexpr int kPasses = 5;

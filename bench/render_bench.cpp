@@ -11,12 +11,12 @@
 #include <string>
 #include <unistd.h>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "render/run_recorder.h"
 #include "render/video_encoder.h"
+#include "scene/scene_loader.h"
 
 namespace {
 
@@ -24,13 +24,13 @@ namespace fs = std::filesystem;
 using namespace testbed;
 
 struct Recorded {
-  engine::Scene scene;
+  scene::Scene scene;
   std::unique_ptr<render::RunRecorder> recorder;
 };
 
 Recorded Record(double duration) {
   Recorded out;
-  out.scene = engine::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml");
+  out.scene = scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml");
   out.scene.output.render.fps = 30.0;
   out.scene.duration = duration;
   out.recorder = std::make_unique<render::RunRecorder>(out.scene);

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
+#include "scene/scene_loader.h"
 
 namespace {
 
@@ -62,9 +62,9 @@ std::vector<Row> Measure(const std::vector<int>& sizes, const char* plant, int r
   long steps = 0;
   for (int r = 0; r < rounds; ++r) {
     for (size_t k = 0; k < sizes.size(); ++k) {
-      testbed::engine::LoadSceneFromString(texts[k], "scale.yaml");  // warms the heap, see above
+      testbed::scene::LoadSceneFromString(texts[k], "scale.yaml");  // warms the heap, see above
       auto t0 = Clock::now();
-      const testbed::engine::Scene scene = testbed::engine::LoadSceneFromString(texts[k], "scale.yaml");
+      const testbed::scene::Scene scene = testbed::scene::LoadSceneFromString(texts[k], "scale.yaml");
       load[k].push_back(Seconds(t0));
       t0 = Clock::now();
       const testbed::engine::RunResult result = testbed::engine::RunScene(scene);

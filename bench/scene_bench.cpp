@@ -12,15 +12,15 @@
 #include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
+#include "scene/scene_loader.h"
 
 namespace {
 
-using testbed::engine::Scene;
+using testbed::scene::Scene;
 
 Scene Load(const std::string& id) {
-  return testbed::engine::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/" + id + ".yaml");
+  return testbed::scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/" + id + ".yaml");
 }
 
 // Runs the scene once per iteration; the counter is simulated time per wall second.
@@ -35,7 +35,7 @@ void TimeRuns(benchmark::State& state, const Scene& scene) {
 }
 
 void BM_PaperScene(benchmark::State& state, const std::string& id,
-                   testbed::engine::PlantType plant) {
+                   testbed::scene::PlantType plant) {
   Scene scene = Load(id);
   scene.plant = plant;
   TimeRuns(state, scene);
@@ -44,13 +44,13 @@ void BM_PaperScene(benchmark::State& state, const std::string& id,
 // constant-velocity-ppf, kinematic, with every source of the sensing block on.
 void BM_PaperSceneWithSensing(benchmark::State& state) {
   Scene scene = Load("constant-velocity-ppf");
-  testbed::engine::SensingConfig& c = scene.sensing;
+  testbed::scene::SensingConfig& c = scene.sensing;
   c.obstacles.position_std = 0.05;
   c.obstacles.velocity_std = 0.05;
   c.obstacles.range = 8.0;
   c.obstacles.field_of_view = 3.0;
   c.obstacles.dropout = 0.1;
-  c.obstacles.on_dropout = testbed::engine::DropoutPolicy::kExtrapolate;
+  c.obstacles.on_dropout = testbed::scene::DropoutPolicy::kExtrapolate;
   c.obstacles.latency = 0.05;
   c.state.noise_std.setConstant(0.001);
   c.state.latency = 0.02;
@@ -97,7 +97,7 @@ void BM_DynamicPlantOnly(benchmark::State& state) {
       benchmark::Counter(scene.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-using testbed::engine::PlantType;
+using testbed::scene::PlantType;
 #define PAPER_SCENE(name, id)                                                              \
   BENCHMARK_CAPTURE(BM_PaperScene, name##_kinematic, std::string(id), PlantType::kKinematic) \
       ->Unit(benchmark::kMillisecond);                                                     \

@@ -11,9 +11,9 @@
 #include "controllers/bicycle_model.h"
 #include "controllers/cost_shaping.h"
 #include "controllers/sdc_factorization.h"
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
 #include "math/care_solver.h"
+#include "scene/scene_loader.h"
 
 #ifndef TESTBED_SOURCE_DIR
 #error "TESTBED_SOURCE_DIR must name the source tree (for scenes/)"
@@ -24,7 +24,7 @@ namespace {
 
 namespace ctl = testbed::controllers;
 
-const ctl::SdreConfig& SdreOf(const engine::Scene& scene, const std::string& path) {
+const ctl::SdreConfig& SdreOf(const scene::Scene& scene, const std::string& path) {
   const auto* sdre = std::get_if<ctl::SdreConfig>(&scene.controller.law);
   if (sdre == nullptr) throw std::invalid_argument(path + ": the controller is not SDRE");
   return *sdre;
@@ -47,7 +47,7 @@ std::string PaperScenePath() {
 // The controller computes A at the observation's state, which is the measured state the
 // sample records, and reports the Q it used: the sequence is what it solved.
 SdreProblems RecordSdreRun(const std::string& scene_path) {
-  const engine::Scene scene = engine::LoadScene(scene_path);
+  const scene::Scene scene = scene::LoadScene(scene_path);
   const ctl::SdreConfig& sdre = SdreOf(scene, scene_path);
   const ctl::SdcParams sdc{scene.robot.wheelbase, sdre.alpha, sdre.v_floor};
   SdreProblems s = WithBR(scene.controller.r_diag);
@@ -65,7 +65,7 @@ const SdreProblems& PaperRun() {
 const SdreProblems& RandomStates() {
   static const SdreProblems states = [] {
     const std::string path = PaperScenePath();
-    const engine::Scene scene = engine::LoadScene(path);
+    const scene::Scene scene = scene::LoadScene(path);
     const ctl::SdreConfig& sdre = SdreOf(scene, path);
     const ctl::SdcParams sdc{scene.robot.wheelbase, sdre.alpha, sdre.v_floor};
     const Eigen::Vector2d goal = scene.goal.position;

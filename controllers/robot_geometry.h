@@ -9,7 +9,7 @@
 
 namespace testbed::controllers {
 
-// The robot's size (engine::GeometryOf gives it from a scene's robot).
+// The robot's size (scene::GeometryOf gives it from a scene's robot).
 struct RobotGeometry {
   double wheelbase = 0.5;           // L, rear to front axle (m)
   double track = 0.4;               // between left and right wheels (m)

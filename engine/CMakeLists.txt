@@ -1,14 +1,6 @@
-# Engine: the scene (configuration, schema, rules, loader, canonical form), plants,
-# obstacle motions, Bullet collision world, runs and their metrics.
+# Engine: the simulation of a scene (scene/): plants, obstacle motions, Bullet collision
+# world, the sensing model, runs and their metrics.
 testbed_add_library(engine
-  obstacle_config.cpp
-  robot_config.cpp
-  plot_output_config.cpp
-  sensing_config.cpp
-  scene_schema.cpp
-  scene_validation.cpp
-  scene_loader.cpp
-  canonical_scene.cpp
   obstacle_motion.cpp
   kinematic_plant.cpp
   bullet_shapes.cpp
@@ -22,5 +14,5 @@ testbed_add_library(engine
 # installed, include it); its headers are not ours to keep warning-free.
 target_include_directories(testbed_engine SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(testbed_engine PRIVATE ${BULLET_DEFINITIONS})
-target_link_libraries(testbed_engine PUBLIC testbed_controllers testbed_config testbed_common
+target_link_libraries(testbed_engine PUBLIC testbed_scene testbed_controllers testbed_config testbed_common
   PRIVATE ${BULLET_LIBRARIES})

@@ -19,21 +19,21 @@ btScalar MarginFor(const btVector3& half_extents) {
   return static_cast<btScalar>(std::min(kShapeMargin, 0.1 * smallest));
 }
 
-std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape) {
+std::unique_ptr<btConvexShape> MakeObstacleShape(const scene::ShapeConfig& shape) {
   switch (shape.type) {
-    case ShapeType::kCylinder: {
+    case scene::ShapeType::kCylinder: {
       const btVector3 half = BtVector(shape.radius, shape.radius, shape.height / 2);
       auto cylinder = std::make_unique<btCylinderShapeZ>(half);
       cylinder->setMargin(MarginFor(half));
       return cylinder;
     }
-    case ShapeType::kBox: {
+    case scene::ShapeType::kBox: {
       const btVector3 half = BtVector(shape.size.x() / 2, shape.size.y() / 2, shape.size.z() / 2);
       auto box = std::make_unique<btBoxShape>(half);
       box->setMargin(MarginFor(half));
       return box;
     }
-    case ShapeType::kSphere:
+    case scene::ShapeType::kSphere:
       // A point core with margin = radius: exact, nothing to tune.
       return std::make_unique<btSphereShape>(static_cast<btScalar>(shape.radius));
   }

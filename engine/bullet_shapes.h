@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::engine {
 
@@ -34,6 +34,6 @@ btDefaultCollisionConstructionInfo PoolsFor(std::size_t pairs);
 
 // The obstacle's shape, centred on its own origin (cylinders along z). Throws
 // std::invalid_argument for an unknown shape type.
-std::unique_ptr<btConvexShape> MakeObstacleShape(const ShapeConfig& shape);
+std::unique_ptr<btConvexShape> MakeObstacleShape(const scene::ShapeConfig& shape);
 
 }  // namespace testbed::engine

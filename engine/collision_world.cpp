@@ -17,7 +17,7 @@
 
 #include "engine/bullet_shapes.h"
 #include "engine/obstacle_motion.h"
-#include "engine/scene_validation.h"
+#include "scene/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -98,7 +98,7 @@ double PrismSignedDistance(double planar, double vertical_gap, double vertical_d
 
 struct CollisionWorld::Impl {
   struct Obstacle {
-    ShapeConfig shape;
+    scene::ShapeConfig shape;
     std::unique_ptr<btConvexShape> bullet_shape;
     std::unique_ptr<btCollisionObject> object;
     double top = 0.0;               // top above the ground (m)
@@ -110,7 +110,7 @@ struct CollisionWorld::Impl {
     bool in_world = false;                         // its object is in Bullet's world
   };
 
-  Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs);
+  Impl(const scene::RobotConfig& robot, const std::vector<scene::ObstacleConfig>& configs);
 
   void PlaceRobot(const Eigen::Vector3d& pose);
   void PlaceObstacle(Obstacle& obstacle, const Eigen::Vector2d& xy);
@@ -151,10 +151,10 @@ struct CollisionWorld::Impl {
   double heading_sin = 0.0;
 };
 
-CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleConfig>& configs)
+CollisionWorld::Impl::Impl(const scene::RobotConfig& robot, const std::vector<scene::ObstacleConfig>& configs)
     : configuration(PoolsFor(configs.size() + 8)),  // only robot–obstacle pairs exist
       body_shape(BtVector(robot.body.length / 2, robot.body.width / 2, robot.body.height / 2)) {
-  const controllers::RobotGeometry g = GeometryOf(robot);
+  const controllers::RobotGeometry g = scene::GeometryOf(robot);
   const Eigen::Vector3d centre = controllers::BodyCentreInAxleFrame(g);  // axle frame
   half_footprint = {g.body_length / 2, g.body_width / 2};
   body_forward = centre.x();
@@ -173,20 +173,20 @@ CollisionWorld::Impl::Impl(const RobotConfig& robot, const std::vector<ObstacleC
 
   obstacles.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
-    const ShapeConfig& shape = configs[i].shape;
+    const scene::ShapeConfig& shape = configs[i].shape;
     Obstacle& o = obstacles.emplace_back();
     o.shape = shape;
     o.bullet_shape = MakeObstacleShape(shape);
     o.object = std::make_unique<btCollisionObject>();
     o.object->setCollisionShape(o.bullet_shape.get());
     o.object->setUserIndex(static_cast<int>(i));
-    const double yaw = shape.type == ShapeType::kBox ? shape.yaw : 0.0;
+    const double yaw = shape.type == scene::ShapeType::kBox ? shape.yaw : 0.0;
     o.yaw_cos = std::cos(yaw);
     o.yaw_sin = std::sin(yaw);
     o.object->getWorldTransform().setRotation(
         btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)));
-    o.top = TopHeight(shape);
-    o.footprint_radius = FootprintRadius(shape);
+    o.top = scene::TopHeight(shape);
+    o.footprint_radius = scene::FootprintRadius(shape);
   }
 
   // Bullet keeps manifold points up to the contact breaking threshold apart (the smaller
@@ -260,7 +260,7 @@ Eigen::Vector2d CollisionWorld::Impl::InBodyFrame(const Eigen::Vector2d& xy) con
 // Signed distance between the body's footprint and the obstacle's (a disc for cylinders
 // and spheres, a rectangle for boxes) centred at `local` in the body frame (m).
 double CollisionWorld::Impl::PlanarDistance(const Obstacle& o, const Eigen::Vector2d& local) const {
-  if (o.shape.type != ShapeType::kBox) return SignedDistanceToRect(local, half_footprint) - o.shape.radius;
+  if (o.shape.type != scene::ShapeType::kBox) return SignedDistanceToRect(local, half_footprint) - o.shape.radius;
   // Box yaw relative to the heading, from cos/sin of the difference.
   const double c = o.yaw_cos * heading_cos + o.yaw_sin * heading_sin;
   const double s = o.yaw_sin * heading_cos - o.yaw_cos * heading_sin;
@@ -273,7 +273,7 @@ double CollisionWorld::Impl::Clearance(const Obstacle& o) const { return PlanarD
 
 double CollisionWorld::Impl::Distance(const Obstacle& o) const {
   const Eigen::Vector2d local = InBodyFrame(o.xy);
-  if (o.shape.type == ShapeType::kSphere) {
+  if (o.shape.type == scene::ShapeType::kSphere) {
     const Eigen::Vector3d centre(local.x(), local.y(),
                                  o.shape.radius - 0.5 * (body_bottom + body_top));
     const Eigen::Vector3d half(half_footprint.x(), half_footprint.y(),
@@ -336,11 +336,11 @@ std::vector<PlantContact> CollisionWorld::Impl::CollectContacts() const {
   return hits;
 }
 
-CollisionWorld::CollisionWorld(const RobotConfig& robot,
-                               const std::vector<ObstacleConfig>& obstacles) {
+CollisionWorld::CollisionWorld(const scene::RobotConfig& robot,
+                               const std::vector<scene::ObstacleConfig>& obstacles) {
   // Checked before Bullet sees anything, so a throw leaves nothing half-built.
-  config::ThrowIfIssue("CollisionWorld", ValidateRobot(robot));
-  config::ThrowIfIssue("CollisionWorld", ValidateObstacles(obstacles));
+  config::ThrowIfIssue("CollisionWorld", scene::ValidateRobot(robot));
+  config::ThrowIfIssue("CollisionWorld", scene::ValidateObstacles(obstacles));
   impl_ = std::make_unique<Impl>(robot, obstacles);
 }
 

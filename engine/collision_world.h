@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "engine/plant.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::engine {
 
@@ -42,7 +42,7 @@ class CollisionWorld {
   // Obstacles: their shapes standing on the ground (z = 0), yaw from the shape (boxes).
   // Until SetPoses, the robot is at (0, 0, 0) and obstacle i at its motion.start.
   // Throws config::ConfigError for a robot or obstacles ValidateRobot / ValidateObstacles reject.
-  CollisionWorld(const RobotConfig& robot, const std::vector<ObstacleConfig>& obstacles);
+  CollisionWorld(const scene::RobotConfig& robot, const std::vector<scene::ObstacleConfig>& obstacles);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;

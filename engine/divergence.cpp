@@ -31,7 +31,7 @@ std::optional<std::string> RobotDivergence(const controllers::StateVector& s, do
 }
 
 std::optional<std::string> ObstacleDivergence(const std::vector<Eigen::Vector2d>& centres,
-                                              const std::vector<ObstacleConfig>& obstacles) {
+                                              const std::vector<scene::ObstacleConfig>& obstacles) {
   for (size_t i = 0; i < centres.size() && i < obstacles.size(); ++i) {
     const Eigen::Vector2d& c = centres[i];
     if (!c.allFinite()) return "obstacle '" + obstacles[i].name + "' has a non-finite centre";

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
-#include "engine/obstacle_config.h"
+#include "scene/obstacle_config.h"
 
 namespace testbed::engine {
 
@@ -22,6 +22,6 @@ std::optional<std::string> RobotDivergence(const controllers::StateVector& s, do
 
 // Why an obstacle's centre (m) counts as diverged, or nothing.
 std::optional<std::string> ObstacleDivergence(const std::vector<Eigen::Vector2d>& centres,
-                                              const std::vector<ObstacleConfig>& obstacles);
+                                              const std::vector<scene::ObstacleConfig>& obstacles);
 
 }  // namespace testbed::engine

@@ -16,7 +16,8 @@
 #include "controllers/robot_geometry.h"
 #include "engine/bullet_shapes.h"
 #include "engine/obstacle_motion.h"
-#include "engine/scene_validation.h"
+#include "scene/scene_limits.h"
+#include "scene/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -103,11 +104,11 @@ btVector3 Bt(const Eigen::Vector3d& v) {
 Eigen::Vector3d Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 
-int DrivenWheelMask(DriveType drive) {
+int DrivenWheelMask(scene::DriveType drive) {
   switch (drive) {
-    case DriveType::kRear: return 0b1100;
-    case DriveType::kFront: return 0b0011;
-    case DriveType::kAll: return 0b1111;
+    case scene::DriveType::kRear: return 0b1100;
+    case scene::DriveType::kFront: return 0b0011;
+    case scene::DriveType::kAll: return 0b1111;
   }
   return 0b1100;
 }
@@ -115,10 +116,10 @@ int DrivenWheelMask(DriveType drive) {
 }  // namespace
 
 config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& m) {
-  if (config::MaybeIssue issue = ValidatePhysicsStep(m.dt)) return issue;
-  if (config::MaybeIssue issue = ValidateRobot(m.robot)) return issue;
-  if (config::MaybeIssue issue = ValidateDynamics(m.dynamics, m.robot)) return issue;
-  return ValidateObstacles(m.obstacles);
+  if (config::MaybeIssue issue = scene::ValidatePhysicsStep(m.dt)) return issue;
+  if (config::MaybeIssue issue = scene::ValidateRobot(m.robot)) return issue;
+  if (config::MaybeIssue issue = scene::ValidateDynamics(m.dynamics, m.robot)) return issue;
+  return scene::ValidateObstacles(m.obstacles);
 }
 
 struct DynamicPlant::Impl {
@@ -232,7 +233,7 @@ void DynamicPlant::Impl::Build(const StateVector& s0) {
 }
 
 void DynamicPlant::Impl::SetUpWorld() {
-  const DynamicsConfig& d = model.dynamics;
+  const scene::DynamicsConfig& d = model.dynamics;
   world.setGravity(btVector3(0, 0, static_cast<btScalar>(-d.gravity)));
   world.getSolverInfo().m_numIterations = d.solver_iterations;
   world.setForceUpdateAllAabbs(false);  // the ground never moves; everything else is active
@@ -244,16 +245,16 @@ void DynamicPlant::Impl::SetUpWorld() {
 
 // The chassis: the body box, bottom at axle height.
 void DynamicPlant::Impl::BuildChassis(const btTransform& robot_frame) {
-  const RobotConfig& r = model.robot;
-  const DynamicsConfig& d = model.dynamics;
-  const controllers::RobotGeometry geometry = GeometryOf(r);
+  const scene::RobotConfig& r = model.robot;
+  const scene::DynamicsConfig& d = model.dynamics;
+  const controllers::RobotGeometry geometry = scene::GeometryOf(r);
   const Eigen::Vector3d chassis_centre = controllers::BodyCentreInAxleFrame(geometry);
   axle_in_chassis = -chassis_centre;
   const btVector3 half(static_cast<btScalar>(r.body.length / 2),
                        static_cast<btScalar>(r.body.width / 2),
                        static_cast<btScalar>(r.body.height / 2));
   chassis_shape = std::make_unique<btBoxShape>(half);
-  chassis_shape->setMargin(static_cast<btScalar>(kChassisMargin));
+  chassis_shape->setMargin(static_cast<btScalar>(scene::kChassisMargin));
   const double chassis_mass = r.mass - kWheelCount * d.wheel_mass;
   chassis = MakeBody(chassis_mass, chassis_shape.get(),
                      robot_frame * btTransform(btQuaternion::getIdentity(), Bt(chassis_centre)),
@@ -266,9 +267,9 @@ void DynamicPlant::Impl::BuildChassis(const btTransform& robot_frame) {
 // The wheels, axle along their local y, centres on the axles, jointed to the chassis
 // (front: steering and spin; rear: spin), the front pair turned to `steer` (rad).
 void DynamicPlant::Impl::BuildWheels(const btTransform& robot_frame, double steer) {
-  const RobotConfig& r = model.robot;
-  const DynamicsConfig& d = model.dynamics;
-  const controllers::RobotGeometry geometry = GeometryOf(r);
+  const scene::RobotConfig& r = model.robot;
+  const scene::DynamicsConfig& d = model.dynamics;
+  const controllers::RobotGeometry geometry = scene::GeometryOf(r);
   const btVector3 left = robot_frame.getBasis() * btVector3(0, 1, 0);
   wheel_shape = std::make_unique<WheelShape>(r.wheel_radius, r.wheel_width);
   const std::array<Eigen::Vector3d, kWheelCount> centres = controllers::WheelCentresInAxleFrame(geometry);
@@ -315,7 +316,7 @@ void DynamicPlant::Impl::AddRearJoint(int wheel, const btVector3& anchor, const 
 // +max_steer}) driven by a servo, starting at `start` (rad).
 void DynamicPlant::Impl::AddFrontJoint(int wheel, const btVector3& anchor, const btVector3& axle,
                                        std::array<double, 2> limits, double start) {
-  const DynamicsConfig& d = model.dynamics;
+  const scene::DynamicsConfig& d = model.dynamics;
   btVector3 hub = anchor, up(0, 0, 1), spin_axis = axle;
   auto& joint = joints[static_cast<size_t>(wheel)];
   joint = std::make_unique<btHinge2Constraint>(*chassis, *wheels[static_cast<size_t>(wheel)], hub,
@@ -338,7 +339,7 @@ void DynamicPlant::Impl::AddFrontJoint(int wheel, const btVector3& anchor, const
   // v·tan φ / L, each body at v_axle + ω × r, each wheel rolling (v_hub / r about its axle)
 // and turning with the chassis. Otherwise a steered start would slip its tyres at t = 0.
 void DynamicPlant::Impl::SetStartMotion(const btTransform& robot_frame, const StateVector& s0) {
-  const RobotConfig& r = model.robot;
+  const scene::RobotConfig& r = model.robot;
   const btVector3 forward = robot_frame.getBasis() * btVector3(1, 0, 0);
   const btVector3 velocity = forward * static_cast<btScalar>(s0[controllers::kV]);
   const double yaw_rate = s0[controllers::kV] * std::tan(s0[controllers::kPhi]) / r.wheelbase;
@@ -362,7 +363,7 @@ void DynamicPlant::Impl::SetStartMotion(const btTransform& robot_frame, const St
 // Effective mass for the drive feedforward: translation of every body plus the spin of
 // the four wheels (I_axle / r² each); the driven wheels; the drive's references.
 void DynamicPlant::Impl::SetUpDrive(const StateVector& s0) {
-  const RobotConfig& r = model.robot;
+  const scene::RobotConfig& r = model.robot;
   const btVector3 wheel_inertia = wheels[0]->getLocalInertia();
   effective_mass = r.mass + kWheelCount * wheel_inertia.y() / (r.wheel_radius * r.wheel_radius);
   driven_mask = DrivenWheelMask(model.dynamics.drive);
@@ -376,11 +377,11 @@ void DynamicPlant::Impl::SetUpDrive(const StateVector& s0) {
 // that start on their motions.
 void DynamicPlant::Impl::BuildObstacles() {
   for (size_t i = 0; i < model.obstacles.size(); ++i) {
-    const ShapeConfig& shape = model.obstacles[i].shape;
+    const scene::ShapeConfig& shape = model.obstacles[i].shape;
     const double mass = model.obstacles[i].mass;
     obstacle_shapes.push_back(MakeObstacleShape(shape));
-    const double yaw_o = shape.type == ShapeType::kBox ? shape.yaw : 0.0;
-    obstacle_z.push_back(0.5 * TopHeight(shape));
+    const double yaw_o = shape.type == scene::ShapeType::kBox ? shape.yaw : 0.0;
+    obstacle_z.push_back(0.5 * scene::TopHeight(shape));
     const Eigen::Vector2d p = MotionStart(model.obstacles[i].motion);
     const btTransform pose(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw_o)),
                            Bt(Eigen::Vector3d(p.x(), p.y(), obstacle_z.back())));
@@ -494,7 +495,7 @@ namespace {
 // Checked before Bullet sees anything, so a throw leaves nothing half-built.
 const DynamicPlantModel& Validated(const DynamicPlantModel& model, const StateVector& s0) {
   config::ThrowIfIssue("DynamicPlant", ValidateDynamicModel(model));
-  config::ThrowIfIssue("DynamicPlant", ValidateStart(s0, model.robot));
+  config::ThrowIfIssue("DynamicPlant", scene::ValidateStart(s0, model.robot));
   return model;
 }
 }  // namespace
@@ -537,8 +538,8 @@ void DynamicPlant::Step(const InputVector& u) {
     ++m.step;
     return;
   }
-  const RobotConfig& r = m.model.robot;
-  const DynamicsConfig& d = m.model.dynamics;
+  const scene::RobotConfig& r = m.model.robot;
+  const scene::DynamicsConfig& d = m.model.dynamics;
   const double dt = m.model.dt;
 
   m.drive.steer_ref = std::clamp(m.drive.steer_ref + u[controllers::kSteerRate] * dt, -r.max_steer, r.max_steer);

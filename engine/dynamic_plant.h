@@ -21,15 +21,15 @@
 #include "config/config_issue.h"
 #include "controllers/bicycle_model.h"
 #include "engine/plant.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::engine {
 
 // Everything constant about one dynamic run.
 struct DynamicPlantModel {
-  RobotConfig robot;
-  DynamicsConfig dynamics;
-  std::vector<ObstacleConfig> obstacles;
+  scene::RobotConfig robot;
+  scene::DynamicsConfig dynamics;
+  std::vector<scene::ObstacleConfig> obstacles;
   double dt = 0.001;  // physics step (s)
   double yaw_disturbance_time = 0.01;  // the yaw torque is I_z · yaw rate / this (s): the control period
 };
@@ -37,12 +37,6 @@ struct DynamicPlantModel {
 // The scene's rules for what the model holds (scene_validation.h: the physics step, the
 // robot, the dynamics, the obstacles); the constructor throws config::ConfigError on one.
 config::MaybeIssue ValidateDynamicModel(const DynamicPlantModel& model);
-
-// Chassis collision margin (m), inside the box's extents: edges and corners are rounded
-// by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
-// GJK then resolves resting contact on the cores (a 0.1 mm margin made every step of a
-// robot pushed by an obstacle run EPA). The body must be larger than twice the rounding.
-inline constexpr double kChassisMargin = 2e-3;
 
 // What the drive electronics integrate from the controller's (a, ω) (see Step).
 struct DriveState {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/scene_schema.h"
-#include "engine/scene_validation.h"
+#include "scene/scene_schema.h"
+#include "scene/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -34,14 +34,14 @@ StateVector LimitedDynamics(const KinematicPlantModel& m, const StateVector& s,
 
 config::MaybeIssue ValidateKinematicModel(const KinematicPlantModel& m) {
   // The robot's declared bounds of these two fields, and the scene's of dt.
-  RobotConfig robot;
+  scene::RobotConfig robot;
   robot.wheelbase = m.wheelbase;
   robot.max_steer = m.max_steer;
   for (const char* key : {"wheelbase", "max_steer"}) {
-    const config::MaybeIssue issue = SchemaOf(config::Tag<RobotConfig>{}).CheckKey(key, robot);
+    const config::MaybeIssue issue = SchemaOf(config::Tag<scene::RobotConfig>{}).CheckKey(key, robot);
     if (issue) return config::Prefixed("robot", issue);
   }
-  return ValidatePhysicsStep(m.dt);
+  return scene::ValidatePhysicsStep(m.dt);
 }
 
 void StepKinematic(const KinematicPlantModel& m, const InputVector& u,

@@ -21,10 +21,10 @@ const char* LimitUnit(Limit limit) {
   return kUnits[static_cast<int>(limit)];
 }
 
-MetricsAccumulator::MetricsAccumulator(const Scene& scene)
+MetricsAccumulator::MetricsAccumulator(const scene::Scene& scene)
     : scene_(scene), hit_(scene.obstacles.size(), false) {
   m_.min_clearance = std::numeric_limits<double>::infinity();
-  const RobotConfig& r = scene.robot;
+  const scene::RobotConfig& r = scene.robot;
   m_.limits[static_cast<int>(Limit::kAccel)].limit = r.max_accel;
   m_.limits[static_cast<int>(Limit::kSteerRate)].limit = r.max_steer_rate;
   m_.limits[static_cast<int>(Limit::kSpeed)].limit = r.max_speed;
@@ -33,7 +33,7 @@ MetricsAccumulator::MetricsAccumulator(const Scene& scene)
     m_.filter.emplace();
     m_.filter->min_barrier = std::numeric_limits<double>::infinity();
   }
-  if (HasSensing(scene.sensing)) m_.sensing.emplace();
+  if (scene::HasSensing(scene.sensing)) m_.sensing.emplace();
 }
 
 void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,

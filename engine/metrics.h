@@ -12,8 +12,8 @@
 #include "controllers/bicycle_model.h"
 #include "controllers/controller.h"
 #include "engine/plant.h"
-#include "engine/scene.h"
 #include "engine/sensing_sample.h"
+#include "scene/scene.h"
 
 namespace testbed::engine {
 
@@ -101,7 +101,7 @@ struct RunMetrics {
 // Feeds RunMetrics from the simulation loop; finish() completes the derived metrics.
 class MetricsAccumulator {
  public:
-  explicit MetricsAccumulator(const Scene& scene);
+  explicit MetricsAccumulator(const scene::Scene& scene);
 
   void OnControl(const controllers::InputVector& commanded, bool saturated, bool riccati_failed,
                  bool warm_solve);
@@ -128,7 +128,7 @@ class MetricsAccumulator {
   RunMetrics Finish();
 
  private:
-  const Scene& scene_;
+  const scene::Scene& scene_;
   RunMetrics m_;
   std::optional<Eigen::Vector2d> last_xy_;
   std::optional<controllers::InputVector> last_u_;

@@ -6,11 +6,11 @@
 
 namespace testbed::engine {
 
-MotionPoint EvaluateMotion(const MotionConfig& motion, double t) {
+MotionPoint EvaluateMotion(const scene::MotionConfig& motion, double t) {
   return std::visit([t](const auto& m) { return Evaluate(m, t); }, motion);
 }
 
-Eigen::Vector2d MotionStart(const MotionConfig& motion) {
+Eigen::Vector2d MotionStart(const scene::MotionConfig& motion) {
   return std::visit(
       [](const auto& m) -> Eigen::Vector2d {
         if constexpr (requires { m.start; }) {
@@ -22,17 +22,17 @@ Eigen::Vector2d MotionStart(const MotionConfig& motion) {
       motion);
 }
 
-MotionPoint Evaluate(const FixedMotion& m, double) { return {m.start, Eigen::Vector2d::Zero()}; }
+MotionPoint Evaluate(const scene::FixedMotion& m, double) { return {m.start, Eigen::Vector2d::Zero()}; }
 
-MotionPoint Evaluate(const ConstantVelocityMotion& m, double t) {
+MotionPoint Evaluate(const scene::ConstantVelocityMotion& m, double t) {
   return {m.start + m.velocity * t, m.velocity};
 }
 
-MotionPoint Evaluate(const ConstantAccelerationMotion& m, double t) {
+MotionPoint Evaluate(const scene::ConstantAccelerationMotion& m, double t) {
   return {m.start + m.velocity * t + 0.5 * m.acceleration * t * t, m.velocity + m.acceleration * t};
 }
 
-MotionPoint Evaluate(const CircularMotion& m, double t) {
+MotionPoint Evaluate(const scene::CircularMotion& m, double t) {
   const Eigen::Vector2d r0 = m.start - m.centre;
   const double radius = r0.norm();
   const double angle =
@@ -45,7 +45,7 @@ MotionPoint Evaluate(const CircularMotion& m, double t) {
 
 // Polyline start → waypoints (→ start again when looping) at constant speed; the
 // obstacle stops at the last point of a non-looping path.
-MotionPoint Evaluate(const WaypointsMotion& m, double t) {
+MotionPoint Evaluate(const scene::WaypointsMotion& m, double t) {
   std::vector<Eigen::Vector2d> pts{m.start};
   pts.insert(pts.end(), m.waypoints.begin(), m.waypoints.end());
   if (m.loop) pts.push_back(m.start);
@@ -69,7 +69,7 @@ MotionPoint Evaluate(const WaypointsMotion& m, double t) {
 
 // Linear between the timed points; at the first point before its time and at the last
 // after it, at rest. At a point's own time the segment that starts there applies.
-MotionPoint Evaluate(const TimedWaypointsMotion& m, double t) {
+MotionPoint Evaluate(const scene::TimedWaypointsMotion& m, double t) {
   const std::vector<Eigen::Vector3d>& w = m.waypoints;
   if (w.empty()) return {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   if (t < w.front()[0]) return {w.front().tail<2>(), Eigen::Vector2d::Zero()};

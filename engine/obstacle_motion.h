@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/obstacle_config.h"
+#include "scene/obstacle_config.h"
 
 namespace testbed::engine {
 
@@ -14,24 +14,24 @@ struct MotionPoint {
   Eigen::Vector2d velocity;
 };
 
-MotionPoint EvaluateMotion(const MotionConfig& motion, double t);
+MotionPoint EvaluateMotion(const scene::MotionConfig& motion, double t);
 
-inline Eigen::Vector2d ObstaclePosition(const MotionConfig& motion, double t) {
+inline Eigen::Vector2d ObstaclePosition(const scene::MotionConfig& motion, double t) {
   return EvaluateMotion(motion, t).position;
 }
-inline Eigen::Vector2d ObstacleVelocity(const MotionConfig& motion, double t) {
+inline Eigen::Vector2d ObstacleVelocity(const scene::MotionConfig& motion, double t) {
   return EvaluateMotion(motion, t).velocity;
 }
 
 // Where the motion starts (m): its `start` as written (exactly: a circle's evaluated
 // start differs in the last bits), or a timed path's position at t = 0.
-Eigen::Vector2d MotionStart(const MotionConfig& motion);
+Eigen::Vector2d MotionStart(const scene::MotionConfig& motion);
 
-MotionPoint Evaluate(const FixedMotion& m, double t);
-MotionPoint Evaluate(const ConstantVelocityMotion& m, double t);
-MotionPoint Evaluate(const ConstantAccelerationMotion& m, double t);
-MotionPoint Evaluate(const CircularMotion& m, double t);
-MotionPoint Evaluate(const WaypointsMotion& m, double t);
-MotionPoint Evaluate(const TimedWaypointsMotion& m, double t);
+MotionPoint Evaluate(const scene::FixedMotion& m, double t);
+MotionPoint Evaluate(const scene::ConstantVelocityMotion& m, double t);
+MotionPoint Evaluate(const scene::ConstantAccelerationMotion& m, double t);
+MotionPoint Evaluate(const scene::CircularMotion& m, double t);
+MotionPoint Evaluate(const scene::WaypointsMotion& m, double t);
+MotionPoint Evaluate(const scene::TimedWaypointsMotion& m, double t);
 
 }  // namespace testbed::engine

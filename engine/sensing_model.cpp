@@ -60,15 +60,15 @@ double UnitUniform(std::uint64_t seed, NoiseSource source, std::uint32_t obstacl
   return rng.NextUnit();
 }
 
-SensingModel::SensingModel(const SensingConfig& config, std::uint64_t seed, double control_period,
+SensingModel::SensingModel(const scene::SensingConfig& config, std::uint64_t seed, double control_period,
                            size_t obstacles)
     : config_(config),
       seed_(seed),
       obstacles_(obstacles),
-      obstacle_latency_(ControlPeriods(config.obstacles.latency, control_period)),
-      obstacle_period_(ControlPeriods(config.obstacles.period.value_or(control_period), control_period)),
-      state_latency_(ControlPeriods(config.state.latency, control_period)),
-      input_delay_(ControlPeriods(config.actuation.input_delay, control_period)) {}
+      obstacle_latency_(scene::ControlPeriods(config.obstacles.latency, control_period)),
+      obstacle_period_(scene::ControlPeriods(config.obstacles.period.value_or(control_period), control_period)),
+      state_latency_(scene::ControlPeriods(config.state.latency, control_period)),
+      input_delay_(scene::ControlPeriods(config.actuation.input_delay, control_period)) {}
 
 SensingState SensingModel::MakeState() const {
   SensingState state;
@@ -79,7 +79,7 @@ SensingState SensingModel::MakeState() const {
 SensingState::Taken SensingModel::Measure(long j, double t, const StateVector& s,
                                           const std::vector<Eigen::Vector2d>& centres,
                                           const std::vector<Eigen::Vector2d>& velocities) const {
-  const ObstacleSensingConfig& c = config_.obstacles;
+  const scene::ObstacleSensingConfig& c = config_.obstacles;
   const Eigen::Vector2d axle(s[controllers::kX], s[controllers::kY]);
   const bool all_round = c.field_of_view >= 2.0 * std::numbers::pi;
   const auto step = static_cast<std::uint64_t>(j);
@@ -148,7 +148,7 @@ void SensingModel::Observe(long j, double t, const StateVector& s, const std::ve
     shown.age = t - track.time;
     shown.velocity = track.velocity;
     shown.centre = track.centre;
-    if (!shown.fresh && config_.obstacles.on_dropout == DropoutPolicy::kExtrapolate) {
+    if (!shown.fresh && config_.obstacles.on_dropout == scene::DropoutPolicy::kExtrapolate) {
       shown.centre += track.velocity * shown.age;
     }
     controllers::ObstacleObservation ob;
@@ -170,7 +170,7 @@ InputVector SensingModel::Delay(const InputVector& command, SensingState* state)
 }
 
 Eigen::Vector2d SensingModel::Disturbance(long k) const {
-  const DisturbanceConfig& d = config_.actuation.disturbance;
+  const scene::DisturbanceConfig& d = config_.actuation.disturbance;
   const auto step = static_cast<std::uint64_t>(k);
   return {d.accel + Scaled(d.accel_std, seed_, NoiseSource::kDisturbanceAccel, 0, step, 0),
           d.yaw_rate + Scaled(d.yaw_rate_std, seed_, NoiseSource::kDisturbanceYawRate, 0, step, 0)};

@@ -12,8 +12,8 @@
 
 #include "controllers/bicycle_model.h"
 #include "controllers/observation.h"
-#include "engine/sensing_config.h"
 #include "engine/sensing_sample.h"
+#include "scene/sensing_config.h"
 
 namespace testbed::engine {
 
@@ -62,7 +62,7 @@ struct SensingState {
 class SensingModel {
  public:
   // control_period in s; `obstacles` the scene's count. The configuration is valid.
-  SensingModel(const SensingConfig& config, std::uint64_t seed, double control_period, size_t obstacles);
+  SensingModel(const scene::SensingConfig& config, std::uint64_t seed, double control_period, size_t obstacles);
 
   SensingState MakeState() const;
 
@@ -87,7 +87,7 @@ class SensingModel {
                               const std::vector<Eigen::Vector2d>& velocities) const;
   controllers::StateVector MeasureState(long j, const controllers::StateVector& s) const;
 
-  SensingConfig config_;
+  scene::SensingConfig config_;
   std::uint64_t seed_;
   size_t obstacles_;
   long obstacle_latency_;  // control periods

@@ -12,8 +12,8 @@
 #include "engine/dynamic_plant.h"
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
-#include "engine/scene_validation.h"
 #include "engine/sensing_model.h"
+#include "scene/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -22,7 +22,7 @@ using controllers::InputVector;
 using controllers::StateVector;
 
 // ValidateTiming has checked that the ratio is a whole number.
-long StepsPerControl(const Scene& scene) { return std::lround(scene.control_period / scene.dt); }
+long StepsPerControl(const scene::Scene& scene) { return std::lround(scene.control_period / scene.dt); }
 
 // The time of physics step k (s). When dt is a whole number of nanoseconds, k·dt rounded
 // to the nanosecond: 1791 steps of 1 ms are then 1.791 s (the double nearest to it), not
@@ -34,14 +34,14 @@ double StepTime(long k, double dt) {
   return std::round(t * 1e9) / 1e9;
 }
 
-void ObstaclePositions(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
+void ObstaclePositions(const scene::Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
   out->resize(scene.obstacles.size());
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     (*out)[i] = ObstaclePosition(scene.obstacles[i].motion, t);
   }
 }
 
-void ObstacleVelocities(const Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
+void ObstacleVelocities(const scene::Scene& scene, double t, std::vector<Eigen::Vector2d>* out) {
   out->resize(scene.obstacles.size());
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     (*out)[i] = ObstacleVelocity(scene.obstacles[i].motion, t);
@@ -49,7 +49,7 @@ void ObstacleVelocities(const Scene& scene, double t, std::vector<Eigen::Vector2
 }
 
 // Clamps u to the robot's input limits; returns whether anything was clipped.
-bool Saturate(const RobotConfig& robot, InputVector* u) {
+bool Saturate(const scene::RobotConfig& robot, InputVector* u) {
   const InputVector before = *u;
   (*u)[0] = std::clamp((*u)[0], -robot.max_accel, robot.max_accel);
   (*u)[1] = std::clamp((*u)[1], -robot.max_steer_rate, robot.max_steer_rate);
@@ -57,13 +57,13 @@ bool Saturate(const RobotConfig& robot, InputVector* u) {
 }
 
 // What the controller is given every control step besides the measurements.
-controllers::Observation ObservationTemplate(const Scene& scene) {
+controllers::Observation ObservationTemplate(const scene::Scene& scene) {
   controllers::Observation obs;
   obs.goal = scene.goal.position;
-  obs.robot = GeometryOf(scene.robot);
-  for (const ObstacleConfig& o : scene.obstacles) {
+  obs.robot = scene::GeometryOf(scene.robot);
+  for (const scene::ObstacleConfig& o : scene.obstacles) {
     controllers::ObstacleObservation ob;
-    ob.footprint = FootprintOf(o.shape);
+    ob.footprint = scene::FootprintOf(o.shape);
     obs.obstacles.push_back(ob);
   }
   return obs;
@@ -86,17 +86,17 @@ struct RunState {
   RunResult result;
   double min_clearance;
 
-  explicit RunState(const Scene& scene)
+  explicit RunState(const scene::Scene& scene)
       : plant(MakePlant(scene)),
         controller(controllers::MakeControlStack(
-            scene.controller, {scene.robot.wheelbase, InputLimitsOf(scene.robot), scene.control_period})),
+            scene.controller, {scene.robot.wheelbase, scene::InputLimitsOf(scene.robot), scene.control_period})),
         controller_state(controller.MakeState()),
         observation(ObservationTemplate(scene)),
         world(scene.robot, scene.obstacles),
         metrics(scene),
         min_clearance(std::numeric_limits<double>::infinity()) {
     for (const controllers::ObstacleObservation& ob : observation.obstacles) footprints.push_back(ob.footprint);
-    if (HasSensing(scene.sensing)) {
+    if (scene::HasSensing(scene.sensing)) {
       sensing.emplace(scene.sensing, static_cast<std::uint64_t>(scene.seed), scene.control_period,
                       scene.obstacles.size());
       sensing_state = sensing->MakeState();
@@ -106,7 +106,7 @@ struct RunState {
 
 // The robot's state and the obstacles' centres at time t (after a physics step, or the
 // start); why the run has diverged, if it has (then nothing else may see them).
-std::optional<std::string> UpdatePoses(const Scene& scene, double t, RunState* rs) {
+std::optional<std::string> UpdatePoses(const scene::Scene& scene, double t, RunState* rs) {
   if (auto why = RobotDivergence(rs->plant->Measured(), scene.robot.max_speed)) return why;
   ObstaclePositions(scene, t, &rs->obstacles);
   rs->plant->FreeObstacleCentres(&rs->obstacles);
@@ -143,7 +143,7 @@ bool SenseContacts(double t, double t_contacts, RunState* rs) {
 // The observation at control step j, time t: the measured state, the obstacle centres
 // and velocities (prescribed, or the free bodies' own), or what the sensing model makes of
 // them (then also recorded in *sample).
-const controllers::Observation& Observe(const Scene& scene, long j, double t, RunState* rs,
+const controllers::Observation& Observe(const scene::Scene& scene, long j, double t, RunState* rs,
                                         ControlSample* sample) {
   controllers::Observation& obs = rs->observation;
   obs.time = t;
@@ -163,7 +163,7 @@ const controllers::Observation& Observe(const Scene& scene, long j, double t, Ru
   return obs;
 }
 
-void ControlStep(const Scene& scene, long j, double t, RunState* rs, RunObserver* observer) {
+void ControlStep(const scene::Scene& scene, long j, double t, RunState* rs, RunObserver* observer) {
   ControlSample sample;
   sample.time = t;
   sample.state = rs->plant->Measured();
@@ -204,13 +204,13 @@ void Show(RunObserver* observer, double t, const StateVector& s, const RunState&
 
 }  // namespace
 
-std::unique_ptr<Plant> MakePlant(const Scene& scene) {
+std::unique_ptr<Plant> MakePlant(const scene::Scene& scene) {
   switch (scene.plant) {
-    case PlantType::kKinematic:
+    case scene::PlantType::kKinematic:
       return std::make_unique<KinematicPlant>(
           KinematicPlantModel{scene.robot.wheelbase, scene.robot.max_steer, scene.dt},
           scene.start);
-    case PlantType::kDynamic:
+    case scene::PlantType::kDynamic:
       return std::make_unique<DynamicPlant>(
           DynamicPlantModel{scene.robot, scene.dynamics, scene.obstacles, scene.dt, scene.control_period},
           scene.start);
@@ -219,8 +219,8 @@ std::unique_ptr<Plant> MakePlant(const Scene& scene) {
                               std::to_string(static_cast<int>(scene.plant)));
 }
 
-RunResult RunScene(const Scene& scene, RunObserver* observer) {
-  config::ThrowIfIssue("RunScene", ValidateScene(scene));
+RunResult RunScene(const scene::Scene& scene, RunObserver* observer) {
+  config::ThrowIfIssue("RunScene", scene::ValidateScene(scene));
   const long per_control = StepsPerControl(scene);
   const long total_steps = std::lround(scene.duration / scene.dt);
   RunState rs(scene);

@@ -9,7 +9,7 @@
 #include "engine/metrics.h"
 #include "engine/plant.h"
 #include "engine/run_observer.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::engine {
 
@@ -20,10 +20,10 @@ struct RunResult {
 
 // Builds the scene's plant (kinematic or Bullet dynamic). Throws std::invalid_argument
 // for an invalid robot or dynamics configuration.
-std::unique_ptr<Plant> MakePlant(const Scene& scene);
+std::unique_ptr<Plant> MakePlant(const scene::Scene& scene);
 
 // Runs the scene to its end (or first collision when stop_on_collision). Throws
 // std::invalid_argument for an invalid scene; numerical trouble is reported in metrics.
-RunResult RunScene(const Scene& scene, RunObserver* observer = nullptr);
+RunResult RunScene(const scene::Scene& scene, RunObserver* observer = nullptr);
 
 }  // namespace testbed::engine

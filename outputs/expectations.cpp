@@ -4,7 +4,7 @@
 
 namespace testbed::outputs {
 
-using engine::ExpectConfig;
+using scene::ExpectConfig;
 using engine::RunMetrics;
 
 namespace {

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "engine/metrics.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
 // The failed expectations of a run, one line each; a numerical failure always fails.
-std::vector<std::string> CheckExpectations(const engine::ExpectConfig& expect, const engine::RunMetrics& metrics);
+std::vector<std::string> CheckExpectations(const scene::ExpectConfig& expect, const engine::RunMetrics& metrics);
 
 }  // namespace testbed::outputs

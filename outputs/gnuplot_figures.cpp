@@ -49,11 +49,11 @@ bool LooksComplete(const fs::path& figure) {
          bytes.compare(end + 1 - last.size(), last.size(), last) == 0;
 }
 
-const char* Extension(engine::PlotFormat f) {
+const char* Extension(scene::PlotFormat f) {
   switch (f) {
-    case engine::PlotFormat::kPng: return ".png";
-    case engine::PlotFormat::kSvg: return ".svg";
-    case engine::PlotFormat::kPdf: return ".pdf";
+    case scene::PlotFormat::kPng: return ".png";
+    case scene::PlotFormat::kSvg: return ".svg";
+    case scene::PlotFormat::kPdf: return ".pdf";
   }
   return "";
 }
@@ -126,8 +126,8 @@ std::string GnuplotPlain(const std::string& s) {
 std::string FigureScript(const FigureFrame& f, const std::string& body) {
   const std::string font = "'sans," + NumberText(f.font_size) + "'";
   std::string formats;
-  for (const engine::PlotFormat format : f.formats) {
-    formats += (formats.empty() ? "" : " ") + std::string(engine::kPlotFormatNames.Name(format));
+  for (const scene::PlotFormat format : f.formats) {
+    formats += (formats.empty() ? "" : " ") + std::string(scene::kPlotFormatNames.Name(format));
   }
   std::ostringstream s;
   s << "# " << f.name << " of " << f.of << ", written by testbed. `gnuplot " << f.name
@@ -149,7 +149,7 @@ std::vector<std::string> FigureFileNames(const FigureSet& set) {
   for (const auto& [name, text] : set.data) names.push_back(name);
   for (const auto& [name, text] : set.scripts) names.push_back(name + ".gp");
   for (const auto& [name, text] : set.scripts) {
-    for (const engine::PlotFormat f : set.formats) names.push_back(name + Extension(f));
+    for (const scene::PlotFormat f : set.formats) names.push_back(name + Extension(f));
   }
   return names;
 }
@@ -173,13 +173,13 @@ std::vector<fs::path> WriteFigures(const FigureSet& set, const fs::path& dir) {
     }
     RunGnuplot(scratch, argv);
     for (const auto& [name, text] : set.scripts) {
-      for (const engine::PlotFormat f : set.formats) {
+      for (const scene::PlotFormat f : set.formats) {
         const fs::path figure = scratch / (name + Extension(f));
         if (!LooksComplete(figure)) {
           throw std::runtime_error("gnuplot did not write '" + (dir / figure.filename()).string() + "' whole (" +
                                    FullnessOf(scratch) + ")");
         }
-        if (f == engine::PlotFormat::kPdf) FixPdfDate(figure);
+        if (f == scene::PlotFormat::kPdf) FixPdfDate(figure);
       }
     }
     std::vector<fs::path> written;

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/plot_output_config.h"
+#include "scene/plot_output_config.h"
 
 namespace testbed::outputs {
 
@@ -22,7 +22,7 @@ struct FigureFrame {
   int width = 1000;    // px (PDF: width / 100 inches)
   int height = 800;    // px
   double font_size = 10.0;  // pt
-  std::vector<engine::PlotFormat> formats;
+  std::vector<scene::PlotFormat> formats;
 };
 
 // The script: a loop over the formats, each with its terminal and output, around `body`.
@@ -31,7 +31,7 @@ std::string FigureScript(const FigureFrame& frame, const std::string& body);
 struct FigureSet {
   std::vector<std::pair<std::string, std::string>> data;     // file name, text
   std::vector<std::pair<std::string, std::string>> scripts;  // figure name, script (NAME.gp)
-  std::vector<engine::PlotFormat> formats;                  // each script draws NAME.<format> for each
+  std::vector<scene::PlotFormat> formats;                  // each script draws NAME.<format> for each
 };
 
 // The files WriteFigures writes for `set`, in the order it moves them into place: the data,

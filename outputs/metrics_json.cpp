@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "engine/canonical_scene.h"
+#include "scene/canonical_scene.h"
 
 namespace testbed::outputs {
 
 using engine::CollisionEvent;
 using engine::RunMetrics;
-using engine::Scene;
+using scene::Scene;
 
 namespace {
 

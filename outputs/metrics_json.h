@@ -4,12 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/scene.h"
 #include "engine/metrics.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
 // metrics.json content; keys in a fixed order, no wall-clock values (same run, same bytes).
-nlohmann::ordered_json MetricsJson(const engine::Scene& scene, const engine::RunMetrics& metrics);
+nlohmann::ordered_json MetricsJson(const scene::Scene& scene, const engine::RunMetrics& metrics);
 
 }  // namespace testbed::outputs

@@ -4,10 +4,10 @@
 #include <system_error>
 
 #include "common/atomic_file.h"
-#include "engine/canonical_scene.h"
 #include "outputs/metrics_json.h"
 #include "outputs/run_plots.h"
 #include "outputs/trajectory_csv.h"
+#include "scene/canonical_scene.h"
 
 namespace testbed::outputs {
 namespace {
@@ -18,7 +18,7 @@ void WriteRun(const RunArtefacts& run, OutputReport* report) {
   if (ec) throw std::runtime_error("cannot create output directory '" + run.dir.string() + "'");
   // What ran, after --set and the plant of a comparison: `testbed run` on it runs it again.
   const std::filesystem::path scene = run.dir / kSceneFile;
-  common::WriteFileAtomically(scene, engine::CanonicalSceneYaml(*run.scene));
+  common::WriteFileAtomically(scene, scene::CanonicalSceneYaml(*run.scene));
   report->files.push_back(scene);
   if (run.scene->output.trajectory) {
     const std::filesystem::path csv = run.dir / kTrajectoryFile;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene.h"
 #include "engine/simulation.h"
 #include "outputs/plant_comparison.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
@@ -26,7 +26,7 @@ inline constexpr const char* kPlotsDir = "plots";
 // One run's artefacts.
 struct RunArtefacts {
   std::filesystem::path dir;  // metrics.json, trajectory.csv (and what `render` writes)
-  const engine::Scene* scene = nullptr;
+  const scene::Scene* scene = nullptr;
   const engine::RunResult* result = nullptr;
   std::string label;  // its legend in overlaid plots ("kinematic", "dynamic")
 };
@@ -38,7 +38,7 @@ struct OutputRequest {
   std::optional<std::filesystem::path> plots_dir;
   // comparison.json of runs[0] (kinematic) and runs[1] (dynamic) for this scene, here.
   std::optional<std::filesystem::path> comparison_file;
-  const engine::Scene* comparison_scene = nullptr;
+  const scene::Scene* comparison_scene = nullptr;
   // Called once the files above are written, before rendering (to print summaries).
   std::function<void(const struct OutputReport&)> written;
   // Called last, for each run (frames and video); returns lines to print. Empty: nothing

@@ -5,14 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/canonical_scene.h"
+#include "scene/canonical_scene.h"
 
 namespace testbed::outputs {
 
 using engine::ControlSample;
 using engine::RunMetrics;
 using engine::RunResult;
-using engine::Scene;
+using scene::Scene;
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "engine/scene.h"
 #include "engine/simulation.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
@@ -41,6 +41,6 @@ struct PlantComparison {
 PlantComparison ComparePlants(const engine::RunResult& kinematic, const engine::RunResult& dynamic);
 
 // comparison.json: the scene's name and hash, then the comparison; fixed key order.
-nlohmann::ordered_json ComparisonJson(const engine::Scene& scene, const PlantComparison& c);
+nlohmann::ordered_json ComparisonJson(const scene::Scene& scene, const PlantComparison& c);
 
 }  // namespace testbed::outputs

@@ -7,18 +7,18 @@
 #include <numbers>
 
 #include "controllers/robot_geometry.h"
-#include "engine/robot_config.h"
 #include "outputs/number_text.h"
 #include "outputs/trajectory_csv.h"
+#include "scene/robot_config.h"
 
 namespace testbed::outputs {
 
 using engine::CollisionEvent;
 using engine::ControlSample;
 using engine::RunResult;
-using engine::Scene;
-using engine::ShapeConfig;
-using engine::ShapeType;
+using scene::Scene;
+using scene::ShapeConfig;
+using scene::ShapeType;
 
 namespace {
 
@@ -115,7 +115,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   Extent e{inf, -inf, inf, -inf};
   Include(&e, scene.start.head<2>(), 0.0);
   Include(&e, scene.goal.position, scene.goal.tolerance);
-  const controllers::RobotGeometry g = engine::GeometryOf(scene.robot);
+  const controllers::RobotGeometry g = scene::GeometryOf(scene.robot);
   for (size_t k = 0; k < runs.size(); ++k) {
     const RunResult& r = *runs[k].result;
     const std::string suffix = std::to_string(k) + ".dat";
@@ -145,7 +145,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   std::string paths, start, at_contact, marks, names;
   for (size_t j = 0; j < scene.obstacles.size(); ++j) {
     const ShapeConfig& shape = scene.obstacles[j].shape;
-    const double reach = engine::FootprintRadius(shape);
+    const double reach = scene::FootprintRadius(shape);
     for (const ControlSample& s : r0.trajectory) {
       AppendRow(&paths, {s.obstacles[j].x(), s.obstacles[j].y()});
       Include(&e, s.obstacles[j], reach);

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/scene.h"
 #include "outputs/run_plots.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
@@ -35,6 +35,6 @@ struct PlotData {
   std::vector<std::optional<FirstContact>> contact;  // per run
 };
 
-PlotData MakePlotData(const engine::Scene& scene, const std::vector<PlotRun>& runs);
+PlotData MakePlotData(const scene::Scene& scene, const std::vector<PlotRun>& runs);
 
 }  // namespace testbed::outputs

@@ -13,9 +13,9 @@
 
 #include "common/file_text.h"
 #include "config/config_issue.h"
-#include "engine/scene_loader.h"
 #include "outputs/output_stage.h"
 #include "outputs/trajectory_csv.h"
+#include "scene/scene_loader.h"
 
 namespace testbed::outputs {
 namespace {
@@ -50,7 +50,7 @@ double Number(std::string_view cell, const fs::path& file, size_t row) {
 }
 
 // The series of trajectory.csv, its columns found by name.
-std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const engine::Scene& scene) {
+std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const scene::Scene& scene) {
   std::istringstream in(ReadAll(file));
   std::string line;
   std::getline(in, line);
@@ -66,7 +66,7 @@ std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const en
   const std::vector<size_t> state = {at("x"), at("y"), at("theta"), at("v"), at("phi")};
   const size_t a_cmd = at("a_cmd"), w_cmd = at("omega_cmd"), a = at("a"), w = at("omega");
   std::vector<std::array<size_t, 3>> obstacles;
-  for (const engine::ObstacleConfig& o : scene.obstacles) {
+  for (const scene::ObstacleConfig& o : scene.obstacles) {
     obstacles.push_back({at(ObstacleColumn(o.name, "x")), at(ObstacleColumn(o.name, "y")),
                          at(ObstacleColumn(o.name, "clearance"))});
   }
@@ -95,7 +95,7 @@ std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const en
 }
 
 // The first contacts of metrics.json.
-void ReadCollisions(const fs::path& file, const engine::Scene& scene, engine::RunMetrics* m) {
+void ReadCollisions(const fs::path& file, const scene::Scene& scene, engine::RunMetrics* m) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(ReadAll(file));
@@ -104,7 +104,7 @@ void ReadCollisions(const fs::path& file, const engine::Scene& scene, engine::Ru
       e.time = c.at("time").get<double>();
       e.name = c.at("obstacle").get<std::string>();
       const auto found = std::find_if(scene.obstacles.begin(), scene.obstacles.end(),
-                                      [&e](const engine::ObstacleConfig& o) { return o.name == e.name; });
+                                      [&e](const scene::ObstacleConfig& o) { return o.name == e.name; });
       if (found == scene.obstacles.end()) throw InputError(file.string() + ": no obstacle '" + e.name + "' in scene.yaml");
       e.contact.obstacle = static_cast<int>(found - scene.obstacles.begin());
       const auto& p = c.at("point");
@@ -122,7 +122,7 @@ void ReadCollisions(const fs::path& file, const engine::Scene& scene, engine::Ru
 RunOnDisk ReadRunDirectory(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory (expected a run's output directory)");
   RunOnDisk run;
-  run.scene = engine::LoadScene((dir / kSceneFile).string());
+  run.scene = scene::LoadScene((dir / kSceneFile).string());
   if (!fs::exists(dir / kTrajectoryFile)) {
     throw InputError((dir / kTrajectoryFile).string() + ": missing (the run was made with output.trajectory: false)");
   }

@@ -6,13 +6,13 @@
 
 #include <filesystem>
 
-#include "engine/scene.h"
 #include "engine/simulation.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
 struct RunOnDisk {
-  engine::Scene scene;
+  scene::Scene scene;
   engine::RunResult result;  // trajectory (time, state, inputs, obstacles, clearances), collisions
 };
 

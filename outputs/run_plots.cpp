@@ -24,9 +24,9 @@ using engine::CollisionEvent;
 using engine::ControlSample;
 using engine::MotionStart;
 using engine::RunResult;
-using engine::Scene;
-using engine::ShapeConfig;
-using engine::ShapeType;
+using scene::Scene;
+using scene::ShapeConfig;
+using scene::ShapeType;
 
 namespace {
 
@@ -42,7 +42,7 @@ std::string Num(double v) { return NumberText(v); }
 // The figure's script for the scene's plot settings; `body` draws.
 std::string FigureScript(const Scene& scene, const std::string& name, int width, int height,
                          const std::string& body) {
-  const engine::PlotOutputConfig& p = scene.output.plots;
+  const scene::PlotOutputConfig& p = scene.output.plots;
   return outputs::FigureScript({name, "scene '" + scene.name + "'", width, height, p.font_size, p.formats}, body);
 }
 
@@ -176,8 +176,8 @@ std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, 
 // Every figure's script, in the order of PlotNames().
 std::vector<std::pair<std::string, std::string>> Scripts(const Scene& scene, const std::vector<PlotRun>& runs,
                                                          const PlotData& data) {
-  const engine::PlotOutputConfig& p = scene.output.plots;
-  const engine::RobotConfig& robot = scene.robot;
+  const scene::PlotOutputConfig& p = scene.output.plots;
+  const scene::RobotConfig& robot = scene.robot;
   const std::string name = GnuplotPlain(scene.name);
   std::vector<std::pair<std::string, std::string>> out;
   out.emplace_back("route", FigureScript(scene, "route", p.width, RouteHeight(data.route, p.width),

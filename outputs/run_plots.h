@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/scene.h"
 #include "engine/simulation.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
@@ -28,7 +28,7 @@ const std::vector<std::string>& PlotNames();
 // Each figure's gnuplot program (name, text), drawing NAME.<format> for every format of
 // the scene's output.plots from data files in its own directory (paths relative to it).
 // Exposed for tests.
-std::vector<std::pair<std::string, std::string>> PlotScripts(const engine::Scene& scene,
+std::vector<std::pair<std::string, std::string>> PlotScripts(const scene::Scene& scene,
                                                               const std::vector<PlotRun>& runs);
 
 // Writes every figure of PlotNames() in every format, with its NAME.gp and the *.dat
@@ -39,9 +39,9 @@ std::vector<std::pair<std::string, std::string>> PlotScripts(const engine::Scene
 // when gnuplot is missing or fails (naming the command, its exit status and its first
 // error line).
 // The names of the files WritePlots writes for these runs (in `dir`).
-std::vector<std::string> PlotFileNames(const engine::Scene& scene, const std::vector<PlotRun>& runs);
+std::vector<std::string> PlotFileNames(const scene::Scene& scene, const std::vector<PlotRun>& runs);
 
-std::vector<std::filesystem::path> WritePlots(const engine::Scene& scene, const std::vector<PlotRun>& runs,
+std::vector<std::filesystem::path> WritePlots(const scene::Scene& scene, const std::vector<PlotRun>& runs,
                                               const std::filesystem::path& dir);
 
 }  // namespace testbed::outputs

@@ -9,8 +9,8 @@
 namespace testbed::outputs {
 
 using engine::ControlSample;
-using engine::ObstacleConfig;
-using engine::Scene;
+using scene::ObstacleConfig;
+using scene::Scene;
 
 namespace {
 
@@ -100,7 +100,7 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
   if (filter) {
     out += ",a_nom,omega_nom,cbf_rows,cbf_active_rows,cbf_min_barrier,cbf_slack,cbf_input_bound,cbf_limit,cbf_failed";
   }
-  const bool sensing = engine::HasSensing(scene.sensing);
+  const bool sensing = scene::HasSensing(scene.sensing);
   if (sensing) {
     out += ",x_meas,y_meas,theta_meas,v_meas,phi_meas";
     for (const ObstacleConfig& ob : scene.obstacles) {

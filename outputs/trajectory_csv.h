@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene.h"
 #include "engine/simulation.h"
+#include "scene/scene.h"
 
 namespace testbed::outputs {
 
@@ -21,6 +21,6 @@ std::optional<double> LeastClearance(const engine::ControlSample& sample);
 
 // The CSV text (header + rows). Numbers in their shortest round-trip form (NumberText);
 // the clearance cell is empty in a scene without obstacles.
-std::string TrajectoryCsv(const engine::Scene& scene, const std::vector<engine::ControlSample>& trajectory);
+std::string TrajectoryCsv(const scene::Scene& scene, const std::vector<engine::ControlSample>& trajectory);
 
 }  // namespace testbed::outputs

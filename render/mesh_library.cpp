@@ -9,7 +9,7 @@ namespace testbed::render {
 namespace {
 
 // A scene-named mesh, or none when the scene names none; errors name the scene key.
-std::optional<Mesh> SceneMesh(const engine::Scene& scene, const std::string& key, const std::string& path) {
+std::optional<Mesh> SceneMesh(const scene::Scene& scene, const std::string& key, const std::string& path) {
   if (path.empty()) return std::nullopt;
   try {
     return LoadMesh(path);
@@ -33,7 +33,7 @@ Mesh ProjectMesh(const std::filesystem::path& assets, const char* name) {
 
 }  // namespace
 
-MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets) {
+MeshLibrary LoadMeshes(const scene::Scene& scene, const std::filesystem::path& assets) {
   MeshLibrary m;
   m.chassis_custom = SceneMesh(scene, "robot.chassis_mesh", scene.robot.chassis_mesh);
   m.wheel_custom = SceneMesh(scene, "robot.wheel_mesh", scene.robot.wheel_mesh);

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "engine/scene.h"
 #include "render/mesh.h"
+#include "scene/scene.h"
 
 namespace testbed::render {
 
@@ -22,6 +22,6 @@ struct MeshLibrary {
 // The project's meshes from `assets` (std::runtime_error naming the file when one is
 // missing: the installation is broken) and the scene's (config::InputError
 // "FILE: KEY: mesh 'PATH': reason" when assimp cannot read one: bad input).
-MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets);
+MeshLibrary LoadMeshes(const scene::Scene& scene, const std::filesystem::path& assets);
 
 }  // namespace testbed::render

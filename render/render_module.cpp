@@ -11,14 +11,14 @@ namespace {
 
 class Session final : public RenderSession {
  public:
-  Session(const engine::Scene& scene, const std::filesystem::path& assets)
+  Session(const scene::Scene& scene, const std::filesystem::path& assets)
       : meshes_(LoadMeshes(scene, assets)) {}
 
-  std::unique_ptr<engine::RunObserver> MakeRecorder(const engine::Scene& scene) const override {
+  std::unique_ptr<engine::RunObserver> MakeRecorder(const scene::Scene& scene) const override {
     return std::make_unique<RunRecorder>(scene);
   }
 
-  RenderReport Render(const engine::Scene& scene, const engine::RunObserver& recorder,
+  RenderReport Render(const scene::Scene& scene, const engine::RunObserver& recorder,
                       const std::filesystem::path& out_dir,
                       const RenderProgress& progress) const override {
     const auto* frames = dynamic_cast<const RunRecorder*>(&recorder);
@@ -36,6 +36,6 @@ class Session final : public RenderSession {
 }  // namespace testbed::render
 
 extern "C" testbed::render::RenderSession* testbed_render_open_session(
-    const testbed::engine::Scene& scene, const std::filesystem::path& assets) {
+    const testbed::scene::Scene& scene, const std::filesystem::path& assets) {
   return new testbed::render::Session(scene, assets);
 }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/run_observer.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace testbed::render {
 
@@ -36,11 +36,11 @@ class RenderSession {
   virtual ~RenderSession() = default;
   // An observer for one run of `scene` (what RunScene is given) that records its frames.
   // Throws config::ConfigError for a render configuration ValidateRenderOutput rejects.
-  virtual std::unique_ptr<engine::RunObserver> MakeRecorder(const engine::Scene& scene) const = 0;
+  virtual std::unique_ptr<engine::RunObserver> MakeRecorder(const scene::Scene& scene) const = 0;
   // Renders the run `recorder` (made by this session) recorded into out_dir, as the
   // scene's output.render says. Throws std::runtime_error when the context, a file or
   // ffmpeg fails.
-  virtual RenderReport Render(const engine::Scene& scene, const engine::RunObserver& recorder,
+  virtual RenderReport Render(const scene::Scene& scene, const engine::RunObserver& recorder,
                               const std::filesystem::path& out_dir,
                               const RenderProgress& progress) const = 0;
 };
@@ -55,4 +55,4 @@ inline constexpr const char* kRenderEntryPoint = "testbed_render_open_session";
 // Throws as render::LoadMeshes does (config::InputError for a scene's unreadable mesh,
 // std::runtime_error for a missing project mesh).
 extern "C" testbed::render::RenderSession* testbed_render_open_session(
-    const testbed::engine::Scene& scene, const std::filesystem::path& assets);
+    const testbed::scene::Scene& scene, const std::filesystem::path& assets);

@@ -118,7 +118,7 @@ Mat4 Model(const controllers::BodyPose& b, const Eigen::Vector3d& scale) {
 
 struct Renderer::Impl {
   RenderConfig config;
-  engine::Scene scene;
+  scene::Scene scene;
   GlContext* context = nullptr;
   GLuint program = 0;
   GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_light = -1, u_lit = -1, u_alpha = -1;
@@ -329,10 +329,10 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
   glDrawArrays(mode, 0, static_cast<GLsizei>(v.size() / 6));
 }
 
-Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
+Renderer::Renderer(const RenderConfig& config, const scene::Scene& scene, GlContext* context)
     : Renderer(config, scene, LoadMeshes(scene, config.assets), context) {}
 
-Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, const MeshLibrary& meshes,
+Renderer::Renderer(const RenderConfig& config, const scene::Scene& scene, const MeshLibrary& meshes,
                    GlContext* context)
     : impl_(std::make_unique<Impl>()) {
   config::ThrowIfIssue("Renderer", config::ValidateImageSize(config.width, config.height));
@@ -487,7 +487,7 @@ void Renderer::Impl::DrawGhosts(const WorldSnapshot& world) {
   constexpr int kSegments = 48;
   for (size_t j = 0; j < world.ghosts.size() && j < scene.obstacles.size(); ++j) {
     if (!world.ghosts[j]) continue;
-    const double r = engine::FootprintRadius(scene.obstacles[j].shape);
+    const double r = scene::FootprintRadius(scene.obstacles[j].shape);
     std::vector<float> v;
     for (int k = 0; k < kSegments; ++k) {
       const double a = 2.0 * std::numbers::pi * k / kSegments;
@@ -512,8 +512,8 @@ void Renderer::Impl::DrawGoal() {
 // robot's body centre.
 bool Renderer::Impl::HidesRobot(const WorldSnapshot& world, size_t i) const {
   if (config.camera != config::CameraMode::kChase) return false;
-  const engine::ShapeConfig& s = scene.obstacles[i].shape;
-  const double radius = std::hypot(engine::FootprintRadius(s), 0.5 * engine::TopHeight(s));
+  const scene::ShapeConfig& s = scene.obstacles[i].shape;
+  const double radius = std::hypot(scene::FootprintRadius(s), 0.5 * scene::TopHeight(s));
   const Eigen::Vector3d a = chase_eye, b = world.robot.chassis.position, c = world.obstacles[i].position;
   const double along = std::clamp((c - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-12), 0.0, 1.0);
   return (a + along * (b - a) - c).norm() < radius && along < 1.0;
@@ -528,22 +528,22 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world, bool faded) {
   }
   for (size_t i = 0; i < world.obstacles.size() && i < scene.obstacles.size(); ++i) {
     if (HidesRobot(world, i) != faded) continue;
-    const engine::ShapeConfig& s = scene.obstacles[i].shape;
+    const scene::ShapeConfig& s = scene.obstacles[i].shape;
     controllers::BodyPose b = world.obstacles[i];
     const bool touching = i < world.touching.size() && world.touching[i];
     const Eigen::Vector3f colour = touching ? kContactRed : Eigen::Vector3f(0.84f, 0.37f, 0.0f);
     if (obstacle_custom[i].vao) {
-      if (s.type == engine::ShapeType::kBox) {
+      if (s.type == scene::ShapeType::kBox) {
         b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       }
       Draw(obstacle_custom[i], Model(b, {1, 1, 1}), colour);
-    } else if (s.type == engine::ShapeType::kBox) {
+    } else if (s.type == scene::ShapeType::kBox) {
       b.orientation = b.orientation * Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ());
       Draw(box, Model(b, s.size), colour);
-    } else if (s.type == engine::ShapeType::kSphere) {
+    } else if (s.type == scene::ShapeType::kSphere) {
       Draw(sphere, Model(b, {2 * s.radius, 2 * s.radius, 2 * s.radius}), colour);
     } else {
-      Draw(person, Model(b, {2 * s.radius, 2 * s.radius, engine::TopHeight(s)}), colour);
+      Draw(person, Model(b, {2 * s.radius, 2 * s.radius, scene::TopHeight(s)}), colour);
     }
   }
   if (faded) {
@@ -554,7 +554,7 @@ void Renderer::Impl::DrawObstacles(const WorldSnapshot& world, bool faded) {
 }
 
 void Renderer::Impl::DrawRobot(const WorldSnapshot& world) {
-  const engine::RobotConfig& r = scene.robot;
+  const scene::RobotConfig& r = scene.robot;
   const bool touching = std::find(world.touching.begin(), world.touching.end(), true) != world.touching.end();
   const Eigen::Vector3f body_colour = touching ? kContactRed : Eigen::Vector3f(0.0f, 0.45f, 0.70f);
   const Eigen::Vector3f tyre_colour(0.15f, 0.15f, 0.15f);

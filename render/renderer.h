@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/scene.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/mesh_library.h"
 #include "render/world_snapshot.h"
+#include "scene/scene.h"
 
 namespace testbed::render {
 
@@ -37,9 +37,9 @@ class Renderer {
   // Creates GL objects in `context` (which must outlive the renderer) and loads the
   // meshes. Throws std::invalid_argument for a bad size and std::runtime_error for a
   // mesh that cannot be loaded or a framebuffer that cannot be made.
-  Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context);
+  Renderer(const RenderConfig& config, const scene::Scene& scene, GlContext* context);
   // Same, with meshes already loaded (config.assets is then not read).
-  Renderer(const RenderConfig& config, const engine::Scene& scene, const MeshLibrary& meshes,
+  Renderer(const RenderConfig& config, const scene::Scene& scene, const MeshLibrary& meshes,
            GlContext* context);
   ~Renderer();
   Renderer(const Renderer&) = delete;

@@ -35,13 +35,13 @@ bool Keep(const config::RenderOutputConfig& r, size_t k, size_t last) {
 }  // namespace
 
 namespace {
-double ValidatedFps(const engine::Scene& scene) {
+double ValidatedFps(const scene::Scene& scene) {
   config::ThrowIfIssue("RunRecorder", config::Prefixed("output.render", ValidateRenderOutput(scene.output.render)));
   return scene.output.render.fps;
 }
 }  // namespace
 
-RunRecorder::RunRecorder(const engine::Scene& scene)
+RunRecorder::RunRecorder(const scene::Scene& scene)
     : fps_(ValidatedFps(scene)),
       dt_(scene.dt),
       max_frames_(static_cast<size_t>(std::floor(scene.duration * fps_ + 1e-9)) + 1) {}
@@ -73,7 +73,7 @@ void RunRecorder::OnBodyPoses(double t, const controllers::RobotBodyPoses& poses
   for (size_t k = frames_.size(); k-- > 0 && frames_[k].time == t;) frames_[k].bodies = poses;
 }
 
-WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+WorldSnapshot SnapshotAt(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
                          size_t k, bool with_trails) {
   const RunRecorder::Frame& f = frames.at(k);
   WorldSnapshot w = UprightSnapshot(scene.robot, f.state[controllers::kX], f.state[controllers::kY],
@@ -85,7 +85,7 @@ WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecord
   if (f.bodies) w.robot = *f.bodies;
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
     controllers::BodyPose b;
-    const double z = 0.5 * engine::TopHeight(scene.obstacles[j].shape);  // centre height
+    const double z = 0.5 * scene::TopHeight(scene.obstacles[j].shape);  // centre height
     b.position = Eigen::Vector3d(f.obstacles[j].x(), f.obstacles[j].y(), z);
     w.obstacles.push_back(b);
   }
@@ -102,7 +102,7 @@ void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w) {
   }
 }
 
-WorldSnapshot NextSnapshot(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
+WorldSnapshot NextSnapshot(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
                            WorldSnapshot previous) {
   WorldSnapshot w = SnapshotAt(scene, frames, k, false);
   w.trail = std::move(previous.trail);
@@ -112,15 +112,15 @@ WorldSnapshot NextSnapshot(const engine::Scene& scene, const std::vector<RunReco
   return w;
 }
 
-Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
+Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
   const double goal_ring = std::max(scene.goal.tolerance, 0.1);
   Eigen::Vector2d lo = scene.goal.position.array() - goal_ring;
   Eigen::Vector2d hi = scene.goal.position.array() + goal_ring;
   lo = lo.cwiseMin(scene.start.head<2>());
   hi = hi.cwiseMax(scene.start.head<2>());
   double obstacle_reach = 0;  // largest footprint radius (m)
-  for (const engine::ObstacleConfig& o : scene.obstacles) {
-    obstacle_reach = std::max(obstacle_reach, engine::FootprintRadius(o.shape));
+  for (const scene::ObstacleConfig& o : scene.obstacles) {
+    obstacle_reach = std::max(obstacle_reach, scene::FootprintRadius(o.shape));
   }
   // A diverged run could reach astronomic (or non-finite) positions: such samples are
   // left out, and the rectangle is capped, so that the frame stays drawable.
@@ -155,7 +155,7 @@ void PrepareOutputDir(const config::RenderOutputConfig& rc, const fs::path& out_
   }
 }
 
-RenderConfig RenderConfigFor(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
+RenderConfig RenderConfigFor(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
   const config::RenderOutputConfig& rc = scene.output.render;
   RenderConfig config;
   config.width = rc.width;
@@ -213,10 +213,10 @@ void DrawScaleBar(const Renderer& renderer, const TextOverlay& label, const Over
 }
 
 // Each obstacle's name just above and right of its top centre, where it projects.
-void DrawNames(const engine::Scene& scene, const Renderer& renderer, const TextOverlay& label,
+void DrawNames(const scene::Scene& scene, const Renderer& renderer, const TextOverlay& label,
                const RunRecorder::Frame& f, Image* image) {
   for (size_t j = 0; j < f.obstacles.size() && j < scene.obstacles.size(); ++j) {
-    const double top = engine::TopHeight(scene.obstacles[j].shape);
+    const double top = scene::TopHeight(scene.obstacles[j].shape);
     const Eigen::Vector2d p = renderer.Project({f.obstacles[j].x(), f.obstacles[j].y(), top});
     if (!p.allFinite() || p.x() < 0 || p.y() < 0 || p.x() >= image->width || p.y() >= image->height) continue;
     label.Draw(image, static_cast<int>(p.x()) + 8, static_cast<int>(p.y()) - 8 - label.LineHeight(),
@@ -251,7 +251,7 @@ std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& 
   return layout;
 }
 
-RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
+RenderReport RenderRun(const scene::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
                        const fs::path& out_dir, const RenderProgress& progress) {
   const config::RenderOutputConfig& rc = scene.output.render;
   const std::vector<RunRecorder::Frame>& frames = recorder.frames();

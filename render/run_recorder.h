@@ -9,12 +9,12 @@
 #include <optional>
 #include <vector>
 
-#include "engine/scene.h"
 #include "engine/run_observer.h"
 #include "render/mesh_library.h"
 #include "render/render_module.h"
 #include "render/text_overlay.h"
 #include "render/world_snapshot.h"
+#include "scene/scene.h"
 
 namespace testbed::render {
 
@@ -33,7 +33,7 @@ class RunRecorder final : public engine::RunObserver {
   // Frames at the scene's output.render.fps, frame 0 the run's start (the runner shows
   // it as t = 0: the recorder evaluates no motion of its own). Throws
   // config::ConfigError for a render configuration ValidateRenderOutput rejects.
-  explicit RunRecorder(const engine::Scene& scene);
+  explicit RunRecorder(const scene::Scene& scene);
   void OnPhysicsStep(double t, const controllers::StateVector& s,
                      const std::vector<Eigen::Vector2d>& obstacles) override;
   void OnControlStep(const engine::ControlSample& sample) override;
@@ -54,12 +54,12 @@ class RunRecorder final : public engine::RunObserver {
 // The snapshot of frame k: the robot's bodies where the plant had them (the dynamic
 // plant), else upright at the measured pose; obstacles; the robot's and obstacles' paths
 // up to that frame.
-WorldSnapshot SnapshotAt(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+WorldSnapshot SnapshotAt(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
                          size_t k, bool with_trails = true);
 
 // The snapshot of frame k from that of frame k − 1 (empty for k = 0): its trails extended
 // by frame k's points, in constant time per frame.
-WorldSnapshot NextSnapshot(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
+WorldSnapshot NextSnapshot(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames, size_t k,
                            WorldSnapshot previous);
 
 // Appends frame f's robot and obstacle positions to w's trails.
@@ -67,7 +67,7 @@ void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w);
 
 // World rectangle (xmin, ymin, xmax, ymax, m) holding the start, goal, every recorded
 // robot and obstacle position, with a margin for the bodies.
-Eigen::Vector4d RunBounds(const engine::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
+Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
 
 // Where the overlay (t, v, a, ω) goes: one line at 18 px when it fits, else two lines at
 // the largest size (≤ 18 px) that fits the width; none below kMinOverlayWidth.
@@ -85,7 +85,7 @@ std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& 
 // frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
 // (optional) is called after each frame with (done, total). Throws std::runtime_error
 // when the context, a mesh, a file or ffmpeg fails.
-RenderReport RenderRun(const engine::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
+RenderReport RenderRun(const scene::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
                        const std::filesystem::path& out_dir,
                        const RenderProgress& progress = nullptr);
 

@@ -2,10 +2,10 @@
 
 namespace testbed::render {
 
-WorldSnapshot UprightSnapshot(const engine::RobotConfig& robot, double x, double y, double theta,
+WorldSnapshot UprightSnapshot(const scene::RobotConfig& robot, double x, double y, double theta,
                               double phi) {
   WorldSnapshot w;
-  w.robot = controllers::UprightBodyPoses(engine::GeometryOf(robot), x, y, theta, phi);
+  w.robot = controllers::UprightBodyPoses(scene::GeometryOf(robot), x, y, theta, phi);
   return w;
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "controllers/robot_geometry.h"
-#include "engine/robot_config.h"
+#include "scene/robot_config.h"
 
 namespace testbed::render {
 
@@ -27,7 +27,7 @@ struct WorldSnapshot {
 
 // The snapshot of an upright robot whose rear-axle midpoint is at (x, y) (m) with heading
 // θ and bicycle steering φ (rad), front wheels at their Ackermann angles.
-WorldSnapshot UprightSnapshot(const engine::RobotConfig& robot, double x, double y, double theta,
+WorldSnapshot UprightSnapshot(const scene::RobotConfig& robot, double x, double y, double theta,
                               double phi);
 
 }  // namespace testbed::render

@@ -5,10 +5,10 @@
 #include "config/key_path.h"
 #include "config/overrides.h"
 #include "config/scene_error.h"
-#include "engine/canonical_scene.h"
 #include "engine/collision_world.h"
 #include "engine/obstacle_motion.h"
-#include "engine/scene_loader.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
 
 namespace testbed::sweep {
 namespace {
@@ -31,19 +31,19 @@ std::vector<size_t> Digits(const std::vector<Axis>& axes, std::int64_t value) {
 }
 
 void Set(const Assignment& a, config::Node* root) {
-  config::SetNode(a.path, a.value, a.place, root, engine::SceneOverrideSchema());
+  config::SetNode(a.path, a.value, a.place, root, scene::SceneOverrideSchema());
 }
 
 void SetAxis(const Axis& axis, size_t index, config::Node* root) {
-  config::SetNode(axis.path, axis.values[index], axis.place, root, engine::SceneOverrideSchema());
+  config::SetNode(axis.path, axis.values[index], axis.place, root, scene::SceneOverrideSchema());
 }
 
 // The least planar clearance between the robot at `pose` and the obstacles at t = 0.
-double ClearanceAt(const engine::Scene& scene, const Eigen::Vector3d& pose) {
+double ClearanceAt(const scene::Scene& scene, const Eigen::Vector3d& pose) {
   if (scene.obstacles.empty()) return INFINITY;
   engine::CollisionWorld world(scene.robot, scene.obstacles);
   std::vector<Eigen::Vector2d> xy;
-  for (const engine::ObstacleConfig& o : scene.obstacles) xy.push_back(engine::ObstaclePosition(o.motion, 0.0));
+  for (const scene::ObstacleConfig& o : scene.obstacles) xy.push_back(engine::ObstaclePosition(o.motion, 0.0));
   world.SetPoses(pose, xy);
   double least = INFINITY;
   for (int i = 0; i < world.obstacle_count(); ++i) least = std::min(least, world.Clearance(i));
@@ -51,7 +51,7 @@ double ClearanceAt(const engine::Scene& scene, const Eigen::Vector3d& pose) {
 }
 
 // Why the rules reject the scene, or "" when it passes.
-std::string Rejection(const std::optional<RejectRules>& rules, const engine::Scene& scene) {
+std::string Rejection(const std::optional<RejectRules>& rules, const scene::Scene& scene) {
   if (!rules) return "";
   const Eigen::Vector2d start = scene.start.head<2>(), goal = scene.goal.position;
   const double theta = scene.start[2];
@@ -173,7 +173,7 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
   for (size_t k = 0; k < sweep.grid.size(); ++k) SetAxis(sweep.grid[k], at.grid_index[k], &fixed);
   const std::string name = sweep.name + "-" + std::to_string(run);
   config::SetNode({config::KeySegment{"name"}}, config::Node::Scalar(name, true, {}), {}, &fixed,
-                  engine::SceneOverrideSchema());
+                  scene::SceneOverrideSchema());
 
   MaterializedRun out;
   const std::vector<std::string> base_cells = FixedCells(sweep, run);
@@ -189,10 +189,10 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
     for (size_t k = 0; k < sweep.random.size(); ++k) {
       const RandomKey& r = sweep.random[k];
       const RandomValue::Pin* held = k == pin_key ? pin : nullptr;
-      config::SetNode(r.path, r.value.Draw(&rng, r.key, sink, held), r.place, &root, engine::SceneOverrideSchema());
+      config::SetNode(r.path, r.value.Draw(&rng, r.key, sink, held), r.place, &root, scene::SceneOverrideSchema());
     }
-    out.scene = engine::SceneFromDocument(root, sweep.base_scene);
-    if (engine::HasSensing(out.scene.sensing)) out.scene.seed = RunSeed(sweep.seed, at.sample);
+    out.scene = scene::SceneFromDocument(root, sweep.base_scene);
+    if (scene::HasSensing(out.scene.sensing)) out.scene.seed = RunSeed(sweep.seed, at.sample);
     out.attempts = attempt + 1;
     last_reason = pin ? "" : Rejection(sweep.reject, out.scene);
     if (last_reason.empty()) return out;
@@ -229,7 +229,7 @@ void CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::P
 std::string ExportRun(const SweepDefinition& sweep, std::int64_t run) {
   const MaterializedRun r = Materialize(sweep, run);
   return "# Run " + std::to_string(run) + " of sweep " + sweep.file + " (testbed sweep export); scene_hash " +
-         engine::SceneHash(r.scene) + "\n" + engine::CanonicalSceneYaml(r.scene);
+         scene::SceneHash(r.scene) + "\n" + scene::CanonicalSceneYaml(r.scene);
 }
 
 }  // namespace testbed::sweep

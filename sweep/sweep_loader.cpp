@@ -10,9 +10,9 @@
 #include "config/scalars.h"
 #include "config/schema.h"
 #include "config/yaml_document.h"
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
-#include "engine/scene_validation.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
+#include "scene/scene_validation.h"
 
 namespace testbed::sweep {
 namespace {
@@ -30,7 +30,7 @@ config::KeyPath SceneKey(const Node::Entry& e, const std::string& section) {
   const config::KeyPath path = config::ParseKeyPath(e.key, e.key_source.column, &error, &at.column);
   const std::string where = config::ChildKey(section, e.key);
   if (path.empty()) Fail(at, where, "bad scene key '" + e.key + "': " + error);
-  const std::string problem = config::UndeclaredKeyMessage(path, engine::SceneOverrideSchema());
+  const std::string problem = config::UndeclaredKeyMessage(path, scene::SceneOverrideSchema());
   if (!problem.empty()) Fail(e.key_source, where, problem);
   if (path[0].key == "name") Fail(e.key_source, where, "a sweep names its runs itself (<sweep name>-<index>)");
   if (path[0].key == "seed") {
@@ -107,11 +107,11 @@ std::vector<Axis> Axes(const Node& map, const std::string& section, bool allow_s
   return out;
 }
 
-// A sweep's or a method's name: a name as a scene's (engine::ValidateSceneName: it names
+// A sweep's or a method's name: a name as a scene's (scene::ValidateSceneName: it names
 // files and columns), of at most 64 bytes so that a run's `<name>-<index>` is one too.
 constexpr size_t kMaxSweepNameBytes = 64;
 void CheckName(const std::string& name, const config::Source& at, const std::string& key) {
-  if (const config::MaybeIssue issue = engine::ValidateSceneName(name, key)) Fail(at, key, issue->message);
+  if (const config::MaybeIssue issue = scene::ValidateSceneName(name, key)) Fail(at, key, issue->message);
   if (name.size() > kMaxSweepNameBytes) {
     Fail(at, key, "name is " + std::to_string(name.size()) + " bytes long; at most " +
                       std::to_string(kMaxSweepNameBytes) + " (its runs are named <name>-<index>)");
@@ -277,7 +277,7 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   const Node root = config::ParseYamlDocument(text, file_label, "sweep", "name, scene and what varies");
   SweepDefinition s;
   s.file = file_label;
-  s.sweep_hash = engine::Fnv1a64Hex(text);
+  s.sweep_hash = scene::Fnv1a64Hex(text);
   const std::vector<std::string> top_keys = TopKeys();
   for (const Node::Entry& e : root.entries) {
     if (std::find(top_keys.begin(), top_keys.end(), e.key) == top_keys.end()) {
@@ -339,12 +339,12 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   } catch (const config::SceneError& e) {
     Fail(*scene, "scene", std::string("cannot read the base scene: ") + e.what());
   }
-  s.base_hash = engine::Fnv1a64Hex(base_text);
-  s.base_document = engine::ParseSceneDocument(base_text, s.base_scene);
+  s.base_hash = scene::Fnv1a64Hex(base_text);
+  s.base_document = scene::ParseSceneDocument(base_text, s.base_scene);
   s.base_document.source = scene->source;  // blame the sweep's `scene` entry for the scene as a whole
   for (const Assignment& a : s.fixed) {
     try {
-      config::SetNode(a.path, a.value, a.place, &s.base_document, engine::SceneOverrideSchema());
+      config::SetNode(a.path, a.value, a.place, &s.base_document, scene::SceneOverrideSchema());
     } catch (const config::SceneError& e) {  // named as the sweep file names it
       throw config::SceneError(a.place, config::ChildKey("set", a.key), e.message());
     }

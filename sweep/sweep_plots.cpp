@@ -21,8 +21,8 @@ constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", 
 constexpr int kHistogramBins = 20;
 constexpr size_t kMaxLabelledCells = 144;  // heat-map cells that get their rate as text
 
-const std::vector<engine::PlotFormat> kFormats = {engine::PlotFormat::kPng, engine::PlotFormat::kSvg,
-                                                  engine::PlotFormat::kPdf};
+const std::vector<scene::PlotFormat> kFormats = {scene::PlotFormat::kPng, scene::PlotFormat::kSvg,
+                                                  scene::PlotFormat::kPdf};
 
 outputs::FigureFrame Frame(const std::string& name, const SweepManifest& m) {
   return {name, "sweep '" + m.name + "'", 900, 600, 10.0, kFormats};

@@ -199,7 +199,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
   RunRow row;
   std::vector<std::string> cells = {std::to_string(run)};
   struct KeptRun {
-    engine::Scene scene;
+    scene::Scene scene;
     engine::RunResult result;
   };
   std::optional<KeptRun> keep;

@@ -23,6 +23,7 @@ testbed_layer_tests(common FOLDERS common LIBS testbed_common)
 testbed_layer_tests(config FOLDERS config LIBS testbed_config)
 testbed_layer_tests(math FOLDERS math LIBS testbed_math)
 testbed_layer_tests(controllers FOLDERS controllers LIBS testbed_controllers)
+testbed_layer_tests(scene FOLDERS scene LIBS testbed_scene)
 testbed_layer_tests(engine FOLDERS engine scenes LIBS testbed_engine)
 testbed_layer_tests(outputs FOLDERS outputs LIBS testbed_outputs)
 testbed_layer_tests(render FOLDERS render LIBS testbed_render)
@@ -44,7 +45,7 @@ foreach(scene ${TESTBED_SCENES})
   endif()
 endforeach()
 
-# Configuration headers are plain structs: engine/scene.h, included by every engine and
+# Configuration headers are plain structs: scene/scene.h, included by every engine and
 # render file, pulls in neither the Riccati solver, Eigen/Dense, the schema machinery,
 # yaml-cpp nor Bullet.
 get_target_property(TESTBED_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
@@ -52,9 +53,9 @@ set(TESTBED_HEADER_INCLUDES -I${PROJECT_SOURCE_DIR})
 foreach(dir ${TESTBED_EIGEN_INCLUDES})
   list(APPEND TESTBED_HEADER_INCLUDES -I${dir})
 endforeach()
-add_test(NAME "headers:engine/scene.h is plain configuration"
+add_test(NAME "headers:scene/scene.h is plain configuration"
          COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-                 -DHEADER=${PROJECT_SOURCE_DIR}/engine/scene.h
+                 -DHEADER=${PROJECT_SOURCE_DIR}/scene/scene.h
                  "-DINCLUDES=${TESTBED_HEADER_INCLUDES}"
                  "-DFORBIDDEN=care_solver\\.h|Eigen/Dense|config/schema\\.h|yaml-cpp|Bullet"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)

@@ -1,29 +1,43 @@
-# The layers, enforced: each source folder may include only the project headers of the
-# layers below it (and its own), and render/ no plant or motion header (it reads snapshots).
-#   common, config, math  <-  controllers  <-  engine  <-  outputs, render  <-  app
-# (the engine uses common/output_names.h: a scene's name names its output directory)
-#                                                        outputs  <-  sweep  <-  app
-# (common, config and math are independent bottom layers; outputs and render are siblings;
-# sweep runs scenes and writes tables and figures, above outputs.)
+# The layers, enforced: each source folder may include only the project headers of its own
+# layer and of the layers below it, and render/ no plant or motion header (it reads
+# snapshots). The one list of who stands on whom (each layer names the layers it stands
+# on directly; what they stand on follows):
+set(layers
+  "common:"
+  "config:"
+  "math:"
+  "controllers: math config"
+  "scene: controllers common"        # a scene's name names its output directory (common/output_names.h)
+  "engine: scene"
+  "outputs: engine"
+  "render: engine"                   # a sibling of outputs
+  "sweep: outputs"                   # runs scenes, writes tables and figures
+  "app: sweep render")
 # app reaches render only through render/render_module.h, the boundary it dlopen()s, so
-# commands that draw nothing never load OpenGL. Tests may include
-# what the layer they test may, plus tests/; bench/ and tools/ anything. Run with
+# commands that draw nothing never load OpenGL. Tests may include what the layer they
+# test may, plus tests/; bench/ and tools/ anything. Run with
 # cmake -DROOT=<repository> -P check_layers.cmake; it lists every forbidden #include.
 cmake_minimum_required(VERSION 3.25)
-set(allowed_common common)
-set(allowed_config config)
-set(allowed_math math)
-set(allowed_controllers controllers math config)
-set(allowed_engine engine controllers math config common)
-set(allowed_outputs outputs engine controllers math config common)
-set(allowed_render render engine controllers math config common)
-set(allowed_sweep sweep outputs engine controllers math config common)
-set(allowed_app app sweep outputs render engine controllers math config common)
+set(order "")
+foreach(entry ${layers})
+  string(REGEX MATCH "^[a-z]+" layer "${entry}")
+  string(REGEX REPLACE "^[a-z]+:[ ]*" "" below "${entry}")
+  separate_arguments(below)
+  set(allowed_${layer} ${layer})
+  foreach(b ${below})  # every layer below is listed before it, so its closure is known
+    if(NOT DEFINED allowed_${b})
+      message(FATAL_ERROR "check_layers: '${layer}' stands on '${b}', which is not listed before it")
+    endif()
+    list(APPEND allowed_${layer} ${allowed_${b}})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed_${layer})
+  list(APPEND order ${layer})
+endforeach()
 set(only_render_app "render/render_module.h")
 set(forbidden_render "engine/(dynamic_plant|kinematic_plant|plant|obstacle_motion|collision_world|bullet_shapes)\\.h")
 
 set(problems "")
-foreach(layer common config math controllers engine outputs render sweep app)
+foreach(layer ${order})
   foreach(tree "${layer}" "tests/${layer}")
     file(GLOB_RECURSE sources "${ROOT}/${tree}/*.h" "${ROOT}/${tree}/*.cpp")
     set(allowed ${allowed_${layer}})

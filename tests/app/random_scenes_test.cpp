@@ -12,10 +12,10 @@
 #include <random>
 #include <string>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
 #include "outputs/metrics_json.h"
 #include "outputs/trajectory_csv.h"
+#include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
 namespace {
@@ -118,9 +118,9 @@ TEST(RandomScenes, NoCrashNoSilentNonFiniteAndTheDocumentedExitCodes) {
   for (int i = 0; i < 300; ++i) {
     const char* plant = i % 2 == 0 ? "kinematic" : "dynamic";
     const std::string text = RandomScene(draw, i, plant);
-    testbed::engine::Scene scene;
+    testbed::scene::Scene scene;
     try {
-      scene = testbed::engine::LoadSceneFromString(text, "random.yaml");
+      scene = testbed::scene::LoadSceneFromString(text, "random.yaml");
     } catch (const testbed::config::SceneError& e) {
       continue;  // a rule the generator does not know (e.g. a start inside the steering limit): fine
     }

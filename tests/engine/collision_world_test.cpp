@@ -18,32 +18,32 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Obstacles need names, unique within a world: each helper call makes a new one.
-ObstacleConfig Named() {
+scene::ObstacleConfig Named() {
   static int count = 0;
-  ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "o" + std::to_string(++count);
   return o;
 }
 
-ObstacleConfig Cylinder(double radius, double height = 1.0) {
-  ObstacleConfig o = Named();
-  o.shape.type = ShapeType::kCylinder;
+scene::ObstacleConfig Cylinder(double radius, double height = 1.0) {
+  scene::ObstacleConfig o = Named();
+  o.shape.type = scene::ShapeType::kCylinder;
   o.shape.radius = radius;
   o.shape.height = height;
   return o;
 }
 
-ObstacleConfig Box(const Eigen::Vector3d& size, double yaw) {
-  ObstacleConfig o = Named();
-  o.shape.type = ShapeType::kBox;
+scene::ObstacleConfig Box(const Eigen::Vector3d& size, double yaw) {
+  scene::ObstacleConfig o = Named();
+  o.shape.type = scene::ShapeType::kBox;
   o.shape.size = size;
   o.shape.yaw = yaw;
   return o;
 }
 
-ObstacleConfig Sphere(double radius) {
-  ObstacleConfig o = Named();
-  o.shape.type = ShapeType::kSphere;
+scene::ObstacleConfig Sphere(double radius) {
+  scene::ObstacleConfig o = Named();
+  o.shape.type = scene::ShapeType::kSphere;
   o.shape.radius = radius;
   return o;
 }
@@ -56,15 +56,15 @@ std::vector<int> Hits(CollisionWorld& world) {
 }
 
 // Default robot: body 0.7 × 0.45 × 0.2 m, rear overhang 0.1 m, bottom at z = 0.08 m.
-const RobotConfig kRobot;
+const scene::RobotConfig kRobot;
 
-Eigen::Vector2d BodyCentre(const RobotConfig& robot, const Eigen::Vector3d& pose) {
+Eigen::Vector2d BodyCentre(const scene::RobotConfig& robot, const Eigen::Vector3d& pose) {
   const double forward = robot.body.length / 2 - robot.body.rear_overhang;
   return pose.head<2>() + forward * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
 }
 
 // World point at `local` (m) in the body frame (origin at the body centre).
-Eigen::Vector2d FromBody(const RobotConfig& robot, const Eigen::Vector3d& pose,
+Eigen::Vector2d FromBody(const scene::RobotConfig& robot, const Eigen::Vector3d& pose,
                          const Eigen::Vector2d& local) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return BodyCentre(robot, pose) +
@@ -72,7 +72,7 @@ Eigen::Vector2d FromBody(const RobotConfig& robot, const Eigen::Vector3d& pose,
 }
 
 // Planar distance from a body-frame point to the body's footprint rectangle (m).
-double ToFootprint(const RobotConfig& robot, const Eigen::Vector2d& local) {
+double ToFootprint(const scene::RobotConfig& robot, const Eigen::Vector2d& local) {
   const double qx = std::max(std::abs(local.x()) - robot.body.length / 2, 0.0);
   const double qy = std::max(std::abs(local.y()) - robot.body.width / 2, 0.0);
   return std::hypot(qx, qy);
@@ -236,7 +236,7 @@ TEST(CollisionWorldTest, RearOverhangIsPartOfTheBody) {
   EXPECT_EQ(Hits(with_overhang), std::vector<int>{0});
   EXPECT_NEAR(with_overhang.Distance(0), -0.08, 1e-9);
 
-  RobotConfig flush = kRobot;
+  scene::RobotConfig flush = kRobot;
   flush.body.rear_overhang = 0.0;
   CollisionWorld without_overhang(flush, {Cylinder(0.05)});
   without_overhang.SetPoses(Eigen::Vector3d::Zero(), {post});
@@ -244,7 +244,7 @@ TEST(CollisionWorldTest, RearOverhangIsPartOfTheBody) {
   EXPECT_NEAR(without_overhang.Distance(0), 0.02, 1e-9);
 }
 
-std::vector<ObstacleConfig> MixedObstacles() {
+std::vector<scene::ObstacleConfig> MixedObstacles() {
   return {Cylinder(0.25), Box({0.3, 0.8, 0.4}, 0.6), Sphere(0.15)};
 }
 
@@ -345,7 +345,7 @@ TEST(CollisionWorldTest, ContactsForgetEarlierPoses) {
 // Bullet's world holds only the obstacles within contact range: one that leaves and
 // comes back, and one that starts far away, are contacts whenever they overlap.
 TEST(CollisionWorldTest, ObstaclesMovingInAndOutOfRangeAreContactsWhenTheyOverlap) {
-  std::vector<ObstacleConfig> obstacles;
+  std::vector<scene::ObstacleConfig> obstacles;
   for (int i = 0; i < 3; ++i) obstacles.push_back(Cylinder(0.2));
   CollisionWorld world(kRobot, obstacles);
   const Eigen::Vector3d pose = Eigen::Vector3d::Zero();
@@ -436,9 +436,9 @@ TEST(CollisionWorldTest, RejectsBadInput) {
   EXPECT_THROW((void)world.BulletDistance(3), std::out_of_range);
   EXPECT_THROW(CollisionWorld(kRobot, {Cylinder(0.0)}), config::ConfigError);
   EXPECT_THROW(CollisionWorld(kRobot, {Box({0.5, 0.0, 1.0}, 0.0)}), config::ConfigError);
-  ObstacleConfig twin = Cylinder(0.1);
+  scene::ObstacleConfig twin = Cylinder(0.1);
   EXPECT_THROW(CollisionWorld(kRobot, {twin, twin}), config::ConfigError);  // same name twice
-  RobotConfig flat = kRobot;
+  scene::RobotConfig flat = kRobot;
   flat.body.height = 0.0;
   try {
     CollisionWorld world_of_flat(flat, {});

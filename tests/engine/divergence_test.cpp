@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
+#include "scene/scene_loader.h"
 
 namespace testbed::engine {
 namespace {
@@ -30,7 +30,7 @@ TEST(Divergence, RobotStateLimits) {
 }
 
 TEST(Divergence, ObstacleLimits) {
-  std::vector<ObstacleConfig> obstacles(2);
+  std::vector<scene::ObstacleConfig> obstacles(2);
   obstacles[0].name = "a";
   obstacles[1].name = "b";
   EXPECT_FALSE(ObstacleDivergence({{0, 0}, {1e5, -1e5}}, obstacles));
@@ -45,7 +45,7 @@ TEST(Divergence, ObstacleLimits) {
 // sqrt(2·1e6 / 1e3) ≈ 44.7 s: the run stops there, reports why, and holds only finite
 // numbers.
 TEST(Divergence, ARunStopsWhereAnObstacleDiverges) {
-  const Scene scene = LoadSceneFromString(
+  const scene::Scene scene = scene::LoadSceneFromString(
       "name: runaway\nduration: 60\ndt: 0.01\ncontrol_period: 0.01\n"
       "start: {x: 0, y: 0}\ngoal: {x: 5, y: 0}\ncontroller: {type: lqr}\n"
       "obstacles:\n  - name: rocket\n"

@@ -219,9 +219,9 @@ TEST(DynamicPlant, SteeringFollowsIntegratedOmegaUpToTheJointLimit) {
 
 DynamicPlantModel WithObstacleAt(const Eigen::Vector2d& centre) {
   DynamicPlantModel m = DefaultModel();
-  ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "post";
-  o.motion = FixedMotion{centre};
+  o.motion = scene::FixedMotion{centre};
   m.obstacles.push_back(o);
   return m;
 }
@@ -280,14 +280,14 @@ TEST(DynamicPlant, SameInputsGiveIdenticalStates) {
 // A free 2 kg box, 0.4 m cube, starting at `start` with velocity v0.
 DynamicPlantModel WithFreeBoxAt(const Eigen::Vector2d& start, const Eigen::Vector2d& v0) {
   DynamicPlantModel m = DefaultModel();
-  ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "crate";
-  o.shape.type = ShapeType::kBox;
+  o.shape.type = scene::ShapeType::kBox;
   o.shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
   if (v0.isZero()) {
-    o.motion = FixedMotion{start};
+    o.motion = scene::FixedMotion{start};
   } else {
-    o.motion = ConstantVelocityMotion{start, v0};
+    o.motion = scene::ConstantVelocityMotion{start, v0};
   }
   o.mass = 2.0;
   m.obstacles.push_back(o);
@@ -329,10 +329,10 @@ TEST(DynamicPlant, FreeObstacleAtRestStaysAtRestForTenSeconds) {
 // A crate sliding at 2 m/s would go 0.41 m; a post 0.05 m ahead of it stops it.
 TEST(DynamicPlant, FreeObstacleIsStoppedByAKinematicOne) {
   DynamicPlantModel m = WithFreeBoxAt({3.0, 1.0}, {2.0, 0.0});
-  ObstacleConfig post;
+  scene::ObstacleConfig post;
   post.name = "post";
   const Eigen::Vector2d post_at(3.5, 1.0);  // cylinder r = 0.25: surface at x = 3.25
-  post.motion = FixedMotion{post_at};
+  post.motion = scene::FixedMotion{post_at};
   m.obstacles.push_back(post);
   DynamicPlant plant(m, StateVector::Zero());
   std::vector<Eigen::Vector2d> centres = {MotionStart(m.obstacles[0].motion), post_at};
@@ -391,7 +391,7 @@ TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   m.robot.body.rear_overhang = std::nan("");
   ExpectRejected(m, "robot.body.rear_overhang: must be a finite number, found nan");
   m = DefaultModel();
-  ObstacleConfig flat;
+  scene::ObstacleConfig flat;
   flat.name = "flat";
   flat.shape.radius = 0.0;
   m.obstacles.push_back(flat);
@@ -409,7 +409,7 @@ TEST(DynamicPlant, RejectsImpossibleModelsNamingTheField) {
   m.obstacles[0].mass = -1.0;
   ExpectRejected(m, "obstacles[0].mass: must be >= 0 kg, found -1 kg");
   m = WithFreeBoxAt({2, 0}, Eigen::Vector2d::Zero());
-  m.obstacles[0].motion = CircularMotion{{2, 0}, {2, 1}, 1.0, 0.0};
+  m.obstacles[0].motion = scene::CircularMotion{{2, 0}, {2, 1}, 1.0, 0.0};
   ExpectRejected(m, "obstacles[0].mass: a free body (mass > 0) takes only its start and initial velocity");
 }
 

@@ -12,7 +12,7 @@ using controllers::InputVector;
 using controllers::StateVector;
 
 TEST(MetricsAccumulator, CountsControlStepsThatBreakALimitPerLimit) {
-  Scene scene;
+  scene::Scene scene;
   scene.robot.max_speed = 1.0;
   scene.robot.max_accel = 2.0;
   MetricsAccumulator acc(scene);
@@ -44,7 +44,7 @@ TEST(MetricsAccumulator, CountsControlStepsThatBreakALimitPerLimit) {
 }
 
 TEST(MetricsAccumulator, WithinEveryLimitIsAdmissible) {
-  Scene scene;
+  scene::Scene scene;
   MetricsAccumulator acc(scene);
   acc.OnState(0.0, StateVector::Zero(), InputVector::Zero());
   acc.OnControl(InputVector(0.5, 0.5), false, false, false);

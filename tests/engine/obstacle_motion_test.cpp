@@ -10,32 +10,32 @@
 namespace testbed::engine {
 namespace {
 
-void ExpectVelocityIsDerivative(const MotionConfig& m, double t) {
+void ExpectVelocityIsDerivative(const scene::MotionConfig& m, double t) {
   const double h = 1e-6;
   const Eigen::Vector2d fd = (ObstaclePosition(m, t + h) - ObstaclePosition(m, t - h)) / (2 * h);
   EXPECT_TRUE((ObstacleVelocity(m, t) - fd).norm() < 1e-6) << "t=" << t;
 }
 
 TEST(ObstacleMotion, Fixed) {
-  const MotionConfig m = FixedMotion{{4.5, 5}};
+  const scene::MotionConfig m = scene::FixedMotion{{4.5, 5}};
   EXPECT_EQ(ObstaclePosition(m, 7.0), Eigen::Vector2d(4.5, 5));
   EXPECT_EQ(ObstacleVelocity(m, 7.0), Eigen::Vector2d::Zero());
   EXPECT_EQ(MotionStart(m), Eigen::Vector2d(4.5, 5));
-  EXPECT_EQ(MotionName(m), "fixed");
+  EXPECT_EQ(scene::MotionName(m), "fixed");
 }
 
 TEST(ObstacleMotion, ConstantVelocityAndAcceleration) {
-  const MotionConfig a = ConstantAccelerationMotion{{-1, 1}, {0.1, 0.1}, {0.3, -0.2}};
+  const scene::MotionConfig a = scene::ConstantAccelerationMotion{{-1, 1}, {0.1, 0.1}, {0.3, -0.2}};
   EXPECT_TRUE(ObstaclePosition(a, 2.0).isApprox(Eigen::Vector2d(-1 + 0.2 + 0.6, 1 + 0.2 - 0.4)));
   ExpectVelocityIsDerivative(a, 1.3);
-  const MotionConfig v = ConstantVelocityMotion{{-1, 1}, {0.1, 0.1}};
+  const scene::MotionConfig v = scene::ConstantVelocityMotion{{-1, 1}, {0.1, 0.1}};
   EXPECT_TRUE(ObstaclePosition(v, 2.0).isApprox(Eigen::Vector2d(-0.8, 1.2)));
   EXPECT_EQ(ObstacleVelocity(v, 5.0), Eigen::Vector2d(0.1, 0.1));
 }
 
 TEST(ObstacleMotion, CircularWithAngularAcceleration) {
-  const CircularMotion c{{-3, 2}, {-3, 1.5}, 2.0, 0.5};
-  const MotionConfig m = c;
+  const scene::CircularMotion c{{-3, 2}, {-3, 1.5}, 2.0, 0.5};
+  const scene::MotionConfig m = c;
   const double t = 1.7;
   const double angle = std::numbers::pi / 2 + 2.0 * t + 0.25 * t * t;
   EXPECT_TRUE(ObstaclePosition(m, t).isApprox(
@@ -46,7 +46,7 @@ TEST(ObstacleMotion, CircularWithAngularAcceleration) {
 }
 
 TEST(ObstacleMotion, WaypointsAtConstantSpeed) {
-  WaypointsMotion w{{0, 0}, {{2, 0}, {2, 2}}, 1.0, false};
+  scene::WaypointsMotion w{{0, 0}, {{2, 0}, {2, 2}}, 1.0, false};
   EXPECT_TRUE(ObstaclePosition(w, 1.0).isApprox(Eigen::Vector2d(1, 0)));
   EXPECT_TRUE(ObstaclePosition(w, 3.0).isApprox(Eigen::Vector2d(2, 1)));
   EXPECT_EQ(ObstacleVelocity(w, 3.0), Eigen::Vector2d(0, 1));
@@ -58,7 +58,7 @@ TEST(ObstacleMotion, WaypointsAtConstantSpeed) {
 }
 
 TEST(ObstacleMotion, TimedWaypointsAreLinearBetweenTheirTimes) {
-  const MotionConfig m = TimedWaypointsMotion{{{1.0, 0, 0}, {3.0, 2, 0}, {4.0, 2, 3}}};
+  const scene::MotionConfig m = scene::TimedWaypointsMotion{{{1.0, 0, 0}, {3.0, 2, 0}, {4.0, 2, 3}}};
   // Before the first time: at the first point, at rest.
   EXPECT_EQ(ObstaclePosition(m, 0.0), Eigen::Vector2d(0, 0));
   EXPECT_EQ(ObstacleVelocity(m, 0.5), Eigen::Vector2d::Zero());
@@ -82,7 +82,7 @@ TEST(ObstacleMotion, TimedWaypointsAreLinearBetweenTheirTimes) {
 }
 
 TEST(ObstacleMotion, OneTimedPointStandsStill) {
-  const MotionConfig m = TimedWaypointsMotion{{{2.0, 1, -1}}};
+  const scene::MotionConfig m = scene::TimedWaypointsMotion{{{2.0, 1, -1}}};
   for (const double t : {0.0, 2.0, 5.0}) {
     EXPECT_EQ(ObstaclePosition(m, t), Eigen::Vector2d(1, -1));
     EXPECT_EQ(ObstacleVelocity(m, t), Eigen::Vector2d::Zero());

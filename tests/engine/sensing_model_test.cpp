@@ -32,7 +32,7 @@ struct Step {
 };
 
 // Runs the model for `steps` control steps at a fixed robot state.
-std::vector<Step> Observe(const SensingConfig& config, long steps, std::uint64_t seed = 7) {
+std::vector<Step> Observe(const scene::SensingConfig& config, long steps, std::uint64_t seed = 7) {
   const SensingModel model(config, seed, kPeriod, 2);
   SensingState state = model.MakeState();
   std::vector<Step> out(static_cast<size_t>(steps));
@@ -57,7 +57,7 @@ void ExpectNormal(const std::vector<double>& values, double mean, double sigma, 
 }
 
 TEST(SensingModel, ObstacleNoiseHasTheConfiguredMeanAndDeviation) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.obstacles.position_std = 0.3;
   c.obstacles.velocity_std = 0.1;
   c.obstacles.position_bias = {0.05, -0.02};
@@ -77,7 +77,7 @@ TEST(SensingModel, ObstacleNoiseHasTheConfiguredMeanAndDeviation) {
 }
 
 TEST(SensingModel, StateNoiseHasTheConfiguredDeviationPerComponent) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.state.noise_std << 0.02, 0.04, 0.01, 0.05, 0.003;
   const std::vector<Step> run = Observe(c, kSteps);
   for (int k = 0; k < 5; ++k) {
@@ -88,7 +88,7 @@ TEST(SensingModel, StateNoiseHasTheConfiguredDeviationPerComponent) {
 }
 
 TEST(SensingModel, DisturbanceHasTheConfiguredMeanAndDeviationPerPhysicsStep) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.actuation.disturbance = {0.2, 0.5, -0.1, 0.05};
   const SensingModel model(c, 3, kPeriod, 0);
   std::vector<double> a, r;
@@ -101,7 +101,7 @@ TEST(SensingModel, DisturbanceHasTheConfiguredMeanAndDeviationPerPhysicsStep) {
 }
 
 TEST(SensingModel, DropoutLosesTheConfiguredShareAndHoldsTheLastMeasurement) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.obstacles.dropout = 0.3;
   const std::vector<Step> run = Observe(c, kSteps);
   long dropped = 0;
@@ -124,9 +124,9 @@ TEST(SensingModel, DropoutLosesTheConfiguredShareAndHoldsTheLastMeasurement) {
 }
 
 TEST(SensingModel, ExtrapolationMovesAHeldMeasurementAtItsVelocity) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.obstacles.dropout = 0.5;
-  c.obstacles.on_dropout = DropoutPolicy::kExtrapolate;
+  c.obstacles.on_dropout = scene::DropoutPolicy::kExtrapolate;
   const std::vector<Step> run = Observe(c, 400);
   int checked = 0;
   for (long j = 1; j < 400; ++j) {
@@ -141,10 +141,10 @@ TEST(SensingModel, ExtrapolationMovesAHeldMeasurementAtItsVelocity) {
 }
 
 TEST(SensingModel, LatencyOfKPeriodsShiftsWhatIsShownByKSteps) {
-  SensingConfig now;
+  scene::SensingConfig now;
   now.obstacles.position_std = 0.1;
   now.state.noise_std.setConstant(0.01);
-  SensingConfig late = now;
+  scene::SensingConfig late = now;
   const long k = 3;
   late.obstacles.latency = k * kPeriod;
   late.state.latency = k * kPeriod;
@@ -159,7 +159,7 @@ TEST(SensingModel, LatencyOfKPeriodsShiftsWhatIsShownByKSteps) {
 }
 
 TEST(SensingModel, ASensingPeriodHoldsEachMeasurementUntilTheNext) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.obstacles.position_std = 0.1;
   c.obstacles.period = 4 * kPeriod;
   const std::vector<Step> run = Observe(c, 20);
@@ -172,14 +172,14 @@ TEST(SensingModel, ASensingPeriodHoldsEachMeasurementUntilTheNext) {
 
 TEST(SensingModel, ObstaclesOutOfRangeOrViewAreNotInTheObservation) {
   // The robot at (0.5, −0.25) heading 0.3 rad: obstacle 0 ahead at 2.8 m, obstacle 1 behind at 2.51 m.
-  SensingConfig range;
+  scene::SensingConfig range;
   range.obstacles.range = 2.55;
   Step at_range = Observe(range, 1)[0];
   ASSERT_EQ(at_range.obs.obstacles.size(), 1u);
   EXPECT_EQ(at_range.obs.obstacles[0].centre, Eigen::Vector2d(-2.0, 0.0));
   EXPECT_EQ(at_range.sample.taken[0], MeasurementStatus::kOutOfRange);
 
-  SensingConfig view;
+  scene::SensingConfig view;
   view.obstacles.field_of_view = std::numbers::pi / 2;
   Step in_view = Observe(view, 1)[0];
   ASSERT_EQ(in_view.obs.obstacles.size(), 1u);
@@ -189,9 +189,9 @@ TEST(SensingModel, ObstaclesOutOfRangeOrViewAreNotInTheObservation) {
 }
 
 TEST(SensingModel, EachSourceDrawsTheSameWhateverTheOthersDo) {
-  SensingConfig position;
+  scene::SensingConfig position;
   position.obstacles.position_std = 0.2;
-  SensingConfig all = position;
+  scene::SensingConfig all = position;
   all.obstacles.velocity_std = 0.3;
   all.obstacles.dropout = 0.4;
   all.state.noise_std.setConstant(0.05);
@@ -207,21 +207,21 @@ TEST(SensingModel, EachSourceDrawsTheSameWhateverTheOthersDo) {
   }
   EXPECT_GT(fresh, 250);
   // And the state noise does not depend on the obstacle sources either.
-  SensingConfig state_only;
+  scene::SensingConfig state_only;
   state_only.state.noise_std.setConstant(0.05);
   const std::vector<Step> c = Observe(state_only, 300);
   for (long j = 0; j < 300; ++j) EXPECT_EQ(c[j].obs.state, b[j].obs.state) << j;
 }
 
 TEST(SensingModel, AnotherSeedGivesOtherDraws) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.obstacles.position_std = 0.2;
   EXPECT_EQ(Observe(c, 5, 1)[4].obs.obstacles[0].centre, Observe(c, 5, 1)[4].obs.obstacles[0].centre);
   EXPECT_NE(Observe(c, 5, 1)[4].obs.obstacles[0].centre, Observe(c, 5, 2)[4].obs.obstacles[0].centre);
 }
 
 TEST(SensingModel, InputDelayOfKPeriodsHandsOnTheCommandKStepsLater) {
-  SensingConfig c;
+  scene::SensingConfig c;
   c.actuation.input_delay = 2 * kPeriod;
   const SensingModel model(c, 0, kPeriod, 0);
   SensingState state = model.MakeState();

@@ -12,21 +12,21 @@
 namespace testbed::engine {
 namespace {
 
-Scene StraightRun(double obstacle_y, const controllers::CostConfig& cost) {
-  Scene scene;
+scene::Scene StraightRun(double obstacle_y, const controllers::CostConfig& cost) {
+  scene::Scene scene;
   scene.name = "straight";
   scene.duration = 12.0;
   scene.goal.position = {6, 0};
-  ObstacleConfig ob;
+  scene::ObstacleConfig ob;
   ob.name = "ob";
-  ob.motion = FixedMotion{{3, obstacle_y}};
+  ob.motion = scene::FixedMotion{{3, obstacle_y}};
   scene.obstacles.push_back(ob);
   scene.controller.law = controllers::SdreConfig{cost};
   return scene;
 }
 
 TEST(Simulation, PlainSdreReachesTheGoalStably) {
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.goal.position = {3, 1};
   scene.start = controllers::StateVector(-3, 3, 0, 0, 0);
   const RunResult r = RunScene(scene);
@@ -54,24 +54,24 @@ TEST(Simulation, ObstacleOnTheLineCollidesAndOffTheLineDoesNot) {
 // the trajectory see is where Bullet has pushed it; the kinematic plant cannot push, so
 // there it stays on its (fixed) motion.
 TEST(Simulation, FreeObstacleIsSeenWhereThePlantHasIt) {
-  Scene scene = StraightRun(0.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(0.0, controllers::NoCost{});
   scene.duration = 6.0;
-  scene.obstacles[0].shape.type = ShapeType::kBox;
+  scene.obstacles[0].shape.type = scene::ShapeType::kBox;
   scene.obstacles[0].shape.size = Eigen::Vector3d(0.4, 0.4, 0.4);
   scene.obstacles[0].mass = 2.0;
-  scene.plant = PlantType::kDynamic;
+  scene.plant = scene::PlantType::kDynamic;
   const RunResult dyn = RunScene(scene);
   ASSERT_TRUE(dyn.metrics.collision);
   EXPECT_GT(dyn.trajectory.back().obstacles[0].x(), 3.5);  // shoved ahead of the robot
   EXPECT_GT(dyn.trajectory.back().obstacles[0].x(), dyn.trajectory.back().state[0]);
-  scene.plant = PlantType::kKinematic;
+  scene.plant = scene::PlantType::kKinematic;
   const RunResult kin = RunScene(scene);
   EXPECT_TRUE(kin.metrics.collision);
   EXPECT_EQ(kin.trajectory.back().obstacles[0], Eigen::Vector2d(3.0, 0.0));
 }
 
 TEST(Simulation, StopOnCollisionEndsTheRun) {
-  Scene scene = StraightRun(0.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(0.0, controllers::NoCost{});
   scene.stop_on_collision = true;
   const RunResult r = RunScene(scene);
   ASSERT_TRUE(r.metrics.collision);
@@ -80,7 +80,7 @@ TEST(Simulation, StopOnCollisionEndsTheRun) {
 }
 
 TEST(Simulation, InputIsHeldBetweenControlSteps) {
-  Scene scene = StraightRun(5.0, controllers::PpfCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::PpfCost{});
   scene.duration = 1.0;
   scene.control_period = 0.05;
   struct Recorder : RunObserver {
@@ -113,7 +113,7 @@ TEST(Simulation, PathLengthOfAStraightRunIsTheTotalVariationOfX) {
 }
 
 TEST(Simulation, SaturationClipsAndIsCounted) {
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.robot.saturate_inputs = true;
   scene.robot.max_accel = 0.2;
   const RunResult r = RunScene(scene);
@@ -123,7 +123,7 @@ TEST(Simulation, SaturationClipsAndIsCounted) {
 }
 
 TEST(Simulation, InadmissibleInputsAreReported) {
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.robot.max_accel = 0.01;  // far below what the controller commands
   const RunResult r = RunScene(scene);
   EXPECT_FALSE(r.metrics.admissible);
@@ -172,7 +172,7 @@ TEST(Simulation, SafetyFilterMetricsAreItsStepsSums) {
   // ppf drives into an obstacle on its line unfiltered; plain SDRE passes one 1 m off it.
   for (const auto& [y, cost] : {std::pair<double, controllers::CostConfig>{0.0, controllers::PpfCost{}},
                                 {1.0, controllers::NoCost{}}}) {
-    Scene scene = StraightRun(y, cost);
+    scene::Scene scene = StraightRun(y, cost);
     scene.controller.safety_filter = controllers::CbfFilterConfig{};
     const RunResult r = RunScene(scene);
     ASSERT_TRUE(r.metrics.filter);
@@ -194,7 +194,7 @@ TEST(Simulation, SafetyFilterMetricsAreItsStepsSums) {
 }
 
 TEST(Simulation, SafetyFilterWithoutObstaclesOnlyEnforcesTheLimits) {
-  Scene scene;
+  scene::Scene scene;
   scene.name = "bare";
   scene.duration = 3.0;
   scene.goal.position = {6, 0};
@@ -219,7 +219,7 @@ TEST(Simulation, TimesLieOnTheDecimalGrid) {
 }
 
 TEST(Simulation, SameSceneGivesIdenticalRuns) {
-  const Scene scene = StraightRun(0.8, controllers::PpfCost{});
+  const scene::Scene scene = StraightRun(0.8, controllers::PpfCost{});
   const RunResult a = RunScene(scene), b = RunScene(scene);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (size_t k = 0; k < a.trajectory.size(); ++k) {
@@ -233,7 +233,7 @@ TEST(Simulation, SameSceneGivesIdenticalRuns) {
 // With a sensing block the controller sees measurements, but contacts and clearance come
 // from the truth: a filter shown the obstacle 3 m off the line drives into the real one.
 TEST(Simulation, CollisionsAndClearanceUseTheTruthNotTheMeasurement) {
-  Scene scene = StraightRun(0.0, controllers::PpfCost{});
+  scene::Scene scene = StraightRun(0.0, controllers::PpfCost{});
   scene.controller.safety_filter = controllers::CbfFilterConfig{};
   ASSERT_FALSE(RunScene(scene).metrics.collision);
   scene.sensing.obstacles.position_bias = {0.0, 3.0};
@@ -249,7 +249,7 @@ TEST(Simulation, CollisionsAndClearanceUseTheTruthNotTheMeasurement) {
 }
 
 TEST(Simulation, InputDelayHandsEachCommandKControlPeriodsLater) {
-  Scene scene = StraightRun(0.8, controllers::PpfCost{});
+  scene::Scene scene = StraightRun(0.8, controllers::PpfCost{});
   const long k = 3;
   scene.sensing.actuation.input_delay = k * scene.control_period;
   const RunResult r = RunScene(scene);
@@ -263,7 +263,7 @@ TEST(Simulation, InputDelayHandsEachCommandKControlPeriodsLater) {
 }
 
 TEST(Simulation, NoisyRunsRepeatBitForBitAndTheSeedChangesThem) {
-  Scene scene = StraightRun(0.8, controllers::PpfCost{});
+  scene::Scene scene = StraightRun(0.8, controllers::PpfCost{});
   scene.sensing.obstacles.position_std = 0.05;
   scene.sensing.state.noise_std.setConstant(0.001);
   scene.sensing.actuation.disturbance.accel_std = 0.1;
@@ -276,8 +276,8 @@ TEST(Simulation, NoisyRunsRepeatBitForBitAndTheSeedChangesThem) {
 }
 
 TEST(Simulation, SensingAtItsDefaultsIsTheIdealRun) {
-  const Scene ideal = StraightRun(0.8, controllers::PpfCost{});
-  Scene seeded = ideal;
+  const scene::Scene ideal = StraightRun(0.8, controllers::PpfCost{});
+  scene::Scene seeded = ideal;
   seeded.seed = 12;
   const RunResult a = RunScene(ideal), b = RunScene(seeded);
   EXPECT_FALSE(b.metrics.sensing);
@@ -286,7 +286,7 @@ TEST(Simulation, SensingAtItsDefaultsIsTheIdealRun) {
 }
 
 TEST(Simulation, BadTimingIsRejectedWithTheValues) {
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.control_period = 0.0105;
   try {
     RunScene(scene);
@@ -302,7 +302,7 @@ TEST(Simulation, BadTimingIsRejectedWithTheValues) {
 
 // The runner validates a scene built in code with the loader's rules.
 TEST(Simulation, InvalidSceneIsRejectedBeforeAnythingRuns) {
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
   scene.obstacles.push_back(scene.obstacles.front());  // a second "ob"
   EXPECT_THROW(RunScene(scene), config::ConfigError);
   scene = StraightRun(5.0, controllers::NoCost{});
@@ -321,9 +321,9 @@ TEST(Simulation, ObservationCarriesObstacleVelocityAndShape) {
     std::vector<controllers::Observation> seen;
     void OnObservation(const controllers::Observation& o) override { seen.push_back(o); }
   } recorder;
-  Scene scene = StraightRun(5.0, controllers::NoCost{});
-  scene.obstacles[0].motion = ConstantVelocityMotion{{3, 5}, {0.1, -0.2}};
-  scene.obstacles[0].shape.type = ShapeType::kBox;
+  scene::Scene scene = StraightRun(5.0, controllers::NoCost{});
+  scene.obstacles[0].motion = scene::ConstantVelocityMotion{{3, 5}, {0.1, -0.2}};
+  scene.obstacles[0].shape.type = scene::ShapeType::kBox;
   scene.obstacles[0].shape.size = {0.4, 0.6, 1.0};
   scene.obstacles[0].shape.yaw = 0.3;
   scene.robot.body.length = 0.8;

@@ -7,16 +7,16 @@
 #include <string>
 
 #include "config/scene_error.h"
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
 
 namespace testbed::fuzz {
 
-inline void CheckCanonicalRoundTrip(const engine::Scene& scene, const char* what) {
-  const std::string canonical = engine::CanonicalSceneYaml(scene);
+inline void CheckCanonicalRoundTrip(const scene::Scene& scene, const char* what) {
+  const std::string canonical = scene::CanonicalSceneYaml(scene);
   try {
-    const engine::Scene again = engine::LoadSceneFromString(canonical, "canonical.yaml");
-    if (engine::CanonicalSceneYaml(again) != canonical) {
+    const scene::Scene again = scene::LoadSceneFromString(canonical, "canonical.yaml");
+    if (scene::CanonicalSceneYaml(again) != canonical) {
       std::fprintf(stderr, "%s: the canonical scene does not reproduce itself:\n%s\n", what, canonical.c_str());
       std::abort();
     }

@@ -7,14 +7,14 @@
 #include <string>
 
 #include "config/scene_error.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 #include "tests/fuzz/canonical_round_trip.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  testbed::engine::Scene scene;
+  testbed::scene::Scene scene;
   try {
-    scene = testbed::engine::LoadSceneFromString(text, "fuzz.yaml");
+    scene = testbed::scene::LoadSceneFromString(text, "fuzz.yaml");
   } catch (const testbed::config::SceneError&) {
     return 0;  // rejected with a place: what bad input must get
   }

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "config/scene_error.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 #include "sweep/sweep_loader.h"
 #include "tests/fuzz/canonical_round_trip.h"
 

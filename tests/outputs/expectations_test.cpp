@@ -9,7 +9,7 @@
 namespace testbed::outputs {
 namespace {
 
-using engine::ExpectConfig;
+using scene::ExpectConfig;
 using engine::RunMetrics;
 
 TEST(Expectations, EachFailureIsOneReadableLine) {
@@ -48,7 +48,7 @@ TEST(Expectations, FilterSlackSaysHowMuchWasNeeded) {
 }
 
 TEST(Expectations, AnInadmissibleRunFailsAdmissibleTrue) {
-  engine::Scene scene;
+  scene::Scene scene;
   scene.name = "t";
   scene.duration = 2.0;
   scene.goal.position = {6, 0};

@@ -9,20 +9,20 @@
 namespace testbed::outputs {
 namespace {
 
-engine::Scene OneObstacle() {
-  engine::Scene scene;
+scene::Scene OneObstacle() {
+  scene::Scene scene;
   scene.name = "json";
   scene.duration = 2.0;
   scene.goal.position = {4, 0};
-  engine::ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "o";
-  o.motion = engine::FixedMotion{{2, 1}};
+  o.motion = scene::FixedMotion{{2, 1}};
   scene.obstacles.push_back(o);
   return scene;
 }
 
 TEST(MetricsJson, TheSensingBlockComesOnlyWithSensing) {
-  engine::Scene scene = OneObstacle();
+  scene::Scene scene = OneObstacle();
   EXPECT_FALSE(MetricsJson(scene, engine::RunScene(scene).metrics).contains("sensing"));
   scene.sensing.obstacles.dropout = 0.5;
   scene.sensing.obstacles.position_std = 0.2;

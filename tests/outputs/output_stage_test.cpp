@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
 #include "outputs/metrics_json.h"
 #include "outputs/trajectory_csv.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
 namespace testbed::outputs {
@@ -20,21 +20,21 @@ namespace {
 namespace fs = std::filesystem;
 using testing_files::Slurp;
 
-engine::Scene ShortScene() {
-  engine::Scene scene;
+scene::Scene ShortScene() {
+  scene::Scene scene;
   scene.name = "stage";
   scene.duration = 1.0;
   scene.goal.position = {2, 0};
-  engine::ObstacleConfig ob;
+  scene::ObstacleConfig ob;
   ob.name = "ob";
-  ob.motion = engine::FixedMotion{{1, 1}};
+  ob.motion = scene::FixedMotion{{1, 1}};
   scene.obstacles.push_back(ob);
   return scene;
 }
 
 TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
   const fs::path dir = testing_files::FreshDir("stage", "files", true);
-  engine::Scene with = ShortScene(), without = ShortScene();
+  scene::Scene with = ShortScene(), without = ShortScene();
   without.output.trajectory = false;
   const engine::RunResult a = engine::RunScene(with), b = engine::RunScene(without);
   const OutputReport report = WriteOutputs({{{dir / "a", &with, &a, "a"}, {dir / "b", &without, &b, "b"}}});
@@ -47,15 +47,15 @@ TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
   EXPECT_EQ(Slurp(dir / "a" / "metrics.json"), MetricsJson(with, a.metrics).dump(2) + "\n");
   EXPECT_EQ(Slurp(dir / "a" / "trajectory.csv"), TrajectoryCsv(with, a.trajectory));
   // The effective scene: it loads back to the scene that ran.
-  const engine::Scene again = engine::LoadScene((dir / "b" / "scene.yaml").string());
-  EXPECT_EQ(engine::CanonicalSceneYaml(again), engine::CanonicalSceneYaml(without));
+  const scene::Scene again = scene::LoadScene((dir / "b" / "scene.yaml").string());
+  EXPECT_EQ(scene::CanonicalSceneYaml(again), scene::CanonicalSceneYaml(without));
   EXPECT_FALSE(again.output.trajectory);
   fs::remove_all(dir);
 }
 
 TEST(OutputStage, SameRunSameBytes) {
   const fs::path dir = testing_files::FreshDir("stage", "bytes", true);
-  const engine::Scene scene = ShortScene();
+  const scene::Scene scene = ShortScene();
   const engine::RunResult a = engine::RunScene(scene), b = engine::RunScene(scene);
   WriteOutputs({{{dir / "a", &scene, &a, ""}}});
   WriteOutputs({{{dir / "b", &scene, &b, ""}}});
@@ -65,8 +65,8 @@ TEST(OutputStage, SameRunSameBytes) {
 
 TEST(OutputStage, ComparisonAndHooksInOrder) {
   const fs::path dir = testing_files::FreshDir("stage", "compare", true);
-  engine::Scene kin = ShortScene(), dyn = ShortScene();
-  dyn.plant = engine::PlantType::kDynamic;
+  scene::Scene kin = ShortScene(), dyn = ShortScene();
+  dyn.plant = scene::PlantType::kDynamic;
   const engine::RunResult k = engine::RunScene(kin), d = engine::RunScene(dyn);
   std::vector<std::string> calls;
   OutputRequest request;

@@ -11,7 +11,7 @@ namespace {
 
 using engine::ControlSample;
 using engine::RunResult;
-using engine::Scene;
+using scene::Scene;
 
 // A run along the x axis: sample i at t = 0.01·i, x = i·dx, y = y0, θ = th.
 RunResult Line(int n, double dx, double y0, double th) {

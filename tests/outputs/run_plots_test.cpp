@@ -12,17 +12,17 @@
 #include <string>
 #include <unistd.h>
 
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
 namespace testbed::outputs {
 namespace {
 
 using engine::ControlSample;
-using engine::LoadScene;
+using scene::LoadScene;
 using engine::RunResult;
 using engine::RunScene;
-using engine::Scene;
+using scene::Scene;
 
 namespace fs = std::filesystem;
 
@@ -130,7 +130,7 @@ TEST(RunPlots, FiguresAreTheSameBytesAndTheirScriptsRedrawThem) {
 
 TEST(RunPlots, OnlyTheFormatsAskedForAreWritten) {
   Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/offset-obstacle-none.yaml");
-  scene.output.plots.formats = {engine::PlotFormat::kSvg};
+  scene.output.plots.formats = {scene::PlotFormat::kSvg};
   scene.output.plots.width = 640;
   scene.output.plots.height = 480;
   const RunResult r = RunScene(scene);

@@ -56,22 +56,22 @@ void ForEachRow(const Table& t, const engine::RunResult& r, Check check) {
   }
 }
 
-engine::Scene TwoObstacles() {
-  engine::Scene scene;
+scene::Scene TwoObstacles() {
+  scene::Scene scene;
   scene.name = "csv";
   scene.duration = 0.5;
   scene.goal.position = {3, 0};
   for (const char* name : {"q", "q_x"}) {  // once clashed: `q_x` as q's column and as a name
-    engine::ObstacleConfig o;
+    scene::ObstacleConfig o;
     o.name = name;
-    o.motion = engine::FixedMotion{{1.5, name[1] ? -1.0 : 1.0}};
+    o.motion = scene::FixedMotion{{1.5, name[1] ? -1.0 : 1.0}};
     scene.obstacles.push_back(o);
   }
   return scene;
 }
 
 TEST(TrajectoryCsv, ColumnNamesAreUniqueAndNamedOnce) {
-  const engine::Scene scene = TwoObstacles();
+  const scene::Scene scene = TwoObstacles();
   const engine::RunResult r = engine::RunScene(scene);
   const std::string csv = TrajectoryCsv(scene, r.trajectory);
   const std::vector<std::string> header = Split(csv.substr(0, csv.find('\n')));
@@ -84,7 +84,7 @@ TEST(TrajectoryCsv, ColumnNamesAreUniqueAndNamedOnce) {
 }
 
 TEST(TrajectoryCsv, ClearanceColumnsHoldTheLeastAndEachObstaclesClearance) {
-  const engine::Scene scene = TwoObstacles();
+  const scene::Scene scene = TwoObstacles();
   const engine::RunResult r = engine::RunScene(scene);
   const Table t = Read(TrajectoryCsv(scene, r.trajectory));
   ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
@@ -99,7 +99,7 @@ TEST(TrajectoryCsv, ClearanceColumnsHoldTheLeastAndEachObstaclesClearance) {
 }
 
 TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
-  engine::Scene scene;
+  scene::Scene scene;
   scene.name = "bare";
   scene.duration = 0.05;
   const engine::RunResult r = engine::RunScene(scene);
@@ -114,7 +114,7 @@ TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
 }
 
 TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
-  engine::Scene scene = TwoObstacles();
+  scene::Scene scene = TwoObstacles();
   const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
   EXPECT_EQ(plain.substr(0, plain.find('\n')).find("a_nom"), std::string::npos);
   scene.controller.safety_filter = controllers::CbfFilterConfig{};
@@ -131,10 +131,10 @@ TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
 // Measured values beside the true ones, only with a sensing block; an obstacle not shown
 // (here: out of range, the second one) has empty cells, never NaN.
 TEST(TrajectoryCsv, TheMeasuredColumnsComeOnlyWithSensingAndAreEmptyWhenNothingIsShown) {
-  engine::Scene scene = TwoObstacles();
+  scene::Scene scene = TwoObstacles();
   const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
   EXPECT_EQ(plain.find("_meas"), std::string::npos);
-  scene.obstacles[1].motion = engine::FixedMotion{{9, -1}};
+  scene.obstacles[1].motion = scene::FixedMotion{{9, -1}};
   scene.sensing.obstacles.range = 5.0;
   scene.sensing.obstacles.position_std = 0.1;
   scene.sensing.state.noise_std.setConstant(0.01);

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "config/config_issue.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
 namespace testbed::render {
@@ -25,7 +25,7 @@ TEST(MeshLibrary, AnUnreadableSceneMeshNamesItsFileLineAndKey) {
   const fs::path scene_file = dir / "scene.yaml";
   std::ofstream(scene_file) << "name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n"
                                "robot:\n  chassis_mesh: junk.obj\n";
-  const engine::Scene scene = engine::LoadScene(scene_file.string());
+  const scene::Scene scene = scene::LoadScene(scene_file.string());
   try {
     LoadMeshes(scene, kAssets);
     FAIL() << "a file that is no mesh was accepted";
@@ -37,7 +37,7 @@ TEST(MeshLibrary, AnUnreadableSceneMeshNamesItsFileLineAndKey) {
 
 TEST(MeshLibrary, AnEmptyAssetFolderIsBadInput) {
   const fs::path empty = testing_files::FreshDir("meshes", "empty", true);
-  const engine::Scene scene = engine::LoadSceneFromString("name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", "t.yaml");
+  const scene::Scene scene = scene::LoadSceneFromString("name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", "t.yaml");
   try {
     LoadMeshes(scene, empty);
     FAIL() << "an empty asset folder was accepted";

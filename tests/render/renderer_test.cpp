@@ -21,19 +21,19 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kAssets = fs::path(TESTBED_SOURCE_DIR) / "assets";
 
-engine::Scene KnownScene() {
-  engine::Scene s;
+scene::Scene KnownScene() {
+  scene::Scene s;
   s.goal.position = {3.0, 1.0};
   s.goal.tolerance = 0.3;
-  engine::ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "post";
-  o.motion = engine::FixedMotion{{0.0, 2.0}};
+  o.motion = scene::FixedMotion{{0.0, 2.0}};
   s.obstacles.push_back(o);
   return s;
 }
 
 struct Fixture {
-  engine::Scene scene = KnownScene();
+  scene::Scene scene = KnownScene();
   std::unique_ptr<GlContext> context = CreateOsMesaContext();
   RenderConfig config;
   std::unique_ptr<Renderer> renderer;
@@ -156,7 +156,7 @@ TEST(Renderer, AGhostOutlinesWhereTheControllerSawTheObstacle) {
 // A sphere is shaded as a ball (its disc seen from above holds many tones), a cylinder's
 // flat top as one tone.
 TEST(Renderer, SpheresAreDrawnAsBalls) {
-  const auto tones = [](engine::ShapeType type) {
+  const auto tones = [](scene::ShapeType type) {
     Fixture f;
     f.scene.obstacles[0].shape.type = type;
     f.scene.obstacles[0].shape.radius = 0.5;
@@ -173,8 +173,8 @@ TEST(Renderer, SpheresAreDrawnAsBalls) {
     }
     return seen.size();
   };
-  EXPECT_GT(tones(engine::ShapeType::kSphere), 10u);
-  EXPECT_LE(tones(engine::ShapeType::kCylinder), 2u);
+  EXPECT_GT(tones(scene::ShapeType::kSphere), 10u);
+  EXPECT_LE(tones(scene::ShapeType::kCylinder), 2u);
 }
 
 bool Red(const std::uint8_t* p) { return p[0] > 120 && p[0] > 3 * p[1] && p[0] > 3 * p[2]; }
@@ -210,7 +210,7 @@ TEST(Renderer, SameFrameSameBytes) {
 TEST(Renderer, PerspectiveCameraLooksAtItsTarget) {
   Fixture top;
   const Image flat = top.renderer->Render(top.world);
-  engine::Scene scene = KnownScene();
+  scene::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config = top.config;
   config.camera = config::CameraMode::kPerspective;
@@ -228,7 +228,7 @@ TEST(Renderer, PerspectiveCameraLooksAtItsTarget) {
 
 TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
   Fixture top;
-  const engine::Scene scene = KnownScene();
+  const scene::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config = top.config;
   config.camera = config::CameraMode::kChase;
@@ -249,7 +249,7 @@ TEST(Renderer, ChaseCameraKeepsTheRobotInView) {
 // An obstacle between the chase camera and the robot is faded: the robot shows through
 // it (still bluish), tinted by it (not the colour it has without the obstacle).
 TEST(Renderer, ChaseCameraFadesAnObstacleThatHidesTheRobot) {
-  engine::Scene scene = KnownScene();
+  scene::Scene scene = KnownScene();
   scene.obstacles[0].shape.height = 3.0;  // a tall post
   const auto context = CreateOsMesaContext();
   RenderConfig config;
@@ -283,7 +283,7 @@ TEST(Renderer, ChaseCameraFadesAnObstacleThatHidesTheRobot) {
 }
 
 TEST(Renderer, MissingMeshIsAnErrorNamingTheFile) {
-  const engine::Scene scene = KnownScene();
+  const scene::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config;
   config.assets = "/nonexistent/assets";
@@ -306,7 +306,7 @@ TEST(Renderer, SceneNamedMeshReplacesTheDefaultUnscaled) {
   const Image plain = f.renderer->Render(f.world);
   const Eigen::Vector2d p = f.renderer->Project(corner);
   EXPECT_FALSE(Orange(plain.Pixel(static_cast<int>(p.x()), static_cast<int>(p.y()))));
-  engine::Scene scene = KnownScene();
+  scene::Scene scene = KnownScene();
   scene.obstacles[0].shape.mesh = (kAssets / "box.obj").string();  // a 1 m cube, in metres
   Renderer r(f.config, scene, f.context.get());
   const Image img = r.Render(f.world);
@@ -317,7 +317,7 @@ TEST(Renderer, UnreadableSceneMeshNamesTheKey) {
   Fixture f;
   const fs::path bad = fs::temp_directory_path() / ("junk_" + std::to_string(getpid()) + ".obj");
   std::ofstream(bad) << "junk junk junk\n";
-  engine::Scene scene = KnownScene();
+  scene::Scene scene = KnownScene();
   scene.obstacles[0].shape.mesh = bad.string();
   try {
     Renderer r(f.config, scene, f.context.get());
@@ -338,7 +338,7 @@ TEST(Renderer, ProjectAssetsLoad) {
 }
 
 TEST(Renderer, RejectsBadSizesAndBounds) {
-  const engine::Scene scene = KnownScene();
+  const scene::Scene scene = KnownScene();
   const auto context = CreateOsMesaContext();
   RenderConfig config;
   config.assets = kAssets;

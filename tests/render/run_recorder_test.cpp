@@ -18,21 +18,21 @@
 namespace testbed::render {
 namespace {
 
-engine::Scene ShortScene(engine::PlantType plant, double fps = 10.0) {
-  engine::Scene s;
+scene::Scene ShortScene(scene::PlantType plant, double fps = 10.0) {
+  scene::Scene s;
   s.duration = 1.0;
   s.output.render.fps = fps;
   s.plant = plant;
   s.goal.position = {2.0, 0.5};
-  engine::ObstacleConfig o;
+  scene::ObstacleConfig o;
   o.name = "walker";
-  o.motion = engine::ConstantVelocityMotion{{1.0, 2.0}, {0.0, -0.5}};
+  o.motion = scene::ConstantVelocityMotion{{1.0, 2.0}, {0.0, -0.5}};
   s.obstacles.push_back(o);
   return s;
 }
 
 TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
-  const engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  const scene::Scene scene = ShortScene(scene::PlantType::kKinematic);
   RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   ASSERT_EQ(rec.frames().size(), 11u);  // t = 0, 0.1, ..., 1.0
@@ -55,7 +55,7 @@ TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
 // renderer that drew the earlier frames (its trails appended on the GPU) draws frame k to
 // the same bytes as a fresh one.
 TEST(RunRecorder, IncrementalSnapshotsAndTrailsEqualFreshOnes) {
-  const engine::Scene scene = ShortScene(engine::PlantType::kKinematic, 30.0);
+  const scene::Scene scene = ShortScene(scene::PlantType::kKinematic, 30.0);
   RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   const auto context = CreateOsMesaContext();
@@ -83,7 +83,7 @@ TEST(RunRecorder, IncrementalSnapshotsAndTrailsEqualFreshOnes) {
 }
 
 TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
-  const engine::Scene scene = ShortScene(engine::PlantType::kDynamic);
+  const scene::Scene scene = ShortScene(scene::PlantType::kDynamic);
   RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
   ASSERT_EQ(rec.frames().size(), 11u);
@@ -102,7 +102,7 @@ TEST(RunRecorder, DynamicPlantFramesCarryTheBodiesPoses) {
 
 // Frames faster than physics steps: every frame time still gets a frame (the step's).
 TEST(RunRecorder, FramesFasterThanStepsKeepTheClock) {
-  engine::Scene scene = ShortScene(engine::PlantType::kKinematic, 240.0);
+  scene::Scene scene = ShortScene(scene::PlantType::kKinematic, 240.0);
   scene.dt = 0.01;
   scene.control_period = 0.01;
   RunRecorder rec(scene);
@@ -114,7 +114,7 @@ TEST(RunRecorder, FramesFasterThanStepsKeepTheClock) {
 }
 
 TEST(RunRecorder, BoundsIgnoreDivergedSamplesAndHoldObstacleBodies) {
-  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  scene::Scene scene = ShortScene(scene::PlantType::kKinematic);
   scene.obstacles[0].shape.radius = 2.0;
   std::vector<RunRecorder::Frame> frames(2);
   frames[0].state = controllers::StateVector::Zero();
@@ -149,7 +149,7 @@ TEST(RunRecorder, TheOverlayFitsEveryWidthFrom320Pixels) {
 
 // output.render.names prints each obstacle's name beside it: the frames change.
 TEST(RunRecorder, NamesAreDrawnBesideTheirObstacles) {
-  engine::Scene scene = ShortScene(engine::PlantType::kKinematic);
+  scene::Scene scene = ShortScene(scene::PlantType::kKinematic);
   scene.output.render.width = 320;
   scene.output.render.height = 240;
   scene.output.render.video = false;
@@ -172,12 +172,12 @@ TEST(RunRecorder, NamesAreDrawnBesideTheirObstacles) {
 
 TEST(RunRecorder, RejectsWhatTheSceneRulesReject) {
   try {
-    RunRecorder rec(ShortScene(engine::PlantType::kKinematic, 0.0));
+    RunRecorder rec(ShortScene(scene::PlantType::kKinematic, 0.0));
     FAIL();
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.issue().key(), "output.render.fps");
   }
-  EXPECT_THROW(RunRecorder(ShortScene(engine::PlantType::kKinematic, 300.0)), config::ConfigError);
+  EXPECT_THROW(RunRecorder(ShortScene(scene::PlantType::kKinematic, 300.0)), config::ConfigError);
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <set>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
+#include "scene/scene_loader.h"
 
 namespace testbed::engine {
 namespace {
@@ -25,17 +25,17 @@ TEST(PaperScenes, EveryScenarioHasEveryComparedMethod) {
       "fixed-near-start-mohammadi2016", "fixed-near-start-rostami2018", "fixed-near-start-ppf"};
   std::set<std::string> found;
   for (const auto& entry : fs::directory_iterator(kPaperDir)) {
-    found.insert(LoadScene(entry.path().string()).name);
+    found.insert(scene::LoadScene(entry.path().string()).name);
   }
   for (const std::string& name : expected) EXPECT_TRUE(found.count(name)) << name;
 }
 
-class PaperScenesOnPlant : public testing::TestWithParam<PlantType> {};
+class PaperScenesOnPlant : public testing::TestWithParam<scene::PlantType> {};
 
 TEST_P(PaperScenesOnPlant, EveryOneRunsToTheEndWithFiniteMetrics) {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(kPaperDir)) {
-    Scene scene = LoadScene(entry.path().string());
+    scene::Scene scene = scene::LoadScene(entry.path().string());
     scene.plant = GetParam();
     const RunResult r = RunScene(scene);
     const RunMetrics& m = r.metrics;
@@ -53,8 +53,8 @@ TEST_P(PaperScenesOnPlant, EveryOneRunsToTheEndWithFiniteMetrics) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperScenes, PaperScenesOnPlant,
-                         testing::Values(PlantType::kKinematic, PlantType::kDynamic),
-                         [](const testing::TestParamInfo<PlantType>& param_info) {
+                         testing::Values(scene::PlantType::kKinematic, scene::PlantType::kDynamic),
+                         [](const testing::TestParamInfo<scene::PlantType>& param_info) {
                            return std::string(ToString(param_info.param));
                          });
 

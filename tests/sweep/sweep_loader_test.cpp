@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "config/scene_error.h"
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
 #include "tests/sweep/sweep_test_files.h"
 
 namespace testbed::sweep {
@@ -162,8 +162,8 @@ TEST(SweepLoader, TheExportedSceneLoadsBackToTheSameScene) {
                                            "[{uniform: [-0.3, 0]}, {uniform: [-0.3, 0]}]\n");
   const MaterializedRun run = Materialize(s, 2);
   const std::string text = ExportRun(s, 2);
-  const engine::Scene back = engine::LoadSceneFromString(text, "exported.yaml");
-  EXPECT_EQ(engine::SceneHash(back), engine::SceneHash(run.scene));
+  const scene::Scene back = scene::LoadSceneFromString(text, "exported.yaml");
+  EXPECT_EQ(scene::SceneHash(back), scene::SceneHash(run.scene));
   EXPECT_EQ(back.obstacles[0].motion.index(), run.scene.obstacles[0].motion.index());
 }
 
@@ -175,7 +175,7 @@ TEST(SweepLoader, RejectedDrawsAreRedrawnUntilTheRulesHold) {
   for (std::int64_t i = 0; i < s.RunCount(); ++i) {
     const MaterializedRun run = Materialize(s, i);
     redrawn += run.attempts > 1;
-    const Eigen::Vector2d o = std::get<engine::ConstantVelocityMotion>(run.scene.obstacles[0].motion).start;
+    const Eigen::Vector2d o = std::get<scene::ConstantVelocityMotion>(run.scene.obstacles[0].motion).start;
     // The body lies within 0.7 m of the rear axle: a clearance ≥ 1.5 m keeps centres > 1.5 m apart.
     EXPECT_GT((o - run.scene.start.head<2>()).norm(), 1.5) << i;
   }

@@ -4,9 +4,9 @@
 #include <exception>
 #include <iostream>
 
-#include "engine/scene_loader.h"
 #include "engine/simulation.h"
 #include "outputs/metrics_json.h"
+#include "scene/scene_loader.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const testbed::engine::Scene scene = testbed::engine::LoadScene(argv[1]);
+    const testbed::scene::Scene scene = testbed::scene::LoadScene(argv[1]);
     const testbed::engine::RunResult run = testbed::engine::RunScene(scene);
     std::cout << testbed::outputs::MetricsJson(scene, run.metrics).dump(2) << "\n";
   } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 // The scene's schema: docs/scene-format.md holds every table generated from it, every key
 // the canonical scene writes is documented, and the key paths `--unset` accepts are the
 // declared ones.
-#include "engine/scene_schema.h"
+#include "scene/scene_schema.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <string>
 
 #include "config/schema_docs.h"
-#include "engine/canonical_scene.h"
-#include "engine/scene_loader.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 const config::MapSchema<Scene>& TheSchema() { return SchemaOf(config::Tag<Scene>{}); }
@@ -77,4 +77,4 @@ TEST(SceneSchema, DeclaresTheKeyPathsOfEveryVariant) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,10 +1,10 @@
-#include "engine/scene_schema.h"
+#include "scene/scene_schema.h"
 
 #include <numbers>
 
-#include "engine/scene_limits.h"
+#include "scene/scene_limits.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 using config::kAtLeastOne;
@@ -301,4 +301,4 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
   return schema;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -12,7 +12,7 @@
 #include "config/schema_fwd.h"
 #include "controllers/bicycle_model.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 // What the controller is given for an obstacle whose measurement was dropped.
 enum class DropoutPolicy { kHold, kExtrapolate };
@@ -80,4 +80,4 @@ config::MaybeIssue ValidateSensing(const SensingConfig& sensing, double control_
 // A time of the block in control periods (ValidateSensing has checked it is whole).
 long ControlPeriods(double time, double control_period);
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

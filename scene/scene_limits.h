@@ -8,7 +8,7 @@
 
 #include "config/range.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 // "A whole multiple" (duration and control_period of dt, the sensing block's times of
 // control_period) within this relative tolerance: ratio = time / period is a whole number
@@ -32,6 +32,11 @@ inline constexpr std::size_t kMaxNameBytes = 100;       // scene and obstacle na
 // Obstacles in one scene: up to here load and step times grow about linearly
 // (bench/scale_bench: 10,000 take about 13x the load and 13–15x the step time of 1,000).
 inline constexpr std::size_t kMaxObstacles = 10000;
+// The dynamic plant's chassis collision margin (m), inside the box's extents: edges and corners are rounded
+// by it, so a corner contact comes at most (√2 − 1)·2 mm ≈ 0.8 mm late in plan. Bullet's
+// GJK then resolves resting contact on the cores (a 0.1 mm margin made every step of a
+// robot pushed by an obstacle run EPA). The body must be larger than twice the rounding.
+inline constexpr double kChassisMargin = 2e-3;
 // (A scene file's size and nesting: config::kMaxDocumentBytes, kMaxDocumentDepth.)
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -8,9 +8,9 @@
 
 #include "config/overrides.h"
 #include "config/scene_error.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 using config::SceneError;
 
@@ -31,4 +31,4 @@ Scene SceneFromDocument(const config::Node& root, const std::string& file_label)
 // The scene schema as overrides and SetNode ask for it.
 const config::OverrideSchema& SceneOverrideSchema();
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,6 +1,6 @@
-#include "engine/robot_config.h"
+#include "scene/robot_config.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 controllers::RobotGeometry GeometryOf(const RobotConfig& r) {
   return {r.wheelbase,  r.track,       r.wheel_radius,        r.body.length,
@@ -11,4 +11,4 @@ controllers::InputLimits InputLimitsOf(const RobotConfig& r) {
   return {r.max_accel, r.max_steer_rate, r.max_speed, r.max_steer};
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

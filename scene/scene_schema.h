@@ -5,9 +5,9 @@
 #pragma once
 
 #include "config/schema.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 const config::MapSchema<Scene>& SchemaOf(config::Tag<Scene>);
 const config::MapSchema<RobotConfig>& SchemaOf(config::Tag<RobotConfig>);
@@ -29,4 +29,4 @@ const config::MapSchema<ExpectConfig>& SchemaOf(config::Tag<ExpectConfig>);
 // The scene's start state as the map {x, y, theta, v, phi}.
 const config::MapSchema<controllers::StateVector>& StartSchema();
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,13 +1,13 @@
-// Reads a scene file into a Scene through its schema (engine/scene_schema.h): parsing is
+// Reads a scene file into a Scene through its schema (scene/scene_schema.h): parsing is
 // strict (unknown, repeated and unused keys, types, finiteness), then every rule of
 // ValidateScene runs; the first problem is reported at the node that caused it.
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 #include "config/yaml_document.h"
-#include "engine/scene_schema.h"
-#include "engine/scene_validation.h"
+#include "scene/scene_schema.h"
+#include "scene/scene_validation.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 // The node a validation issue names: the first of its keys the document sets, else the
@@ -95,4 +95,4 @@ Scene LoadScene(const std::string& path, const std::vector<config::Override>& ov
   return LoadSceneFromString(text, path == "-" ? "<stdin>" : path, overrides);
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

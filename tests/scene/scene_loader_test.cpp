@@ -1,7 +1,7 @@
 // Tests of the YAML scene loader: a full scene lands field by field in the struct,
 // omitted keys take the documented defaults, every bad input is reported at its exact
 // line, column and key, and every scene file shipped under scenes/ loads.
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +14,10 @@
 #include <variant>
 #include <vector>
 
-#include "engine/canonical_scene.h"
-#include "engine/scene_limits.h"
+#include "scene/canonical_scene.h"
+#include "scene/scene_limits.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 using controllers::Mohammadi2016Cost;
@@ -702,7 +702,7 @@ std::vector<BadCase> BadCases() {
        "did you mean 'collision'?"},
       {"RobotNotAMap", H("robot: 0.5\n"), 4, 8, "robot", "expected a map of keys"},
       {"HugeNumber", H("duration: 1e999\n"), 4, 11, "duration", "outside the range"},
-      // The limits that keep a run finite (engine/scene_limits.h).
+      // The limits that keep a run finite (scene/scene_limits.h).
       {"DurationTooLong", H("duration: 1e20\n"), 4, 11, "duration", "must be <= 1e+07 s, found 1e+20 s"},
       {"TooManySteps", H("duration: 1e6\ndt: 0.001\n"), 4, 11, "duration",
        "duration / dt = 1000000000 physics steps; at most 100000000"},
@@ -952,9 +952,9 @@ TEST(SceneLoader, EveryRepositorySceneLoads) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::scene
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 TEST(SceneLimits, AtMostTenThousandObstacles) {
@@ -973,4 +973,4 @@ TEST(SceneLimits, AtMostTenThousandObstacles) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -12,7 +12,7 @@
 #include "config/enum_names.h"
 #include "controllers/observation.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 enum class ShapeType { kCylinder, kBox, kSphere };
 inline constexpr config::EnumNames<ShapeType, 3> kShapeTypeNames{
@@ -101,4 +101,4 @@ struct ObstacleConfig {
 // The name of an obstacle the scene does not name: obstacle<N>, N its 1-based position.
 std::string DefaultObstacleName(size_t index);
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

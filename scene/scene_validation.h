@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "config/config_issue.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 // A name that becomes part of file and column names: non-empty, `A–Z a–z 0–9 _ . -`.
 config::MaybeIssue ValidateName(const std::string& name, const std::string& key);
@@ -50,4 +50,4 @@ config::MaybeIssue ValidateObstacles(const std::vector<ObstacleConfig>& obstacle
 // is dynamic, the controller for the robot's wheelbase).
 config::MaybeIssue ValidateScene(const Scene& scene);
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -14,12 +14,12 @@
 #include "config/render_output_config.h"
 #include "controllers/bicycle_model.h"
 #include "controllers/controller_config.h"
-#include "engine/obstacle_config.h"
-#include "engine/plot_output_config.h"
-#include "engine/robot_config.h"
-#include "engine/sensing_config.h"
+#include "scene/obstacle_config.h"
+#include "scene/plot_output_config.h"
+#include "scene/robot_config.h"
+#include "scene/sensing_config.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 enum class PlantType { kKinematic, kDynamic };
 inline constexpr config::EnumNames<PlantType, 2> kPlantTypeNames{
@@ -77,4 +77,4 @@ struct Scene {
   ExpectConfig expect;
 };
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,11 +1,11 @@
-#include "engine/canonical_scene.h"
+#include "scene/canonical_scene.h"
 
 #include <cstdint>
 
 #include "config/yaml_writer.h"
-#include "engine/scene_schema.h"
+#include "scene/scene_schema.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 std::string CanonicalSceneYaml(const Scene& scene) {
   return config::WriteYaml(config::WriteMap(SchemaOf(config::Tag<Scene>{}), scene));
@@ -25,4 +25,4 @@ std::string Fnv1a64Hex(std::string_view bytes) {
   return hex;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -9,7 +9,7 @@
 #include "config/enum_names.h"
 #include "config/schema_fwd.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 enum class PlotFormat { kPng, kSvg, kPdf };
 inline constexpr config::EnumNames<PlotFormat, 3> kPlotFormatNames{
@@ -29,4 +29,4 @@ const config::MapSchema<PlotOutputConfig>& SchemaOf(config::Tag<PlotOutputConfig
 // Declared bounds, and at least one format, none twice. Keys relative to output.plots.
 config::MaybeIssue ValidatePlotOutput(const PlotOutputConfig& config);
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,4 +1,4 @@
-#include "engine/sensing_config.h"
+#include "scene/sensing_config.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "config/schema.h"
-#include "engine/scene_limits.h"
+#include "scene/scene_limits.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 using config::kNonNegative;
@@ -125,4 +125,4 @@ config::MaybeIssue ValidateSensing(const SensingConfig& sensing, double control_
   return std::nullopt;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

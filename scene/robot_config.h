@@ -10,7 +10,7 @@
 #include "controllers/input_limits.h"
 #include "controllers/robot_geometry.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 // The body box used for collisions and clearance, placed on the rear axle.
 struct BodyConfig {
@@ -66,4 +66,4 @@ struct DynamicsConfig {
   int solver_iterations = 10;      // Bullet's constraint solver iterations per step
 };
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,6 +1,6 @@
 // The canonical scene: loading it gives the same scene (every repository scene and one
 // with every key set round-trip to the same text and hash), and it spells out defaults.
-#include "engine/canonical_scene.h"
+#include "scene/canonical_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 std::vector<std::filesystem::path> RepositoryScenes() {
@@ -119,4 +119,4 @@ TEST(CanonicalScene, SpellsOutEveryDefault) {
 }
 
 }  // namespace
-}  // namespace testbed::engine
+}  // namespace testbed::scene

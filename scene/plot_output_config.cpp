@@ -1,10 +1,10 @@
-#include "engine/plot_output_config.h"
+#include "scene/plot_output_config.h"
 
 #include <algorithm>
 
 #include "config/schema.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 using config::MapSchema;
 using config::MaybeIssue;
@@ -40,4 +40,4 @@ MaybeIssue ValidatePlotOutput(const PlotOutputConfig& p) {
   return std::nullopt;
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,8 +1,8 @@
-#include "engine/obstacle_config.h"
+#include "scene/obstacle_config.h"
 
 #include <cmath>
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 double TopHeight(const ShapeConfig& shape) {
   switch (shape.type) {
@@ -33,4 +33,4 @@ std::string_view MotionName(const MotionConfig& motion) {
 
 std::string DefaultObstacleName(size_t index) { return "obstacle" + std::to_string(index + 1); }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 
 std::string CanonicalSceneYaml(const Scene& scene);
 
@@ -18,4 +18,4 @@ std::string SceneHash(const Scene& scene);
 // FNV-1a 64 of any bytes, as 16 lowercase hex digits.
 std::string Fnv1a64Hex(std::string_view bytes);
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene

@@ -1,4 +1,4 @@
-#include "engine/scene_validation.h"
+#include "scene/scene_validation.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,11 +8,10 @@
 
 #include "common/output_names.h"
 #include "controllers/cbf_barrier.h"
-#include "engine/dynamic_plant.h"
-#include "engine/scene_limits.h"
-#include "engine/scene_schema.h"
+#include "scene/scene_limits.h"
+#include "scene/scene_schema.h"
 
-namespace testbed::engine {
+namespace testbed::scene {
 namespace {
 
 using config::Issue;
@@ -320,4 +319,4 @@ MaybeIssue ValidateScene(const Scene& s) {
   return Prefixed("expect", SchemaOf(Tag<ExpectConfig>{}).Check(s.expect));
 }
 
-}  // namespace testbed::engine
+}  // namespace testbed::scene
