@@ -96,9 +96,9 @@ math::QpProblem BuildQp(const Rows& rows, const InputVector& u_nom, const CbfFil
 }  // namespace
 
 CbfFilter::CbfFilter(const CbfFilterConfig& config, const InputLimits& limits, double wheelbase,
-                     double control_period)
+                     double control_period, std::optional<config::ValidationProof> proof)
     : config_(config), limits_(limits), wheelbase_(wheelbase) {
-  config::ThrowIfIssue("CbfFilter", ValidateSafetyFilter(config, control_period));
+  if (!proof) config::ThrowIfIssue("CbfFilter", ValidateSafetyFilter(config, control_period));
 }
 
 std::unique_ptr<ControllerState> CbfFilter::MakeState() const { return std::make_unique<NoState>(); }

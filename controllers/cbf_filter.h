@@ -5,6 +5,9 @@
 // input already satisfies every row it is returned unchanged, bit for bit.
 #pragma once
 
+#include <optional>
+
+#include "config/validation_proof.h"
 #include "controllers/cbf_barrier.h"
 #include "controllers/control_stack.h"
 #include "controllers/input_limits.h"
@@ -17,8 +20,10 @@ class CbfFilter final : public InputFilter {
   // At most this many obstacle rows per step (the nearest by h): the QP has one slack per row.
   static constexpr int kMaxObstacleRows = 14;
 
-  // Throws config::ConfigError for a configuration ValidateSafetyFilter rejects.
-  CbfFilter(const CbfFilterConfig& config, const InputLimits& limits, double wheelbase, double control_period);
+  // Throws config::ConfigError for a configuration ValidateSafetyFilter rejects, unless
+  // given the proof that it was checked as part of its scene.
+  CbfFilter(const CbfFilterConfig& config, const InputLimits& limits, double wheelbase, double control_period,
+            std::optional<config::ValidationProof> proof = std::nullopt);
 
   std::unique_ptr<ControllerState> MakeState() const override;
   void Filter(const Observation& obs, ControlOutput* out, ControllerState* state) const override;

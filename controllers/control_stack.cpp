@@ -39,13 +39,14 @@ ControlOutput ControlStack::DoCompute(const Observation& obs, ControllerState* s
   return out;
 }
 
-ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting) {
+ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting,
+                              std::optional<config::ValidationProof> proof) {
   std::vector<std::unique_ptr<InputFilter>> filters;
   if (const auto* cbf = std::get_if<CbfFilterConfig>(&config.safety_filter)) {
     filters.push_back(
-        std::make_unique<CbfFilter>(*cbf, setting.limits, setting.wheelbase, setting.control_period));
+        std::make_unique<CbfFilter>(*cbf, setting.limits, setting.wheelbase, setting.control_period, proof));
   }
-  return ControlStack(MakeController(config, setting.wheelbase), std::move(filters));
+  return ControlStack(MakeController(config, setting.wheelbase, proof), std::move(filters));
 }
 
 }  // namespace testbed::controllers

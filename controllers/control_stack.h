@@ -4,9 +4,11 @@
 // every filter's.
 #pragma once
 
+#include <optional>
 #include <memory>
 #include <vector>
 
+#include "config/validation_proof.h"
 #include "controllers/controller.h"
 #include "controllers/input_limits.h"
 
@@ -44,7 +46,9 @@ struct StackSetting {
 };
 
 // The scene's controller block as a stack: its nominal law (MakeController) and its
-// safety filter, if any. Throws config::ConfigError like MakeController.
-ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting);
+// safety filter, if any. Throws config::ConfigError like MakeController (not with the
+// proof that the block was checked as part of its scene).
+ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting,
+                              std::optional<config::ValidationProof> proof = std::nullopt);
 
 }  // namespace testbed::controllers

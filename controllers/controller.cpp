@@ -16,11 +16,12 @@ ControlOutput Controller::Compute(const Observation& obs, ControllerState* state
   return DoCompute(obs, state);
 }
 
-std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase) {
+std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase,
+                                           std::optional<config::ValidationProof> proof) {
   if (std::holds_alternative<LqrConfig>(config.law)) {
-    return std::make_unique<LqrController>(config, wheelbase);
+    return std::make_unique<LqrController>(config, wheelbase, proof);
   }
-  return std::make_unique<SdreController>(config, wheelbase);
+  return std::make_unique<SdreController>(config, wheelbase, proof);
 }
 
 }  // namespace testbed::controllers

@@ -4,9 +4,11 @@
 // ControllerState it makes (the context), so one controller serves any number of runs.
 #pragma once
 
+#include <optional>
 #include <Eigen/Core>
 #include <memory>
 
+#include "config/validation_proof.h"
 #include "controllers/bicycle_model.h"
 #include "controllers/controller_config.h"
 #include "controllers/observation.h"
@@ -61,7 +63,9 @@ class Controller {
 };
 
 // The nominal law the configuration names, for a robot of this wheelbase (m). Throws
-// config::ConfigError for a configuration that ValidateController rejects.
-std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase);
+// config::ConfigError for a configuration that ValidateController rejects, unless given
+// the proof that it was checked as part of its scene.
+std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase,
+                                           std::optional<config::ValidationProof> proof = std::nullopt);
 
 }  // namespace testbed::controllers

@@ -8,8 +8,9 @@
 namespace testbed::controllers {
 namespace {
 
-const LqrConfig& Validated(const ControllerConfig& config, double wheelbase) {
-  config::ThrowIfIssue("LqrController", ValidateController(config, wheelbase));
+const LqrConfig& Validated(const ControllerConfig& config, double wheelbase,
+                           const std::optional<config::ValidationProof>& proof) {
+  if (!proof) config::ThrowIfIssue("LqrController", ValidateController(config, wheelbase));
   if (const auto* lqr = std::get_if<LqrConfig>(&config.law)) return *lqr;
   throw config::ConfigError("LqrController",
                             config::Issue("type", "is '" + std::string(LawName(config.law)) +
@@ -45,9 +46,10 @@ LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
   return out;
 }
 
-LqrController::LqrController(const ControllerConfig& config, double wheelbase)
+LqrController::LqrController(const ControllerConfig& config, double wheelbase,
+                             std::optional<config::ValidationProof> proof)
     : q_base_(config.q_base),
-      gain_(SolveLqr(Validated(config, wheelbase).working_point, wheelbase, config.q_base,
+      gain_(SolveLqr(Validated(config, wheelbase, proof).working_point, wheelbase, config.q_base,
                      config.r_diag, config.riccati).K) {}
 
 std::unique_ptr<ControllerState> LqrController::MakeState() const {

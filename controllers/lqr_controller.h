@@ -2,9 +2,11 @@
 // one Riccati solve with constant Q and R, and a constant gain on the error coordinates.
 #pragma once
 
+#include <optional>
 #include <Eigen/Core>
 #include <memory>
 
+#include "config/validation_proof.h"
 #include "controllers/controller.h"
 
 namespace testbed::controllers {
@@ -24,9 +26,10 @@ LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
 
 class LqrController final : public Controller {
  public:
-  // Throws config::ConfigError when ValidateController rejects the configuration (no
-  // stabilising solution at the working point included) or its law is not LQR.
-  LqrController(const ControllerConfig& config, double wheelbase);
+  // Throws config::ConfigError when its law is not LQR or, without the proof that it was
+  // checked as part of its scene, when ValidateController rejects the configuration (no
+  // stabilising solution at the working point included).
+  LqrController(const ControllerConfig& config, double wheelbase, std::optional<config::ValidationProof> proof = std::nullopt);
 
   const Eigen::Matrix<double, 2, 5>& gain() const { return gain_; }
   std::unique_ptr<ControllerState> MakeState() const override;

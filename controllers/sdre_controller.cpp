@@ -5,8 +5,9 @@
 namespace testbed::controllers {
 namespace {
 
-const ControllerConfig& Validated(const ControllerConfig& config, double wheelbase) {
-  config::ThrowIfIssue("SdreController", ValidateController(config, wheelbase));
+const ControllerConfig& Validated(const ControllerConfig& config, double wheelbase,
+                                  const std::optional<config::ValidationProof>& proof) {
+  if (!proof) config::ThrowIfIssue("SdreController", ValidateController(config, wheelbase));
   if (!std::holds_alternative<SdreConfig>(config.law)) {
     throw config::ConfigError("SdreController",
                               config::Issue("type", "is '" + std::string(LawName(config.law)) +
@@ -17,8 +18,9 @@ const ControllerConfig& Validated(const ControllerConfig& config, double wheelba
 
 }  // namespace
 
-SdreController::SdreController(const ControllerConfig& config, double wheelbase)
-    : config_(Validated(config, wheelbase)),
+SdreController::SdreController(const ControllerConfig& config, double wheelbase,
+                               std::optional<config::ValidationProof> proof)
+    : config_(Validated(config, wheelbase, proof)),
       sdc_{wheelbase, sdre().alpha, sdre().v_floor} {}
 
 std::unique_ptr<ControllerState> SdreController::MakeState() const {

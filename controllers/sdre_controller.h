@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "config/validation_proof.h"
 #include "controllers/controller.h"
 #include "controllers/sdc_factorization.h"
 #include "math/care_solver.h"
@@ -21,9 +22,9 @@ struct SdreState final : ControllerState {
 
 class SdreController final : public Controller {
  public:
-  // Throws config::ConfigError when ValidateController rejects the configuration or its
-  // law is not SDRE.
-  SdreController(const ControllerConfig& config, double wheelbase);
+  // Throws config::ConfigError when its law is not SDRE or, without the proof that it was
+  // checked as part of its scene, when ValidateController rejects the configuration.
+  SdreController(const ControllerConfig& config, double wheelbase, std::optional<config::ValidationProof> proof = std::nullopt);
 
   const ControllerConfig& config() const { return config_; }
   const SdcParams& sdc() const { return sdc_; }

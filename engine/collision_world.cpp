@@ -337,10 +337,13 @@ std::vector<PlantContact> CollisionWorld::Impl::CollectContacts() const {
 }
 
 CollisionWorld::CollisionWorld(const scene::RobotConfig& robot,
-                               const std::vector<scene::ObstacleConfig>& obstacles) {
+                               const std::vector<scene::ObstacleConfig>& obstacles,
+                               std::optional<config::ValidationProof> proof) {
   // Checked before Bullet sees anything, so a throw leaves nothing half-built.
-  config::ThrowIfIssue("CollisionWorld", scene::ValidateRobot(robot));
-  config::ThrowIfIssue("CollisionWorld", scene::ValidateObstacles(obstacles));
+  if (!proof) {
+    config::ThrowIfIssue("CollisionWorld", scene::ValidateRobot(robot));
+    config::ThrowIfIssue("CollisionWorld", scene::ValidateObstacles(obstacles));
+  }
   impl_ = std::make_unique<Impl>(robot, obstacles);
 }
 

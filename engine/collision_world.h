@@ -26,10 +26,12 @@
 // Not thread-safe (Contacts() runs Bullet; BulletDistance() uses scratch solvers).
 #pragma once
 
+#include <optional>
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
 
+#include "config/validation_proof.h"
 #include "engine/plant.h"
 #include "scene/scene.h"
 
@@ -41,8 +43,10 @@ class CollisionWorld {
   // body_rear_overhang behind the rear axle, bottom at wheel_radius above the ground.
   // Obstacles: their shapes standing on the ground (z = 0), yaw from the shape (boxes).
   // Until SetPoses, the robot is at (0, 0, 0) and obstacle i at its motion.start.
-  // Throws config::ConfigError for a robot or obstacles ValidateRobot / ValidateObstacles reject.
-  CollisionWorld(const scene::RobotConfig& robot, const std::vector<scene::ObstacleConfig>& obstacles);
+  // Throws config::ConfigError for a robot or obstacles ValidateRobot / ValidateObstacles
+  // reject, unless given the proof that they were checked as part of their scene.
+  CollisionWorld(const scene::RobotConfig& robot, const std::vector<scene::ObstacleConfig>& obstacles,
+                 std::optional<config::ValidationProof> proof = std::nullopt);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;

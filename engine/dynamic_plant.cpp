@@ -493,15 +493,18 @@ Eigen::Vector2d DynamicPlant::Impl::SteeringAngles() const {
 
 namespace {
 // Checked before Bullet sees anything, so a throw leaves nothing half-built.
-const DynamicPlantModel& Validated(const DynamicPlantModel& model, const StateVector& s0) {
+const DynamicPlantModel& Validated(const DynamicPlantModel& model, const StateVector& s0,
+                                   const std::optional<config::ValidationProof>& proof) {
+  if (proof) return model;
   config::ThrowIfIssue("DynamicPlant", ValidateDynamicModel(model));
   config::ThrowIfIssue("DynamicPlant", scene::ValidateStart(s0, model.robot));
   return model;
 }
 }  // namespace
 
-DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0)
-    : impl_(std::make_unique<Impl>(Validated(model, s0))) {
+DynamicPlant::DynamicPlant(const DynamicPlantModel& model, const StateVector& s0,
+                           std::optional<config::ValidationProof> proof)
+    : impl_(std::make_unique<Impl>(Validated(model, s0, proof))) {
   impl_->Build(s0);
   impl_->measured = impl_->Measure();
 }

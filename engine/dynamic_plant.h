@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "config/config_issue.h"
+#include "config/validation_proof.h"
 #include "controllers/bicycle_model.h"
 #include "engine/plant.h"
 #include "scene/scene.h"
@@ -51,8 +52,10 @@ class DynamicPlant final : public Plant {
   // The robot starts with its rear-axle midpoint at (x, y), heading θ, all bodies moving
   // at v along the heading (wheels rolling), front wheels at the Ackermann angles of φ,
   // wheels touching the ground. Obstacles start at their motions' start positions.
-  // Throws config::ConfigError for an invalid model or a start beyond the steering limit.
-  DynamicPlant(const DynamicPlantModel& model, const controllers::StateVector& s0);
+  // Throws config::ConfigError for an invalid model or a start beyond the steering limit,
+  // unless given the proof that they were checked as part of their scene.
+  DynamicPlant(const DynamicPlantModel& model, const controllers::StateVector& s0,
+               std::optional<config::ValidationProof> proof = std::nullopt);
   ~DynamicPlant() override;
   DynamicPlant(const DynamicPlant&) = delete;
   DynamicPlant& operator=(const DynamicPlant&) = delete;

@@ -57,9 +57,10 @@ void StepKinematic(const KinematicPlantModel& m, const InputVector& u,
   ++state->step;
 }
 
-KinematicPlant::KinematicPlant(const KinematicPlantModel& model, const StateVector& s0)
+KinematicPlant::KinematicPlant(const KinematicPlantModel& model, const StateVector& s0,
+                               std::optional<config::ValidationProof> proof)
     : model_(model) {
-  config::ThrowIfIssue("KinematicPlant", ValidateKinematicModel(model_));
+  if (!proof) config::ThrowIfIssue("KinematicPlant", ValidateKinematicModel(model_));
   state_.s = s0;
 }
 

@@ -2,7 +2,10 @@
 // at dt, with the steering angle a physical joint limited to |φ| ≤ φ_max.
 #pragma once
 
+#include <optional>
+
 #include "config/config_issue.h"
+#include "config/validation_proof.h"
 #include "controllers/bicycle_model.h"
 #include "engine/plant.h"
 
@@ -32,7 +35,10 @@ void StepKinematic(const KinematicPlantModel& model, const controllers::InputVec
 
 class KinematicPlant final : public Plant {
  public:
-  KinematicPlant(const KinematicPlantModel& model, const controllers::StateVector& s0);
+  // Throws config::ConfigError for an invalid model, unless given the proof that it was
+  // checked as part of its scene.
+  KinematicPlant(const KinematicPlantModel& model, const controllers::StateVector& s0,
+                 std::optional<config::ValidationProof> proof = std::nullopt);
   void SetDisturbance(const Eigen::Vector2d& disturbance) override { disturbance_ = disturbance; }
   void Step(const controllers::InputVector& u) override { StepKinematic(model_, u, &state_, disturbance_); }
   controllers::StateVector Measured() const override { return state_.s; }

@@ -13,7 +13,6 @@
 #include "engine/kinematic_plant.h"
 #include "engine/obstacle_motion.h"
 #include "engine/sensing_model.h"
-#include "scene/scene_validation.h"
 
 namespace testbed::engine {
 namespace {
@@ -86,13 +85,16 @@ struct RunState {
   RunResult result;
   double min_clearance;
 
-  explicit RunState(const scene::Scene& scene)
-      : plant(MakePlant(scene)),
+  explicit RunState(const scene::ValidScene& valid) : RunState(valid, *valid) {}
+  // What a run builds from its scene; nothing checks its part again (valid.proof()).
+  RunState(const scene::ValidScene& valid, const scene::Scene& scene)
+      : plant(MakePlant(valid)),
         controller(controllers::MakeControlStack(
-            scene.controller, {scene.robot.wheelbase, scene::InputLimitsOf(scene.robot), scene.control_period})),
+            scene.controller, {scene.robot.wheelbase, scene::InputLimitsOf(scene.robot), scene.control_period},
+            valid.proof())),
         controller_state(controller.MakeState()),
         observation(ObservationTemplate(scene)),
-        world(scene.robot, scene.obstacles),
+        world(scene.robot, scene.obstacles, valid.proof()),
         metrics(scene),
         min_clearance(std::numeric_limits<double>::infinity()) {
     for (const controllers::ObstacleObservation& ob : observation.obstacles) footprints.push_back(ob.footprint);
@@ -204,26 +206,30 @@ void Show(RunObserver* observer, double t, const StateVector& s, const RunState&
 
 }  // namespace
 
-std::unique_ptr<Plant> MakePlant(const scene::Scene& scene) {
+std::unique_ptr<Plant> MakePlant(const scene::ValidScene& valid) {
+  const scene::Scene& scene = *valid;
   switch (scene.plant) {
     case scene::PlantType::kKinematic:
       return std::make_unique<KinematicPlant>(
-          KinematicPlantModel{scene.robot.wheelbase, scene.robot.max_steer, scene.dt},
-          scene.start);
+          KinematicPlantModel{scene.robot.wheelbase, scene.robot.max_steer, scene.dt}, scene.start, valid.proof());
     case scene::PlantType::kDynamic:
       return std::make_unique<DynamicPlant>(
           DynamicPlantModel{scene.robot, scene.dynamics, scene.obstacles, scene.dt, scene.control_period},
-          scene.start);
+          scene.start, valid.proof());
   }
   throw std::invalid_argument("MakePlant: unknown plant type " +
                               std::to_string(static_cast<int>(scene.plant)));
 }
 
 RunResult RunScene(const scene::Scene& scene, RunObserver* observer) {
-  config::ThrowIfIssue("RunScene", scene::ValidateScene(scene));
+  return RunScene(scene::ValidScene(scene, "RunScene"), observer);
+}
+
+RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer) {
+  const scene::Scene& scene = *valid;
   const long per_control = StepsPerControl(scene);
   const long total_steps = std::lround(scene.duration / scene.dt);
-  RunState rs(scene);
+  RunState rs(valid);
   rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
 
   if (auto why = UpdatePoses(scene, 0.0, &rs)) {  // an obstacle's motion, at once

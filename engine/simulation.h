@@ -9,7 +9,7 @@
 #include "engine/metrics.h"
 #include "engine/plant.h"
 #include "engine/run_observer.h"
-#include "scene/scene.h"
+#include "scene/valid_scene.h"
 
 namespace testbed::engine {
 
@@ -18,12 +18,16 @@ struct RunResult {
   std::vector<ControlSample> trajectory;
 };
 
-// Builds the scene's plant (kinematic or Bullet dynamic). Throws std::invalid_argument
-// for an invalid robot or dynamics configuration.
-std::unique_ptr<Plant> MakePlant(const scene::Scene& scene);
+// Builds the scene's plant (kinematic or Bullet dynamic), which does not check its part
+// of the scene again.
+std::unique_ptr<Plant> MakePlant(const scene::ValidScene& scene);
 
-// Runs the scene to its end (or first collision when stop_on_collision). Throws
-// std::invalid_argument for an invalid scene; numerical trouble is reported in metrics.
+// Runs the scene to its end (or first collision when stop_on_collision); nothing checks
+// the scene again. Numerical trouble is reported in the metrics.
+RunResult RunScene(const scene::ValidScene& scene, RunObserver* observer = nullptr);
+
+// A scene built in code: checked once (scene::ValidScene; throws config::ConfigError
+// naming its first problem), then run.
 RunResult RunScene(const scene::Scene& scene, RunObserver* observer = nullptr);
 
 }  // namespace testbed::engine

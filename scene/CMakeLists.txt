@@ -8,5 +8,6 @@ testbed_add_library(scene
   scene_schema.cpp
   scene_validation.cpp
   scene_loader.cpp
-  canonical_scene.cpp)
+  canonical_scene.cpp
+  valid_scene.cpp)
 target_link_libraries(testbed_scene PUBLIC testbed_controllers testbed_config testbed_common)

@@ -1,5 +1,6 @@
 #include "scene/canonical_scene.h"
 
+#include <algorithm>
 #include <cstdint>
 
 #include "config/yaml_writer.h"
@@ -11,7 +12,13 @@ std::string CanonicalSceneYaml(const Scene& scene) {
   return config::WriteYaml(config::WriteMap(SchemaOf(config::Tag<Scene>{}), scene));
 }
 
-std::string SceneHash(const Scene& scene) { return Fnv1a64Hex(CanonicalSceneYaml(scene)); }
+std::string ExperimentYaml(const Scene& scene) {
+  config::Node root = config::WriteMap(SchemaOf(config::Tag<Scene>{}), scene);
+  std::erase_if(root.entries, [](const config::Node::Entry& e) { return e.key == kOutputKey; });
+  return config::WriteYaml(root);
+}
+
+std::string SceneHash(const Scene& scene) { return Fnv1a64Hex(ExperimentYaml(scene)); }
 
 std::string Fnv1a64Hex(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

@@ -3,6 +3,8 @@
 // ValidateScene runs; the first problem is reported at the node that caused it.
 #include "scene/scene_loader.h"
 
+#include <utility>
+
 #include "config/yaml_document.h"
 #include "scene/scene_schema.h"
 #include "scene/scene_validation.h"
@@ -73,24 +75,24 @@ config::Node ParseSceneDocument(const std::string& yaml_text, const std::string&
   return config::ParseYamlDocument(yaml_text, file_label, "scene", "name, start and goal");
 }
 
-Scene LoadSceneFromString(const std::string& yaml_text, const std::string& file_label,
-                          const std::vector<config::Override>& overrides) {
+ValidScene LoadSceneFromString(const std::string& yaml_text, const std::string& file_label,
+                               const std::vector<config::Override>& overrides) {
   config::Node root = ParseSceneDocument(yaml_text, file_label);
   config::ApplyOverrides(overrides, &root, SceneOverrideSchema());
   return SceneFromDocument(root, file_label);
 }
 
-Scene SceneFromDocument(const config::Node& root, const std::string& file_label) {
+ValidScene SceneFromDocument(const config::Node& root, const std::string& file_label) {
   Scene scene;
   config::ReadMap(SchemaOf(config::Tag<Scene>{}), root, "", &scene);
   NameUnnamedObstacles(root, &scene.obstacles);
   RecordFileKeyPlaces(root, &scene);
   scene.source_path = file_label;
   if (const config::MaybeIssue issue = ValidateScene(scene)) Blame(root, *issue);
-  return scene;
+  return ValidScene(std::move(scene), ValidScene::Checked{});
 }
 
-Scene LoadScene(const std::string& path, const std::vector<config::Override>& overrides) {
+ValidScene LoadScene(const std::string& path, const std::vector<config::Override>& overrides) {
   const std::string text = config::ReadDocumentFile(path, "scene");
   return LoadSceneFromString(text, path == "-" ? "<stdin>" : path, overrides);
 }

@@ -296,7 +296,7 @@ const MapSchema<Scene>& SchemaOf(Tag<Scene>) {
       .Field("sensing", &Scene::sensing,
              {.doc = "imperfect sensing and actuation, all off by default (see below, docs/sensing.md)",
               .omit_default = true})
-      .Field("output", &Scene::output, {.doc = "see below"})
+      .Field(kOutputKey, &Scene::output, {.doc = "see below"})
       .Field("expect", &Scene::expect, {.doc = "assertions of `testbed check`; none by default"});
   return schema;
 }

@@ -9,6 +9,10 @@
 
 namespace testbed::scene {
 
+// The key of the scene's output block: what a run writes (files, plots, rendering), not
+// what it simulates; scene_hash leaves it out.
+inline constexpr std::string_view kOutputKey = "output";
+
 const config::MapSchema<Scene>& SchemaOf(config::Tag<Scene>);
 const config::MapSchema<RobotConfig>& SchemaOf(config::Tag<RobotConfig>);
 const config::MapSchema<BodyConfig>& SchemaOf(config::Tag<BodyConfig>);

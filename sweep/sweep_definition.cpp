@@ -175,30 +175,30 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
   config::SetNode({config::KeySegment{"name"}}, config::Node::Scalar(name, true, {}), {}, &fixed,
                   scene::SceneOverrideSchema());
 
-  MaterializedRun out;
   const std::vector<std::string> base_cells = FixedCells(sweep, run);
 
   std::string last_reason;
+  int attempts = 0;
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     config::Node root = sweep.random.empty() ? std::move(fixed) : fixed;
-    out.cells = base_cells;
+    std::vector<std::string> cells = base_cells;
     math::CounterRng rng(sweep.seed, (static_cast<std::uint64_t>(attempt) << 32) | static_cast<std::uint64_t>(at.sample));
-    const CellSink sink = [&sweep, &out](const std::string& column, std::string text) {
-      out.cells[sweep.column_index.at(column)] = std::move(text);
+    const CellSink sink = [&sweep, &cells](const std::string& column, std::string text) {
+      cells[sweep.column_index.at(column)] = std::move(text);
     };
     for (size_t k = 0; k < sweep.random.size(); ++k) {
       const RandomKey& r = sweep.random[k];
       const RandomValue::Pin* held = k == pin_key ? pin : nullptr;
       config::SetNode(r.path, r.value.Draw(&rng, r.key, sink, held), r.place, &root, scene::SceneOverrideSchema());
     }
-    out.scene = scene::SceneFromDocument(root, sweep.base_scene);
-    if (scene::HasSensing(out.scene.sensing)) out.scene.seed = RunSeed(sweep.seed, at.sample);
-    out.attempts = attempt + 1;
-    last_reason = pin ? "" : Rejection(sweep.reject, out.scene);
-    if (last_reason.empty()) return out;
+    scene::ValidScene scene = scene::SceneFromDocument(root, sweep.base_scene);
+    if (scene::HasSensing(scene->sensing)) scene.SetSeed(RunSeed(sweep.seed, at.sample));
+    attempts = attempt + 1;
+    last_reason = pin ? "" : Rejection(sweep.reject, scene);
+    if (last_reason.empty()) return {std::move(scene), std::move(cells), attempts};
     if (sweep.random.empty()) break;  // nothing to redraw
   }
-  throw RejectedDraws("the rejection rules refused " + std::to_string(out.attempts) + " draws of run " +
+  throw RejectedDraws("the rejection rules refused " + std::to_string(attempts) + " draws of run " +
                       std::to_string(run) + " (the last: " + last_reason + ")");
 }
 

@@ -13,7 +13,7 @@
 
 #include "config/key_path.h"
 #include "config/node.h"
-#include "scene/scene.h"
+#include "scene/valid_scene.h"
 #include "sweep/random_value.h"
 #include "sweep/sweep_settings.h"
 
@@ -101,7 +101,7 @@ long RunSeed(std::uint64_t sweep_seed, std::int64_t sample);
 
 // Run i's scene and its cells of `columns`.
 struct MaterializedRun {
-  scene::Scene scene;
+  scene::ValidScene scene;
   std::vector<std::string> cells;
   int attempts = 1;  // draws made until the rejection rules passed
 };

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "scene/valid_scene.h"
+
 namespace testbed::engine {
 namespace {
 
@@ -97,6 +99,18 @@ TEST(KinematicPlant, BadModelIsRejectedWithTheValue) {
   m = {};
   m.wheelbase = 0;
   EXPECT_EQ(rejected(m), "KinematicPlant: robot.wheelbase: must be > 0 m, found 0 m");
+}
+
+// Validate once: given the proof that its scene was checked, the plant does not check its
+// model again (here a model no scene could hold, to show that the check is skipped).
+TEST(KinematicPlant, TheProofOfAValidSceneSkipsTheCheck) {
+  scene::Scene s;
+  s.goal.position = {1, 1};
+  const scene::ValidScene valid(s);
+  KinematicPlantModel m;
+  m.wheelbase = 0;
+  EXPECT_NO_THROW(KinematicPlant(m, StateVector::Zero(), valid.proof()));
+  EXPECT_THROW(KinematicPlant(m, StateVector::Zero()), config::ConfigError);
 }
 
 TEST(KinematicPlant, StateCanBeCopiedAndReplayed) {

@@ -79,12 +79,33 @@ TEST(CanonicalScene, EveryKeyRoundTrips) {
                                "    eye: [1, 2, 3]", "  max_riccati_failures: 3", "  fps: 12.5"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\nin\n" << text;
   }
-  // A different value anywhere is a different hash.
+  // A different value anywhere but the output block is a different hash, and a
+  // different canonical text everywhere.
   for (const char* change : {"dt=0.001", "obstacles[4].motion.loop=false", "controller.apf.w=0.2",
-                             "output.render.eye=[1, 2, 4]", "expect.admissible=true", "seed=43",
-                             "sensing.obstacles.on_dropout=hold", "sensing.actuation.disturbance.yaw_rate=0"}) {
+                             "expect.admissible=true", "seed=43", "sensing.obstacles.on_dropout=hold",
+                             "sensing.actuation.disturbance.yaw_rate=0", "plant=kinematic"}) {
     EXPECT_NE(SceneHash(LoadSceneFromString(kEverything, "every.yaml", {config::Set(change)})), SceneHash(s))
         << change;
+  }
+}
+
+// scene_hash identifies the experiment: what a run writes (the output block) is not part
+// of it, and the hash is of the canonical text with exactly that block left out.
+TEST(CanonicalScene, SceneHashLeavesOutTheOutputBlockAndNothingElse) {
+  const Scene s = LoadSceneFromString(kEverything, "every.yaml");
+  const std::string all = CanonicalSceneYaml(s);
+  const std::string experiment = ExperimentYaml(s);
+  EXPECT_EQ(SceneHash(s), Fnv1a64Hex(experiment));
+  const size_t from = all.find("\noutput:\n");
+  ASSERT_NE(from, std::string::npos) << all;
+  const size_t to = all.find("\nexpect:", from + 1);
+  ASSERT_NE(to, std::string::npos) << all;
+  EXPECT_EQ(experiment, all.substr(0, from) + all.substr(to)) << "the output block is " << all.substr(from, to - from);
+  for (const char* change : {"output.render.eye=[1, 2, 4]", "output.render.enabled=false", "output.plots=true",
+                             "output.plots={width: 900, height: 500, formats: [png]}", "output.trajectory=true"}) {
+    const Scene changed = LoadSceneFromString(kEverything, "every.yaml", {config::Set(change)});
+    EXPECT_NE(CanonicalSceneYaml(changed), all) << change;
+    EXPECT_EQ(SceneHash(changed), SceneHash(s)) << change;
   }
 }
 

@@ -343,7 +343,7 @@ TEST(SceneLoader, Fnv1a64MatchesAReferenceImplementation) {
 
 TEST(SceneLoader, SceneHashIsOfTheEffectiveSceneNotOfTheBytes) {
   const Scene s = LoadSceneFromString(kHead, "h.yaml");
-  EXPECT_EQ(SceneHash(s), Fnv1a64Hex(CanonicalSceneYaml(s)));
+  EXPECT_EQ(SceneHash(s), Fnv1a64Hex(ExperimentYaml(s)));
   // Comments, key order, spelled-out defaults and the file's name change no hash.
   const Scene same = LoadSceneFromString(
       "# the same scene\ngoal: {y: 1, x: 1}\nstart: {x: 0, y: 0, theta: 0}\nname: t\nduration: 10\n",
@@ -913,10 +913,10 @@ TEST(SceneOverrides, WhatNamesTheOptionAndColumn) {
 // Every spelling the name tables hold loads and prints back as itself.
 TEST(SceneLoader, EnumSpellingsComeFromTheirNameTables) {
   for (const std::string& name : kPlantTypeNames.Names()) {
-    EXPECT_EQ(ToString(LoadSceneFromString(H("plant: " + name + "\n"), "e.yaml").plant), name);
+    EXPECT_EQ(ToString(LoadSceneFromString(H("plant: " + name + "\n"), "e.yaml")->plant), name);
   }
   for (const std::string& name : kDriveTypeNames.Names()) {
-    EXPECT_EQ(ToString(LoadSceneFromString(H("dynamics: {drive: " + name + "}\n"), "e.yaml").dynamics.drive), name);
+    EXPECT_EQ(ToString(LoadSceneFromString(H("dynamics: {drive: " + name + "}\n"), "e.yaml")->dynamics.drive), name);
   }
   for (const std::string& name : kShapeTypeNames.Names()) {
     const Scene s = LoadSceneFromString(
@@ -924,11 +924,11 @@ TEST(SceneLoader, EnumSpellingsComeFromTheirNameTables) {
     EXPECT_EQ(ToString(s.obstacles[0].shape.type), name);
   }
   for (const std::string& name : config::kCameraModeNames.Names()) {
-    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {camera: " + name + "}}\n"), "e.yaml").output.render.camera),
+    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {camera: " + name + "}}\n"), "e.yaml")->output.render.camera),
               name);
   }
   for (const std::string& name : config::kFrameOutputNames.Names()) {
-    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {frames: " + name + "}}\n"), "e.yaml").output.render.frames),
+    EXPECT_EQ(ToString(LoadSceneFromString(H("output: {render: {frames: " + name + "}}\n"), "e.yaml")->output.render.frames),
               name);
   }
   EXPECT_EQ(kPlantTypeNames.Find("dynamic"), PlantType::kDynamic);

@@ -25,7 +25,7 @@ TEST(PaperScenes, EveryScenarioHasEveryComparedMethod) {
       "fixed-near-start-mohammadi2016", "fixed-near-start-rostami2018", "fixed-near-start-ppf"};
   std::set<std::string> found;
   for (const auto& entry : fs::directory_iterator(kPaperDir)) {
-    found.insert(scene::LoadScene(entry.path().string()).name);
+    found.insert(scene::LoadScene(entry.path().string())->name);
   }
   for (const std::string& name : expected) EXPECT_TRUE(found.count(name)) << name;
 }

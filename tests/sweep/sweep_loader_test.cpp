@@ -44,9 +44,9 @@ TEST(SweepLoader, GridsFormTheirProductInRunOrder) {
   EXPECT_EQ(at.grid_index, (std::vector<size_t>{1, 1}));
   const MaterializedRun run = Materialize(s, 7);
   EXPECT_EQ(run.cells, (std::vector<std::string>{"ppf", "2", "0.3"}));
-  EXPECT_EQ(run.scene.obstacles[0].shape.radius, 0.3);
-  EXPECT_EQ(run.scene.goal.tolerance, 2.0);
-  EXPECT_EQ(run.scene.name, "t-7");
+  EXPECT_EQ(run.scene->obstacles[0].shape.radius, 0.3);
+  EXPECT_EQ(run.scene->goal.tolerance, 2.0);
+  EXPECT_EQ(run.scene->name, "t-7");
 }
 
 TEST(SweepLoader, LogspaceAndLinspaceHitTheirEndPointsExactly) {
@@ -144,16 +144,16 @@ TEST(SweepLoader, RunIIsAPureFunctionOfTheFileAndI) {
 TEST(SweepLoader, RunsWithSensingAreSeededPerSample) {
   const std::string sensing = "set:\n  sensing.obstacles.position_std: 0.1\n";
   const SweepDefinition s = Load("seeded", kMethods + sensing + "seed: 5\nsamples: 3\ngrid:\n  goal.tolerance: [1, 2]\n");
-  const long seed = Materialize(s, 0).scene.seed;
+  const long seed = Materialize(s, 0).scene->seed;
   EXPECT_EQ(seed, RunSeed(5, 0));
   EXPECT_GT(seed, 0);
-  EXPECT_EQ(Materialize(s, 1).scene.seed, seed);  // the other method
-  EXPECT_EQ(Materialize(s, 6).scene.seed, seed);  // the other grid point, sample 0
-  EXPECT_NE(Materialize(s, 2).scene.seed, seed);  // sample 1
+  EXPECT_EQ(Materialize(s, 1).scene->seed, seed);  // the other method
+  EXPECT_EQ(Materialize(s, 6).scene->seed, seed);  // the other grid point, sample 0
+  EXPECT_NE(Materialize(s, 2).scene->seed, seed);  // sample 1
   EXPECT_NE(ExportRun(s, 2).find("\nseed: " + std::to_string(RunSeed(5, 1)) + "\n"), std::string::npos);
   EXPECT_NE(RunSeed(6, 0), seed);
   const SweepDefinition plain = Load("unseeded", kMethods + "seed: 5\nsamples: 3\n");
-  EXPECT_EQ(Materialize(plain, 2).scene.seed, 0);
+  EXPECT_EQ(Materialize(plain, 2).scene->seed, 0);
   EXPECT_EQ(ExportRun(plain, 2).find("\nseed:"), std::string::npos);
 }
 
@@ -164,7 +164,7 @@ TEST(SweepLoader, TheExportedSceneLoadsBackToTheSameScene) {
   const std::string text = ExportRun(s, 2);
   const scene::Scene back = scene::LoadSceneFromString(text, "exported.yaml");
   EXPECT_EQ(scene::SceneHash(back), scene::SceneHash(run.scene));
-  EXPECT_EQ(back.obstacles[0].motion.index(), run.scene.obstacles[0].motion.index());
+  EXPECT_EQ(back.obstacles[0].motion.index(), run.scene->obstacles[0].motion.index());
 }
 
 TEST(SweepLoader, RejectedDrawsAreRedrawnUntilTheRulesHold) {
@@ -175,9 +175,9 @@ TEST(SweepLoader, RejectedDrawsAreRedrawnUntilTheRulesHold) {
   for (std::int64_t i = 0; i < s.RunCount(); ++i) {
     const MaterializedRun run = Materialize(s, i);
     redrawn += run.attempts > 1;
-    const Eigen::Vector2d o = std::get<scene::ConstantVelocityMotion>(run.scene.obstacles[0].motion).start;
+    const Eigen::Vector2d o = std::get<scene::ConstantVelocityMotion>(run.scene->obstacles[0].motion).start;
     // The body lies within 0.7 m of the rear axle: a clearance ≥ 1.5 m keeps centres > 1.5 m apart.
-    EXPECT_GT((o - run.scene.start.head<2>()).norm(), 1.5) << i;
+    EXPECT_GT((o - run.scene->start.head<2>()).norm(), 1.5) << i;
   }
   EXPECT_GT(redrawn, 0);  // the rule did reject some draws
   EXPECT_NE(LoadError("never", "samples: 2\nrandom:\n  goal.x: {uniform: [-3, -3]}\n"
