@@ -27,6 +27,7 @@
 #include "config/overrides.h"
 #include "config/schema_docs.h"
 #include "engine/simulation.h"
+#include "math/quantile.h"
 #include "outputs/expectations.h"
 #include "outputs/output_directory.h"
 #include "outputs/output_stage.h"
@@ -35,7 +36,6 @@
 #include "scene/canonical_scene.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_schema.h"
-#include "sweep/sweep_summary.h"
 
 namespace {
 
@@ -111,7 +111,7 @@ void PrintFilterSummary(const testbed::engine::RunResult& run) {
   if (us.empty()) return;
   std::sort(us.begin(), us.end());
   std::printf("  filter time     median %.1f us, p99 %.1f us, max %.1f us per step\n",
-              testbed::sweep::Quantile(us, 0.5), testbed::sweep::Quantile(us, 0.99), us.back());
+              testbed::math::Quantile(us, 0.5), testbed::math::Quantile(us, 0.99), us.back());
 }
 
 // The sensing model's lines (as in metrics.json), with a sensing block.

@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "math/dense_qp.h"
+#include "math/quantile.h"
 
 namespace {
 
 using testbed::math::QpProblem;
+using testbed::math::UnsortedQuantile;
 using Clock = std::chrono::steady_clock;
 
 QpProblem FilterShaped(std::mt19937* rng) {
@@ -51,11 +53,6 @@ QpProblem FilterShaped(std::mt19937* rng) {
   return p;
 }
 
-double Quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
-}
-
 }  // namespace
 
 int main() {
@@ -75,12 +72,12 @@ int main() {
         iterations += s.iterations;
       }
     }
-    medians.push_back(Quantile(times, 0.5));
-    p99s.push_back(Quantile(times, 0.99));
+    medians.push_back(UnsortedQuantile(times, 0.5));
+    p99s.push_back(UnsortedQuantile(times, 0.99));
   }
   std::printf("dense QP, 7 variables x 18 rows, 999 filter-shaped problems (%d optimal, %.2f steps each), 5 passes\n",
               optimal, iterations / 999.0);
-  std::printf("  median of the medians %.2f us, median of the p99s %.2f us\n", Quantile(medians, 0.5),
-              Quantile(p99s, 0.5));
+  std::printf("  median of the medians %.2f us, median of the p99s %.2f us\n", UnsortedQuantile(medians, 0.5),
+              UnsortedQuantile(p99s, 0.5));
   return 0;
 }

@@ -12,6 +12,7 @@
 
 #include "bench/sdre_problems.h"
 #include "math/care_solver.h"
+#include "math/quantile.h"
 
 namespace {
 
@@ -44,8 +45,8 @@ void SetCounters(benchmark::State& state, double worst, int failures, size_t n) 
 // Per-problem times (ns) → median and 90th percentile counters.
 void TimeCounters(benchmark::State& state, const std::vector<double>& ns,
                   const std::string& prefix = "") {
-  state.counters[prefix + "median_ns"] = Quantile(ns, 0.5);
-  state.counters[prefix + "p90_ns"] = Quantile(ns, 0.9);
+  state.counters[prefix + "median_ns"] = tmath::UnsortedQuantile(ns, 0.5);
+  state.counters[prefix + "p90_ns"] = tmath::UnsortedQuantile(ns, 0.9);
 }
 
 // ---- the warm path as the controller calls it: in sequence, in place ----------------
@@ -135,7 +136,8 @@ void BM_OursWarm_Trajectory(benchmark::State& state) {
   if (!theirs.empty()) {
     const std::vector<double> sb = PerProblem(theirs);
     TimeCounters(state, sb, "interleaved_sb02md_");
-    state.counters["ratio_to_sb02md"] = Quantile(PerProblem(ours), 0.5) / Quantile(sb, 0.5);
+    state.counters["ratio_to_sb02md"] =
+        tmath::UnsortedQuantile(PerProblem(ours), 0.5) / tmath::UnsortedQuantile(sb, 0.5);
   }
   state.counters["fell_back_to_cold"] = cold;
   // Steps of the solves the warm path kept: Newton steps (a Lyapunov solve each) and
@@ -226,7 +228,7 @@ void InterleavedWithSb02md(benchmark::State& state, const SdreProblems& s, size_
   }
   TimeCounters(state, ours, "interleaved_");
   TimeCounters(state, theirs, "interleaved_sb02md_");
-  state.counters["ratio_to_sb02md"] = Quantile(ours, 0.5) / Quantile(theirs, 0.5);
+  state.counters["ratio_to_sb02md"] = tmath::UnsortedQuantile(ours, 0.5) / tmath::UnsortedQuantile(theirs, 0.5);
 }
 #endif
 

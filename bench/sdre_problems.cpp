@@ -13,6 +13,7 @@
 #include "controllers/sdc_factorization.h"
 #include "engine/simulation.h"
 #include "math/care_solver.h"
+#include "math/quantile.h"
 #include "scene/scene_loader.h"
 
 #ifndef TESTBED_SOURCE_DIR
@@ -104,14 +105,7 @@ double ClockOverheadNs() {
   return overhead;
 }
 
-double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k = static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
+double Median(std::vector<double> v) { return math::UnsortedQuantile(std::move(v), 0.5); }
 
 #ifdef TESTBED_HAVE_SLICOT
 extern "C" void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,

@@ -79,7 +79,6 @@ double OnceNs(F&& f) {
   return std::chrono::duration<double, std::nano>(t1 - t0).count() - ClockOverheadNs();
 }
 
-double Median(std::vector<double> v);
-double Quantile(std::vector<double> v, double q);  // q ∈ [0, 1], nearest rank
+double Median(std::vector<double> v);  // math::UnsortedQuantile(v, 0.5)
 
 }  // namespace testbed::bench

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "math/quantile.h"
+
 namespace testbed::sweep {
 namespace {
 
@@ -75,7 +77,7 @@ Json Quantiles(std::vector<double> values, const std::vector<double>& ps, const 
   for (double p : ps) {
     char key[16];
     std::snprintf(key, sizeof key, "%s%02d", prefix, static_cast<int>(std::lround(p * 100)));
-    j[key] = NumberOrNull(Quantile(values, p));
+    j[key] = NumberOrNull(math::Quantile(values, p));
   }
   return j;
 }
@@ -130,7 +132,7 @@ Json GridJson(const SweepManifest& m, const ResultsTable& t, const Columns& c, c
     Tally& tally = points.at(order[k]);
     all += tally.claim == tally.runs;
     std::sort(tally.clearance.begin(), tally.clearance.end());
-    const double median = Quantile(tally.clearance, 0.5);
+    const double median = math::Quantile(tally.clearance, 0.5);
     ranked.push_back({k, Rate(tally.claim, tally.runs), std::isnan(median) ? -INFINITY : median});
   }
   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
@@ -166,14 +168,6 @@ std::pair<double, double> WilsonInterval(std::int64_t successes, std::int64_t n)
   const double half = kZ95 / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
   // At k = 0 and k = n the bounds are exactly 0 and 1; rounding would leave 1e-17 off.
   return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
-}
-
-double Quantile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return NAN;
-  const double h = (static_cast<double>(sorted.size()) - 1) * p;
-  const auto lo = static_cast<size_t>(std::floor(h));
-  const size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
 Json Summarize(const SweepManifest& m, const ResultsTable& t) {

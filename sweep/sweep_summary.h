@@ -20,10 +20,6 @@ inline constexpr const char* kSummaryName = "summary.json";
 // The 95% Wilson score interval of `successes` out of `n` (n > 0): {low, high}.
 std::pair<double, double> WilsonInterval(std::int64_t successes, std::int64_t n);
 
-// Quantile p ∈ [0, 1] of sorted values by linear interpolation between order statistics
-// (Hyndman & Fan type 7, numpy's default); NaN for no values.
-double Quantile(const std::vector<double>& sorted, double p);
-
 nlohmann::ordered_json Summarize(const SweepManifest& manifest, const ResultsTable& results);
 
 // The printed table of a summary: one line per method (and per group value).

@@ -35,15 +35,6 @@ TEST(WilsonInterval, CoversTheTrueRateAboutNinetyFivePercentOfTheTime) {
   EXPECT_LT(covered, 0.98);
 }
 
-TEST(Quantile, InterpolatesBetweenOrderStatistics) {
-  const std::vector<double> v = {1, 2, 3, 4};
-  EXPECT_EQ(Quantile(v, 0.0), 1.0);
-  EXPECT_EQ(Quantile(v, 1.0), 4.0);
-  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 2.5);
-  EXPECT_DOUBLE_EQ(Quantile(v, 0.1), 1.3);  // numpy.quantile([1, 2, 3, 4], 0.1)
-  EXPECT_TRUE(std::isnan(Quantile({}, 0.5)));
-}
-
 TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
   SweepManifest m;
   m.name = "s";
