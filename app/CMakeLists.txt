@@ -1,7 +1,27 @@
-# The `testbed` command line. It lives outside engine/ because engine/ never includes
-# render/; and it does not link render/: the render module is opened on demand
+# The `testbed` command line: one file per command (<command>_command.cpp), what they
+# share (scene options, run outputs, the run summary, rendering a run), and main.cpp,
+# which only wires them. It lives outside engine/ because engine/ never includes render/;
+# and it does not link render/: the render module is opened on demand
 # (app/render_loader.cpp), so that only rendered runs load OSMesa, LLVM and assimp.
-testbed_add_library(app exit_code.cpp install_layout.cpp progress_bar.cpp render_loader.cpp sweep_command.cpp)
+testbed_add_library(app
+  assets_option.cpp
+  check_command.cpp
+  compare_command.cpp
+  exit_code.cpp
+  export_command.cpp
+  install_layout.cpp
+  overlay_command.cpp
+  progress_bar.cpp
+  progress_option.cpp
+  render_loader.cpp
+  render_run.cpp
+  run_command.cpp
+  run_outputs.cpp
+  run_summary.cpp
+  scene_options.cpp
+  schema_command.cpp
+  sweep_command.cpp
+  timed_run.cpp)
 target_link_libraries(testbed_app PUBLIC testbed_engine testbed_config testbed_sweep PRIVATE CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(testbed_app PRIVATE
   TESTBED_RENDER_LIBRARY="$<TARGET_SONAME_FILE_NAME:testbed_render>")

@@ -1,0 +1,85 @@
+#include "app/check_command.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/exit_code.h"
+#include "app/progress_option.h"
+#include "app/run_outputs.h"
+#include "app/timed_run.h"
+#include "outputs/expectations.h"
+#include "outputs/output_stage.h"
+#include "scene/scene_loader.h"
+
+namespace testbed::app {
+namespace {
+
+// Every scene, loaded and checked before any runs: a bad one is exit 2 with nothing
+// written. With --out, each writes to DIR/<name>, so names must differ.
+std::vector<scene::Scene> LoadAll(const CheckArgs& a) {
+  std::vector<scene::Scene> loaded;
+  for (size_t i = 0; i < a.scenes.size(); ++i) {
+    const std::string& path = a.scenes[i];
+    loaded.push_back(scene::LoadScene(path, a.overrides));
+    if (a.out.empty()) continue;
+    for (size_t k = 0; k < i; ++k) {
+      if (loaded[k].name != loaded[i].name) continue;
+      throw config::SceneError(path, 1, 1, "name",
+                               "scene name '" + loaded[i].name + "' is also the name of " + a.scenes[k] +
+                                   "; with --out each scene writes to DIR/<name>");
+    }
+  }
+  return loaded;
+}
+
+// Runs one scene against its expectations (writing its outputs into `dir` when given);
+// returns whether they all held.
+bool Check(const std::string& path, const scene::Scene& scene, outputs::OutputDirectory* dir,
+           ProgressBar::Mode progress) {
+  if (scene.expect.empty()) {
+    std::printf("SKIP %s: no expect: block\n", path.c_str());
+    return true;
+  }
+  const TimedRun run = RunTimed(scene, progress, scene.name);
+  if (dir != nullptr) {  // no plots: check never draws
+    Writing(*dir, [&] { return outputs::WriteOutputs({{{dir->staging(), &scene, &run.result, ""}}}); });
+    Commit(*dir);
+  }
+  const std::vector<std::string> failures = outputs::CheckExpectations(scene.expect, run.result.metrics);
+  if (failures.empty()) {
+    std::printf("PASS %s\n", path.c_str());
+    return true;
+  }
+  for (const std::string& f : failures) std::printf("FAIL %s: %s\n", path.c_str(), f.c_str());
+  return false;
+}
+
+}  // namespace
+
+CLI::App* AddCheckCommand(CLI::App* app, CheckArgs* a) {
+  CLI::App* check = app->add_subcommand("check", "Run scenes and compare with their expect: blocks");
+  check->add_option("scenes", a->scenes, "Scene files (YAML)")->required();
+  check->add_option("--out,-o", a->out, "Also write each run's outputs to DIR/<scene name>");
+  AddOverrideOptions(check, &a->overrides);
+  AddProgressOption(check, &a->progress);
+  return check;
+}
+
+int RunCheckCommand(const CheckArgs& a) {
+  const std::vector<scene::Scene> loaded = LoadAll(a);
+  std::vector<outputs::OutputDirectory> dirs;  // claimed before any run: a refusal is exit 2
+  if (!a.out.empty()) {
+    for (const scene::Scene& scene : loaded) {
+      dirs.push_back(outputs::OutputDirectory::Claim(std::filesystem::path(a.out) / scene.name, RunNames(false)));
+    }
+  }
+  int failed = 0;
+  for (size_t i = 0; i < loaded.size(); ++i) {
+    failed += !Check(a.scenes[i], loaded[i], dirs.empty() ? nullptr : &dirs[i], ProgressMode(false, a.progress));
+  }
+  std::printf("%zu scene(s), %d failed\n", loaded.size(), failed);
+  return failed == 0 ? kExitOk : kExitFailed;
+}
+
+}  // namespace testbed::app

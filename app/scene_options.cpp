@@ -1,0 +1,45 @@
+#include "app/scene_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include "scene/scene.h"
+
+namespace testbed::app {
+
+void AddOverrideOptions(CLI::App* command, Overrides* overrides) {
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--set", [](const std::vector<std::string>&) {},
+          "Override a scene key: KEY=VALUE, VALUE in YAML (a map or sequence replaces the whole "
+          "subtree), e.g. --set controller.cost=ppf, --set 'controller={type: lqr}', "
+          "--set obstacles[0].motion.velocity=[0,-0.2]; repeatable, applied in order")
+      ->each([overrides](const std::string& v) { overrides->push_back(config::Set(v)); })
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--unset", [](const std::vector<std::string>&) {},
+          "Remove a scene key (its default applies), e.g. --unset controller.apf; repeatable")
+      ->each([overrides](const std::string& v) { overrides->push_back(config::Unset(v)); })
+      ->type_name("KEY")
+      ->allow_extra_args(false);
+}
+
+void AddPlantOption(CLI::App* command, Overrides* overrides) {
+  command
+      ->add_option_function<std::string>(
+          "--plant", [](const std::string&) {}, "Override the scene's plant (same as --set plant=...)")
+      ->each([overrides](const std::string& v) { overrides->push_back(config::Set("plant=" + v, "--plant " + v)); })
+      ->check(CLI::IsMember(scene::kPlantTypeNames.Names()));
+}
+
+void AddOutputFlags(CLI::App* command, Overrides* overrides, const std::string& render_help) {
+  command->add_flag_callback(
+      "--no-plots", [overrides] { overrides->push_back(config::Set("output.plots=false", "--no-plots")); },
+      "Do not draw plots/ (gnuplot); same as --set output.plots=false");
+  command->add_flag_callback(
+      "--render", [overrides] { overrides->push_back(config::Set("output.render.enabled=true", "--render")); },
+      render_help);
+}
+
+}  // namespace testbed::app

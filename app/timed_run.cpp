@@ -1,0 +1,17 @@
+#include "app/timed_run.h"
+
+#include <chrono>
+
+namespace testbed::app {
+
+TimedRun RunTimed(const scene::Scene& scene, ProgressBar::Mode progress, const std::string& what,
+                  engine::RunObserver* observer) {
+  RunProgress shown(observer, what, scene.duration, progress);
+  const auto t0 = std::chrono::steady_clock::now();
+  engine::RunResult result = engine::RunScene(scene, &shown);
+  const auto t1 = std::chrono::steady_clock::now();
+  shown.Finish();
+  return {std::move(result), std::chrono::duration<double>(t1 - t0).count()};
+}
+
+}  // namespace testbed::app

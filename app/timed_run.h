@@ -1,0 +1,21 @@
+// One simulation as the commands run it: the scene's run with a progress bar of its
+// simulated time, and the wall time it took (printed, never written to a file).
+#pragma once
+
+#include <string>
+
+#include "app/progress_bar.h"
+#include "engine/simulation.h"
+
+namespace testbed::app {
+
+struct TimedRun {
+  engine::RunResult result;
+  double wall_s;
+};
+
+// Runs `scene`, its events forwarded to `observer` (if any); `what` labels the bar.
+TimedRun RunTimed(const scene::Scene& scene, ProgressBar::Mode progress, const std::string& what,
+                  engine::RunObserver* observer = nullptr);
+
+}  // namespace testbed::app
