@@ -27,6 +27,8 @@ target_compile_definitions(testbed_app PRIVATE
   TESTBED_RENDER_LIBRARY="$<TARGET_SONAME_FILE_NAME:testbed_render>")
 add_executable(testbed main.cpp)
 target_link_libraries(testbed PRIVATE testbed_app testbed_outputs CLI11::CLI11)
+# --version says the project's version (project() in the top CMakeLists.txt).
+target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
 # The module is not linked, but a `testbed` without it cannot render: build it too.
 add_dependencies(testbed testbed_render)
 set_target_properties(testbed PROPERTIES

@@ -18,6 +18,10 @@
 #include "app/schema_command.h"
 #include "app/sweep_command.h"
 
+#ifndef TESTBED_VERSION
+#error "TESTBED_VERSION must be the project's version (app/CMakeLists.txt)"
+#endif
+
 namespace {
 
 // For the exception being handled: its line on stderr, and its exit code.
@@ -36,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App app{"SDRE-APF obstacle-avoidance testbed for car-like robots.\n"
                "Exit codes: 0 success, 1 run failed or expectation not met, 2 bad input, 3 a bug "
                "in the testbed."};
-  app.set_version_flag("--version", "testbed 0.1.0");
+  app.set_version_flag("--version", "testbed " TESTBED_VERSION);
   app.require_subcommand(1);
   testbed::app::RunArgs run_args;
   CLI::App* run = testbed::app::AddRunCommand(&app, &run_args);

@@ -30,8 +30,9 @@ testbed_layer_tests(render FOLDERS render LIBS testbed_render)
 testbed_layer_tests(sweep FOLDERS sweep LIBS testbed_sweep)
 testbed_layer_tests(app FOLDERS app LIBS testbed_app testbed_outputs)
 # outputs/ and render/ are siblings above the engine; gnuplot runs in the outputs tests.
-# The command line's tests run the `testbed` binary.
-target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>")
+# The command line's tests run the `testbed` binary, and know the version it reports.
+target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>"
+  TESTBED_VERSION="${PROJECT_VERSION}")
 add_dependencies(testbed_app_tests testbed)
 
 # Scene regression checks: every scene with expectations is one CTest test.

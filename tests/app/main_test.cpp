@@ -52,6 +52,12 @@ TEST(Cli, HelpOnEveryCommand) {
   EXPECT_NE(top.find("3 a bug"), std::string::npos) << top;
 }
 
+TEST(Cli, VersionIsTheProjectsVersion) {
+  const Result r = RunCli("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, std::string("testbed ") + TESTBED_VERSION + "\n");
+}
+
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(RunCli("").code, 2);
   EXPECT_EQ(RunCli("frobnicate").code, 2);
