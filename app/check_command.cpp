@@ -3,11 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "app/exit_code.h"
 #include "app/progress_option.h"
 #include "app/run_outputs.h"
 #include "app/timed_run.h"
+#include "config/yaml_document.h"
 #include "outputs/expectations.h"
 #include "outputs/output_stage.h"
 #include "scene/scene_loader.h"
@@ -15,17 +17,28 @@
 namespace testbed::app {
 namespace {
 
+// Where the scene's name was given: the override that set it, else the `name` key of its
+// file (the key is required, so there is one).
+config::Source NamePlace(const std::string& text, const std::string& label, const Overrides& overrides) {
+  config::Node root = scene::ParseSceneDocument(text, label);
+  config::ApplyOverrides(overrides, &root, scene::SceneOverrideSchema());
+  const config::Node::Entry* name = root.FindEntry("name");
+  if (name == nullptr) return {std::make_shared<const std::string>(label)};  // line 1, column 1
+  return name->value.source.option ? name->value.source : name->key_source;
+}
+
 // Every scene, loaded and checked before any runs: a bad one is exit 2 with nothing
 // written. With --out, each writes to DIR/<name>, so names must differ.
 std::vector<scene::Scene> LoadAll(const CheckArgs& a) {
   std::vector<scene::Scene> loaded;
   for (size_t i = 0; i < a.scenes.size(); ++i) {
     const std::string& path = a.scenes[i];
-    loaded.push_back(scene::LoadScene(path, a.overrides));
+    const std::string text = config::ReadDocumentFile(path, "scene");  // kept: standard input is read once
+    loaded.push_back(scene::LoadSceneFromString(text, path == "-" ? "<stdin>" : path, a.overrides));
     if (a.out.empty()) continue;
     for (size_t k = 0; k < i; ++k) {
       if (loaded[k].name != loaded[i].name) continue;
-      throw config::SceneError(path, 1, 1, "name",
+      throw config::SceneError(NamePlace(text, loaded[i].source_path, a.overrides), "name",
                                "scene name '" + loaded[i].name + "' is also the name of " + a.scenes[k] +
                                    "; with --out each scene writes to DIR/<name>");
     }

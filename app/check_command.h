@@ -26,7 +26,7 @@ struct CheckArgs {
 CLI::App* AddCheckCommand(CLI::App* app, CheckArgs* args);
 
 // Exit code 1 when an expectation did not hold. Two scenes of one name with --out are bad
-// input.
+// input, placed at the second one's name.
 int RunCheckCommand(const CheckArgs& args);
 
 }  // namespace testbed::app

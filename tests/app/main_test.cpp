@@ -590,6 +590,37 @@ TEST(CliOutputs, CheckRefusesTwoScenesOfOneNameBeforeRunningAny) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The refusal points at the second scene's name: its `name` key, or the override that set it.
+TEST(CliOutputs, CheckPlacesADuplicateNameAtTheSecondScenesName) {
+  const fs::path dir = TempDir("same-name-place");
+  const std::string places = "start: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n";
+  std::ofstream(dir / "a.yaml") << "name: same\n" << places;
+  std::ofstream(dir / "b.yaml") << "description: b\n\nname: same\n" << places;
+  std::ofstream(dir / "c.yaml") << "{description: c, name: same, start: {x: 0, y: 0}, goal: {x: 1, y: 0}}\n";
+  const std::string a = (dir / "a.yaml").string(), b = (dir / "b.yaml").string(), c = (dir / "c.yaml").string();
+  const std::string out = " --out " + (dir / "out").string();
+  Result r = RunCli("check " + a + " " + b + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: " + b + ":3:1: name: scene name 'same' is also the name of " + a +
+                       "; with --out each scene writes to DIR/<name>"),
+            std::string::npos) << r.out;
+  r = RunCli("check " + a + " " + c + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: " + c + ":1:18: name: scene name 'same'"), std::string::npos) << r.out;
+  r = Capture("cat " + b + " | " + TESTBED_CLI + " check " + a + " -" + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: <stdin>:3:1: name: scene name 'same' is also the name of " + a), std::string::npos)
+      << r.out;
+  // Every scene gets the override's name: the option is what made them one.
+  std::ofstream(dir / "b.yaml") << "name: b\n" << places;
+  r = RunCli("check " + a + " " + b + " --set name=other" + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: --set name=other (column 12): name: scene name 'other' is also the name of " + a),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST(CliInputs, CheckLoadsEverySceneBeforeRunningAny) {
   const fs::path dir = TempDir("check-bad-second");
   const fs::path bad = WriteScene(dir, "name: b\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\ndt: -1\n");
