@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? testbed::app::kExitOk : testbed::app::kExitBadInput;
+  } catch (...) {  // an option's value the testbed refuses (--set without '=')
+    return ReportFailure();
   }
 
   try {

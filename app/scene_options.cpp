@@ -2,9 +2,23 @@
 
 #include <CLI/CLI.hpp>
 
+#include "config/config_issue.h"
 #include "scene/scene.h"
 
 namespace testbed::app {
+
+std::string MissingEqualsMessage(const std::string& text) {
+  if (text.find('=') != std::string::npos) return "";
+  // The example puts '=' where the first blank was: `--set 'a b'` meant --set a=b.
+  constexpr const char* kBlanks = " \t";
+  const size_t key_end = text.find_first_of(kBlanks);
+  const std::string key = text.substr(0, key_end);
+  const size_t value_start = key_end == std::string::npos ? key_end : text.find_first_not_of(kBlanks, key_end);
+  const std::string value = value_start == std::string::npos ? "VALUE" : text.substr(value_start);
+  std::string example = key.empty() ? "controller.cost=ppf" : key + "=" + value;
+  if (example.find_first_of(kBlanks) != std::string::npos) example = "'" + example + "'";
+  return "--set " + config::Quoted(text) + ": expected KEY=VALUE (e.g. --set " + example + ")";
+}
 
 void AddOverrideOptions(CLI::App* command, Overrides* overrides) {
   command
@@ -13,7 +27,11 @@ void AddOverrideOptions(CLI::App* command, Overrides* overrides) {
           "Override a scene key: KEY=VALUE, VALUE in YAML (a map or sequence replaces the whole "
           "subtree), e.g. --set controller.cost=ppf, --set 'controller={type: lqr}', "
           "--set obstacles[0].motion.velocity=[0,-0.2]; repeatable, applied in order")
-      ->each([overrides](const std::string& v) { overrides->push_back(config::Set(v)); })
+      ->each([overrides](const std::string& v) {
+        // Thrown while parsing: a value split off by a blank would be an unexpected argument.
+        if (const std::string problem = MissingEqualsMessage(v); !problem.empty()) throw config::InputError(problem);
+        overrides->push_back(config::Set(v));
+      })
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   command

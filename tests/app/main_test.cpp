@@ -445,6 +445,26 @@ TEST(Cli, BadOverrideNamesTheOptionAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// `--set KEY VALUE` (a blank for the '='): the option is named as given, before the word
+// after it is taken for another argument, on every command that takes --set.
+TEST(Cli, SetWithoutEqualsSaysExpectedKeyValue) {
+  const fs::path dir = TempDir("set_no_equals");
+  const std::string out = " --out " + (dir / "out").string();
+  for (const std::string command : {"run", "check", "compare", "export"}) {
+    const std::string args = command + " " + kScene + (command == "export" ? "" : out);
+    const Result split = RunCli(args + " --set controller.cost ppf");
+    EXPECT_EQ(split.code, 2) << command << ": " << split.out;
+    EXPECT_NE(split.out.find("error: --set 'controller.cost': expected KEY=VALUE (e.g. --set controller.cost=VALUE)"),
+              std::string::npos) << command << ": " << split.out;
+    const Result quoted = RunCli(args + " --set 'controller.cost ppf'");
+    EXPECT_EQ(quoted.code, 2) << command << ": " << quoted.out;
+    EXPECT_NE(quoted.out.find("error: --set 'controller.cost ppf': expected KEY=VALUE (e.g. --set controller.cost=ppf)"),
+              std::string::npos) << command << ": " << quoted.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, CheckAppliesOverridesToEveryScene) {
   const std::string dir = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/";
   const Result r = RunCli("check " + dir + "head-on-none.yaml " + dir + "offset-obstacle-none.yaml"
