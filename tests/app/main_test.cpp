@@ -52,6 +52,12 @@ TEST(Cli, HelpOnEveryCommand) {
   EXPECT_NE(top.find("3 a bug"), std::string::npos) << top;
 }
 
+TEST(Cli, VersionIsTheProjectsVersion) {
+  const Result r = RunCli("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, std::string("testbed ") + TESTBED_VERSION + "\n");
+}
+
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(RunCli("").code, 2);
   EXPECT_EQ(RunCli("frobnicate").code, 2);
@@ -439,6 +445,26 @@ TEST(Cli, BadOverrideNamesTheOptionAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// `--set KEY VALUE` (a blank for the '='): the option is named as given, before the word
+// after it is taken for another argument, on every command that takes --set.
+TEST(Cli, SetWithoutEqualsSaysExpectedKeyValue) {
+  const fs::path dir = TempDir("set_no_equals");
+  const std::string out = " --out " + (dir / "out").string();
+  for (const std::string command : {"run", "check", "compare", "export"}) {
+    const std::string args = command + " " + kScene + (command == "export" ? "" : out);
+    const Result split = RunCli(args + " --set controller.cost ppf");
+    EXPECT_EQ(split.code, 2) << command << ": " << split.out;
+    EXPECT_NE(split.out.find("error: --set 'controller.cost': expected KEY=VALUE (e.g. --set controller.cost=VALUE)"),
+              std::string::npos) << command << ": " << split.out;
+    const Result quoted = RunCli(args + " --set 'controller.cost ppf'");
+    EXPECT_EQ(quoted.code, 2) << command << ": " << quoted.out;
+    EXPECT_NE(quoted.out.find("error: --set 'controller.cost ppf': expected KEY=VALUE (e.g. --set controller.cost=ppf)"),
+              std::string::npos) << command << ": " << quoted.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, CheckAppliesOverridesToEveryScene) {
   const std::string dir = std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/";
   const Result r = RunCli("check " + dir + "head-on-none.yaml " + dir + "offset-obstacle-none.yaml"
@@ -582,6 +608,37 @@ TEST(CliOutputs, CheckRefusesTwoScenesOfOneNameBeforeRunningAny) {
   EXPECT_NE(r.out.find("is also the name of"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("PASS"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// The refusal points at the second scene's name: its `name` key, or the override that set it.
+TEST(CliOutputs, CheckPlacesADuplicateNameAtTheSecondScenesName) {
+  const fs::path dir = TempDir("same-name-place");
+  const std::string places = "start: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\n";
+  std::ofstream(dir / "a.yaml") << "name: same\n" << places;
+  std::ofstream(dir / "b.yaml") << "description: b\n\nname: same\n" << places;
+  std::ofstream(dir / "c.yaml") << "{description: c, name: same, start: {x: 0, y: 0}, goal: {x: 1, y: 0}}\n";
+  const std::string a = (dir / "a.yaml").string(), b = (dir / "b.yaml").string(), c = (dir / "c.yaml").string();
+  const std::string out = " --out " + (dir / "out").string();
+  Result r = RunCli("check " + a + " " + b + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: " + b + ":3:1: name: scene name 'same' is also the name of " + a +
+                       "; with --out each scene writes to DIR/<name>"),
+            std::string::npos) << r.out;
+  r = RunCli("check " + a + " " + c + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: " + c + ":1:18: name: scene name 'same'"), std::string::npos) << r.out;
+  r = Capture("cat " + b + " | " + TESTBED_CLI + " check " + a + " -" + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: <stdin>:3:1: name: scene name 'same' is also the name of " + a), std::string::npos)
+      << r.out;
+  // Every scene gets the override's name: the option is what made them one.
+  std::ofstream(dir / "b.yaml") << "name: b\n" << places;
+  r = RunCli("check " + a + " " + b + " --set name=other" + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("error: --set name=other (column 12): name: scene name 'other' is also the name of " + a),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
 }
 
 TEST(CliInputs, CheckLoadsEverySceneBeforeRunningAny) {
