@@ -20,7 +20,7 @@ namespace testbed::app {
 namespace {
 
 // The scene as the overrides make it, then on `plant`: each plant's rules are checked at load.
-scene::Scene LoadOnPlant(const std::string& scene_path, Overrides overrides, scene::PlantType plant) {
+scene::ValidScene LoadOnPlant(const std::string& scene_path, Overrides overrides, scene::PlantType plant) {
   const std::string name(ToString(plant));
   overrides.push_back(config::Set("plant=" + name, "compare (" + name + " plant): --set plant=" + name));
   return scene::LoadScene(scene_path, overrides);
@@ -48,8 +48,8 @@ int RunCompareCommand(const CompareArgs& a) {
   const scene::Scene scene = scene::LoadScene(a.scene, a.overrides);
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / (scene.name + "-compare")
                                                   : std::filesystem::path(a.out);
-  const scene::Scene kin = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kKinematic);
-  const scene::Scene dyn = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kDynamic);
+  const scene::ValidScene kin = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kKinematic);
+  const scene::ValidScene dyn = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kDynamic);
   const ProgressBar::Mode progress = ProgressMode(a.quiet, a.progress);
   std::unique_ptr<render::RenderSession> session;  // one mesh set for both plants
   std::unique_ptr<engine::RunObserver> kin_rec, dyn_rec;
@@ -66,7 +66,8 @@ int RunCompareCommand(const CompareArgs& a) {
   if (!a.quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
   const TimedRun d = RunTimed(dyn, progress, "dynamic", dyn_rec.get());
   outputs::OutputRequest request;
-  request.runs = {{staging / "kinematic", &kin, &k.result, "kinematic"}, {staging / "dynamic", &dyn, &d.result, "dynamic"}};
+  request.runs = {{staging / "kinematic", &kin.get(), &k.result, "kinematic"},
+                  {staging / "dynamic", &dyn.get(), &d.result, "dynamic"}};
   request.comparison_file = staging / outputs::kComparisonFile;
   request.comparison_scene = &scene;
   request.plots_dir = staging / outputs::kPlotsDir;
@@ -78,7 +79,7 @@ int RunCompareCommand(const CompareArgs& a) {
   };
   if (kin_rec) {
     request.render = [&](const outputs::RunArtefacts& r) {
-      return RenderRun(r, dir, *session, r.scene == &kin ? *kin_rec : *dyn_rec, progress);
+      return RenderRun(r, dir, *session, r.scene == &kin.get() ? *kin_rec : *dyn_rec, progress);
     };
   }
   const outputs::OutputReport report = Writing(dir, [&] { return outputs::WriteOutputs(request); });

@@ -12,7 +12,7 @@ namespace testbed::app {
 CLI::App* AddExportCommand(CLI::App* app, ExportArgs* a) {
   CLI::App* exporter = app->add_subcommand(
       "export", "Print the effective scene (the file with its overrides, every default filled in) as "
-                "canonical YAML; metrics.json's scene_hash is the FNV-1a hash of this text");
+                "canonical YAML; metrics.json's scene_hash is the FNV-1a hash of this text without its output block");
   exporter->add_option("scene", a->scene, "Scene file (YAML)")->required();
   AddPlantOption(exporter, &a->overrides);
   AddOverrideOptions(exporter, &a->overrides);

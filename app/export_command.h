@@ -1,6 +1,6 @@
 // `testbed export`: the effective scene (the file with its overrides, every default filled
-// in) as canonical YAML on stdout. Loading it gives the same scene, and its FNV-1a hash is
-// the scene_hash of the scene's metrics.json.
+// in) as canonical YAML on stdout. Loading it gives the same scene, and the FNV-1a hash of
+// it without its output block is the scene_hash of the scene's metrics.json.
 #pragma once
 
 #include <string>

@@ -36,7 +36,8 @@ CLI::App* AddRunCommand(CLI::App* app, RunArgs* a) {
 }
 
 int RunRunCommand(const RunArgs& a) {
-  const scene::Scene scene = scene::LoadScene(a.scene, a.overrides);
+  const scene::ValidScene valid = scene::LoadScene(a.scene, a.overrides);
+  const scene::Scene& scene = valid;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / scene.name
                                                   : std::filesystem::path(a.out);
   const ProgressBar::Mode progress = ProgressMode(a.quiet, a.progress);
@@ -47,7 +48,7 @@ int RunRunCommand(const RunArgs& a) {
     recorder = session->MakeRecorder(scene);
   }
   outputs::OutputDirectory dir = outputs::OutputDirectory::Claim(out, RunNames(true));  // refused: exit 2, nothing run
-  const TimedRun run = RunTimed(scene, progress, "simulating", recorder.get());
+  const TimedRun run = RunTimed(valid, progress, "simulating", recorder.get());
   outputs::OutputRequest request;
   request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
   request.plots_dir = dir.staging() / outputs::kPlotsDir;

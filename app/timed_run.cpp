@@ -4,9 +4,9 @@
 
 namespace testbed::app {
 
-TimedRun RunTimed(const scene::Scene& scene, ProgressBar::Mode progress, const std::string& what,
+TimedRun RunTimed(const scene::ValidScene& scene, ProgressBar::Mode progress, const std::string& what,
                   engine::RunObserver* observer) {
-  RunProgress shown(observer, what, scene.duration, progress);
+  RunProgress shown(observer, what, scene->duration, progress);
   const auto t0 = std::chrono::steady_clock::now();
   engine::RunResult result = engine::RunScene(scene, &shown);
   const auto t1 = std::chrono::steady_clock::now();

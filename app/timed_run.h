@@ -14,8 +14,9 @@ struct TimedRun {
   double wall_s;
 };
 
-// Runs `scene`, its events forwarded to `observer` (if any); `what` labels the bar.
-TimedRun RunTimed(const scene::Scene& scene, ProgressBar::Mode progress, const std::string& what,
+// Runs `scene` (checked once, when it was loaded), its events forwarded to `observer` (if
+// any); `what` labels the bar.
+TimedRun RunTimed(const scene::ValidScene& scene, ProgressBar::Mode progress, const std::string& what,
                   engine::RunObserver* observer = nullptr);
 
 }  // namespace testbed::app
