@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
     if (*overlay) return testbed::app::RunOverlayCommand(overlay_args);
     if (*sweep) return testbed::app::RunSweepCommand(*sweep, sweep_args);
     if (*schema) return testbed::app::RunSchemaCommand();
-    return testbed::app::kExitBug;  // require_subcommand(1): never
+    std::fprintf(stderr, "testbed: bug: no command ran (require_subcommand(1) should have refused)\n");
+    return testbed::app::kExitBug;
   } catch (...) {
     return ReportFailure();
   }
