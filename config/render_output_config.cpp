@@ -20,7 +20,7 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
              {.unit = "1/s", .range = {0, true, 240, false}, .doc = "frames per simulated second"})
       .Field("frames", &R::frames, {.doc = "which frames are kept as `frames/frame_NNNNNN.png`"})
       .Field("every", &R::every, {.range = kAtLeastOne, .doc = "with `frames: every`, keep every n-th frame"})
-      .Field("video", &R::video, {.doc = "write `video.mp4` through ffmpeg"})
+      .Field("video", &R::video, {.doc = "write `video.mp4` (H.264, yuv420p, at `fps`) through ffmpeg"})
       .Field("camera", &R::camera,
              {.doc = "orthographic from above over the whole run (the paper's view); behind and "
                      "above the robot, following it; or a fixed perspective view"})

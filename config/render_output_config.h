@@ -1,6 +1,8 @@
 // How a run is rendered (`output.render` of a scene): image size, frame rate, which frames
 // are kept, video, camera, overlay. Plain configuration read by the scene loader and by
 // render/, which is why it sits below both; ValidateRenderOutput is its one set of rules.
+// Units, bounds and meanings of the fields: the schema (config/render_output_config.cpp),
+// printed by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,17 +35,16 @@ inline std::string_view ToString(CameraMode c) { return kCameraModeNames.Name(c)
 
 // Frames at t = k / fps, k = 0 … ⌊simulated time · fps⌋.
 struct RenderOutputConfig {
-  bool enabled = false;  // render at all (`run --render` turns it on)
-  int width = 1280;      // pixels
-  int height = 720;      // pixels
-  double fps = 30.0;     // frames per simulated second (1/s)
-  FrameOutput frames = FrameOutput::kLast;  // PNG frames kept in frames/
-  int every = 10;        // with frames: every, keep every n-th frame
-  bool video = true;     // video.mp4 (H.264, yuv420p, fps) through ffmpeg
+  bool enabled = false;
+  int width = 1280;
+  int height = 720;
+  double fps = 30.0;
+  FrameOutput frames = FrameOutput::kLast;
+  int every = 10;
+  bool video = true;
   CameraMode camera = CameraMode::kTopDown;
-  bool overlay = true;   // time, v, a, ω printed in the top-left corner
-  bool names = false;    // each obstacle's name printed beside it
-  // kPerspective only: eye and target (m); unset = from the run's extent.
+  bool overlay = true;
+  bool names = false;
   std::optional<Eigen::Vector3d> eye, target;
 };
 

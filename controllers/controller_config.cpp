@@ -109,7 +109,7 @@ const MapSchema<SdreConfig>& SchemaOf(Tag<SdreConfig>) {
       .Variant("cost", &SdreConfig::cost,
                {.what = "cost", .doc = "the shaping of Q(e), see \"Cost shaping\" below", .fields_in = "apf"})
       .Field("alpha", &SdreConfig::alpha,
-             {.doc = "`alpha1 ≠ alpha2` and `alpha3 ≠ 0`, otherwise the SDC pair (A, B) is not controllable",
+             {.doc = "SDC weights; `alpha1 ≠ alpha2` and `alpha3 ≠ 0`, otherwise the SDC pair (A, B) is not controllable",
               .shape = "[alpha1, alpha2, alpha3]"})
       .Field("epsilon", &SdreConfig::epsilon,
              {.unit = "m²", .range = kPositive, .doc = "ε of `reg(z) = max(z, ε)`"})

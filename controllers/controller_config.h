@@ -2,6 +2,8 @@
 // of the cost shapings, or the paper's LQR baseline), the weights Q and R, and the Riccati
 // solver's acceptance thresholds. A new cost is one struct here, one evaluation in
 // cost_shaping.cpp and one schema entry in controller_config.cpp.
+// Units, bounds and meanings of the fields: the schema (controllers/controller_config.cpp),
+// printed by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,22 +22,22 @@ namespace testbed::controllers {
 // docs/scene-format.md). Their constants sit under `controller.apf`.
 struct PpfCost {  // this paper, eq. 24–26
   static constexpr std::string_view kName = "ppf";
-  double w = 1.0;     // weight w (dimensionless)
-  double s = 1.0;     // reliability coefficient s (dimensionless)
-  double r_ob = 0.5;  // obstacle term r_ob, added to s·d² (m²)
+  double w = 1.0;
+  double s = 1.0;
+  double r_ob = 0.5;
 };
 
 struct Mohammadi2016Cost {  // paper ref. [30], eq. 27–28
   static constexpr std::string_view kName = "mohammadi2016";
-  double w = 1000.0;  // weight w, as the paper quotes it (dimensionless)
-  double r_ob = 0.5;  // obstacle term r_ob, added to the distance d (m)
+  double w = 1000.0;
+  double r_ob = 0.5;
 };
 
 struct Rostami2018Cost {  // paper ref. [31]
   static constexpr std::string_view kName = "rostami2018";
-  double m = 5.0;       // gain m (dimensionless)
-  double z = 2.0;       // exponent z (dimensionless)
-  double offset = 0.1;  // denominator offset, the spec's + 0.1 (m^z)
+  double m = 5.0;
+  double z = 2.0;
+  double offset = 0.1;
 };
 
 struct NoCost {  // plain SDRE regulation with the base weights
@@ -46,17 +48,17 @@ using CostConfig = std::variant<PpfCost, Mohammadi2016Cost, Rostami2018Cost, NoC
 
 // Linearisation point of the LQR baseline (paper §4).
 struct WorkingPoint {
-  double theta = 0.7;  // heading (rad)
-  double v = 1.42;     // speed (m/s)
-  double phi = 0.33;   // steering angle (rad)
+  double theta = 0.7;
+  double v = 1.42;
+  double phi = 0.33;
 };
 
 struct SdreConfig {
   static constexpr std::string_view kName = "sdre";
-  CostConfig cost;                          // shaping of Q(e)
-  Eigen::Vector3d alpha = {0.3, 0.7, 0.5};  // SDC weights α1, α2, α3 (dimensionless)
-  double epsilon = 1e-3;                    // ε of reg(z) = max(z, ε) (m²)
-  double v_floor = 0.01;                    // |v| floor inside A(s) only (m/s)
+  CostConfig cost;
+  Eigen::Vector3d alpha = {0.3, 0.7, 0.5};
+  double epsilon = 1e-3;
+  double v_floor = 0.01;
 };
 
 struct LqrConfig {
@@ -68,11 +70,10 @@ using LawConfig = std::variant<SdreConfig, LqrConfig>;
 
 struct ControllerConfig {
   LawConfig law;  // `type`
-  // Base weights Q_x, Q_y (1/m²), Q_θ (1/rad²), Q_v (s²/m²), Q_φ (1/rad²).
   Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};
-  Eigen::Vector2d r_diag = {5.0, 5.0};  // R_a (s⁴/m²), R_ω (s²/rad²)
-  math::CareOptions riccati;            // acceptance thresholds of the Riccati solver
-  SafetyFilterConfig safety_filter;     // applied to the nominal law's input
+  Eigen::Vector2d r_diag = {5.0, 5.0};
+  math::CareOptions riccati;
+  SafetyFilterConfig safety_filter;
 };
 
 std::string_view LawName(const LawConfig& law);    // "sdre", "lqr"

@@ -2,6 +2,9 @@
 // control-barrier-function filter of docs/cbf.md (a QP that changes the nominal input as
 // little as possible so that one barrier condition per nearby obstacle, the speed and
 // steering limits and the input bounds hold).
+// Units, bounds and meanings of the fields: the schema
+// (controllers/safety_filter_config.cpp), printed by `testbed schema` and in
+// docs/scene-format.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,13 +22,13 @@ struct NoFilter {
 
 struct CbfFilterConfig {
   static constexpr std::string_view kName = "cbf";
-  double range = 3.0;                       // obstacles whose barrier h ≤ range get a row (m)
-  Eigen::Vector2d gains = {2.0, 2.0};       // class-K gains k1, k2 of the HOCBF (1/s)
-  double obstacle_accel_bound = 1.0;        // assumed bound on |obstacle acceleration| (m/s²)
-  double margin = 0.05;                     // added to the two discs' radii (m)
-  double limit_gain = 10.0;                 // class-K gain of the speed and steering rows (1/s)
-  Eigen::Vector2d weights = {1.0, 1.0};     // W of ‖u − u_nom‖²_W: (s⁴/m², s²/rad²)
-  double slack_weight = 1e6;                // ρ of ρ‖δ‖² (s⁴/m²)
+  double range = 3.0;
+  Eigen::Vector2d gains = {2.0, 2.0};
+  double obstacle_accel_bound = 1.0;
+  double margin = 0.05;
+  double limit_gain = 10.0;
+  Eigen::Vector2d weights = {1.0, 1.0};
+  double slack_weight = 1e6;
 };
 
 using SafetyFilterConfig = std::variant<NoFilter, CbfFilterConfig>;

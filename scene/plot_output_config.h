@@ -1,6 +1,8 @@
 // What `run` and `compare` draw into plots/ (the scene's `output.plots`): whether, at
 // which size, with which font size, in which formats. `plots: false` / `true` stands for
 // `{enabled: false}` / `{enabled: true}`.
+// Units, bounds and meanings of the fields: the schema (scene/plot_output_config.cpp),
+// printed by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <vector>
@@ -17,10 +19,10 @@ inline constexpr config::EnumNames<PlotFormat, 3> kPlotFormatNames{
 constexpr const auto& NamesOf(config::Tag<PlotFormat>) { return kPlotFormatNames; }
 
 struct PlotOutputConfig {
-  bool enabled = true;   // draw plots/ at all
-  int width = 1000;      // pixels (PDF: the same at 100 pixels per inch)
-  int height = 800;      // pixels; the route figure fits its height to the map's aspect
-  double font_size = 10; // points
+  bool enabled = true;
+  int width = 1000;
+  int height = 800;
+  double font_size = 10;
   std::vector<PlotFormat> formats = {PlotFormat::kPng, PlotFormat::kSvg, PlotFormat::kPdf};
 };
 

@@ -1,6 +1,8 @@
 // The robot of a scene as plain configuration: the bicycle's geometry and limits, the body
 // box that collides, the rendering meshes, and the physics of the dynamic plant. Defaults
 // are the spec's; the rules are ValidateRobot and ValidateDynamics (scene_validation.h).
+// Units, bounds and meanings of the fields: the schema (scene/scene_schema.cpp), printed by
+// `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <string>
@@ -14,26 +16,24 @@ namespace testbed::scene {
 
 // The body box used for collisions and clearance, placed on the rear axle.
 struct BodyConfig {
-  double length = 0.7;         // along the heading (m)
-  double width = 0.45;         // m
-  double height = 0.2;         // m
-  double rear_overhang = 0.1;  // rear face behind the rear axle (m)
+  double length = 0.7;
+  double width = 0.45;
+  double height = 0.2;
+  double rear_overhang = 0.1;
 };
 
 struct RobotConfig {
-  double wheelbase = 0.5;        // L, rear to front axle (m)
-  double track = 0.4;            // distance between left and right wheels (m)
-  double wheel_radius = 0.08;    // (m)
-  double wheel_width = 0.05;     // (m)
-  double mass = 20.0;            // (kg)
-  double max_steer = 0.6;        // φ_max, joint limit |φ| ≤ φ_max (rad)
-  double max_speed = 3.0;        // |v| limit for `admissible` (m/s)
-  double max_accel = 5.0;        // |a| limit for `admissible` and saturation (m/s²)
-  double max_steer_rate = 5.0;   // |ω| limit for `admissible` and saturation (rad/s)
-  bool saturate_inputs = false;  // clamp (a, ω) to the limits above before the plant
+  double wheelbase = 0.5;
+  double track = 0.4;
+  double wheel_radius = 0.08;
+  double wheel_width = 0.05;
+  double mass = 20.0;
+  double max_steer = 0.6;
+  double max_speed = 3.0;
+  double max_accel = 5.0;
+  double max_steer_rate = 5.0;
+  bool saturate_inputs = false;
   BodyConfig body;
-  // Meshes for rendering instead of the project's (in metres, origin at the body's centre,
-  // x forward, z up; the wheel's axle along y); "" = the project's, scaled to the body.
   std::string chassis_mesh;
   std::string wheel_mesh;
 };
@@ -54,16 +54,16 @@ inline std::string_view ToString(DriveType d) { return kDriveTypeNames.Name(d); 
 // Physics of the dynamic plant (plant: dynamic; ignored by the kinematic plant). The robot
 // is RobotConfig's chassis box plus four wheel bodies; see engine/dynamic_plant.h.
 struct DynamicsConfig {
-  double gravity = 9.81;           // downward acceleration (m/s²)
-  double wheel_mass = 0.5;         // each wheel (kg); the chassis gets mass − 4·wheel_mass
-  double ground_friction = 1.0;    // Coulomb coefficient of the ground (dimensionless)
-  double wheel_friction = 1.0;     // of the tyres; a contact uses the product of the two
+  double gravity = 9.81;
+  double wheel_mass = 0.5;
+  double ground_friction = 1.0;
+  double wheel_friction = 1.0;
   DriveType drive = DriveType::kRear;
-  double max_wheel_torque = 5.0;   // drive torque limit per driven wheel (N·m)
-  double speed_gain = 10.0;        // k_v: wheel force per speed error, per unit mass (1/s)
-  double steer_rate = 10.0;        // steering servo speed limit (rad/s)
-  double steer_torque = 20.0;      // steering servo torque limit (N·m)
-  int solver_iterations = 10;      // Bullet's constraint solver iterations per step
+  double max_wheel_torque = 5.0;
+  double speed_gain = 10.0;
+  double steer_rate = 10.0;
+  double steer_torque = 20.0;
+  int solver_iterations = 10;
 };
 
 }  // namespace testbed::scene

@@ -117,8 +117,8 @@ const MapSchema<controllers::StateVector>& StartSchema() {
 
 const MapSchema<GoalConfig>& SchemaOf(Tag<GoalConfig>) {
   static const MapSchema<GoalConfig> schema = MapSchema<GoalConfig>()
-      .Field<double>("x", GoalCoordinate(0), {.unit = "m", .range = kCoordinateRange, .doc = "goal x", .required = true})
-      .Field<double>("y", GoalCoordinate(1), {.unit = "m", .range = kCoordinateRange, .doc = "goal y", .required = true})
+      .Field<double>("x", GoalCoordinate(0), {.unit = "m", .range = kCoordinateRange, .doc = "goal x (`x_d`)", .required = true})
+      .Field<double>("y", GoalCoordinate(1), {.unit = "m", .range = kCoordinateRange, .doc = "goal y (`y_d`)", .required = true})
       .Field("tolerance", &GoalConfig::tolerance,
              {.unit = "m", .range = kPositive, .doc = "\"reached\" means `ρ < tolerance`"});
   return schema;
@@ -181,7 +181,7 @@ const MapSchema<CircularMotion>& SchemaOf(Tag<CircularMotion>) {
       .Field("angular_rate", &M::angular_rate,
              {.unit = "rad/s", .doc = "ω0 at t = 0, counter-clockwise positive", .required = true})
       .Field("angular_acceleration", &M::angular_acceleration,
-             {.unit = "rad/s^2", .doc = "angle `ω0·t + ½·α·t²`"});
+             {.unit = "rad/s^2", .doc = "α = dω/dt: angle `ω0·t + ½·α·t²`"});
   return schema;
 }
 

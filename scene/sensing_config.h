@@ -2,6 +2,8 @@
 // what the controller is shown of the obstacles and of the robot's state (noise, bias,
 // range, field of view, dropout, latency, sensing period) and what reaches the plant
 // (input delay, a disturbance acceleration). Everything is off by default; docs/sensing.md.
+// Units, bounds and meanings of the fields: the schema (scene/sensing_config.cpp), printed
+// by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,36 +23,36 @@ inline constexpr config::EnumNames<DropoutPolicy, 2> kDropoutPolicyNames{
 constexpr const auto& NamesOf(config::Tag<DropoutPolicy>) { return kDropoutPolicyNames; }
 
 struct ObstacleSensingConfig {
-  double position_std = 0.0;                                 // σ per axis of the centre (m)
-  double velocity_std = 0.0;                                 // σ per axis of the velocity (m/s)
-  Eigen::Vector2d position_bias = Eigen::Vector2d::Zero();   // added to every centre (m)
-  Eigen::Vector2d velocity_bias = Eigen::Vector2d::Zero();   // added to every velocity (m/s)
-  std::optional<double> range;    // centres farther from the robot's axle are not seen (m); none: unlimited
-  double field_of_view = 6.283185307179586;  // full angle about the true heading (rad), (0, 2π]
-  double dropout = 0.0;                      // probability that a measurement is lost
+  double position_std = 0.0;
+  double velocity_std = 0.0;
+  Eigen::Vector2d position_bias = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity_bias = Eigen::Vector2d::Zero();
+  std::optional<double> range;
+  double field_of_view = 6.283185307179586;
+  double dropout = 0.0;
   DropoutPolicy on_dropout = DropoutPolicy::kHold;
-  double latency = 0.0;                      // a measurement reaches the controller this late (s)
-  std::optional<double> period;              // between measurements (s); none: every control step
+  double latency = 0.0;
+  std::optional<double> period;
   bool operator==(const ObstacleSensingConfig&) const = default;
 };
 
 struct StateSensingConfig {
-  controllers::StateVector noise_std = controllers::StateVector::Zero();  // σ of x, y (m), θ (rad), v (m/s), φ (rad)
-  double latency = 0.0;                                                   // s
+  controllers::StateVector noise_std = controllers::StateVector::Zero();
+  double latency = 0.0;
   bool operator==(const StateSensingConfig&) const = default;
 };
 
 // A disturbance on the robot's motion, every physics step: mean plus Gaussian noise.
 struct DisturbanceConfig {
-  double accel = 0.0;           // longitudinal acceleration added to v̇ (m/s²)
-  double accel_std = 0.0;       // σ of its Gaussian part, drawn per physics step (m/s²)
-  double yaw_rate = 0.0;        // added to θ̇ (rad/s)
-  double yaw_rate_std = 0.0;    // σ, drawn per physics step (rad/s)
+  double accel = 0.0;
+  double accel_std = 0.0;
+  double yaw_rate = 0.0;
+  double yaw_rate_std = 0.0;
   bool operator==(const DisturbanceConfig&) const = default;
 };
 
 struct ActuationConfig {
-  double input_delay = 0.0;     // the plant receives each command this late (s); zero input before
+  double input_delay = 0.0;
   DisturbanceConfig disturbance;
   bool operator==(const ActuationConfig&) const = default;
 };
