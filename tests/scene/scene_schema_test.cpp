@@ -1,6 +1,6 @@
 // The scene's schema: docs/scene-format.md holds every table generated from it, every key
-// the canonical scene writes is documented, and the key paths `--unset` accepts are the
-// declared ones.
+// the canonical scene writes is documented, every number has a unit or is a listed
+// dimensionless one, and the key paths `--unset` accepts are the declared ones.
 #include "scene/scene_schema.h"
 
 #include <gtest/gtest.h>
@@ -54,6 +54,65 @@ TEST(SceneSchema, EveryKeyOfTheCanonicalSceneIsDocumented) {
     const size_t colon = line.find(':');
     if (colon == std::string::npos) continue;
     EXPECT_TRUE(documented.count(line.substr(0, colon))) << line;
+  }
+}
+
+// A row's name in the messages below: "controller.apf.w (cost: ppf)".
+std::string RowName(const config::DocTable& t, const config::DocRow& r) {
+  return (t.path.empty() ? "" : t.path + ".") + r.key + (t.variant.empty() ? "" : " (" + t.variant + ")");
+}
+
+// A number, an integer, a vector of numbers ("[x, y]", "3 numbers") or a sequence of them.
+bool IsNumeric(const std::string& type) {
+  const std::string t = type.starts_with("sequence of ") ? type.substr(12) : type;
+  return t == "number" || t == "integer" || t.starts_with("[") || t.ends_with(" numbers");
+}
+
+bool IsNonNumeric(const std::string& type) {
+  return type == "string" || type == "boolean" || type == "map" || type == "map or scalar" ||
+         type == "sequence of maps" || type.starts_with("`") || type.starts_with("sequence of `");
+}
+
+// The numbers whose unit is left empty ("—" in the tables): dimensionless (config/field_info.h).
+// A new number needs a unit, or a place here.
+const std::set<std::string> kDimensionless = {
+    "seed",                                       // a seed, not a quantity
+    "dynamics.ground_friction",                   // friction coefficient
+    "dynamics.wheel_friction",                    // friction coefficient
+    "dynamics.solver_iterations",                 // count
+    "controller.alpha (type: sdre)",              // SDC weights
+    "controller.apf.w (cost: ppf)",               // weight
+    "controller.apf.s (cost: ppf)",               // coefficient
+    "controller.apf.w (cost: mohammadi2016)",     // weight
+    "controller.apf.m (cost: rostami2018)",       // gain
+    "controller.apf.z (cost: rostami2018)",       // exponent
+    "controller.riccati.residual_tolerance",      // relative residual
+    "controller.riccati.stability_margin",        // relative margin
+    "controller.riccati.max_newton_iterations",   // count
+    "controller.riccati.max_sign_iterations",     // count
+    "sensing.obstacles.dropout",                  // probability
+    "output.render.every",                        // count
+    "expect.max_riccati_failures",                // count
+};
+
+TEST(SceneSchema, EveryNumberHasAUnitOrIsListedDimensionless) {
+  std::set<std::string> unitless;
+  for (const config::DocTable& t : Tables()) {
+    for (const config::DocRow& r : t.rows) {
+      const std::string name = RowName(t, r);
+      ASSERT_NE(IsNumeric(r.type), IsNonNumeric(r.type))
+          << name << ": a type this test does not know, " << r.type;
+      if (!IsNumeric(r.type)) continue;
+      if (r.unit.empty()) {
+        unitless.insert(name);
+        EXPECT_TRUE(kDimensionless.count(name))
+            << name << " (" << r.type << ") has no unit: give its schema entry a .unit, or list it "
+            << "here if it is dimensionless";
+      }
+    }
+  }
+  for (const std::string& name : kDimensionless) {
+    EXPECT_TRUE(unitless.count(name)) << name << " is listed as dimensionless but is no unit-less number";
   }
 }
 
