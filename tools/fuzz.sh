@@ -12,7 +12,8 @@
 #               committed reproducer in tests/fuzz/<target>-reproducers/ (the scene
 #               loader's: tests/fuzz/reproducers/) once; exit 1 on any finding
 #   -t SECONDS  otherwise: fuzz one target (--target, default scene) for this long
-#               (default 3600), growing build-fuzz/corpus-<target>
+#               (default 3600), growing build-fuzz/corpus-<target>, each job's log in
+#               build-fuzz/logs/<target>/fuzz-N.log
 #   -r RUNS     with --ci: the number of inputs of the scene loader
 #   -j JOBS     parallel fuzzing jobs (default 1)
 # A finding is written to build-fuzz/findings/crash-*: copy it to the target's reproducer
@@ -27,7 +28,7 @@ while (($#)); do
     -r) runs=$2; shift ;;
     -j) jobs=$2; shift ;;
     --target) target=$2; shift ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "fuzz: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -76,8 +77,12 @@ else
   corpus=$build/corpus-$target
   mkdir -p "$corpus"
   seeds "$target" "$corpus"
-  # libFuzzer writes fuzz-N.log of each job into the working directory: the build's.
-  cd "$build"
+  # libFuzzer writes fuzz-N.log of each job into its working directory: one per target, so
+  # that two targets fuzzed at once keep their own logs.
+  logs=$build/logs/$target
+  mkdir -p "$logs"
+  echo "fuzz: $target, logs in $logs"
+  cd "$logs"
   "$(fuzzer_of "$target")" -max_total_time="$seconds" -dict="$root/tests/fuzz/yaml.dict" \
     -jobs="$jobs" -workers="$jobs" -max_len="$(max_len_of "$target")" -timeout=10 \
     -artifact_prefix="$build/findings/" "$corpus"
