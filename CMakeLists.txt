@@ -23,17 +23,22 @@ find_package(Threads REQUIRED)
 
 option(TESTBED_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-declarations
+# The warnings of the project's own code, per target: every library, executable, test,
+# benchmark and fuzz target links testbed_warnings PRIVATE (through $<BUILD_INTERFACE:...>
+# where the target is installed, so that the exported package never names it).
+add_library(testbed_warnings INTERFACE)
+target_compile_options(testbed_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-declarations
   # Designated initialisers (the schema's FieldInfo{.unit = ..., .doc = ...}) leave the
   # other members at their defaults on purpose; GCC before 14 warns about them anyway.
   -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # clang's -Wconversion also warns on every int index into a container; GCC's, which the
   # code is kept clean of, does not.
-  add_compile_options(-Wno-sign-conversion)
+  target_compile_options(testbed_warnings INTERFACE -Wno-sign-conversion)
 endif()
 if(TESTBED_WERROR)
-  add_compile_options(-Werror
+  target_compile_options(testbed_warnings INTERFACE -Werror
     # GCC 12 false positive (bug 105651): -Wrestrict on std::string concatenation inlined
     # at -O3, in code that copies nothing onto itself.
     -Wno-error=restrict)
@@ -80,6 +85,7 @@ function(testbed_add_library layer)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/testbed>)
   # Calls within one library stay direct (and inlinable), as in a static build.
   target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:testbed_warnings>)
   install(TARGETS ${target} EXPORT testbedTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

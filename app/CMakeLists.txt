@@ -6,7 +6,7 @@ target_link_libraries(testbed_app PUBLIC testbed_engine testbed_config testbed_s
 target_compile_definitions(testbed_app PRIVATE
   TESTBED_RENDER_LIBRARY="$<TARGET_SONAME_FILE_NAME:testbed_render>")
 add_executable(testbed main.cpp)
-target_link_libraries(testbed PRIVATE testbed_app testbed_outputs CLI11::CLI11)
+target_link_libraries(testbed PRIVATE testbed_app testbed_outputs CLI11::CLI11 testbed_warnings)
 # The module is not linked, but a `testbed` without it cannot render: build it too.
 add_dependencies(testbed testbed_render)
 set_target_properties(testbed PROPERTIES
