@@ -38,11 +38,19 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(testbed_warnings INTERFACE -Wno-sign-conversion)
 endif()
 if(TESTBED_WERROR)
-  target_compile_options(testbed_warnings INTERFACE -Werror
-    # GCC 12 false positive (bug 105651): -Wrestrict on std::string concatenation inlined
-    # at -O3, in code that copies nothing onto itself.
-    -Wno-error=restrict)
+  target_compile_options(testbed_warnings INTERFACE -Werror)
 endif()
+# testbed_silence_gcc12_restrict(<target>...): GCC 12 prints pages of -Wrestrict false
+# positives (bug 105651) from libstdc++'s std::string concatenation inlined at -O3, in code
+# that copies nothing onto itself; silenced on the targets where they fire, GCC 12 only.
+function(testbed_silence_gcc12_restrict)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    foreach(target ${ARGN})
+      target_compile_options(${target} PRIVATE -Wno-restrict)
+    endforeach()
+  endif()
+endfunction()
 
 # Sanitizers for the whole build (tools/sanitize.sh: "address,undefined"); undefined
 # behaviour is fatal, not a note in the log.

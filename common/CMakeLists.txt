@@ -2,3 +2,4 @@
 # locks, the names of output directories' hidden siblings, child processes
 # started without a shell.
 testbed_add_library(common atomic_file.cpp directory_lock.cpp file_text.cpp output_names.cpp subprocess.cpp)
+testbed_silence_gcc12_restrict(testbed_common)

@@ -14,3 +14,4 @@ testbed_add_library(outputs
   output_directory.cpp
   output_stage.cpp)
 target_link_libraries(testbed_outputs PUBLIC testbed_engine testbed_common nlohmann_json::nlohmann_json)
+testbed_silence_gcc12_restrict(testbed_outputs)

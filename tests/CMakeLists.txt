@@ -32,6 +32,7 @@ testbed_layer_tests(app FOLDERS app LIBS testbed_app testbed_outputs)
 # The command line's tests run the `testbed` binary.
 target_compile_definitions(testbed_app_tests PRIVATE TESTBED_CLI="$<TARGET_FILE:testbed>")
 add_dependencies(testbed_app_tests testbed)
+testbed_silence_gcc12_restrict(testbed_config_tests testbed_engine_tests testbed_outputs_tests testbed_app_tests)
 
 # Scene regression checks: every scene with expectations is one CTest test.
 file(GLOB_RECURSE TESTBED_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
@@ -92,6 +93,12 @@ add_test(NAME "install:find_package(testbed) builds and runs a scene"
                  "-DGENERATOR=${CMAKE_GENERATOR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 endif()
+
+# A newcomer's build prints no warning: tools/setup.sh's log of its build (skipped for a
+# build it did not make).
+add_test(NAME "build:tools/setup.sh's build printed no warning"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_setup_log.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("build:tools/setup.sh's build printed no warning" PROPERTIES SKIP_RETURN_CODE 77)
 
 # A full disk (a small tmpfs; skipped where mounting is not allowed): exit 1, the device
 # named, nothing left behind.

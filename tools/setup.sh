@@ -23,6 +23,11 @@ if ((${#missing[@]})); then
 fi
 
 # TESTBED_WERROR=ON in the environment (as .ci/run sets it) turns warnings into errors.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_WERROR="${TESTBED_WERROR:-OFF}"
-cmake --build build -j"$(nproc)"
-echo "setup: built ./build/testbed"
+# What the configuration and the build print is also kept in build/setup.log (the last
+# set-up's), where a test checks that a newcomer's build prints no warning.
+mkdir -p build
+{
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_WERROR="${TESTBED_WERROR:-OFF}"
+  cmake --build build -j"$(nproc)"
+} 2>&1 | tee build/setup.log
+echo "setup: built ./build/testbed (log: build/setup.log)"
