@@ -48,21 +48,57 @@ bool OpensQuote(const std::string& text, size_t line_start, size_t i) {
   return k < i && (before == ':' || before == '-' || before == '?');
 }
 
+// The column after the indentation and the `- ` and `? ` indicators that start the line:
+// where its key or value begins.
+size_t AfterIndicators(const std::string& text, size_t line_start, size_t end) {
+  size_t k = line_start;
+  while (k < end) {
+    if (text[k] == ' ') ++k;
+    else if ((text[k] == '-' || text[k] == '?') && k + 1 < text.size() && text[k + 1] == ' ') k += 2;
+    else break;
+  }
+  return k - line_start;
+}
+
+// Whether a `|` or `>` at text[i] starts a block scalar (`key: |`, `- >-`, `key: |2 # c`):
+// after `: ` or after the line's `- `/`? ` indicators alone, with only indentation and
+// chomping indicators and a comment after it. Returns the indentation its content lines
+// exceed (the key's or the entry's column), or npos.
+size_t BlockScalarParent(const std::string& text, size_t line_start, size_t i, size_t end) {
+  size_t j = i + 1;
+  while (j < end && j < i + 3 && (text[j] == '-' || text[j] == '+' || (text[j] >= '1' && text[j] <= '9'))) ++j;
+  const size_t header_end = j;
+  while (j < end && (text[j] == ' ' || text[j] == '\t')) ++j;
+  if (j < end && text[j] != '\r' && !(text[j] == '#' && j > header_end)) return std::string::npos;
+  size_t k = i;
+  while (k > line_start && (text[k - 1] == ' ' || text[k - 1] == '\t')) --k;
+  if (k == i || k == line_start) return std::string::npos;
+  const char before = text[k - 1];
+  if (before == ':') return AfterIndicators(text, line_start, end);  // the key's column
+  if ((before == '-' || before == '?') && AfterIndicators(text, line_start, end) == i - line_start) {
+    return k - 1 - line_start;  // the entry's own indicator
+  }
+  return std::string::npos;
+}
+
 // The nesting of maps and sequences, bounded from above (block levels from indentation and
 // `- ` entries, flow levels from brackets outside quotes and comments; deliberately coarse:
 // a scene nests about 6 deep, the limit is 64), and quoted values left open (yaml-cpp
-// would silently run them to the end of the file).
+// would silently run them to the end of the file). A block scalar's content is text.
 TextScan ScanText(const std::string& text, int limit) {
   TextScan scan;
   std::vector<size_t> indents;  // block levels open at the current line
   int flow = 0;                 // open [ and {
   char quote = 0;               // inside '...' or "..." (they may span lines)
+  // In a block scalar: the indentation its lines exceed (npos: in none).
+  size_t block = std::string::npos;
   int line = 1;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
+  for (size_t pos = 0, end = 0; pos < text.size(); pos = end + 1, ++line) {
+    end = std::min(text.find('\n', pos), text.size());
     size_t i = pos;
     while (i < end && text[i] == ' ') ++i;
+    if (block != std::string::npos && (i == end || text[i] == '\r' || i - pos > block)) continue;  // its text
+    block = std::string::npos;
     const bool blank = i == end || text[i] == '#' || text[i] == '\r';
     if (flow == 0 && quote == 0 && !blank) {
       const size_t indent = i - pos;
@@ -84,6 +120,10 @@ TextScan ScanText(const std::string& text, int limit) {
         scan.open_quote = std::make_pair(line, static_cast<int>(i - pos) + 1);
         continue;
       }
+      if ((c == '|' || c == '>') && flow == 0) {
+        block = BlockScalarParent(text, pos, i, end);
+        if (block != std::string::npos) break;
+      }
       if (c == '-' && flow == 0 && (i + 1 == end || text[i + 1] == ' ')) ++dashes;
       if (c == '[' || c == '{') ++flow;
       if ((c == ']' || c == '}') && flow > 0) --flow;
@@ -91,8 +131,6 @@ TextScan ScanText(const std::string& text, int limit) {
         scan.too_deep = std::make_pair(line, static_cast<int>(i - pos) + 1);
       }
     }
-    pos = end + 1;
-    ++line;
   }
   if (quote == 0) scan.open_quote.reset();
   return scan;

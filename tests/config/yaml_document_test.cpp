@@ -89,5 +89,40 @@ TEST(ParseYamlDocument, AQuoteInsideAPlainValueOpensNothing) {
   EXPECT_NO_THROW(ParseYamlDocument("a: 'multi\n  line'\nb: [\"x\", 'y''s']\n", "p.yaml", "scene", "name"));
 }
 
+// The text of `key` in `yaml`, which must parse.
+std::string ScalarOf(const std::string& yaml, const std::string& key) {
+  const Node root = ParseYamlDocument(yaml, "b.yaml", "scene", "name");
+  const Node* value = root.Find(key);
+  return value != nullptr ? value->text : "<no " + key + ">";
+}
+
+TEST(ParseYamlDocument, ABlockScalarsLinesStartingWithAQuoteAreText) {
+  for (const std::string header : {"|", ">", "|-", ">+", "|2", ">-2", "| # a comment"}) {
+    for (const std::string quote : {"'", "\""}) {
+      const std::string yaml = "description: " + header + "\n  " + quote + "quoted at start of a line\n  it's fine\n" +
+                               "\n  " + quote + "again\nname: x\n";
+      EXPECT_NE(ScalarOf(yaml, "description").find(quote + "quoted at start of a line"), std::string::npos) << yaml;
+      EXPECT_EQ(ScalarOf(yaml, "name"), "x") << yaml;
+    }
+  }
+  // In a sequence, nested below a key, and brackets in the text count no nesting.
+  EXPECT_EQ(ScalarOf("a:\n  - >\n    'x\n  - b\nname: x\n", "name"), "x");
+  EXPECT_EQ(ScalarOf("a:\n  - k: |\n      \"x\nname: x\n", "name"), "x");
+  EXPECT_EQ(ScalarOf("description: |\n  " + std::string(100, '[') + "\nname: x\n", "name"), "x");
+}
+
+TEST(ParseYamlDocument, AQuoteLeftOpenAfterABlockScalarIsStillFound) {
+  // The block ends at the first line not indented past its key: the quote there opens.
+  for (const std::string yaml : {"description: |\n  text\nname: 'x\n", "a:\n  k: >-\n    text\n  b: \"x\n",
+                                 "- |\n  text\n- 'x\n", "description: |x 'y\nname: 'x\n"}) {
+    try {
+      ParseYamlDocument(yaml, "b.yaml", "scene", "name");
+      ADD_FAILURE() << "accepted:\n" << yaml;
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.message(), "YAML syntax error: the quoted value that starts here is never closed") << yaml;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace testbed::config
