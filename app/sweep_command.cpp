@@ -11,6 +11,7 @@
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
 #include "common/directory_lock.h"
+#include "common/plural.h"
 #include "config/config_issue.h"
 #include "config/schema_docs.h"
 #include "sweep/results_check.h"
@@ -25,6 +26,7 @@ namespace testbed::app {
 namespace {
 
 namespace fs = std::filesystem;
+using common::Counted;
 using sweep::SweepDefinition;
 
 // summary.json, the printed table and (unless --no-plots) the figures of a results directory.
@@ -43,8 +45,8 @@ int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const S
   // and a job array or a pipeline must go on to the merge.
   const std::int64_t errors = summary["all"]["outcomes"]["error"].get<std::int64_t>();
   if (errors > 0) {
-    std::fprintf(stderr, "warning: %lld run(s) could not run (outcome error; results.csv's reason says why)\n",
-                 static_cast<long long>(errors));
+    std::fprintf(stderr, "warning: %s could not run (outcome error; results.csv's reason says why)\n",
+                 Counted(errors, "run").c_str());
   }
   return kExitOk;
 }
@@ -57,11 +59,10 @@ int Check(const SweepArgs& args) {
     sweep::CheckEveryRun(s, [&bar](std::int64_t done, std::int64_t) { bar.Update(static_cast<double>(done)); });
     bar.Finish();
   }
-  std::printf("sweep %s: %lld runs (%lld grid points x %lld samples x %lld group values x %zu methods), "
-              "base scene %s\n",
-              s.name.c_str(), static_cast<long long>(s.RunCount()), static_cast<long long>(s.GridPoints()),
-              static_cast<long long>(s.samples), static_cast<long long>(s.GroupCombos()), s.methods.size(),
-              s.base_scene.c_str());
+  std::printf("sweep %s: %s (%s x %s x %s x %s), base scene %s\n", s.name.c_str(), Counted(s.RunCount(), "run").c_str(),
+              Counted(s.GridPoints(), "grid point").c_str(), Counted(s.samples, "sample").c_str(),
+              Counted(s.GroupCombos(), "group value").c_str(),
+              Counted(static_cast<long long>(s.methods.size()), "method").c_str(), s.base_scene.c_str());
   std::printf("  columns: %s\n", [&s] {
     std::string c;
     for (const std::string& name : s.columns) c += (c.empty() ? "" : ", ") + name;
@@ -86,9 +87,11 @@ int Run(const SweepArgs& args) {
   options.finish = [&](const sweep::RunReport& report) {
     bar.Finish();
     if (!args.quiet) {
-      std::printf("sweep %s, shard %s: %lld runs (%lld resumed), %d threads, %.1f s\n", s.name.c_str(),
-                  args.shard.c_str(), static_cast<long long>(report.shard_runs),
-                  static_cast<long long>(report.resumed), options.threads, report.wall_s);
+      // A sweep run whole is not a shard: no "shard 0/1".
+      const std::string shard = options.shard.count == 1 ? "" : ", shard " + sweep::ShardName(options.shard);
+      std::printf("sweep %s%s: %s (%lld resumed), %s, %.1f s\n", s.name.c_str(), shard.c_str(),
+                  Counted(report.shard_runs, "run").c_str(), static_cast<long long>(report.resumed),
+                  Counted(options.threads, "thread").c_str(), report.wall_s);
     }
     code = Summarize(sweep::ManifestOf(s, options.shard), options.out, args);
   };
@@ -100,7 +103,7 @@ int Export(const SweepArgs& args) {
   const SweepDefinition s = sweep::LoadSweep(args.sweep);
   if (args.index < 0 || args.index >= s.RunCount()) {
     throw config::InputError("sweep export: run " + std::to_string(args.index) + " does not exist (the sweep has " +
-                             std::to_string(s.RunCount()) + " runs, 0 to " + std::to_string(s.RunCount() - 1) + ")");
+                             Counted(s.RunCount(), "run") + ", 0 to " + std::to_string(s.RunCount() - 1) + ")");
   }
   std::printf("%s", sweep::ExportRun(s, args.index).c_str());
   return kExitOk;
@@ -112,7 +115,8 @@ int Merge(const SweepArgs& args) {
   int code = kExitOk;
   sweep::MergeShards(dirs, args.out, [&](const sweep::SweepManifest& merged) {
     if (!args.quiet) {
-      std::printf("merged %zu shards of sweep %s into %s\n", dirs.size(), merged.name.c_str(), args.out.c_str());
+      std::printf("merged %s of sweep %s into %s\n", Counted(static_cast<long long>(dirs.size()), "shard").c_str(),
+                  merged.name.c_str(), args.out.c_str());
     }
     code = Summarize(merged, args.out, args);
   });

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "common/file_text.h"
+#include "common/plural.h"
 #include "config/config_issue.h"
 #include "sweep/sweep_runner.h"
 
@@ -79,7 +80,7 @@ ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::str
   const auto rows = static_cast<std::int64_t>(t.rows.size());
   if (rows > m.shard_runs || (m.complete && rows != m.shard_runs)) {
     const size_t line = static_cast<size_t>(std::min(rows, m.shard_runs)) + 2;  // the first row too many or missing
-    Refuse(label, line, std::to_string(rows) + " rows where the shard " + (m.complete ? "has " : "has at most ") +
+    Refuse(label, line, common::Counted(rows, "row") + " where the shard " + (m.complete ? "has " : "has at most ") +
                                          std::to_string(m.shard_runs) + " (sweep.json says it is " +
                                          (m.complete ? "complete" : "unfinished") + ")");
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/file_text.h"
+#include "common/plural.h"
 #include "config/config_issue.h"
 
 #include "outputs/number_text.h"
@@ -231,7 +232,7 @@ ResultsTable ParseResults(std::string_view text, const std::string& label) {
     std::optional<std::vector<std::string>> cells = ParseCsvLine(line);
     if (!cells || (number > 1 && cells->size() != t.header.size())) {
       throw config::InputError(label + ":" + std::to_string(number) + ": not a row of " +
-                               std::to_string(t.header.size()) + " cells");
+                               common::Counted(static_cast<long long>(t.header.size()), "cell"));
     }
     if (number == 1) {
       t.header = std::move(*cells);

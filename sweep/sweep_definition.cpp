@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/plural.h"
 #include "config/key_path.h"
 #include "config/overrides.h"
 #include "config/scene_error.h"
@@ -198,7 +199,7 @@ MaterializedRun Build(const SweepDefinition& sweep, std::int64_t run, size_t pin
     if (last_reason.empty()) return out;
     if (sweep.random.empty()) break;  // nothing to redraw
   }
-  throw RejectedDraws("the rejection rules refused " + std::to_string(out.attempts) + " draws of run " +
+  throw RejectedDraws("the rejection rules refused " + common::Counted(out.attempts, "draw") + " of run " +
                       std::to_string(run) + " (the last: " + last_reason + ")");
 }
 

@@ -28,6 +28,8 @@ Shard ParseShard(const std::string& text) {
   return shard;
 }
 
+std::string ShardName(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
+
 std::string TestbedVersion() { return TESTBED_VERSION; }
 
 std::int64_t ShardRuns(std::int64_t runs, const Shard& shard) {

@@ -24,6 +24,8 @@ struct Shard {
 
 // "K/N" with 0 ≤ K < N; throws config::InputError otherwise.
 Shard ParseShard(const std::string& text);
+// "K/N", as ParseShard reads it.
+std::string ShardName(const Shard& shard);
 
 struct SweepManifest {
   std::string name;

@@ -5,6 +5,7 @@
 
 #include "common/atomic_file.h"
 #include "common/directory_lock.h"
+#include "common/plural.h"
 #include "config/config_issue.h"
 #include "outputs/output_directory.h"
 #include "sweep/results_check.h"
@@ -14,8 +15,6 @@ namespace testbed::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ShardName(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
 
 }  // namespace
 
@@ -39,8 +38,8 @@ SweepManifest MergeShards(const std::vector<fs::path>& dirs, const fs::path& out
   }
   const std::int64_t n = manifests.front().shard.count;  // >= 1, every index below it (ReadManifest)
   if (n > static_cast<std::int64_t>(dirs.size())) {
-    throw config::InputError("merge: " + dirs.front().string() + " is one of " + std::to_string(n) + " shards, but " +
-                             std::to_string(dirs.size()) + " were given");
+    throw config::InputError("merge: " + dirs.front().string() + " is one of " + common::Counted(n, "shard") +
+                             ", but " + std::to_string(dirs.size()) + " given");
   }
   std::vector<size_t> by_index(static_cast<size_t>(n), dirs.size());  // shard index -> position in `dirs`
   for (size_t k = 0; k < dirs.size(); ++k) {

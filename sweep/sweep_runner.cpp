@@ -119,9 +119,8 @@ std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const Swee
                              manifest.base_hash + ", " + manifest.version + "): nothing was changed");
   }
   if (there->shard.index != o.shard.index || there->shard.count != o.shard.count) {
-    throw config::InputError(dir.string() + " holds shard " + std::to_string(there->shard.index) + "/" +
-                             std::to_string(there->shard.count) + " of this sweep, not " +
-                             std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count));
+    throw config::InputError(dir.string() + " holds shard " + ShardName(there->shard) + " of this sweep, not " +
+                             ShardName(o.shard));
   }
   if (!o.resume) {
     throw config::InputError(dir.string() + " already holds " + (there->complete ? "the results" : "a part") +

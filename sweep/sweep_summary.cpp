@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "common/plural.h"
+
 namespace testbed::sweep {
 namespace {
 
@@ -267,9 +269,11 @@ std::string SummaryText(const Json& s) {
   for (const Json& e : s["methods"]) {
     if (!e.contains("grid")) continue;
     const Json& g = e["grid"];
-    std::snprintf(line, sizeof line, "%s: %lld of %lld grid points meet the claim (success, admissible)",
-                  e["method"].get<std::string>().c_str(), g["grid_points_meeting_claim"].get<long long>(),
-                  g["grid_points"].get<long long>());
+    const long long meeting = g["grid_points_meeting_claim"].get<long long>();
+    std::snprintf(line, sizeof line, "%s: %lld of %s %s the claim (success, admissible)",
+                  e["method"].get<std::string>().c_str(), meeting,
+                  common::Counted(g["grid_points"].get<long long>(), "grid point").c_str(),
+                  meeting == 1 ? "meets" : "meet");
     out += line;
     if (!g["best"].empty()) {
       out += "; best:";
@@ -286,10 +290,10 @@ std::string SummaryText(const Json& s) {
     char barrier[32] = "-";
     if (!low.is_null()) std::snprintf(barrier, sizeof barrier, "%.3g m", low.get<double>());
     std::snprintf(line, sizeof line,
-                  "%s: safety filter needed its slack in %lld of %lld runs (%.1f%%), unsolved QP in %lld; "
+                  "%s: safety filter needed its slack in %lld of %s (%.1f%%), unsolved QP in %lld; "
                   "min barrier p05 %s\n",
                   e["method"].get<std::string>().c_str(), f["runs_with_slack"].get<long long>(),
-                  f["runs"].get<long long>(), 100.0 * f["slack_rate"].get<double>(),
+                  common::Counted(f["runs"].get<long long>(), "run").c_str(), 100.0 * f["slack_rate"].get<double>(),
                   f["runs_with_unsolved_qp"].get<long long>(), barrier);
     out += line;
   }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "tests/test_files.h"
@@ -138,6 +139,85 @@ TEST(SweepCli, AnotherSweepsDirectoryIsRefusedUnchanged) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("holds results of another sweep"), std::string::npos) << r.out;
   EXPECT_EQ(Slurp(out / "results.csv"), before);
+}
+
+// The first line of `out` that starts with `start`, or "".
+std::string LineOf(const std::string& out, const std::string& start) {
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(start, 0) == 0) return line;
+  }
+  return "";
+}
+
+// The counts the console prints read as English: one run, grid point, sample, group
+// value, method, thread and shard in the singular, and a sweep run whole names no shard.
+TEST(SweepCli, ConsoleLinesCountOneInTheSingular) {
+  const fs::path dir = Dir("counts");
+  const std::string base = "scene: " + kSource + "/scenes/paper/constant-velocity-ppf.yaml\n" +
+                           "set:\n  duration: 0.1\nkeep: none\n";
+  const fs::path one = dir / "one.yaml", two = dir / "two.yaml";
+  std::ofstream(one) << "name: one\n" << base;
+  std::ofstream(two) << "name: two\n" << base << "samples: 2\ngroups:\n  plant: [kinematic, dynamic]\n"
+                     << "grid:\n  goal.y: [0, 0.1]\n"
+                     << "methods:\n  lqr: {controller: {type: lqr, Q: [50, 50, 1, 1, 30], R: [5, 5]}}\n"
+                     << "  ppf: {controller.cost: ppf}\n";
+  const auto check = [](const fs::path& sweep) {
+    const Result r = Cli("sweep check " + sweep.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    return r.out.substr(0, r.out.find(", base scene "));
+  };
+  EXPECT_EQ(check(one), "sweep one: 1 run (1 grid point x 1 sample x 1 group value x 1 method)");
+  EXPECT_EQ(check(two), "sweep two: 16 runs (2 grid points x 2 samples x 2 group values x 2 methods)");
+
+  const auto run = [&dir](const fs::path& sweep, const std::string& options, const std::string& out) {
+    const Result r = Cli("sweep run --no-plots " + options + " " + sweep.string() + " --out " + (dir / out).string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    const std::string line = LineOf(r.out, "sweep ");
+    const size_t time = line.rfind(", ");
+    EXPECT_TRUE(line.size() > 2 && line.compare(line.size() - 2, 2, " s") == 0) << line;  // the wall time
+    return line.substr(0, time);
+  };
+  EXPECT_EQ(run(one, "-j 1", "one"), "sweep one: 1 run (0 resumed), 1 thread");
+  EXPECT_EQ(run(one, "-j 1 --shard 0/1", "one01"), "sweep one: 1 run (0 resumed), 1 thread");
+  EXPECT_EQ(run(two, "-j 2", "two"), "sweep two: 16 runs (0 resumed), 2 threads");
+  EXPECT_EQ(run(two, "-j 2 --shard 0/2", "two0"), "sweep two, shard 0/2: 8 runs (0 resumed), 2 threads");
+  EXPECT_EQ(run(two, "-j 1 --shard 1/2", "two1"), "sweep two, shard 1/2: 8 runs (0 resumed), 1 thread");
+
+  const auto merge = [&dir](const std::string& shards, const std::string& out) {
+    const Result r = Cli("sweep merge --no-plots " + shards + " --out " + (dir / out).string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    return LineOf(r.out, "merged ");
+  };
+  EXPECT_EQ(merge((dir / "one").string(), "one-merged"),
+            "merged 1 shard of sweep one into " + (dir / "one-merged").string());
+  EXPECT_EQ(merge((dir / "two0").string() + " " + (dir / "two1").string(), "two-merged"),
+            "merged 2 shards of sweep two into " + (dir / "two-merged").string());
+
+  const Result missing = Cli("sweep export " + one.string() + " 1");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("sweep export: run 1 does not exist (the sweep has 1 run, 0 to 0)"), std::string::npos)
+      << missing.out;
+  const Result missing2 = Cli("sweep export " + two.string() + " 16");
+  EXPECT_NE(missing2.out.find("(the sweep has 16 runs, 0 to 15)"), std::string::npos) << missing2.out;
+}
+
+// Runs that could not run are counted too: the last grid point puts the goal on the start
+// (each grid value alone passes the load's checks), where no draw passes the rule.
+TEST(SweepCli, TheWarningCountsRunsThatCouldNotRunInTheSingularForOne) {
+  const fs::path dir = Dir("counts-error");
+  for (const std::string samples : {"1", "2"}) {
+    const fs::path sweep = dir / ("s" + samples + ".yaml");
+    std::ofstream(sweep) << "name: e\nscene: " << kSource << "/scenes/paper/constant-velocity-ppf.yaml\n"
+                         << "set:\n  duration: 0.1\nkeep: none\nsamples: " << samples << "\n"
+                         << "grid:\n  goal.x: [9, -3]\n  goal.y: [-9, 3]\n"
+                         << "random:\n  obstacles[0].motion.velocity: [{uniform: [-0.4, 0]}, 0]\n"
+                         << "reject:\n  min_start_goal_distance: 3\n";
+    const Result r = Cli("sweep run -q --no-plots " + sweep.string() + " --out " + (dir / samples).string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(LineOf(r.out, "warning: "), "warning: " + std::string(samples == "1" ? "1 run" : "2 runs") +
+                                              " could not run (outcome error; results.csv's reason says why)");
+  }
 }
 
 TEST(SweepCli, ExportedRunReproducesTheSweepsRunBitForBit) {

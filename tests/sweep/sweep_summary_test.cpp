@@ -75,9 +75,31 @@ TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
   EXPECT_EQ(s["by_group"][1]["groups"]["plant"], "dynamic");
   EXPECT_EQ(s["by_group"][1]["min_clearance_m"]["p50"], 0.25);
   EXPECT_NE(SummaryText(s).find("  a plant=dynamic"), std::string::npos) << SummaryText(s);
-  EXPECT_NE(SummaryText(s).find("b: safety filter needed its slack in 1 of 1 runs (100.0%), unsolved QP in 0; min barrier p05 -0.2 m"),
+  EXPECT_NE(SummaryText(s).find("b: safety filter needed its slack in 1 of 1 run (100.0%), unsolved QP in 0; min barrier p05 -0.2 m"),
             std::string::npos)
       << SummaryText(s);
+}
+
+// The printed counts read as English: "1 of 1 grid point meets", "1 of 2 grid points".
+TEST(SummaryText, CountsAreSingularForOne) {
+  SweepManifest m;
+  m.name = "s";
+  m.methods = {"a", "b"};
+  m.grid = {"goal.y"};
+  m.runs = 3;
+  ResultsTable t;
+  t.header = {"index", "method", "goal.y", "reach_time", "min_clearance", "admissible", "riccati_failures",
+              "filter_barrier_active_steps", "filter_slack_steps", "filter_min_barrier", "filter_failures", "outcome"};
+  t.rows = {{"0", "a", "0", "2", "0.5", "true", "0", "40", "3", "-0.2", "0", "success"},
+            {"1", "b", "0", "2", "0.5", "true", "0", "40", "0", "0.1", "0", "success"},
+            {"2", "b", "1", "", "-0.1", "true", "0", "40", "3", "-0.2", "0", "collision"}};
+  const std::string text = SummaryText(Summarize(m, t));
+  for (const std::string line : {"\na: 1 of 1 grid point meets the claim (success, admissible); best:",
+                                 "\nb: 1 of 2 grid points meets the claim (success, admissible); best:",
+                                 "\na: safety filter needed its slack in 1 of 1 run (100.0%), unsolved QP in 0;",
+                                 "\nb: safety filter needed its slack in 1 of 2 runs (50.0%), unsolved QP in 0;"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\nin:\n" << text;
+  }
 }
 
 }  // namespace
