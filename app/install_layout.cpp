@@ -1,5 +1,6 @@
 #include "app/install_layout.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <system_error>
 
@@ -11,15 +12,28 @@ std::filesystem::path ExecutableDir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
-std::filesystem::path DefaultAssetDir() {
+std::vector<std::filesystem::path> AssetDirCandidates() {
   if (const char* env = std::getenv("TESTBED_ASSETS"); env != nullptr && *env != '\0') {
-    return env;
+    return {env};
   }
   const std::filesystem::path bin = ExecutableDir();
-  const std::filesystem::path installed = bin.parent_path() / "share" / "testbed" / "assets";
-  std::error_code ec;
-  if (std::filesystem::is_directory(installed, ec)) return installed;
-  return bin / "assets";
+  return {bin.parent_path() / "share" / "testbed" / "assets", bin / "assets"};
+}
+
+std::filesystem::path DefaultAssetDir() {
+  const std::vector<std::filesystem::path> candidates = AssetDirCandidates();
+  for (const std::filesystem::path& dir : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return dir;
+  }
+  return candidates.back();
+}
+
+std::vector<std::filesystem::path> AssetSearchPath(const std::filesystem::path& assets) {
+  if (assets != DefaultAssetDir()) return {assets};
+  std::vector<std::filesystem::path> candidates = AssetDirCandidates();
+  candidates.erase(std::find(candidates.begin(), candidates.end(), assets) + 1, candidates.end());
+  return candidates;
 }
 
 }  // namespace testbed::app

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/install_layout.h"
+
 #ifndef TESTBED_RENDER_LIBRARY
 #error "TESTBED_RENDER_LIBRARY must name the render module's file (its soname)"
 #endif
@@ -50,7 +52,7 @@ OpenFn LoadEntryPoint() {
 std::unique_ptr<render::RenderSession> OpenRenderSession(const engine::Scene& scene,
                                                          const std::filesystem::path& assets) {
   static const OpenFn open = LoadEntryPoint();
-  return std::unique_ptr<render::RenderSession>(open(scene, assets));
+  return std::unique_ptr<render::RenderSession>(open(scene, AssetSearchPath(assets)));
 }
 
 }  // namespace testbed::app

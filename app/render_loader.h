@@ -12,8 +12,9 @@
 namespace testbed::app {
 
 // A render session for `scene` from the module (loaded once per process, never
-// unloaded). Throws std::runtime_error naming the library when it cannot be loaded, and
-// whatever the module's entry point throws.
+// unloaded), the project's meshes looked for in AssetSearchPath(assets). Throws
+// std::runtime_error naming the library when it cannot be loaded, and whatever the
+// module's entry point throws.
 std::unique_ptr<render::RenderSession> OpenRenderSession(const engine::Scene& scene,
                                                          const std::filesystem::path& assets);
 

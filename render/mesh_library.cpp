@@ -20,20 +20,33 @@ std::optional<Mesh> SceneMesh(const engine::Scene& scene, const std::string& key
   }
 }
 
-// One of the project's meshes: missing, the installation (or --assets) is at fault; bad
-// input either way (exit 2), found before anything runs.
-Mesh ProjectMesh(const std::filesystem::path& assets, const char* name) {
-  try {
-    return LoadMesh(assets / name);
-  } catch (const std::runtime_error& e) {
-    throw config::InputError(std::string(e.what()) +
-                             " (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)");
+constexpr const char* kWhereFrom = " (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)";
+
+// One of the project's meshes, from the first directory that holds it: missing or bad, the
+// installation (or --assets) is at fault; bad input either way (exit 2), found before
+// anything runs. A missing one names every path looked at, in order.
+Mesh ProjectMesh(const std::vector<std::filesystem::path>& dirs, const char* name) {
+  std::string looked;
+  for (const std::filesystem::path& dir : dirs) {
+    const std::filesystem::path path = dir / name;
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+      looked += (looked.empty() ? "'" : ", then '") + path.string() + "'";
+      continue;
+    }
+    try {
+      return LoadMesh(path);
+    } catch (const std::runtime_error& e) {
+      throw config::InputError(e.what() + std::string(kWhereFrom));
+    }
   }
+  throw config::InputError("the project's mesh '" + std::string(name) + "' is missing: looked for " + looked +
+                           kWhereFrom);
 }
 
 }  // namespace
 
-MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets) {
+MeshLibrary LoadMeshes(const engine::Scene& scene, const std::vector<std::filesystem::path>& asset_dirs) {
   MeshLibrary m;
   m.chassis_custom = SceneMesh(scene, "robot.chassis_mesh", scene.robot.chassis_mesh);
   m.wheel_custom = SceneMesh(scene, "robot.wheel_mesh", scene.robot.wheel_mesh);
@@ -41,13 +54,13 @@ MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& 
     m.obstacle_custom.push_back(
         SceneMesh(scene, "obstacles[" + std::to_string(i) + "].shape.mesh", scene.obstacles[i].shape.mesh));
   }
-  m.chassis = ProjectMesh(assets, "chassis.obj");
-  m.wheel = ProjectMesh(assets, "wheel.obj");
-  m.person = ProjectMesh(assets, "person.obj");
-  m.box = ProjectMesh(assets, "box.obj");
-  m.goal = ProjectMesh(assets, "goal.obj");
-  m.sphere = ProjectMesh(assets, "sphere.obj");
-  m.chevron = ProjectMesh(assets, "chevron.obj");
+  m.chassis = ProjectMesh(asset_dirs, "chassis.obj");
+  m.wheel = ProjectMesh(asset_dirs, "wheel.obj");
+  m.person = ProjectMesh(asset_dirs, "person.obj");
+  m.box = ProjectMesh(asset_dirs, "box.obj");
+  m.goal = ProjectMesh(asset_dirs, "goal.obj");
+  m.sphere = ProjectMesh(asset_dirs, "sphere.obj");
+  m.chevron = ProjectMesh(asset_dirs, "chevron.obj");
   return m;
 }
 

@@ -19,9 +19,10 @@ struct MeshLibrary {
   std::vector<std::optional<Mesh>> obstacle_custom;  // one per scene obstacle
 };
 
-// The project's meshes from `assets` (std::runtime_error naming the file when one is
-// missing: the installation is broken) and the scene's (config::InputError
+// The project's meshes, each from the first of `asset_dirs` that holds it
+// (config::InputError naming every path looked at, in order, when none does: the
+// installation or --assets is at fault), and the scene's (config::InputError
 // "FILE: KEY: mesh 'PATH': reason" when assimp cannot read one: bad input).
-MeshLibrary LoadMeshes(const engine::Scene& scene, const std::filesystem::path& assets);
+MeshLibrary LoadMeshes(const engine::Scene& scene, const std::vector<std::filesystem::path>& asset_dirs);
 
 }  // namespace testbed::render

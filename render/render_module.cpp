@@ -11,8 +11,8 @@ namespace {
 
 class Session final : public RenderSession {
  public:
-  Session(const engine::Scene& scene, const std::filesystem::path& assets)
-      : meshes_(LoadMeshes(scene, assets)) {}
+  Session(const engine::Scene& scene, const std::vector<std::filesystem::path>& asset_dirs)
+      : meshes_(LoadMeshes(scene, asset_dirs)) {}
 
   std::unique_ptr<engine::RunObserver> MakeRecorder(const engine::Scene& scene) const override {
     return std::make_unique<RunRecorder>(scene);
@@ -36,6 +36,6 @@ class Session final : public RenderSession {
 }  // namespace testbed::render
 
 extern "C" testbed::render::RenderSession* testbed_render_open_session(
-    const testbed::engine::Scene& scene, const std::filesystem::path& assets) {
-  return new testbed::render::Session(scene, assets);
+    const testbed::engine::Scene& scene, const std::vector<std::filesystem::path>& asset_dirs) {
+  return new testbed::render::Session(scene, asset_dirs);
 }

@@ -51,8 +51,7 @@ inline constexpr const char* kRenderEntryPoint = "testbed_render_open_session";
 }  // namespace testbed::render
 
 // The module's entry point, with C linkage so that a caller finds it by name: a new
-// session (the caller owns it) with the scene's meshes and the project's from `assets`.
-// Throws as render::LoadMeshes does (config::InputError for a scene's unreadable mesh,
-// std::runtime_error for a missing project mesh).
+// session (the caller owns it) with the scene's meshes and the project's, each from the
+// first of `asset_dirs` that holds it. Throws as render::LoadMeshes does.
 extern "C" testbed::render::RenderSession* testbed_render_open_session(
-    const testbed::engine::Scene& scene, const std::filesystem::path& assets);
+    const testbed::engine::Scene& scene, const std::vector<std::filesystem::path>& asset_dirs);

@@ -330,7 +330,7 @@ void Renderer::Impl::DrawLines(const std::vector<float>& v, GLenum mode,
 }
 
 Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, GlContext* context)
-    : Renderer(config, scene, LoadMeshes(scene, config.assets), context) {}
+    : Renderer(config, scene, LoadMeshes(scene, {config.assets}), context) {}
 
 Renderer::Renderer(const RenderConfig& config, const engine::Scene& scene, const MeshLibrary& meshes,
                    GlContext* context)

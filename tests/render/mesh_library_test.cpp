@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "config/config_issue.h"
 #include "engine/scene_loader.h"
@@ -27,7 +28,7 @@ TEST(MeshLibrary, AnUnreadableSceneMeshNamesItsFileLineAndKey) {
                                "robot:\n  chassis_mesh: junk.obj\n";
   const engine::Scene scene = engine::LoadScene(scene_file.string());
   try {
-    LoadMeshes(scene, kAssets);
+    LoadMeshes(scene, {kAssets});
     FAIL() << "a file that is no mesh was accepted";
   } catch (const config::InputError& e) {
     const std::string what = e.what();
@@ -35,17 +36,39 @@ TEST(MeshLibrary, AnUnreadableSceneMeshNamesItsFileLineAndKey) {
   }
 }
 
+const char* const kScene = "name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n";
+
+// The message LoadMeshes throws for the project's meshes in `dirs`, or "" when it loads them.
+std::string MissingMesh(const std::vector<fs::path>& dirs) {
+  try {
+    LoadMeshes(engine::LoadSceneFromString(kScene, "t.yaml"), dirs);
+  } catch (const config::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(MeshLibrary, AnEmptyAssetFolderIsBadInput) {
   const fs::path empty = testing_files::FreshDir("meshes", "empty", true);
-  const engine::Scene scene = engine::LoadSceneFromString("name: t\nstart: {x: 0, y: 0}\ngoal: {x: 1, y: 1}\n", "t.yaml");
-  try {
-    LoadMeshes(scene, empty);
-    FAIL() << "an empty asset folder was accepted";
-  } catch (const config::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("chassis.obj': no such file (the project's meshes"), std::string::npos)
-        << e.what();
-  }
-  EXPECT_NO_THROW(LoadMeshes(scene, kAssets));
+  EXPECT_EQ(MissingMesh({empty}), "the project's mesh 'chassis.obj' is missing: looked for '" +
+                                      (empty / "chassis.obj").string() +
+                                      "' (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)");
+  EXPECT_EQ(MissingMesh({kAssets}), "");
+}
+
+// The installed and the build tree's places, say: a missing mesh names both, in order.
+TEST(MeshLibrary, AMissingMeshNamesEveryPathLookedAtInOrder) {
+  const fs::path first = testing_files::FreshDir("meshes", "first", true);
+  const fs::path second = testing_files::FreshDir("meshes", "second", false);  // not even a directory
+  EXPECT_EQ(MissingMesh({first, second}), "the project's mesh 'chassis.obj' is missing: looked for '" +
+                                              (first / "chassis.obj").string() + "', then '" +
+                                              (second / "chassis.obj").string() +
+                                              "' (the project's meshes: --assets DIR or TESTBED_ASSETS=DIR)");
+  // Each mesh from the first directory that holds it; one there that is no mesh is not passed over.
+  EXPECT_EQ(MissingMesh({first, kAssets}), "");
+  std::ofstream(first / "wheel.obj") << "not a mesh\n";
+  const std::string unreadable = MissingMesh({first, kAssets});
+  EXPECT_EQ(unreadable.rfind("mesh '" + (first / "wheel.obj").string() + "': cannot read it", 0), 0u) << unreadable;
 }
 
 }  // namespace

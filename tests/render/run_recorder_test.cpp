@@ -156,7 +156,7 @@ TEST(RunRecorder, NamesAreDrawnBesideTheirObstacles) {
   scene.output.render.overlay = false;
   RunRecorder rec(scene);
   engine::RunScene(scene, &rec);
-  const MeshLibrary meshes = LoadMeshes(scene, std::filesystem::path(TESTBED_SOURCE_DIR) / "assets");
+  const MeshLibrary meshes = LoadMeshes(scene, {std::filesystem::path(TESTBED_SOURCE_DIR) / "assets"});
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("names_" + std::to_string(getpid()));
   RenderRun(scene, rec, meshes, dir / "plain");
   scene.output.render.names = true;
