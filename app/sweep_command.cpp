@@ -29,17 +29,19 @@ namespace fs = std::filesystem;
 using common::Counted;
 using sweep::SweepDefinition;
 
-// summary.json, the printed table and (unless --no-plots) the figures of a results directory.
-int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const SweepArgs& args) {
+// summary.json, the printed table and (unless --no-plots) the figures of the results
+// directory `dir`, named `shown` in what is printed (a merge writes into its staging).
+int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const SweepArgs& args,
+              const fs::path& shown) {
   const sweep::ResultsTable table = sweep::ReadCheckedResults(dir, manifest);
   const nlohmann::ordered_json summary = sweep::Summarize(manifest, table);
   common::WriteFileAtomically(dir / sweep::kSummaryName, summary.dump(2) + "\n");
   if (!args.no_plots) sweep::WriteSweepPlots(manifest, table, dir / sweep::kPlotsDirName);
   if (!args.quiet) {
     std::printf("%s", sweep::SummaryText(summary).c_str());
-    std::printf("  results         %s/{%s,%s,%s,%s}%s\n", dir.string().c_str(), sweep::kResultsName,
+    std::printf("  results         %s/{%s,%s,%s,%s}%s\n", shown.string().c_str(), sweep::kResultsName,
                 sweep::kSummaryName, sweep::kTimingsName, sweep::kManifestName,
-                args.no_plots ? "" : (" and " + (dir / sweep::kPlotsDirName).string() + "/").c_str());
+                args.no_plots ? "" : (" and " + (shown / sweep::kPlotsDirName).string() + "/").c_str());
   }
   // The table is complete: runs that could not run are results too (their rows say why),
   // and a job array or a pipeline must go on to the merge.
@@ -93,7 +95,7 @@ int Run(const SweepArgs& args) {
                   Counted(report.shard_runs, "run").c_str(), static_cast<long long>(report.resumed),
                   Counted(options.threads, "thread").c_str(), report.wall_s);
     }
-    code = Summarize(sweep::ManifestOf(s, options.shard), options.out, args);
+    code = Summarize(sweep::ManifestOf(s, options.shard), options.out, args, options.out);
   };
   sweep::RunSweep(s, options);
   return code;
@@ -113,12 +115,12 @@ int Merge(const SweepArgs& args) {
   std::vector<fs::path> dirs(args.dirs.begin(), args.dirs.end());
   if (args.out.empty()) throw config::InputError("sweep merge: name the merged directory with --out");
   int code = kExitOk;
-  sweep::MergeShards(dirs, args.out, [&](const sweep::SweepManifest& merged) {
+  sweep::MergeShards(dirs, args.out, [&](const sweep::SweepManifest& merged, const fs::path& dir) {
     if (!args.quiet) {
       std::printf("merged %s of sweep %s into %s\n", Counted(static_cast<long long>(dirs.size()), "shard").c_str(),
                   merged.name.c_str(), args.out.c_str());
     }
-    code = Summarize(merged, args.out, args);
+    code = Summarize(merged, dir, args, args.out);
   });
   return code;
 }
@@ -128,7 +130,7 @@ int Summary(const SweepArgs& args) {
   const common::DirectoryLock lock = sweep::LockResultsDirectory(dir);  // no run may write it meanwhile
   const std::optional<sweep::SweepManifest> manifest = sweep::ReadManifest(dir);
   if (!manifest) throw config::InputError(dir.string() + " holds no sweep (no " + sweep::kManifestName + ")");
-  return Summarize(*manifest, dir, args);
+  return Summarize(*manifest, dir, args, dir);
 }
 
 }  // namespace

@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <functional>
+#include <map>
 #include <tuple>
 
+#include "common/atomic_file.h"
 #include "config/config_issue.h"
 #include "sweep/results_check.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_merge.h"
+#include "sweep/sweep_plots.h"
 #include "sweep/sweep_summary.h"
 #include "tests/sweep/sweep_test_files.h"
 
@@ -212,6 +217,92 @@ TEST(SweepRunner, MergeGathersTheKeptRunsOfEveryShard) {
               Slurp(shards[static_cast<size_t>(i % 2)] / kRunsDirName / std::to_string(i) / "metrics.json"))
         << i;
   }
+}
+
+// Every file below `dir`, hidden ones too, with its bytes.
+std::map<std::string, std::string> FilesBelow(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[e.path().lexically_relative(dir).string()] = Slurp(e.path());
+  }
+  return files;
+}
+
+void WriteText(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// A merge writes through a staging directory, as a run does: killed half-way it leaves
+// only that (marked as the staging of its directory), which the next merge clears; failing
+// half-way it leaves nothing. Either way the next merge writes what a clean one writes.
+class StagedMerge : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SweepDefinition s = Small();
+    s.keep = Keep::kAll;
+    for (std::int64_t k = 0; k < 2; ++k) {
+      shards_.push_back(Dir("staged_shard" + std::to_string(k)));
+      RunInto(s, shards_.back(), 1, {k, 2});
+    }
+  }
+  // A fresh directory `merged` in a scratch folder of its own (its hidden siblings too).
+  static fs::path Out(const std::string& name) {
+    return testing_files::FreshDir("sweep_runner", name, true) / "merged";
+  }
+  static fs::path StagingOf(const fs::path& out) { return out.parent_path() / ".merged.testbed-staging"; }
+  // The merge, its summary written as `sweep merge` writes it: in the directory being merged.
+  void Merge(const fs::path& out, const std::function<void(const fs::path& dir)>& midway = {}) const {
+    MergeShards(shards_, out, [&](const SweepManifest& m, const fs::path& dir) {
+      EXPECT_FALSE(fs::exists(out));  // nothing in place before the summary is written
+      common::WriteFileAtomically(dir / kSummaryName, Summarize(m, ReadResults(dir / kResultsName)).dump(2));
+      if (midway) midway(dir);
+    });
+  }
+  std::vector<fs::path> shards_;
+};
+
+TEST_F(StagedMerge, AMergeKilledHalfWayLeavesOnlyAStagingTheNextMergeClears) {
+  const fs::path clean = Out("merge_clean");
+  Merge(clean);
+  ASSERT_TRUE(fs::exists(clean / kSummaryName));
+  EXPECT_FALSE(fs::exists(StagingOf(clean)));
+
+  // As a kill leaves it: the staging marked by its claim, half the files in it.
+  const fs::path out = Out("merge_killed");
+  WriteText(StagingOf(out) / ".testbed-staging", "merged\n");
+  WriteText(StagingOf(out) / kResultsName, "index,method\n0,lq");
+  WriteText(StagingOf(out) / kRunsDirName / "3" / "metrics.json", "{");
+  Merge(out);
+  EXPECT_FALSE(fs::exists(StagingOf(out)));
+  EXPECT_EQ(FilesBelow(out), FilesBelow(clean));
+}
+
+TEST_F(StagedMerge, AMergeFailingHalfWayLeavesNothingAndTheNextOneWritesAll) {
+  const fs::path clean = Out("merge_clean2");
+  Merge(clean);
+  const fs::path out = Out("merge_failed");
+  try {
+    Merge(out, [](const fs::path& dir) {
+      throw std::runtime_error("cannot write '" + (dir / kPlotsDirName).string() + "'");
+    });
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write '" + (out / kPlotsDirName).string() + "'");  // as it will be named
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(StagingOf(out)));
+  Merge(out);
+  EXPECT_EQ(FilesBelow(out), FilesBelow(clean));
+  // Merged once, the directory is not merged into again.
+  try {
+    Merge(out);
+    ADD_FAILURE() << "merged into a merged directory";
+  } catch (const config::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              out.string() + " exists and is not an empty directory: merge writes into a new one");
+  }
+  EXPECT_EQ(FilesBelow(out), FilesBelow(clean));
 }
 
 TEST(SweepRunner, KeepsTheOutputsOfTheRunsKeepSelects) {
