@@ -23,20 +23,31 @@ find_package(Threads REQUIRED)
 
 option(TESTBED_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-declarations
+# The warnings of the project's own code, per target: every library, executable, test,
+# benchmark and fuzz target links testbed_warnings PRIVATE (through $<BUILD_INTERFACE:...>
+# where the target is installed, so that the exported package never names it).
+add_library(testbed_warnings INTERFACE)
+target_compile_options(testbed_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-declarations
   # Designated initialisers (the schema's FieldInfo{.unit = ..., .doc = ...}) leave the
   # other members at their defaults on purpose; GCC before 14 warns about them anyway.
   -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # clang's -Wconversion also warns on every int index into a container; GCC's, which the
   # code is kept clean of, does not.
-  add_compile_options(-Wno-sign-conversion)
+  target_compile_options(testbed_warnings INTERFACE -Wno-sign-conversion)
 endif()
 if(TESTBED_WERROR)
-  add_compile_options(-Werror
-    # GCC 12 false positive (bug 105651): -Wrestrict on std::string concatenation inlined
-    # at -O3, in code that copies nothing onto itself.
-    -Wno-error=restrict)
+  target_compile_options(testbed_warnings INTERFACE -Werror)
+endif()
+# GCC 12 prints pages of -Wrestrict false positives (bug 105651) from libstdc++'s string
+# code inlined at -O3, in code that copies nothing onto itself. Which targets they hit
+# moves with GCC's inlining: moving the scene files into scene/ alone added config/'s. So
+# the warning is off on GCC 12 only, for every target of the project, rather than
+# on a list that the next change would outdate.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(testbed_warnings INTERFACE -Wno-restrict)
 endif()
 
 # Sanitizers for the whole build (tools/sanitize.sh: "address,undefined"); undefined
@@ -80,6 +91,7 @@ function(testbed_add_library layer)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/testbed>)
   # Calls within one library stay direct (and inlinable), as in a static build.
   target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:testbed_warnings>)
   install(TARGETS ${target} EXPORT testbedTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

@@ -14,7 +14,7 @@ function(testbed_layer_tests layer)
   set(target testbed_${layer}_tests)
   add_executable(${target} ${sources})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main testbed_warnings)
   target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -94,6 +94,12 @@ add_test(NAME "install:find_package(testbed) builds and runs a scene"
                  "-DGENERATOR=${CMAKE_GENERATOR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 endif()
+
+# A newcomer's build prints no warning: tools/setup.sh's log of its build (skipped for a
+# build it did not make).
+add_test(NAME "build:tools/setup.sh's build printed no warning"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_setup_log.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("build:tools/setup.sh's build printed no warning" PROPERTIES SKIP_RETURN_CODE 77)
 
 # A full disk (a small tmpfs; skipped where mounting is not allowed): exit 1, the device
 # named, nothing left behind.
