@@ -34,7 +34,7 @@ std::vector<scene::ValidScene> LoadAll(const CheckArgs& a) {
   for (size_t i = 0; i < a.scenes.size(); ++i) {
     const std::string& path = a.scenes[i];
     const std::string text = config::ReadDocumentFile(path, "scene");  // kept: standard input is read once
-    loaded.push_back(scene::LoadSceneFromString(text, path == "-" ? "<stdin>" : path, a.overrides));
+    loaded.push_back(scene::LoadSceneFromString(text, config::DocumentLabel(path), a.overrides));
     if (a.out.empty()) continue;
     for (size_t k = 0; k < i; ++k) {
       if (loaded[k]->name != loaded[i]->name) continue;

@@ -19,8 +19,11 @@
 namespace testbed::app {
 namespace {
 
-// The scene as the overrides make it, then on `plant`: each plant's rules are checked at load.
-scene::ValidScene LoadOnPlant(const std::string& scene_path, Overrides overrides, scene::PlantType plant) {
+// The scene as the overrides make it, on `plant`: `given` itself when it is on that plant,
+// else loaded again with its plant set (each plant's rules are checked at load).
+scene::ValidScene OnPlant(const scene::ValidScene& given, const std::string& scene_path, Overrides overrides,
+                          scene::PlantType plant) {
+  if (given->plant == plant) return given;
   const std::string name(ToString(plant));
   overrides.push_back(config::Set("plant=" + name, "compare (" + name + " plant): --set plant=" + name));
   return scene::LoadScene(scene_path, overrides);
@@ -45,11 +48,12 @@ CLI::App* AddCompareCommand(CLI::App* app, CompareArgs* a) {
 }
 
 int RunCompareCommand(const CompareArgs& a) {
-  const scene::Scene scene = scene::LoadScene(a.scene, a.overrides);
+  const scene::ValidScene given = scene::LoadScene(a.scene, a.overrides);
+  const scene::Scene& scene = given;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / (scene.name + "-compare")
                                                   : std::filesystem::path(a.out);
-  const scene::ValidScene kin = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kKinematic);
-  const scene::ValidScene dyn = LoadOnPlant(a.scene, a.overrides, scene::PlantType::kDynamic);
+  const scene::ValidScene kin = OnPlant(given, a.scene, a.overrides, scene::PlantType::kKinematic);
+  const scene::ValidScene dyn = OnPlant(given, a.scene, a.overrides, scene::PlantType::kDynamic);
   const ProgressBar::Mode progress = ProgressMode(a.quiet, a.progress);
   std::unique_ptr<render::RenderSession> session;  // one mesh set for both plants
   std::unique_ptr<engine::RunObserver> kin_rec, dyn_rec;

@@ -158,6 +158,8 @@ int OpenForReading(const std::string& path) {
 
 }  // namespace
 
+std::string DocumentLabel(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
 std::string ReadDocumentFile(const std::string& path, std::string_view what) {
   const int fd = OpenForReading(path);
   struct FdCloser {

@@ -22,6 +22,9 @@ inline constexpr int kMaxDocumentDepth = 64;  // nested maps and sequences
 // SceneError at PATH:1:1 (key "<file>"); `what` names the document ("scene").
 std::string ReadDocumentFile(const std::string& path, std::string_view what);
 
+// How errors and source_path name the document at `path`: "<stdin>" for "-", else the path.
+std::string DocumentLabel(const std::string& path);
+
 // The one document of a file. `what` names it in messages ("scene") and `keys_hint` says
 // what its top-level map holds ("name, start and goal"). Text over kMaxDocumentBytes or
 // nested deeper than kMaxDocumentDepth is a SceneError before it is parsed.

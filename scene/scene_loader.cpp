@@ -94,7 +94,7 @@ ValidScene SceneFromDocument(const config::Node& root, const std::string& file_l
 
 ValidScene LoadScene(const std::string& path, const std::vector<config::Override>& overrides) {
   const std::string text = config::ReadDocumentFile(path, "scene");
-  return LoadSceneFromString(text, path == "-" ? "<stdin>" : path, overrides);
+  return LoadSceneFromString(text, config::DocumentLabel(path), overrides);
 }
 
 }  // namespace testbed::scene

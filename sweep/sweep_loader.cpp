@@ -361,7 +361,7 @@ SweepDefinition LoadSweepFromString(const std::string& text, const std::string& 
 
 SweepDefinition LoadSweep(const std::string& path) {
   const std::string text = config::ReadDocumentFile(path, "sweep");
-  return LoadSweepFromString(text, path == "-" ? "<stdin>" : path);
+  return LoadSweepFromString(text, config::DocumentLabel(path));
 }
 
 }  // namespace testbed::sweep
