@@ -19,6 +19,7 @@ find_package(Bullet REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of plug-in libraries
 find_package(Threads REQUIRED)
 
 option(TESTBED_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
@@ -96,6 +97,16 @@ function(testbed_add_library layer)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
+# The plug-in C interface (plugin/controller_plugin.h): header only, no dependency. A
+# plug-in links testbed::plugin and includes "plugin/controller_plugin.h".
+add_library(testbed_plugin INTERFACE)
+add_library(testbed::plugin ALIAS testbed_plugin)
+set_target_properties(testbed_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(testbed_plugin INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/testbed>)
+install(TARGETS testbed_plugin EXPORT testbedTargets)
+
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(math)
@@ -109,7 +120,7 @@ add_subdirectory(app)
 
 # --- installation: libraries, public headers, the command line, assets, CMake package ---
 # A header that needs a private dependency (Bullet, yaml-cpp) is not installed.
-install(DIRECTORY common config math controllers scene engine outputs render sweep app
+install(DIRECTORY common config math plugin controllers scene engine outputs render sweep app
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/testbed
   FILES_MATCHING PATTERN "*.h"
   PATTERN "bullet_shapes.h" EXCLUDE

@@ -114,6 +114,27 @@ struct Codec<std::string> {
   bool Declares(const KeyPath&, size_t) const { return false; }
 };
 
+// A free-form map the testbed does not interpret (a plug-in's params): kept as read, any
+// keys, values and nesting; an empty value is an empty map. `--set` may reach below it.
+template <>
+struct Codec<Node> {
+  static constexpr bool kNested = false;
+  void Read(const Node& n, const std::string& path, const FieldInfo&, Node* v) const {
+    if (n.IsNull()) {
+      *v = Node::Map(n.source);
+      return;
+    }
+    if (!n.IsMap()) Fail(n, path, "expected a map, found " + n.Describe());
+    *v = n;
+  }
+  std::optional<Node> Write(const Node& v, const FieldInfo&) const { return v; }
+  MaybeIssue Check(const Node&, const std::string&, const FieldInfo&) const { return std::nullopt; }
+  std::string Type(const FieldInfo&) const { return "map"; }
+  std::string Constraints(const FieldInfo&) const { return {}; }
+  void Document(const std::string&, const FieldInfo&, DocTables*) const {}
+  bool Declares(const KeyPath&, size_t) const { return true; }
+};
+
 // Fixed-length vectors of numbers: a sequence of exactly N.
 template <int R, int O, int MR, int MC>
 struct Codec<Eigen::Matrix<double, R, 1, O, MR, MC>> {

@@ -72,8 +72,11 @@ class MapSchema {
   // that are sequences elsewhere).
   template <class T>
   MapSchema& Map(std::string_view key, T S::*member, const MapSchema<T>& schema, FieldInfo info = {}) {
-    return Add(std::make_shared<FieldEntry<T, MapCodec<T>>>(
-        key, Getter<T>([member](S& s) -> T& { return s.*member; }), std::move(info), MapCodec<T>{&schema}));
+    return Map<T>(key, Getter<T>([member](S& s) -> T& { return s.*member; }), schema, std::move(info));
+  }
+  template <class T>
+  MapSchema& Map(std::string_view key, Getter<T> get, const MapSchema<T>& schema, FieldInfo info = {}) {
+    return Add(std::make_shared<FieldEntry<T, MapCodec<T>>>(key, std::move(get), std::move(info), MapCodec<T>{&schema}));
   }
   template <class V>
   MapSchema& Variant(std::string_view key, V S::*member, VariantInfo info) {

@@ -31,6 +31,16 @@ std::unique_ptr<ControllerState> ControlStack::MakeState() const {
   return state;
 }
 
+std::vector<double> ControlStack::RunValues(const ControllerState& state) const {
+  return nominal_->RunValues(*static_cast<const StackState&>(state).nominal);
+}
+
+ControlOutput ControlStack::NonFinite(const Observation& obs, ControllerState* state) const {
+  ControlOutput out = nominal_->Compute(obs, static_cast<StackState&>(*state).nominal.get());
+  out.u_nominal = out.u;
+  return out;
+}
+
 ControlOutput ControlStack::DoCompute(const Observation& obs, ControllerState* state) const {
   StackState& s = static_cast<StackState&>(*state);
   ControlOutput out = nominal_->Compute(obs, s.nominal.get());

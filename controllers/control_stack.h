@@ -29,9 +29,14 @@ class ControlStack final : public Controller {
 
   const Controller& nominal() const { return *nominal_; }
   std::unique_ptr<ControllerState> MakeState() const override;
+  // The nominal law's.
+  const LawDiagnostics& Diagnostics() const override { return nominal_->Diagnostics(); }
+  std::vector<double> RunValues(const ControllerState& state) const override;
 
  protected:
   ControlOutput DoCompute(const Observation& obs, ControllerState* state) const override;
+  // The nominal law's, with no filter run.
+  ControlOutput NonFinite(const Observation& obs, ControllerState* state) const override;
 
  private:
   std::unique_ptr<Controller> nominal_;

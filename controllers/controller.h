@@ -1,18 +1,21 @@
-// A feedback law for the bicycle model, as a run composes it: a nominal controller (SDRE
-// with a shaped cost, or the LQR baseline) and optional input filters (control_stack.h).
-// A Controller is constant (the model); what changes between control steps lives in the
-// ControllerState it makes (the context), so one controller serves any number of runs.
+// A feedback law for the bicycle model, as a run composes it: a nominal law (SDRE with a
+// shaped cost, the LQR baseline, pure pursuit, a plug-in) and optional input filters
+// (control_stack.h). A Controller is constant (the model); what changes between control
+// steps lives in the ControllerState it makes (the context), so one controller serves any
+// number of runs. Each law declares what it writes besides its input (law_diagnostics.h).
 #pragma once
 
-#include <optional>
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
 
 #include "config/validation_proof.h"
 #include "controllers/bicycle_model.h"
 #include "controllers/controller_config.h"
+#include "controllers/law_diagnostics.h"
 #include "controllers/observation.h"
-#include "math/care_options.h"
 
 namespace testbed::controllers {
 
@@ -36,13 +39,10 @@ struct FilterStep {
 };
 
 struct ControlOutput {
-  InputVector u = InputVector::Zero();                          // commanded (a, ω)
+  InputVector u = InputVector::Zero();          // commanded (a, ω) (m/s², rad/s)
   InputVector u_nominal = InputVector::Zero();  // the nominal law's u, before any filter
-  Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e) used
-  math::CareStatus status = math::CareStatus::kOk;              // this step's Riccati status
-  bool fallback = false;          // u came from the documented fallback (counted as a failure)
-  bool warm_solve = false;        // the warm-started Riccati path answered
-  double relative_residual = 0.0; // this step's Riccati residual (dimensionless)
+  std::vector<double> step_values;  // the nominal law's LawDiagnostics::step, in order
+  bool warm_solve = false;          // answered from a warm start (SDRE's Riccati path)
   FilterStep filter;
 };
 
@@ -52,19 +52,33 @@ class Controller {
 
   virtual std::unique_ptr<ControllerState> MakeState() const = 0;
 
+  // What the law writes besides its input; none by default.
+  virtual const LawDiagnostics& Diagnostics() const;
+  // The run's values of Diagnostics().run so far (after the last control step: the run's).
+  virtual std::vector<double> RunValues(const ControllerState& state) const;
+
   // One control step. Never throws for numerical trouble: a non-finite measured state
-  // gives u = 0, status kInvalidInput and `fallback`; each controller documents its own
-  // fallback for the rest.
+  // gives u = 0 (NonFinite()); each controller documents its own fallback for the rest.
+  // A law that cannot compute (a plug-in's error) throws LawError.
   ControlOutput Compute(const Observation& obs, ControllerState* state) const;
 
  protected:
   // Compute with a finite measured state.
   virtual ControlOutput DoCompute(const Observation& obs, ControllerState* state) const = 0;
+  // The output for a non-finite measured state: u = 0, every step value NaN.
+  virtual ControlOutput NonFinite(const Observation& obs, ControllerState* state) const;
+};
+
+// A law could not compute a step: the run fails (exit 1, a sweep's error row).
+class LawError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // The nominal law the configuration names, for a robot of this wheelbase (m). Throws
 // config::ConfigError for a configuration that ValidateController rejects, unless given
-// the proof that it was checked as part of its scene.
+// the proof that it was checked as part of its scene; a plug-in is loaded and probed
+// whatever the proof (its errors name `library` or `params`).
 std::unique_ptr<Controller> MakeController(const ControllerConfig& config, double wheelbase,
                                            std::optional<config::ValidationProof> proof = std::nullopt);
 

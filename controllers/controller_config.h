@@ -1,17 +1,20 @@
 // The controller block of a scene as plain configuration: the nominal law (SDRE with one
-// of the cost shapings, or the paper's LQR baseline), the weights Q and R, and the Riccati
-// solver's acceptance thresholds. A new cost is one struct here, one evaluation in
-// cost_shaping.cpp and one schema entry in controller_config.cpp.
+// of the cost shapings and the paper's LQR baseline, each with its weights Q and R and the
+// Riccati solver's acceptance thresholds; pure pursuit; or a plug-in) and the safety
+// filter. A new cost is one struct here, one evaluation in cost_shaping.cpp and one schema
+// entry in controller_config.cpp; a new law, README "Where a new thing goes".
 // Units, bounds and meanings of the fields: the schema (controllers/controller_config.cpp),
 // printed by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <variant>
 
 #include "config/config_issue.h"
+#include "config/node.h"
 #include "config/schema_fwd.h"
 #include "controllers/safety_filter_config.h"
 #include "math/care_options.h"
@@ -53,37 +56,70 @@ struct WorkingPoint {
   double phi = 0.33;
 };
 
+// What the laws that solve a Riccati equation (SDRE, LQR) are weighted by: the base state
+// weights Q, the input weights R and the solver's acceptance thresholds (`controller.Q`,
+// `.R`, `.riccati`).
+struct RiccatiWeights {
+  Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};
+  Eigen::Vector2d r_diag = {5.0, 5.0};
+  math::CareOptions riccati;
+};
+
 struct SdreConfig {
   static constexpr std::string_view kName = "sdre";
   CostConfig cost;
   Eigen::Vector3d alpha = {0.3, 0.7, 0.5};
   double epsilon = 1e-3;
   double v_floor = 0.01;
+  RiccatiWeights weights;
 };
 
 struct LqrConfig {
   static constexpr std::string_view kName = "lqr";
   WorkingPoint working_point;
+  RiccatiWeights weights;
 };
 
-using LawConfig = std::variant<SdreConfig, LqrConfig>;
+// Pure pursuit of the goal with time-to-collision braking (controllers/pure_pursuit_controller.h).
+struct PurePursuitConfig {
+  static constexpr std::string_view kName = "pure_pursuit";
+  double lookahead = 1.0;
+  double cruise_speed = 1.0;
+  double slow_radius = 1.0;
+  double speed_gain = 2.0;
+  double steer_gain = 5.0;
+  double ttc_brake = 1.5;
+  double margin = 0.1;
+};
+
+// A law from a shared library (plugin/controller_plugin.h, docs/controllers.md).
+struct PluginConfig {
+  static constexpr std::string_view kName = "plugin";
+  std::string library;         // absolute once loaded
+  std::string library_sha256;  // the library's SHA-256 (hex); "" in code: not pinned
+  config::Node params = config::Node::Map({});  // handed to the plug-in as JSON
+};
+
+using LawConfig = std::variant<SdreConfig, LqrConfig, PurePursuitConfig, PluginConfig>;
 
 struct ControllerConfig {
   LawConfig law;  // `type`
-  Eigen::Matrix<double, 5, 1> q_base = {50, 50, 1, 1, 30};
-  Eigen::Vector2d r_diag = {5.0, 5.0};
-  math::CareOptions riccati;
   SafetyFilterConfig safety_filter;
 };
 
-std::string_view LawName(const LawConfig& law);    // "sdre", "lqr"
+std::string_view LawName(const LawConfig& law);    // "sdre", "lqr", ...
 std::string_view CostName(const CostConfig& cost);  // "ppf", ...
-// The SDRE's cost, or nothing for LQR.
+// The SDRE's cost, or nothing for another law.
 std::optional<std::string_view> CostNameOf(const ControllerConfig& config);
+// The Riccati laws' weights, or nothing for another law.
+const RiccatiWeights* WeightsOf(const LawConfig& law);
+RiccatiWeights* WeightsOf(LawConfig* law);
 
 const config::MapSchema<ControllerConfig>& SchemaOf(config::Tag<ControllerConfig>);
 const config::MapSchema<SdreConfig>& SchemaOf(config::Tag<SdreConfig>);
 const config::MapSchema<LqrConfig>& SchemaOf(config::Tag<LqrConfig>);
+const config::MapSchema<PurePursuitConfig>& SchemaOf(config::Tag<PurePursuitConfig>);
+const config::MapSchema<PluginConfig>& SchemaOf(config::Tag<PluginConfig>);
 const config::MapSchema<WorkingPoint>& SchemaOf(config::Tag<WorkingPoint>);
 const config::MapSchema<PpfCost>& SchemaOf(config::Tag<PpfCost>);
 const config::MapSchema<Mohammadi2016Cost>& SchemaOf(config::Tag<Mohammadi2016Cost>);
@@ -93,7 +129,8 @@ const config::MapSchema<NoCost>& SchemaOf(config::Tag<NoCost>);
 // Every rule of the controller block, for a robot of this wheelbase (m): the declared
 // bounds, α (the SDC pair must stay controllable) and, for LQR, a stabilising Riccati
 // solution at the working point (the safety filter's rule on the control period is
-// ValidateSafetyFilter's). Keys relative to `controller`.
+// ValidateSafetyFilter's). A plug-in's library and params are checked when it is loaded
+// (MakeController), not here: checking runs its code. Keys relative to `controller`.
 config::MaybeIssue ValidateController(const ControllerConfig& config, double wheelbase);
 
 }  // namespace testbed::controllers

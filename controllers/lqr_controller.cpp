@@ -48,18 +48,20 @@ LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
 
 LqrController::LqrController(const ControllerConfig& config, double wheelbase,
                              std::optional<config::ValidationProof> proof)
-    : q_base_(config.q_base),
-      gain_(SolveLqr(Validated(config, wheelbase, proof).working_point, wheelbase, config.q_base,
-                     config.r_diag, config.riccati).K) {}
+    : LqrController(Validated(config, wheelbase, proof), wheelbase) {}
+
+LqrController::LqrController(const LqrConfig& lqr, double wheelbase)
+    : q_base_(lqr.weights.q_base),
+      gain_(SolveLqr(lqr.working_point, wheelbase, lqr.weights.q_base, lqr.weights.r_diag, lqr.weights.riccati).K) {}
 
 std::unique_ptr<ControllerState> LqrController::MakeState() const {
-  return std::make_unique<ControllerState>();
+  return std::make_unique<RiccatiLawState>();
 }
 
-ControlOutput LqrController::DoCompute(const Observation& obs, ControllerState*) const {
+ControlOutput LqrController::DoCompute(const Observation& obs, ControllerState* state) const {
   ControlOutput out;
   out.u = -gain_ * ErrorCoordinates(obs.state, obs.goal);
-  out.q_diag = q_base_;
+  SetRiccatiStep(q_base_, math::CareStatus::kOk, 0.0, false, static_cast<RiccatiLawState*>(state), &out);
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "config/validation_proof.h"
 #include "controllers/controller.h"
+#include "controllers/riccati_diagnostics.h"
 
 namespace testbed::controllers {
 
@@ -33,11 +34,16 @@ class LqrController final : public Controller {
 
   const Eigen::Matrix<double, 2, 5>& gain() const { return gain_; }
   std::unique_ptr<ControllerState> MakeState() const override;
+  const LawDiagnostics& Diagnostics() const override { return RiccatiDiagnostics(); }
+  std::vector<double> RunValues(const ControllerState& state) const override { return RiccatiRunValues(state); }
 
  protected:
   ControlOutput DoCompute(const Observation& obs, ControllerState* state) const override;
+  ControlOutput NonFinite(const Observation&, ControllerState* state) const override { return RiccatiNonFinite(state); }
 
  private:
+  LqrController(const LqrConfig& lqr, double wheelbase);  // checked
+
   Eigen::Matrix<double, 5, 1> q_base_;
   Eigen::Matrix<double, 2, 5> gain_;
 };

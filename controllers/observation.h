@@ -1,5 +1,5 @@
-// What a controller sees at a control step: time, the robot's measured state and its
-// geometry, the goal, and per known obstacle its measured centre, velocity and footprint,
+// What a controller sees at a control step: time, the robot's measured state, geometry and
+// input limits, the goal and its tolerance, the control period, and per known obstacle its measured centre, velocity and footprint,
 // whether this step's measurement holds it and how old the one used is. Without a sensing
 // block every obstacle is there, exactly and freshly; with one (engine/sensing_model.h),
 // obstacles never measured or now out of range or view are left out.
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/input_limits.h"
 #include "controllers/robot_geometry.h"
 
 namespace testbed::controllers {
@@ -38,8 +39,11 @@ struct Observation {
   double time = 0.0;                                     // s
   StateVector state = StateVector::Zero();               // measured s
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();        // (x_d, y_d) (m)
+  double goal_tolerance = 0.1;                           // reached when closer than this (m)
   std::vector<ObstacleObservation> obstacles;
   RobotGeometry robot;
+  InputLimits limits;
+  double control_period = 0.01;                          // the input is held this long (s)
 };
 
 // The centre of the obstacle nearest to `xy` (m), held ones included, or nothing when the

@@ -31,28 +31,26 @@ ControlOutput SdreController::DoCompute(const Observation& obs, ControllerState*
   SdreState& memory = static_cast<SdreState&>(*state);
   const StateVector e = ErrorCoordinates(obs.state, obs.goal);
   const Eigen::Vector2d xy = obs.state.head<2>();
-  ControlOutput out;
-  out.q_diag = ShapedQDiagonal(sdre().cost, {config_.q_base, sdre().epsilon, e, xy,
-                                            NearestObstacleCentre(xy, obs.obstacles)});
+  const RiccatiWeights& w = sdre().weights;
+  const Eigen::Matrix<double, 5, 1> q_diag =
+      ShapedQDiagonal(sdre().cost, {w.q_base, sdre().epsilon, e, xy, NearestObstacleCentre(xy, obs.obstacles)});
 
   // Fixed-size solver: no heap allocation on the per-step hot path.
-  const Eigen::Matrix<double, 5, 5> Q = out.q_diag.asDiagonal();
-  const Eigen::Matrix2d R = config_.r_diag.asDiagonal();
+  const Eigen::Matrix<double, 5, 5> Q = q_diag.asDiagonal();
+  const Eigen::Matrix2d R = w.r_diag.asDiagonal();
   const SdcMatrixA A = SdcA(obs.state, sdc_);
   // The cold path while the warm start is empty; a failed solve leaves it as it was.
-  const math::CareResult5x2 result =
-      math::SolveCareWarm5x2(A, SdcB(), Q, R, &memory.care, config_.riccati);
-  out.status = result.status;
-  out.relative_residual = result.relative_residual;
-
-  if (result.status == math::CareStatus::kOk) {
+  const math::CareResult5x2 result = math::SolveCareWarm5x2(A, SdcB(), Q, R, &memory.care, w.riccati);
+  ControlOutput out;
+  const bool ok = result.status == math::CareStatus::kOk;
+  SetRiccatiStep(q_diag, result.status, result.relative_residual, !ok, &memory, &out);
+  if (ok) {
     memory.last_k = result.K;
     out.warm_solve = result.used_warm_start;
     out.u = -result.K * e;
     return out;
   }
   // Documented fallback: hold the last stabilising gain; with none yet, command zero.
-  out.fallback = true;
   out.u = memory.last_k ? InputVector(-*memory.last_k * e) : InputVector::Zero();
   return out;
 }

@@ -6,7 +6,8 @@ set(layers
   "common:"
   "config:"
   "math:"
-  "controllers: math config"
+  "plugin:"                          # the plug-in C interface: no project header
+  "controllers: math config common plugin"  # common: loading a plug-in (shared_library.h)
   "scene: controllers common"        # a scene's name names its output directory (common/output_names.h)
   "engine: scene"
   "outputs: engine"

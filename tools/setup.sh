@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libbullet-dev libyaml-cpp-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libssl-dev
           libslicot-dev liblapack-dev libblas-dev gnuplot-nox
           parallel  # GNU parallel: sharded sweeps (tools/cluster/parallel.sh)
           libosmesa6-dev libassimp-dev libpng-dev ffmpeg libfreetype-dev fonts-dejavu-core
