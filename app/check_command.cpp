@@ -12,6 +12,7 @@
 #include "config/yaml_document.h"
 #include "outputs/expectations.h"
 #include "outputs/output_stage.h"
+#include "scene/law_loader.h"
 #include "scene/scene_loader.h"
 
 namespace testbed::app {
@@ -35,6 +36,7 @@ std::vector<scene::ValidScene> LoadAll(const CheckArgs& a) {
     const std::string& path = a.scenes[i];
     const std::string text = config::ReadDocumentFile(path, "scene");  // kept: standard input is read once
     loaded.push_back(scene::LoadSceneFromString(text, config::DocumentLabel(path), a.overrides));
+    scene::LoadLaw(loaded.back());  // a plug-in that cannot load: exit 2, nothing run
     if (a.out.empty()) continue;
     for (size_t k = 0; k < i; ++k) {
       if (loaded[k]->name != loaded[i]->name) continue;

@@ -14,6 +14,7 @@
 #include "app/run_summary.h"
 #include "app/timed_run.h"
 #include "outputs/output_stage.h"
+#include "scene/law_loader.h"
 #include "scene/scene_loader.h"
 
 namespace testbed::app {
@@ -49,6 +50,7 @@ CLI::App* AddCompareCommand(CLI::App* app, CompareArgs* a) {
 
 int RunCompareCommand(const CompareArgs& a) {
   const scene::ValidScene given = scene::LoadScene(a.scene, a.overrides);
+  scene::LoadLaw(given);  // a plug-in that cannot load: exit 2, nothing run
   const scene::Scene& scene = given;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / (scene.name + "-compare")
                                                   : std::filesystem::path(a.out);

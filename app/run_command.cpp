@@ -14,6 +14,7 @@
 #include "app/run_summary.h"
 #include "app/timed_run.h"
 #include "outputs/output_stage.h"
+#include "scene/law_loader.h"
 #include "scene/scene_loader.h"
 
 namespace testbed::app {
@@ -37,6 +38,7 @@ CLI::App* AddRunCommand(CLI::App* app, RunArgs* a) {
 
 int RunRunCommand(const RunArgs& a) {
   const scene::ValidScene valid = scene::LoadScene(a.scene, a.overrides);
+  scene::LoadLaw(valid);  // a plug-in that cannot load: exit 2, nothing run
   const scene::Scene& scene = valid;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / scene.name
                                                   : std::filesystem::path(a.out);

@@ -6,7 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "controllers/riccati_diagnostics.h"
 #include "math/quantile.h"
+#include "outputs/number_text.h"
 #include "outputs/run_plots.h"
 
 namespace testbed::app {
@@ -37,6 +39,9 @@ void PrintSummary(const scene::Scene& scene, const engine::RunMetrics& m, double
   std::printf("scene %s (%s plant, %s", scene.name.c_str(), std::string(ToString(scene.plant)).c_str(),
               std::string(controllers::LawName(scene.controller.law)).c_str());
   if (const auto cost = controllers::CostNameOf(scene.controller)) std::printf(" cost %s", std::string(*cost).c_str());
+  if (const auto* plugin = std::get_if<controllers::PluginConfig>(&scene.controller.law)) {
+    std::printf(" %s", plugin->library.c_str());
+  }
   std::printf(")\n");
   PrintCollision(m);
   if (std::isfinite(m.min_clearance)) {
@@ -48,7 +53,14 @@ void PrintSummary(const scene::Scene& scene, const engine::RunMetrics& m, double
   std::printf("  path length     %.4f m   final error %.4f m\n", m.path_length, m.final_error);
   std::printf("  max |a|, |w|    %.4f m/s^2, %.4f rad/s   admissible %s\n", m.max_abs_a, m.max_abs_omega,
               m.admissible ? "yes" : "no");
-  std::printf("  riccati         %ld failures of %ld control steps\n", m.riccati_failures, m.control_steps);
+  for (size_t i = 0; i < m.law_columns.size() && i < m.law_values.size(); ++i) {
+    const std::string& name = m.law_columns[i].name;
+    if (name == controllers::kRiccatiFailures) {
+      std::printf("  riccati         %.0f failures of %ld control steps\n", m.law_values[i], m.control_steps);
+    } else {
+      std::printf("  %-15s %s\n", name.c_str(), outputs::NumberText(m.law_values[i]).c_str());
+    }
+  }
   if (m.max_tilt > 0.1) {
     std::printf("  max tilt        %.3f rad at t=%.3f s%s\n", m.max_tilt, m.max_tilt_time,
                 m.max_tilt > 1.5707963 ? " (ROLLED OVER)" : "");

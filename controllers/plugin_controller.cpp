@@ -97,14 +97,14 @@ std::string ParamsJson(const config::Node& params) { return JsonOf(params).dump(
 // One run's instance and the buffers its calls fill (no allocation per step).
 class PluginController::InstanceState final : public ControllerState {
  public:
-  InstanceState(std::shared_ptr<const common::SharedLibrary> library, const testbed_controller_plugin* api,
+  InstanceState(std::shared_ptr<const common::SharedLibrary> library, const testbed_controller_plugin_api* api,
                 void* created, size_t steps, size_t runs)
       : library_(std::move(library)), api_(api), instance(created), step(steps), run(runs, 0.0) {}
   ~InstanceState() override { api_->destroy(instance); }
 
  private:
   std::shared_ptr<const common::SharedLibrary> library_;  // outlives the instance
-  const testbed_controller_plugin* api_;
+  const testbed_controller_plugin_api* api_;
 
  public:
   void* instance;
@@ -142,7 +142,7 @@ PluginController::PluginController(const ControllerConfig& config, double wheelb
     Refuse("library", "built for plug-in ABI " + std::to_string(api_->abi_major) + "." + std::to_string(api_->abi_minor) +
                           "; this testbed loads ABI " + std::to_string(TESTBED_PLUGIN_ABI_MAJOR) + ".x");
   }
-  if (api_->size < sizeof(testbed_controller_plugin) || !api_->create || !api_->compute || !api_->destroy) {
+  if (api_->size < sizeof(testbed_controller_plugin_api) || !api_->create || !api_->compute || !api_->destroy) {
     Refuse("library", "its entry points are incomplete (create, compute and destroy are all needed)");
   }
   params_json_ = ParamsJson(plugin->params);

@@ -49,7 +49,7 @@ class PluginController final : public Controller {
   class InstanceState;
 
   std::shared_ptr<const common::SharedLibrary> library_;
-  const testbed_controller_plugin* api_ = nullptr;
+  const testbed_controller_plugin_api* api_ = nullptr;
   std::string library_path_;
   std::string sha256_;
   std::string params_json_;

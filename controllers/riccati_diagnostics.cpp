@@ -17,7 +17,7 @@ const LawDiagnostics& RiccatiDiagnostics() {
     d.step.push_back(status);
     d.step.push_back({"riccati_residual", K::kNumber, {}});
     d.step.push_back({"fallback", K::kFlag, {}});
-    d.run.push_back({"riccati_failures", K::kCount, {}});
+    d.run.push_back({kRiccatiFailures, K::kCount, {}});
     return d;
   }();
   return diagnostics;

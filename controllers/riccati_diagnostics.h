@@ -12,6 +12,7 @@
 namespace testbed::controllers {
 
 const LawDiagnostics& RiccatiDiagnostics();
+inline constexpr const char* kRiccatiFailures = "riccati_failures";  // the run value's name
 
 // The state of a Riccati law over a run: what its run value counts.
 struct RiccatiLawState : ControllerState {

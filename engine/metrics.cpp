@@ -36,10 +36,15 @@ MetricsAccumulator::MetricsAccumulator(const scene::Scene& scene)
   if (scene::HasSensing(scene.sensing)) m_.sensing.emplace();
 }
 
-void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool riccati_failed,
-                                   bool warm_solve) {
+std::optional<double> RunMetrics::LawValue(std::string_view name) const {
+  for (size_t i = 0; i < law_columns.size() && i < law_values.size(); ++i) {
+    if (law_columns[i].name == name) return law_values[i];
+  }
+  return std::nullopt;
+}
+
+void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool warm_solve) {
   ++m_.control_steps;
-  if (riccati_failed) ++m_.riccati_failures;
   if (warm_solve) ++m_.warm_solves;
   if (saturated) ++m_.saturated_steps;
   m_.max_abs_a = std::max(m_.max_abs_a, std::abs(u[controllers::kAccel]));
@@ -155,7 +160,10 @@ void MetricsAccumulator::OnSensing(const StateVector& s, const std::vector<Eigen
   m.state_error_max = m.state_error_max.cwiseMax(e.cwiseAbs());
 }
 
-RunMetrics MetricsAccumulator::Finish() {
+RunMetrics MetricsAccumulator::Finish(std::vector<controllers::DiagnosticColumn> law_columns,
+                                      std::vector<double> law_values) {
+  m_.law_columns = std::move(law_columns);
+  m_.law_values = std::move(law_values);
   if (m_.sensing) {
     SensingMetrics& m = *m_.sensing;
     if (m.shown_pairs > 0) {

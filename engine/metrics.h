@@ -1,6 +1,6 @@
 // Metrics of a run (spec "Metrics of a run", paper Tables 1–4), accumulated step by
 // step: collisions, clearance, reach and settle times, path length, input size and
-// variation, admissibility, Riccati failures, numerical trouble.
+// variation, admissibility, numerical trouble, and the law's own run values.
 #pragma once
 
 #include <Eigen/Core>
@@ -85,7 +85,6 @@ struct RunMetrics {
   bool admissible = true;                   // inputs and states stayed within limits
   long inadmissible_control_steps = 0;      // control steps breaking any limit
   std::array<LimitRecord, kLimitCount> limits;  // by Limit
-  long riccati_failures = 0;                // control steps without a stabilising solution
   long control_steps = 0;
   long warm_solves = 0;                     // control steps solved by the warm path
   long saturated_steps = 0;                 // control steps where saturation clipped u
@@ -96,6 +95,11 @@ struct RunMetrics {
   bool stopped_early = false;               // collision stop or numerical failure
   std::optional<FilterMetrics> filter;      // with a safety filter
   std::optional<SensingMetrics> sensing;    // with a sensing block
+  // The nominal law's run values (e.g. SDRE's riccati_failures), as it declares them.
+  std::vector<controllers::DiagnosticColumn> law_columns;
+  std::vector<double> law_values;
+  // The value of the law's run value `name`, if it declares one.
+  std::optional<double> LawValue(std::string_view name) const;
 };
 
 // Feeds RunMetrics from the simulation loop; finish() completes the derived metrics.
@@ -103,8 +107,7 @@ class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const scene::Scene& scene);
 
-  void OnControl(const controllers::InputVector& commanded, bool saturated, bool riccati_failed,
-                 bool warm_solve);
+  void OnControl(const controllers::InputVector& commanded, bool saturated, bool warm_solve);
   // After each physics step (and once at t = 0 with u = 0 before any step).
   void OnState(double t, const controllers::StateVector& s, const controllers::InputVector& applied);
   void OnFilter(double t, const controllers::FilterStep& step);
@@ -125,7 +128,8 @@ class MetricsAccumulator {
     }
   }
 
-  RunMetrics Finish();
+  // The run's metrics, with the law's run values after its last control step.
+  RunMetrics Finish(std::vector<controllers::DiagnosticColumn> law_columns, std::vector<double> law_values);
 
  private:
   const scene::Scene& scene_;

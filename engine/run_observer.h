@@ -13,7 +13,6 @@
 #include "controllers/observation.h"
 #include "controllers/robot_geometry.h"
 #include "engine/sensing_sample.h"
-#include "math/care_options.h"
 
 namespace testbed::engine {
 
@@ -25,10 +24,7 @@ struct ControlSample {
   controllers::InputVector applied = controllers::InputVector::Zero();    // after saturation
   std::vector<Eigen::Vector2d> obstacles;                        // centres (m)
   std::vector<double> clearances;  // per obstacle: planar signed distance to the robot (m)
-  Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e)
-  math::CareStatus status = math::CareStatus::kOk;
-  double relative_residual = 0.0;
-  bool fallback = false;
+  std::vector<double> law_values;  // the nominal law's step diagnostics (LawDiagnostics::step)
   controllers::InputVector nominal = controllers::InputVector::Zero();  // before the filter
   controllers::FilterStep filter;                                 // what the filter did
   std::optional<SensingSample> sensing;  // what the controller was shown, with a sensing block

@@ -59,7 +59,10 @@ bool Saturate(const scene::RobotConfig& robot, InputVector* u) {
 controllers::Observation ObservationTemplate(const scene::Scene& scene) {
   controllers::Observation obs;
   obs.goal = scene.goal.position;
+  obs.goal_tolerance = scene.goal.tolerance;
   obs.robot = scene::GeometryOf(scene.robot);
+  obs.limits = scene::InputLimitsOf(scene.robot);
+  obs.control_period = scene.control_period;
   for (const scene::ObstacleConfig& o : scene.obstacles) {
     controllers::ObstacleObservation ob;
     ob.footprint = scene::FootprintOf(o.shape);
@@ -174,17 +177,14 @@ void ControlStep(const scene::Scene& scene, long j, double t, RunState* rs, RunO
   for (size_t i = 0; i < rs->obstacles.size(); ++i) sample.clearances[i] = rs->world.Clearance(static_cast<int>(i));
   const controllers::Observation& obs = Observe(scene, j, t, rs, &sample);
   if (observer) observer->OnObservation(obs);
-  const controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
+  controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
   sample.commanded = out.u;
   sample.applied = out.u;
   const bool saturated = scene.robot.saturate_inputs && Saturate(scene.robot, &sample.applied);
-  sample.q_diag = out.q_diag;
-  sample.status = out.status;
-  sample.relative_residual = out.relative_residual;
-  sample.fallback = out.fallback;
+  sample.law_values = std::move(out.step_values);
   sample.nominal = out.u_nominal;
   sample.filter = out.filter;
-  rs->metrics.OnControl(sample.commanded, saturated, out.fallback, out.warm_solve);
+  rs->metrics.OnControl(sample.commanded, saturated, out.warm_solve);
   rs->metrics.OnFilter(t, out.filter);
   if (rs->sensing) {
     sample.applied = rs->sensing->Delay(sample.applied, &rs->sensing_state);
@@ -202,6 +202,13 @@ void Show(RunObserver* observer, double t, const StateVector& s, const RunState&
   if (observer->WantsBodyPoses()) {
     if (const auto poses = rs.plant->BodyPoses()) observer->OnBodyPoses(t, *poses);
   }
+}
+
+// The metrics, with the law's run values, and the trajectory's law columns.
+void Finish(RunState* rs) {
+  rs->result.law_columns = rs->controller.Diagnostics().step;
+  rs->result.metrics =
+      rs->metrics.Finish(rs->controller.Diagnostics().run, rs->controller.RunValues(*rs->controller_state));
 }
 
 }  // namespace
@@ -234,7 +241,7 @@ RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer) {
 
   if (auto why = UpdatePoses(scene, 0.0, &rs)) {  // an obstacle's motion, at once
     rs.metrics.OnNumericalFailure(0.0, *why);
-    rs.result.metrics = rs.metrics.Finish();
+    Finish(&rs);
     return std::move(rs.result);
   }
   bool hit = SenseContacts(0.0, 0.0, &rs);
@@ -262,7 +269,7 @@ RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer) {
     rs.metrics.OnTilt(t_next, rs.plant->tilt());
     Show(observer, t_next, s, rs);
   }
-  rs.result.metrics = rs.metrics.Finish();
+  Finish(&rs);
   return std::move(rs.result);
 }
 

@@ -16,6 +16,8 @@ namespace testbed::engine {
 struct RunResult {
   RunMetrics metrics;
   std::vector<ControlSample> trajectory;
+  // The columns of ControlSample::law_values (the nominal law's step diagnostics).
+  std::vector<controllers::DiagnosticColumn> law_columns;
 };
 
 // Builds the scene's plant (kinematic or Bullet dynamic), which does not check its part

@@ -1,5 +1,7 @@
 #include "outputs/expectations.h"
 
+#include "controllers/riccati_diagnostics.h"
+
 #include <sstream>
 
 namespace testbed::outputs {
@@ -48,10 +50,11 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
       << " m";
     fail(s);
   }
-  if (e.max_riccati_failures && m.riccati_failures > *e.max_riccati_failures) {
+  // Validation lets the key through only with a Riccati law, which declares the value.
+  const double riccati_failures = m.LawValue(controllers::kRiccatiFailures).value_or(0.0);
+  if (e.max_riccati_failures && riccati_failures > static_cast<double>(*e.max_riccati_failures)) {
     std::ostringstream s;
-    s << "expected max_riccati_failures: " << *e.max_riccati_failures << ", got "
-      << m.riccati_failures;
+    s << "expected max_riccati_failures: " << *e.max_riccati_failures << ", got " << riccati_failures;
     fail(s);
   }
   if (e.admissible && *e.admissible != m.admissible) {

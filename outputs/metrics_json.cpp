@@ -66,6 +66,22 @@ nlohmann::ordered_json SensingJson(const engine::SensingMetrics& m) {
                            {"max", Vector(m.state_error_max)}}}};
 }
 
+// A law's run value: a count as an integer, a flag as a boolean, a number (null when not
+// finite), a label as its text.
+nlohmann::ordered_json LawValueJson(const controllers::DiagnosticColumn& c, double v) {
+  using K = controllers::DiagnosticColumn::Kind;
+  switch (c.kind) {
+    case K::kCount: return static_cast<long>(v);
+    case K::kFlag: return v != 0.0;
+    case K::kLabel: {
+      const auto i = static_cast<size_t>(v);
+      return v >= 0 && i < c.labels.size() ? nlohmann::ordered_json(c.labels[i]) : nlohmann::ordered_json(nullptr);
+    }
+    case K::kNumber: break;
+  }
+  return Finite(v);
+}
+
 }  // namespace
 
 nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
@@ -76,6 +92,11 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   j["controller"] = controllers::LawName(scene.controller.law);
   const std::optional<std::string_view> cost = controllers::CostNameOf(scene.controller);
   j["cost"] = cost ? nlohmann::ordered_json(*cost) : nlohmann::ordered_json(nullptr);
+  if (const auto* plugin = std::get_if<controllers::PluginConfig>(&scene.controller.law)) {
+    j["library"] = plugin->library;
+    j["library_sha256"] = plugin->library_sha256.empty() ? nlohmann::ordered_json(nullptr)
+                                                         : nlohmann::ordered_json(plugin->library_sha256);
+  }
   j["collision"] = m.collision;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const CollisionEvent& c : m.collisions) {
@@ -109,7 +130,10 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
                                                                 {"first_time", Optional(r.first_time)}};
   }
   j["limits"] = limits;
-  j["riccati_failures"] = m.riccati_failures;
+  // The law's run values: plug-ins' are named "plugin.NAME", so they meet no key above.
+  for (size_t i = 0; i < m.law_columns.size() && i < m.law_values.size(); ++i) {
+    j[m.law_columns[i].name] = LawValueJson(m.law_columns[i], m.law_values[i]);
+  }
   j["control_steps"] = m.control_steps;
   j["warm_solves"] = m.warm_solves;
   j["saturation"] = {{"enabled", scene.robot.saturate_inputs},

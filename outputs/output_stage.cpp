@@ -22,7 +22,7 @@ void WriteRun(const RunArtefacts& run, OutputReport* report) {
   report->files.push_back(scene);
   if (run.scene->output.trajectory) {
     const std::filesystem::path csv = run.dir / kTrajectoryFile;
-    common::WriteFileAtomically(csv, TrajectoryCsv(*run.scene, run.result->trajectory));
+    common::WriteFileAtomically(csv, TrajectoryCsv(*run.scene, *run.result));
     report->files.push_back(csv);
   }
   const std::filesystem::path metrics = run.dir / kMetricsFile;

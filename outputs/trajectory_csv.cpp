@@ -50,7 +50,8 @@ void AppendSensingCells(std::string* out, const engine::SensingSample& m) {
   }
 }
 
-void AppendRow(std::string* out, const ControlSample& s, bool filter) {
+void AppendRow(std::string* out, const ControlSample& s, const std::vector<controllers::DiagnosticColumn>& law,
+               bool filter) {
   auto field = [out](double v) {
     AppendNumber(out, v);
     out->push_back(',');
@@ -69,17 +70,31 @@ void AppendRow(std::string* out, const ControlSample& s, bool filter) {
     field(s.obstacles[i].y());
     field(s.clearances[i]);
   }
-  for (int i = 0; i < 5; ++i) field(s.q_diag[i]);
-  out->append(math::ToString(s.status));
-  out->push_back(',');
-  AppendNumber(out, s.relative_residual);
-  out->append(s.fallback ? ",1" : ",0");
+  for (size_t i = 0; i < law.size(); ++i) {
+    if (i > 0) out->push_back(',');
+    AppendLawValue(out, law[i], i < s.law_values.size() ? s.law_values[i] : std::nan(""));
+  }
+  if (law.empty() && !out->empty() && out->back() == ',') out->pop_back();  // no law column: none after the last
   if (filter) AppendFilterCells(out, s);
   if (s.sensing) AppendSensingCells(out, *s.sensing);
   out->push_back('\n');
 }
 
 }  // namespace
+
+void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value) {
+  using K = controllers::DiagnosticColumn::Kind;
+  switch (column.kind) {
+    case K::kNumber: AppendNumber(out, value); return;
+    case K::kCount: out->append(std::to_string(static_cast<long>(value))); return;
+    case K::kFlag: out->append(value != 0.0 ? "1" : "0"); return;
+    case K::kLabel: {
+      const auto i = static_cast<size_t>(value);
+      out->append(value >= 0 && i < column.labels.size() ? column.labels[i] : "");
+      return;
+    }
+  }
+}
 
 std::optional<double> LeastClearance(const ControlSample& s) {
   if (s.clearances.empty()) return std::nullopt;
@@ -90,12 +105,13 @@ std::string ObstacleColumn(const std::string& obstacle, const char* field) {
   return "obstacle." + obstacle + "." + field;
 }
 
-std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& trajectory) {
-  std::string out = "t,x,y,theta,v,phi,a_cmd,omega_cmd,a,omega,clearance,";
+std::string TrajectoryCsv(const Scene& scene, const engine::RunResult& run) {
+  const std::vector<ControlSample>& trajectory = run.trajectory;
+  std::string out = "t,x,y,theta,v,phi,a_cmd,omega_cmd,a,omega,clearance";
   for (const ObstacleConfig& ob : scene.obstacles) {
-    for (const char* field : {"x", "y", "clearance"}) out += ObstacleColumn(ob.name, field) + ",";
+    for (const char* field : {"x", "y", "clearance"}) out += "," + ObstacleColumn(ob.name, field);
   }
-  out += "q_x,q_y,q_theta,q_v,q_phi,riccati_status,riccati_residual,fallback";
+  for (const controllers::DiagnosticColumn& c : run.law_columns) out += "," + c.name;
   const bool filter = controllers::HasFilter(scene.controller.safety_filter);
   if (filter) {
     out += ",a_nom,omega_nom,cbf_rows,cbf_active_rows,cbf_min_barrier,cbf_slack,cbf_input_bound,cbf_limit,cbf_failed";
@@ -111,7 +127,7 @@ std::string TrajectoryCsv(const Scene& scene, const std::vector<ControlSample>& 
   }
   out += "\n";
   out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size() + (filter ? 80 : 0) + (sensing ? 60 + 90 * scene.obstacles.size() : 0)));
-  for (const ControlSample& s : trajectory) AppendRow(&out, s, filter);
+  for (const ControlSample& s : trajectory) AppendRow(&out, s, run.law_columns, filter);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // trajectory.csv: one row per control step with time, state, commanded and applied
 // inputs, the clearance (the least over obstacles), each obstacle's centre and clearance,
-// the Q diagonal used and the Riccati status.
+// the law's own columns (for SDRE and LQR the Q diagonal used and the Riccati status), the
+// safety filter's and the sensing model's.
 #pragma once
 
 #include <optional>
@@ -21,6 +22,9 @@ std::optional<double> LeastClearance(const engine::ControlSample& sample);
 
 // The CSV text (header + rows). Numbers in their shortest round-trip form (NumberText);
 // the clearance cell is empty in a scene without obstacles.
-std::string TrajectoryCsv(const scene::Scene& scene, const std::vector<engine::ControlSample>& trajectory);
+std::string TrajectoryCsv(const scene::Scene& scene, const engine::RunResult& run);
+
+// One law value as trajectory.csv writes it (appended to *out).
+void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value);
 
 }  // namespace testbed::outputs

@@ -84,8 +84,8 @@ typedef struct testbed_result {
 
 /* The entry points. One instance per run; instances of one plug-in may run on different
  * threads at once, so a plug-in keeps its mutable state in its instance, never in globals. */
-typedef struct testbed_controller_plugin {
-  uint32_t size;          /* sizeof(testbed_controller_plugin) of the plug-in */
+typedef struct testbed_controller_plugin_api {
+  uint32_t size;          /* sizeof(testbed_controller_plugin_api) of the plug-in */
   uint32_t abi_major;     /* TESTBED_PLUGIN_ABI_MAJOR the plug-in was built with */
   uint32_t abi_minor;     /* TESTBED_PLUGIN_ABI_MINOR the plug-in was built with */
   const char* name;       /* for messages */
@@ -96,11 +96,12 @@ typedef struct testbed_controller_plugin {
   /* One control step: returns 0, or nonzero with result->error set (the run fails). */
   int (*compute)(void* instance, const testbed_observation* observation, testbed_result* result);
   void (*destroy)(void* instance);
-} testbed_controller_plugin;
+} testbed_controller_plugin_api;
 
-/* The one symbol a plug-in exports. */
+/* The one symbol a plug-in exports:
+ *   TESTBED_PLUGIN_EXPORT const testbed_controller_plugin_api* testbed_controller_plugin(void); */
 #define TESTBED_PLUGIN_ENTRY "testbed_controller_plugin"
-typedef const testbed_controller_plugin* (*testbed_controller_plugin_fn)(void);
+typedef const testbed_controller_plugin_api* (*testbed_controller_plugin_fn)(void);
 
 #if defined(__GNUC__)
 #define TESTBED_PLUGIN_EXPORT __attribute__((visibility("default")))

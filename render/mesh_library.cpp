@@ -4,6 +4,7 @@
 #include <string>
 
 #include "config/config_issue.h"
+#include "config/scene_error.h"
 
 namespace testbed::render {
 namespace {
@@ -14,8 +15,8 @@ std::optional<Mesh> SceneMesh(const scene::Scene& scene, const std::string& key,
   try {
     return LoadMesh(path);
   } catch (const std::runtime_error& e) {
-    const auto place = scene.file_key_places.find(key);
-    throw config::InputError((place != scene.file_key_places.end() ? place->second : scene.source_path) +
+    const auto place = scene.key_sources.find(key);
+    throw config::InputError((place != scene.key_sources.end() ? config::PlaceText(place->second) : scene.source_path) +
                              ": " + key + ": " + e.what());
   }
 }

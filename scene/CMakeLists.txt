@@ -9,5 +9,6 @@ testbed_add_library(scene
   scene_validation.cpp
   scene_loader.cpp
   canonical_scene.cpp
-  valid_scene.cpp)
+  valid_scene.cpp
+  law_loader.cpp)
 target_link_libraries(testbed_scene PUBLIC testbed_controllers testbed_config testbed_common)

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "config/node.h"
 #include "config/enum_names.h"
 #include "config/render_output_config.h"
 #include "controllers/bicycle_model.h"
@@ -59,9 +60,10 @@ struct Scene {
   std::string name = "unnamed";
   std::string description;
   std::string source_path;          // file the scene came from ("" if built in code)
-  // Where each key naming a file (a mesh) was written, "FILE:LINE:COLUMN" (or the option),
-  // so that a problem found when the file is read names its place. Filled by the loader.
-  std::map<std::string, std::string> file_key_places;
+  // Where each key naming a file (a mesh, a plug-in's library) and a plug-in's params were
+  // written, so that a problem found when the file is read or the plug-in loaded names its
+  // place. Filled by the loader.
+  std::map<std::string, config::Source> key_sources;
   double duration = 10.0;
   double dt = 0.001;
   double control_period = 0.01;

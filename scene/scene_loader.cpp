@@ -5,6 +5,8 @@
 
 #include <utility>
 
+#include "common/file_sha256.h"
+#include "config/scalars.h"
 #include "config/yaml_document.h"
 #include "scene/scene_schema.h"
 #include "scene/scene_validation.h"
@@ -47,11 +49,17 @@ void NameUnnamedObstacles(const config::Node& root, std::vector<ObstacleConfig>*
   }
 }
 
-// The place of every mesh key the document sets (see Scene::file_key_places).
-void RecordFileKeyPlaces(const config::Node& root, Scene* scene) {
+// The place of every file key and plug-in key the document sets (see Scene::key_sources).
+void RecordKeySources(const config::Node& root, Scene* scene) {
   const auto record = [scene](const config::Node* node, const std::string& key) {
-    if (node != nullptr) scene->file_key_places[key] = config::PlaceText(node->source);
+    if (node != nullptr) scene->key_sources[key] = node->source;
   };
+  if (const config::Node* controller = root.Find("controller")) {
+    record(controller, "controller");
+    for (const char* key : {"type", "library", "library_sha256", "params"}) {
+      record(controller->Find(key), config::ChildKey("controller", key));
+    }
+  }
   if (const config::Node* robot = root.Find("robot")) {
     record(robot->Find("chassis_mesh"), "robot.chassis_mesh");
     record(robot->Find("wheel_mesh"), "robot.wheel_mesh");
@@ -62,6 +70,22 @@ void RecordFileKeyPlaces(const config::Node& root, Scene* scene) {
     record(shape != nullptr ? shape->Find("mesh") : nullptr,
            config::ChildKey(config::IndexKey("obstacles", i), "shape.mesh"));
   }
+}
+
+// A plug-in's library_sha256: what the file's bytes hash to now, and an error at the key
+// when the scene gave another (the library changed since the scene was written).
+void PinLibrary(const config::Node& root, Scene* scene) {
+  auto* plugin = std::get_if<controllers::PluginConfig>(&scene->controller.law);
+  if (!plugin) return;
+  const config::Node& controller = *root.Find("controller");
+  const std::optional<std::string> sha = common::FileSha256(plugin->library);
+  if (!sha) config::Fail(*controller.Find("library"), "controller.library", "cannot read '" + plugin->library + "'");
+  if (!plugin->library_sha256.empty() && plugin->library_sha256 != *sha) {
+    config::Fail(*controller.Find("library_sha256"), "controller.library_sha256",
+                 "'" + plugin->library + "' has changed since the scene was written: its SHA-256 is " + *sha +
+                     ", the scene's " + plugin->library_sha256);
+  }
+  plugin->library_sha256 = *sha;
 }
 
 }  // namespace
@@ -86,7 +110,8 @@ ValidScene SceneFromDocument(const config::Node& root, const std::string& file_l
   Scene scene;
   config::ReadMap(SchemaOf(config::Tag<Scene>{}), root, "", &scene);
   NameUnnamedObstacles(root, &scene.obstacles);
-  RecordFileKeyPlaces(root, &scene);
+  RecordKeySources(root, &scene);
+  PinLibrary(root, &scene);
   scene.source_path = file_label;
   if (const config::MaybeIssue issue = ValidateScene(scene)) Blame(root, *issue);
   return ValidScene(std::move(scene), ValidScene::Checked{});

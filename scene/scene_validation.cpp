@@ -312,6 +312,11 @@ MaybeIssue ValidateScene(const Scene& s) {
     return issue;
   }
   if (MaybeIssue issue = ValidateSafetyFilterScene(s)) return issue;
+  if (s.expect.max_riccati_failures && !controllers::WeightsOf(s.controller.law)) {
+    return Issue(std::vector<std::string>{"expect.max_riccati_failures", "controller.type"},
+                 "expect.max_riccati_failures needs a law that solves a Riccati equation (sdre, lqr), and "
+                 "controller.type is " + std::string(controllers::LawName(s.controller.law)));
+  }
   if (MaybeIssue issue = Prefixed("sensing", ValidateSensing(s.sensing, s.control_period))) return issue;
   if (MaybeIssue issue = Prefixed("output", SchemaOf(Tag<OutputConfig>{}).Check(s.output, false))) return issue;
   if (MaybeIssue issue = Prefixed("output.render", config::ValidateRenderOutput(s.output.render))) return issue;

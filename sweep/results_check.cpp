@@ -41,11 +41,11 @@ std::string Cell(std::string_view cell) { return config::Quoted(cell); }
 
 // One row: index, the varied cells, the metrics (all empty for an error), outcome, reason.
 void CheckRow(const std::vector<std::string>& row, std::int64_t index, const SweepManifest& m,
-              const std::string& label, size_t line) {
+              const std::vector<MetricColumn>& kinds, const std::string& label, size_t line) {
   if (row[0] != std::to_string(index)) {
     Refuse(label, line, "index " + Cell(row[0]) + " where the shard's row of run " + std::to_string(index) + " belongs");
   }
-  const size_t varied = 1, metrics = varied + m.columns.size(), outcome_at = metrics + MetricColumnKinds().size();
+  const size_t varied = 1, metrics = varied + m.columns.size(), outcome_at = metrics + kinds.size();
   for (size_t k = 0; k < m.columns.size(); ++k) {
     const std::string& name = m.columns[k];
     const std::string& cell = row[varied + k];
@@ -56,8 +56,8 @@ void CheckRow(const std::vector<std::string>& row, std::int64_t index, const Swe
   }
   const std::optional<Outcome> outcome = OutcomeFromName(row[outcome_at]);
   if (!outcome) Refuse(label, line, "column 'outcome': " + Cell(row[outcome_at]) + " is not an outcome");
-  for (size_t k = 0; k < MetricColumnKinds().size(); ++k) {
-    const MetricColumn& c = MetricColumnKinds()[k];
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    const MetricColumn& c = kinds[k];
     const std::string& cell = row[metrics + k];
     if (*outcome == Outcome::kError) {
       if (!cell.empty()) Refuse(label, line, "column '" + c.name + "': a run that could not run has no metrics");
@@ -73,10 +73,22 @@ void CheckRow(const std::vector<std::string>& row, std::int64_t index, const Swe
 }  // namespace
 
 ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::string& label) {
-  const std::vector<std::string> header = HeaderColumns(m.columns);
+  // The laws' columns are the methods' (not in sweep.json): read from the header, checked
+  // for their form, and the rest of the header must be the sweep's around them.
+  const std::vector<std::string> law = LawColumnsOf(t.header).value_or(std::vector<std::string>{});
+  for (const std::string& name : law) {
+    const bool named = !name.empty() && name.size() <= 80 && std::all_of(name.begin(), name.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
+    });
+    if (!named || std::count(law.begin(), law.end(), name) > 1) {
+      Refuse(label, 1, "the law column " + Cell(name) + " is not a run value's name, or repeats");
+    }
+  }
+  const std::vector<std::string> header = HeaderColumns(m.columns, law);
   if (t.header != header) {
     Refuse(label, 1, t.header.empty() ? "no header" : "another header than this sweep's (" + CsvLine(header).substr(0, 60) + "...)");
   }
+  const std::vector<MetricColumn> kinds = MetricColumnKinds(law);
   const auto rows = static_cast<std::int64_t>(t.rows.size());
   if (rows > m.shard_runs || (m.complete && rows != m.shard_runs)) {
     const size_t line = static_cast<size_t>(std::min(rows, m.shard_runs)) + 2;  // the first row too many or missing
@@ -85,7 +97,7 @@ ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::str
                                          (m.complete ? "complete" : "unfinished") + ")");
   }
   for (size_t k = 0; k < t.rows.size(); ++k) {
-    CheckRow(t.rows[k], m.shard.index + static_cast<std::int64_t>(k) * m.shard.count, m, label, k + 2);
+    CheckRow(t.rows[k], m.shard.index + static_cast<std::int64_t>(k) * m.shard.count, m, kinds, label, k + 2);
   }
   return t;
 }

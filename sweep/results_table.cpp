@@ -39,7 +39,10 @@ Outcome OutcomeOf(const engine::RunMetrics& m) {
   return Outcome::kSuccess;
 }
 
-const std::vector<MetricColumn>& MetricColumnKinds() {
+namespace {
+
+// The fixed columns before and after the laws' run values.
+const std::vector<MetricColumn>& FixedBefore() {
   using K = CellKind;
   static const std::vector<MetricColumn> columns = {
       {"collision", K::kBool, true},
@@ -57,8 +60,13 @@ const std::vector<MetricColumn>& MetricColumnKinds() {
       {"total_variation_a", K::kNumber, true},
       {"total_variation_omega", K::kNumber, true},
       {"admissible", K::kBool, true},
-      {"inadmissible_control_steps", K::kCount, true},
-      {"riccati_failures", K::kCount, true},
+      {"inadmissible_control_steps", K::kCount, true}};
+  return columns;
+}
+
+const std::vector<MetricColumn>& FixedAfter() {
+  using K = CellKind;
+  static const std::vector<MetricColumn> columns = {
       {"control_steps", K::kCount, true},
       {"saturated_steps", K::kCount, true},
       {"max_tilt", K::kNumber, true},
@@ -75,16 +83,38 @@ const std::vector<MetricColumn>& MetricColumnKinds() {
   return columns;
 }
 
-const std::vector<std::string>& MetricColumns() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const MetricColumn& c : MetricColumnKinds()) n.push_back(c.name);
-    return n;
-  }();
-  return names;
+// A law value as results.csv writes it.
+std::string LawCell(const engine::RunMetrics& m, const std::string& name) {
+  for (size_t i = 0; i < m.law_columns.size() && i < m.law_values.size(); ++i) {
+    if (m.law_columns[i].name != name) continue;
+    const double v = m.law_values[i];
+    using K = controllers::DiagnosticColumn::Kind;
+    switch (m.law_columns[i].kind) {
+      case K::kCount: return std::to_string(static_cast<long>(v));
+      case K::kFlag: return v != 0.0 ? "1" : "0";
+      case K::kNumber:
+      case K::kLabel: return Number(v);  // a label's index: run values have no labels in practice
+    }
+  }
+  return "";
 }
 
-std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
+}  // namespace
+
+std::vector<MetricColumn> MetricColumnKinds(const std::vector<std::string>& law) {
+  std::vector<MetricColumn> columns = FixedBefore();
+  for (const std::string& name : law) columns.push_back({name, CellKind::kNumber, false});
+  columns.insert(columns.end(), FixedAfter().begin(), FixedAfter().end());
+  return columns;
+}
+
+std::vector<std::string> MetricColumns(const std::vector<std::string>& law) {
+  std::vector<std::string> n;
+  for (const MetricColumn& c : MetricColumnKinds(law)) n.push_back(c.name);
+  return n;
+}
+
+std::vector<std::string> MetricCells(const engine::RunMetrics& m, const std::vector<std::string>& law) {
   const bool hit = !m.collisions.empty();
   const bool clearance = std::isfinite(m.min_clearance);
   std::vector<std::string> cells = {Bool(m.collision),
@@ -102,16 +132,15 @@ std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
           Number(m.total_variation_a),
           Number(m.total_variation_omega),
           Bool(m.admissible),
-          std::to_string(m.inadmissible_control_steps),
-          std::to_string(m.riccati_failures),
-          std::to_string(m.control_steps),
-          std::to_string(m.saturated_steps),
-          Number(m.max_tilt),
-          Number(m.simulated_time),
-          Bool(m.stopped_early)};
+          std::to_string(m.inadmissible_control_steps)};
+  for (const std::string& name : law) cells.push_back(LawCell(m, name));
+  for (const std::string& c : {std::to_string(m.control_steps), std::to_string(m.saturated_steps),
+                               Number(m.max_tilt), Number(m.simulated_time), Bool(m.stopped_early)}) {
+    cells.push_back(c);
+  }
   const std::optional<engine::FilterMetrics>& f = m.filter;
   if (!f) {
-    cells.resize(MetricColumns().size());
+    cells.resize(cells.size() + 7);
     return cells;
   }
   cells.push_back(std::to_string(f->barrier_active_steps));
@@ -124,13 +153,22 @@ std::vector<std::string> MetricCells(const engine::RunMetrics& m) {
   return cells;
 }
 
-std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied) {
+std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied, const std::vector<std::string>& law) {
   std::vector<std::string> h = {"index"};
   h.insert(h.end(), varied.begin(), varied.end());
-  h.insert(h.end(), MetricColumns().begin(), MetricColumns().end());
+  const std::vector<std::string> metrics = MetricColumns(law);
+  h.insert(h.end(), metrics.begin(), metrics.end());
   h.push_back("outcome");
   h.push_back("reason");
   return h;
+}
+
+std::optional<std::vector<std::string>> LawColumnsOf(const std::vector<std::string>& header) {
+  const auto before = std::find(header.begin(), header.end(), FixedBefore().back().name);
+  if (before == header.end()) return std::nullopt;
+  const auto after = std::find(before, header.end(), FixedAfter().front().name);
+  if (after == header.end()) return std::nullopt;
+  return std::vector<std::string>(before + 1, after);
 }
 
 std::string CsvLine(const std::vector<std::string>& cells) {
@@ -178,6 +216,12 @@ std::optional<std::vector<std::string>> ParseCsvLine(std::string_view line) {
   }
   if (quoted) return std::nullopt;
   return cells;
+}
+
+std::optional<size_t> ResultsTable::FindColumn(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) return std::nullopt;
+  return static_cast<size_t>(it - header.begin());
 }
 
 size_t ResultsTable::Column(const std::string& name) const {

@@ -1,6 +1,7 @@
 // results.csv of a sweep: one row per run — its index, what it varied, every scalar
-// metric and its outcome — with numbers in the shortest text that reads back exactly,
-// empty cells for what a run does not have. Rows are single lines (RFC 4180 quoting;
+// metric, the run values of its methods' laws (the union over the methods, e.g. SDRE's
+// riccati_failures) and its outcome — with numbers in the shortest text that reads back
+// exactly, empty cells for what a run does not have. Rows are single lines (RFC 4180 quoting;
 // line breaks in reasons become spaces), so a complete row is a complete line.
 #pragma once
 
@@ -36,15 +37,21 @@ struct MetricColumn {
   bool always;  // never empty in a run that ran (else empty where a run lacks it)
 };
 
-// The metric columns, in order, between the varied columns and `outcome`, `reason`.
-const std::vector<MetricColumn>& MetricColumnKinds();
-const std::vector<std::string>& MetricColumns();  // their names
+// The metric columns, in order, between the varied columns and `outcome`, `reason`: the
+// fixed ones with the laws' run values (`law`, numbers, empty where a run's law has none)
+// where SDRE's riccati_failures has always stood, after inadmissible_control_steps.
+std::vector<MetricColumn> MetricColumnKinds(const std::vector<std::string>& law);
+std::vector<std::string> MetricColumns(const std::vector<std::string>& law);  // their names
 
-// The cells of MetricColumns() for a run's metrics.
-std::vector<std::string> MetricCells(const engine::RunMetrics& metrics);
+// The cells of MetricColumns(law) for a run's metrics.
+std::vector<std::string> MetricCells(const engine::RunMetrics& metrics, const std::vector<std::string>& law);
 
-// The header: index, `varied`, MetricColumns(), outcome, reason.
-std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied);
+// The header: index, `varied`, MetricColumns(law), outcome, reason.
+std::vector<std::string> HeaderColumns(const std::vector<std::string>& varied, const std::vector<std::string>& law);
+
+// The law columns of a header written by HeaderColumns (what stands between
+// inadmissible_control_steps and control_steps); nothing when it has neither.
+std::optional<std::vector<std::string>> LawColumnsOf(const std::vector<std::string>& header);
 
 // One CSV line with its newline; cells with a comma, quote or line break are quoted.
 std::string CsvLine(const std::vector<std::string>& cells);
@@ -75,6 +82,7 @@ struct ResultsTable {
   std::vector<std::vector<std::string>> rows;
   // The index of column `name`; throws config::InputError when absent.
   size_t Column(const std::string& name) const;
+  std::optional<size_t> FindColumn(const std::string& name) const;
 };
 
 // Reads `path`; throws config::InputError naming the file and line when a row is

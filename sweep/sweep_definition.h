@@ -72,6 +72,9 @@ struct SweepDefinition {
   // key, sample (with `samples` or `random`), then every random column (ListColumns).
   std::vector<std::string> columns;
   std::unordered_map<std::string, size_t> column_index;
+  // The run values of the methods' laws, the union in method order (results.csv's law
+  // columns); filled when the sweep is loaded, which builds every method's law.
+  std::vector<std::string> law_columns;
 
   std::int64_t RunCount() const;
   std::int64_t GridPoints() const;   // product of the grid's lengths (1 without a grid)

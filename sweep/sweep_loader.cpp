@@ -1,5 +1,7 @@
 #include "sweep/sweep_loader.h"
 
+#include "scene/law_loader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -353,9 +355,22 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   return s;
 }
 
+std::vector<std::string> MethodLawColumns(const SweepDefinition& s) {
+  std::vector<std::string> columns;
+  for (size_t m = 0; m < s.methods.size(); ++m) {
+    const MaterializedRun run = Materialize(s, static_cast<std::int64_t>(m));
+    const std::unique_ptr<controllers::Controller> law = scene::LoadLaw(run.scene);
+    for (const controllers::DiagnosticColumn& c : law->Diagnostics().run) {
+      if (std::find(columns.begin(), columns.end(), c.name) == columns.end()) columns.push_back(c.name);
+    }
+  }
+  return columns;
+}
+
 SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read) {
   SweepDefinition s = ParseSweep(text, file_label, read);
   CheckRuns(s);
+  s.law_columns = MethodLawColumns(s);
   return s;
 }
 

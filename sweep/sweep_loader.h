@@ -30,6 +30,11 @@ SweepDefinition LoadSweepFromString(const std::string& text, const std::string& 
 // with outcome `error` and the reason. LoadSweep* call it; exposed for the fuzz target.
 void CheckRuns(const SweepDefinition& sweep);
 
+// The union of the methods' law run values (SweepDefinition::law_columns): builds each
+// method's law at the base point, so a plug-in is loaded and probed now; its problems are
+// SceneErrors at the key that names it (a method's, or the base scene's).
+std::vector<std::string> MethodLawColumns(const SweepDefinition& sweep);
+
 // Materialises every run in order (`sweep check --every-run`), calling `progress` after each.
 void CheckEveryRun(const SweepDefinition& sweep,
                    const std::function<void(std::int64_t done, std::int64_t total)>& progress = {});

@@ -176,7 +176,8 @@ SweepManifest ManifestFrom(const nlohmann::json& j, const std::string& file) {
   if (m.methods.empty()) r.Fail("methods", "a sweep has at least one method");
   if (m.columns.empty() || m.columns.front() != "method") r.Fail("columns", "the first column is 'method'");
   std::vector<std::string> taken = {"index", "outcome", "reason"};  // results.csv's other columns
-  taken.insert(taken.end(), MetricColumns().begin(), MetricColumns().end());
+  const std::vector<std::string> metrics = MetricColumns({});
+  taken.insert(taken.end(), metrics.begin(), metrics.end());
   for (const std::string& c : m.columns) {
     if (std::find(taken.begin(), taken.end(), c) != taken.end()) r.Fail("columns", "'" + c + "' is there twice, or a fixed column's name");
     taken.push_back(c);

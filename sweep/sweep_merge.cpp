@@ -81,11 +81,16 @@ MergedTables MergeTables(const std::vector<fs::path>& dirs, const std::vector<Sw
   for (const size_t k : by_index) {
     tables.push_back(ReadCheckedResults(dirs[k], manifests[k]));
     timings.push_back(ReadCheckedTimings(dirs[k], manifests[k]));
+    if (tables.back().header != tables.front().header) {  // the laws' columns can differ (a rebuilt plug-in)
+      throw config::InputError((dirs[k] / kResultsName).string() + ": other columns than " +
+                               (dirs[by_index.front()] / kResultsName).string() +
+                               "'s: a method's law declares other run values (was a plug-in rebuilt?)");
+    }
   }
   const SweepManifest& first = manifests.front();
   const std::int64_t n = first.shard.count;
   MergedTables merged;
-  merged.results = CsvLine(HeaderColumns(first.columns));
+  merged.results = CsvLine(tables.front().header);  // checked: every shard's is the first's
   for (std::int64_t i = 0; i < first.runs; ++i) {
     merged.results += CsvLine(tables[static_cast<size_t>(i % n)].rows[static_cast<size_t>(i / n)]);
   }

@@ -207,7 +207,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
     engine::RunResult result = engine::RunScene(m.scene);
     row.outcome = OutcomeOf(result.metrics);
     cells.insert(cells.end(), m.cells.begin(), m.cells.end());
-    const std::vector<std::string> metrics = MetricCells(result.metrics);
+    const std::vector<std::string> metrics = MetricCells(result.metrics, sweep.law_columns);
     cells.insert(cells.end(), metrics.begin(), metrics.end());
     cells.push_back(OutcomeName(row.outcome));
     cells.push_back(result.metrics.numerical_failure.value_or(""));
@@ -217,7 +217,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
     cells = {std::to_string(run)};
     const std::vector<std::string> fixed = FixedCells(sweep, run);
     cells.insert(cells.end(), fixed.begin(), fixed.end());
-    cells.resize(cells.size() + MetricColumns().size());
+    cells.resize(cells.size() + MetricColumns(sweep.law_columns).size());
     cells.push_back(OutcomeName(Outcome::kError));
     cells.push_back(e.what());
   }
@@ -236,7 +236,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
 RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   const Clock::time_point t0 = Clock::now();
   SweepManifest manifest = ManifestOf(sweep, o.shard);
-  const std::string header = CsvLine(HeaderColumns(sweep.columns));
+  const std::string header = CsvLine(HeaderColumns(sweep.columns, sweep.law_columns));
   RunReport report;
   report.shard_runs = manifest.shard_runs;
   std::optional<common::DirectoryLock> dir_lock;

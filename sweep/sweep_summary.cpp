@@ -1,5 +1,7 @@
 #include "sweep/sweep_summary.h"
 
+#include "controllers/riccati_diagnostics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +24,7 @@ struct Tally {
   std::array<std::int64_t, kOutcomeCount> outcomes{};
   std::int64_t with_metrics = 0;  // not errors
   std::int64_t inadmissible = 0;
+  std::int64_t with_riccati = 0;  // of those, with a law that solves Riccati equations
   std::int64_t riccati = 0;       // runs with a Riccati failure
   std::int64_t claim = 0;         // success with admissible inputs
   std::vector<double> reach, clearance;
@@ -33,14 +36,15 @@ struct Tally {
 
 // The columns the summary reads.
 struct Columns {
-  size_t method, outcome, reach, clearance, admissible, riccati;
+  size_t method, outcome, reach, clearance, admissible;
+  std::optional<size_t> riccati;  // a method's law solves Riccati equations
   size_t barrier_active, slack, min_barrier, filter_failures;
   std::vector<size_t> groups, grid;
 };
 
 Columns ColumnsOf(const SweepManifest& m, const ResultsTable& t) {
   Columns c{t.Column("method"), t.Column("outcome"), t.Column("reach_time"), t.Column("min_clearance"),
-            t.Column("admissible"), t.Column("riccati_failures"), t.Column("filter_barrier_active_steps"),
+            t.Column("admissible"), t.FindColumn(controllers::kRiccatiFailures), t.Column("filter_barrier_active_steps"),
             t.Column("filter_slack_steps"), t.Column("filter_min_barrier"), t.Column("filter_failures"), {}, {}};
   for (const std::string& g : m.groups) c.groups.push_back(t.Column(g));
   for (const std::string& g : m.grid) c.grid.push_back(t.Column(g));
@@ -55,7 +59,10 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
   ++t->with_metrics;
   const bool admissible = row[c.admissible] == "true";
   t->inadmissible += !admissible;
-  t->riccati += row[c.riccati] != "0";
+  if (c.riccati && !row[*c.riccati].empty()) {
+    ++t->with_riccati;
+    t->riccati += row[*c.riccati] != "0";
+  }
   t->claim += outcome == Outcome::kSuccess && admissible;
   if (const auto v = FiniteCell(row[c.reach])) t->reach.push_back(*v);
   if (const auto v = FiniteCell(row[c.clearance])) t->clearance.push_back(*v);
@@ -96,7 +103,8 @@ Json TallyJson(const Tally& t) {
   j["collision_rate"] = Rate(t.outcomes[static_cast<size_t>(Outcome::kCollision)], t.runs);
   j["claim_rate"] = Rate(t.claim, t.runs);
   j["inadmissible_rate"] = Rate(t.inadmissible, t.with_metrics);
-  j["riccati_failure_rate"] = Rate(t.riccati, t.with_metrics);
+  // Null where no run's law solves Riccati equations (pure pursuit, a plug-in).
+  j["riccati_failure_rate"] = t.with_riccati > 0 ? Json(Rate(t.riccati, t.with_riccati)) : Json(nullptr);
   j["numerical_failures"] = t.outcomes[static_cast<size_t>(Outcome::kNumericalFailure)];
   j["reach_time_s"] = Quantiles(t.reach, {0.1, 0.5, 0.9}, "p");
   j["min_clearance_m"] = Quantiles(t.clearance, {0.05, 0.5, 0.95}, "p");
@@ -243,11 +251,13 @@ std::string SummaryText(const Json& s) {
     std::snprintf(interval, sizeof interval, "%5.1f%% [%5.1f, %5.1f]", pct(e["success_rate"]),
                   pct(e["success_interval_95"][0]), pct(e["success_interval_95"][1]));
     const double runs = e["runs"].get<double>();
+    char riccati[32] = "-";
+    if (!e["riccati_failure_rate"].is_null()) std::snprintf(riccati, sizeof riccati, "%6.1f%%", pct(e["riccati_failure_rate"]));
     const auto share = [runs](const Json& count) { return runs > 0 ? 100.0 * count.get<double>() / runs : 0.0; };
-    std::snprintf(line, sizeof line, "%-28s %6lld  %-23s %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %9s %9s\n",
+    std::snprintf(line, sizeof line, "%-28s %6lld  %-23s %6.1f%% %6.1f%% %6.1f%% %6.1f%% %7s %9s %9s\n",
                   label.c_str(), static_cast<long long>(runs), interval, pct(e["collision_rate"]),
                   share(e["outcomes"]["not_reached"]), share(e["outcomes"]["numerical_failure"]),
-                  pct(e["inadmissible_rate"]), pct(e["riccati_failure_rate"]),
+                  pct(e["inadmissible_rate"]), riccati,
                   value(e["reach_time_s"]["p50"], " s").c_str(), value(e["min_clearance_m"]["p50"], " m").c_str());
     out += line;
   };
