@@ -10,6 +10,7 @@
 
 #include "controllers/bicycle_model.h"
 #include "controllers/cost_shaping.h"
+#include "controllers/riccati_diagnostics.h"
 #include "controllers/sdc_factorization.h"
 #include "engine/simulation.h"
 #include "math/care_solver.h"
@@ -51,9 +52,9 @@ SdreProblems RecordSdreRun(const std::string& scene_path) {
   const scene::Scene scene = scene::LoadScene(scene_path);
   const ctl::SdreConfig& sdre = SdreOf(scene, scene_path);
   const ctl::SdcParams sdc{scene.robot.wheelbase, sdre.alpha, sdre.v_floor};
-  SdreProblems s = WithBR(scene.controller.r_diag);
+  SdreProblems s = WithBR(sdre.weights.r_diag);
   for (const engine::ControlSample& sample : engine::RunScene(scene).trajectory) {
-    s.problems.push_back({ctl::SdcA(sample.state, sdc), sample.q_diag.asDiagonal()});
+    s.problems.push_back({ctl::SdcA(sample.state, sdc), ctl::RiccatiStepOf(sample.law_values).q_diag.asDiagonal()});
   }
   return s;
 }
@@ -70,7 +71,7 @@ const SdreProblems& RandomStates() {
     const ctl::SdreConfig& sdre = SdreOf(scene, path);
     const ctl::SdcParams sdc{scene.robot.wheelbase, sdre.alpha, sdre.v_floor};
     const Eigen::Vector2d goal = scene.goal.position;
-    SdreProblems s = WithBR(scene.controller.r_diag);
+    SdreProblems s = WithBR(sdre.weights.r_diag);
     std::mt19937_64 rng(20240601);
     std::uniform_real_distribution<double> pos(-5.0, 5.0),
         theta(-std::numbers::pi, std::numbers::pi), speed(-2.0, 2.0), steer(-0.6, 0.6);
@@ -80,7 +81,7 @@ const SdreProblems& RandomStates() {
       const Eigen::Vector2d obstacle(pos(rng), pos(rng));
       const ctl::StateVector e = ctl::ErrorCoordinates(x, goal);
       const ctl::QDiagonal q = ctl::ShapedQDiagonal(
-          sdre.cost, {scene.controller.q_base, sdre.epsilon, e, x.head<2>(), obstacle});
+          sdre.cost, {sdre.weights.q_base, sdre.epsilon, e, x.head<2>(), obstacle});
       s.problems.push_back({ctl::SdcA(x, sdc), q.asDiagonal()});
     }
     return s;

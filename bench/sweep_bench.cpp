@@ -105,7 +105,7 @@ std::pair<double, double> Overhead(const SweepDefinition& s, int samples, const 
     const Clock::time_point t2 = Clock::now();
     std::vector<std::string> cells = {std::to_string(i)};
     cells.insert(cells.end(), m.cells.begin(), m.cells.end());
-    const std::vector<std::string> metrics = testbed::sweep::MetricCells(r.metrics);
+    const std::vector<std::string> metrics = testbed::sweep::MetricCells(r.metrics, s.law_columns);
     cells.insert(cells.end(), metrics.begin(), metrics.end());
     cells.push_back(testbed::sweep::OutcomeName(testbed::sweep::OutcomeOf(r.metrics)));
     cells.push_back("");

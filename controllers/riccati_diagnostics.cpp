@@ -32,6 +32,16 @@ void SetRiccatiStep(const Eigen::Matrix<double, 5, 1>& q_diag, math::CareStatus 
   if (fallback) ++state->failures;
 }
 
+RiccatiStep RiccatiStepOf(const std::vector<double>& v) {
+  RiccatiStep step;
+  if (v.size() != RiccatiDiagnostics().step.size()) return step;
+  for (int i = 0; i < 5; ++i) step.q_diag[i] = v[static_cast<size_t>(i)];
+  step.status = static_cast<math::CareStatus>(static_cast<int>(v[5]));
+  step.relative_residual = v[6];
+  step.fallback = v[7] != 0.0;
+  return step;
+}
+
 std::vector<double> RiccatiRunValues(const ControllerState& state) {
   return {static_cast<double>(static_cast<const RiccatiLawState&>(state).failures)};
 }

@@ -24,6 +24,16 @@ struct RiccatiLawState : ControllerState {
 void SetRiccatiStep(const Eigen::Matrix<double, 5, 1>& q_diag, math::CareStatus status, double relative_residual,
                     bool fallback, RiccatiLawState* state, ControlOutput* out);
 
+// One step's values read back (from ControlOutput::step_values or ControlSample::law_values).
+struct RiccatiStep {
+  Eigen::Matrix<double, 5, 1> q_diag = Eigen::Matrix<double, 5, 1>::Zero();  // Q(e) used
+  math::CareStatus status = math::CareStatus::kOk;
+  double relative_residual = 0.0;  // dimensionless
+  bool fallback = false;           // u came from the documented fallback (a failure)
+};
+RiccatiStep RiccatiStepOf(const std::vector<double>& step_values);
+inline RiccatiStep RiccatiStepOf(const ControlOutput& out) { return RiccatiStepOf(out.step_values); }
+
 // The run values of a RiccatiLawState.
 std::vector<double> RiccatiRunValues(const ControllerState& state);
 

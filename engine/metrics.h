@@ -129,7 +129,7 @@ class MetricsAccumulator {
   }
 
   // The run's metrics, with the law's run values after its last control step.
-  RunMetrics Finish(std::vector<controllers::DiagnosticColumn> law_columns, std::vector<double> law_values);
+  RunMetrics Finish(std::vector<controllers::DiagnosticColumn> law_columns = {}, std::vector<double> law_values = {});
 
  private:
   const scene::Scene& scene_;

@@ -128,7 +128,7 @@ TEST(RandomScenes, NoCrashNoSilentNonFiniteAndTheDocumentedExitCodes) {
     const testbed::engine::RunResult r = testbed::engine::RunScene(scene);
     const bool numerical = r.metrics.numerical_failure.has_value();
     failed_numerically += numerical;
-    const std::string csv = testbed::outputs::TrajectoryCsv(scene, r.trajectory);
+    const std::string csv = testbed::outputs::TrajectoryCsv(scene, r);
     const std::string json = testbed::outputs::MetricsJson(scene, r.metrics).dump(2);
     if (!numerical) {
       EXPECT_FALSE(HasNonFinite(csv)) << "scene " << i << " wrote NaN/inf without a numerical failure:\n" << text;

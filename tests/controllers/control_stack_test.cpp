@@ -58,7 +58,7 @@ TEST(ControlStack, WithoutFiltersItIsTheNominalController) {
   const ControlOutput x = stack.Compute(At(s), a.get()), y = alone.Compute(At(s), b.get());
   EXPECT_EQ(x.u, y.u);
   EXPECT_EQ(x.u_nominal, y.u);
-  EXPECT_EQ(x.q_diag, y.q_diag);
+  EXPECT_EQ(RiccatiStepOf(x).q_diag, RiccatiStepOf(y).q_diag);
 }
 
 TEST(ControlStack, NonFiniteMeasurementReachesNoFilter) {
@@ -67,7 +67,7 @@ TEST(ControlStack, NonFiniteMeasurementReachesNoFilter) {
   const ControlStack stack(std::make_unique<SdreController>(ControllerConfig{}, 0.5), std::move(filters));
   const auto state = stack.MakeState();
   const ControlOutput out = stack.Compute(At(StateVector(NAN, 3, 0.2, 0.5, 0.1)), state.get());
-  EXPECT_TRUE(out.fallback);
+  EXPECT_TRUE(RiccatiStepOf(out).fallback);
   EXPECT_EQ(out.u, InputVector::Zero());
 }
 

@@ -21,15 +21,15 @@ TEST(ControllerConfig, DefaultsAreValidForBothLaws) {
 
 TEST(ControllerConfig, WeightsAndThresholdsRespectTheirBounds) {
   ControllerConfig c;
-  c.q_base[2] = -1;
+  WeightsOf(&c.law)->q_base[2] = -1;
   EXPECT_EQ(KeyOf(ValidateController(c, kWheelbase)), "Q[2]");
   c = {};
-  c.r_diag[0] = 0;
+  WeightsOf(&c.law)->r_diag[0] = 0;
   const config::MaybeIssue r = ValidateController(c, kWheelbase);
   EXPECT_EQ(KeyOf(r), "R[0]");
   EXPECT_NE(r->message.find("R must be positive definite"), std::string::npos) << r->message;
   c = {};
-  c.riccati.max_newton_iterations = 0;
+  WeightsOf(&c.law)->riccati.max_newton_iterations = 0;
   EXPECT_EQ(KeyOf(ValidateController(c, kWheelbase)), "riccati.max_newton_iterations");
   c = {};
   std::get<SdreConfig>(c.law).v_floor = 0;

@@ -41,7 +41,7 @@ TEST(Lqr, ControllerAppliesConstantGain) {
   config.law = LqrConfig{};
   const LqrController controller(config, 0.5);
   const std::unique_ptr<ControllerState> state = controller.MakeState();
-  const LqrSolution lqr = SolveLqr(WorkingPoint{}, 0.5, config.q_base, config.r_diag, {});
+  const LqrSolution lqr = SolveLqr(WorkingPoint{}, 0.5, WeightsOf(config.law)->q_base, WeightsOf(config.law)->r_diag, {});
   EXPECT_EQ(controller.gain(), lqr.K);
   for (const StateVector& s : {StateVector(-3, 3, 0, 0, 0), StateVector(1, 0.5, 1.0, 0.3, 0.2)}) {
     Observation obs;
@@ -49,8 +49,8 @@ TEST(Lqr, ControllerAppliesConstantGain) {
     obs.goal = Eigen::Vector2d(3, 1);
     const ControlOutput out = controller.Compute(obs, state.get());
     EXPECT_TRUE(out.u.isApprox(-lqr.K * ErrorCoordinates(s, obs.goal)));
-    EXPECT_EQ(out.q_diag, config.q_base);
-    EXPECT_FALSE(out.fallback);
+    EXPECT_EQ(RiccatiStepOf(out).q_diag, WeightsOf(config.law)->q_base);
+    EXPECT_FALSE(RiccatiStepOf(out).fallback);
   }
 }
 
@@ -58,7 +58,7 @@ TEST(Lqr, UnstabilisableWorkingPointIsAConfigurationError) {
   // With v = 0 and φ = 0 the heading row of the linearisation vanishes: θ is uncontrollable.
   ControllerConfig config;
   config.law = LqrConfig{{0.7, 0.0, 0.0}};
-  EXPECT_NE(SolveLqr({0.7, 0.0, 0.0}, 0.5, config.q_base, config.r_diag, {}).status, math::CareStatus::kOk);
+  EXPECT_NE(SolveLqr({0.7, 0.0, 0.0}, 0.5, WeightsOf(config.law)->q_base, WeightsOf(config.law)->r_diag, {}).status, math::CareStatus::kOk);
   try {
     LqrController c(config, 0.5);
     FAIL() << "expected config::ConfigError";

@@ -37,21 +37,21 @@ TEST(SdreController, LawIsMinusRInverseBTransposePE) {
   Sdre sdre;
   const Observation obs = At(StateVector(-3, 3, 0.2, 0.5, 0.1), {Eigen::Vector2d(0, 2)});
   const ControlOutput out = sdre.Step(obs);
-  ASSERT_EQ(out.status, math::CareStatus::kOk);
+  ASSERT_EQ(RiccatiStepOf(out).status, math::CareStatus::kOk);
 
   const ControllerConfig& c = sdre.controller.config();
   const SdreConfig& law = std::get<SdreConfig>(c.law);
   const StateVector e = ErrorCoordinates(obs.state, obs.goal);
   const QDiagonal q =
-      ShapedQDiagonal(law.cost, {c.q_base, law.epsilon, e, obs.state.head<2>(), obs.obstacles[0].centre});
+      ShapedQDiagonal(law.cost, {WeightsOf(c.law)->q_base, law.epsilon, e, obs.state.head<2>(), obs.obstacles[0].centre});
   const math::CareResult ref = math::SolveCare(SdcA(obs.state, sdre.controller.sdc()), SdcB(),
                                                Eigen::MatrixXd(q.asDiagonal()),
-                                               Eigen::MatrixXd(c.r_diag.asDiagonal()));
+                                               Eigen::MatrixXd(WeightsOf(c.law)->r_diag.asDiagonal()));
   ASSERT_EQ(ref.status, math::CareStatus::kOk);
-  const Eigen::Vector2d expected = -(c.r_diag.cwiseInverse().asDiagonal() * SdcB().transpose() * ref.P * e);
+  const Eigen::Vector2d expected = -(WeightsOf(c.law)->r_diag.cwiseInverse().asDiagonal() * SdcB().transpose() * ref.P * e);
   EXPECT_TRUE(out.u.isApprox(expected, 1e-8)) << out.u.transpose() << " vs " << expected.transpose();
-  EXPECT_EQ(out.q_diag, q);
-  EXPECT_FALSE(out.fallback);
+  EXPECT_EQ(RiccatiStepOf(out).q_diag, q);
+  EXPECT_FALSE(RiccatiStepOf(out).fallback);
   EXPECT_TRUE(sdre.memory().care.has_p());
 }
 
@@ -77,13 +77,13 @@ TEST(SdreController, CostUsesTheNearestObstacleHeldOnesIncluded) {
   const Eigen::Vector2d near(0.5, 0.5), far(-4, 4);
   const ControlOutput both = a.Step(At(s, {far, near}));
   const ControlOutput only_near = b.Step(At(s, {near}));
-  EXPECT_EQ(both.q_diag, only_near.q_diag);
+  EXPECT_EQ(RiccatiStepOf(both).q_diag, RiccatiStepOf(only_near).q_diag);
   EXPECT_EQ(both.u, only_near.u);
   // A held measurement (this step's was lost) is still the best estimate there is.
   Observation near_held = At(s, {far, near});
   near_held.obstacles[1].seen = false;
   near_held.obstacles[1].age = 0.05;
-  EXPECT_EQ(c.Step(near_held).q_diag, both.q_diag);
+  EXPECT_EQ(RiccatiStepOf(c.Step(near_held)).q_diag, RiccatiStepOf(both).q_diag);
   EXPECT_EQ(NearestObstacleCentre(Eigen::Vector2d(0, 0), At(s, {far, near}).obstacles), near);
   EXPECT_EQ(NearestObstacleCentre(Eigen::Vector2d(0, 0), near_held.obstacles), near);
   EXPECT_FALSE(NearestObstacleCentre(Eigen::Vector2d(0, 0), {}).has_value());
@@ -91,12 +91,12 @@ TEST(SdreController, CostUsesTheNearestObstacleHeldOnesIncluded) {
 
 TEST(SdreController, SingularHeadingHoldsPreviousGain) {
   Sdre sdre;
-  ASSERT_EQ(sdre.Step(At(StateVector(-3, 3, 3.0, 0.5, 0.1))).status, math::CareStatus::kOk);
+  ASSERT_EQ(RiccatiStepOf(sdre.Step(At(StateVector(-3, 3, 3.0, 0.5, 0.1)))).status, math::CareStatus::kOk);
   const Eigen::Matrix<double, 2, 5> held = *sdre.memory().last_k;
   const Observation singular = At(StateVector(-3, 3, std::numbers::pi, 0.5, 0.1));
   const ControlOutput out = sdre.Step(singular);
-  EXPECT_NE(out.status, math::CareStatus::kOk);
-  EXPECT_TRUE(out.fallback);
+  EXPECT_NE(RiccatiStepOf(out).status, math::CareStatus::kOk);
+  EXPECT_TRUE(RiccatiStepOf(out).fallback);
   EXPECT_TRUE(out.u.isApprox(-held * ErrorCoordinates(singular.state, singular.goal)));
   EXPECT_TRUE(out.u.allFinite());
 }
@@ -104,21 +104,21 @@ TEST(SdreController, SingularHeadingHoldsPreviousGain) {
 TEST(SdreController, SingularFirstStepCommandsZero) {
   Sdre sdre;
   const ControlOutput out = sdre.Step(At(StateVector(-3, 3, std::numbers::pi, 0.5, 0.1)));
-  EXPECT_TRUE(out.fallback);
+  EXPECT_TRUE(RiccatiStepOf(out).fallback);
   EXPECT_EQ(out.u, InputVector::Zero());
 }
 
 TEST(SdreController, NonFiniteStateIsSurvived) {
   Sdre sdre;
   const ControlOutput out = sdre.Step(At(StateVector(NAN, 3, 0.2, 0.5, 0.1)));
-  EXPECT_TRUE(out.fallback);
-  EXPECT_EQ(out.status, math::CareStatus::kInvalidInput);
+  EXPECT_TRUE(RiccatiStepOf(out).fallback);
+  EXPECT_EQ(RiccatiStepOf(out).status, math::CareStatus::kInvalidInput);
   EXPECT_EQ(out.u, InputVector::Zero());
 }
 
 TEST(SdreController, RejectsWhatValidateControllerRejects) {
   ControllerConfig bad_r;
-  bad_r.r_diag = {5.0, -1.0};
+  WeightsOf(&bad_r.law)->r_diag = {5.0, -1.0};
   try {
     SdreController c(bad_r, kWheelbase);
     FAIL() << "expected config::ConfigError";

@@ -19,12 +19,12 @@ TEST(MetricsAccumulator, CountsControlStepsThatBreakALimitPerLimit) {
   const InputVector within(1.0, 0.0), too_hard(3.0, 0.0);
   const StateVector slow(0, 0, 0, 0.5, 0), fast(0, 0, 0, 1.5, 0);
   acc.OnState(0.0, fast, InputVector::Zero());  // the start, with control step 0
-  acc.OnControl(within, false, false, false);    // control step 0: fine physics steps
+  acc.OnControl(within, false, false);    // control step 0: fine physics steps
   acc.OnState(0.001, slow, within);
-  acc.OnControl(too_hard, false, false, false);  // control step 1: a broken in both steps
+  acc.OnControl(too_hard, false, false);  // control step 1: a broken in both steps
   acc.OnState(0.002, slow, too_hard);
   acc.OnState(0.003, fast, too_hard);            // and v in the second
-  acc.OnControl(within, false, false, false);    // control step 2: fine
+  acc.OnControl(within, false, false);    // control step 2: fine
   acc.OnState(0.004, slow, within);
   const RunMetrics m = acc.Finish();
   EXPECT_FALSE(m.admissible);
@@ -47,7 +47,7 @@ TEST(MetricsAccumulator, WithinEveryLimitIsAdmissible) {
   scene::Scene scene;
   MetricsAccumulator acc(scene);
   acc.OnState(0.0, StateVector::Zero(), InputVector::Zero());
-  acc.OnControl(InputVector(0.5, 0.5), false, false, false);
+  acc.OnControl(InputVector(0.5, 0.5), false, false);
   acc.OnState(0.001, StateVector(0, 0, 0, 0.1, 0.1), InputVector(0.5, 0.5));
   const RunMetrics m = acc.Finish();
   EXPECT_TRUE(m.admissible);

@@ -33,7 +33,7 @@ TEST(Simulation, PlainSdreReachesTheGoalStably) {
   EXPECT_LT(r.metrics.final_error, scene.goal.tolerance);
   ASSERT_TRUE(r.metrics.settle_time.has_value());
   EXPECT_GE(*r.metrics.settle_time, *r.metrics.reach_time);
-  EXPECT_EQ(r.metrics.riccati_failures, 0);
+  EXPECT_EQ(r.metrics.LawValue("riccati_failures"), 0.0);
   EXPECT_FALSE(r.metrics.numerical_failure.has_value());
   EXPECT_EQ(r.metrics.control_steps, 1200);
   EXPECT_EQ(r.trajectory.size(), 1200u);

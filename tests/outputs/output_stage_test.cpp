@@ -45,7 +45,7 @@ TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
   EXPECT_FALSE(report.plots);
   EXPECT_FALSE(report.comparison.has_value());
   EXPECT_EQ(Slurp(dir / "a" / "metrics.json"), MetricsJson(with, a.metrics).dump(2) + "\n");
-  EXPECT_EQ(Slurp(dir / "a" / "trajectory.csv"), TrajectoryCsv(with, a.trajectory));
+  EXPECT_EQ(Slurp(dir / "a" / "trajectory.csv"), TrajectoryCsv(with, a));
   // The effective scene: it loads back to the scene that ran.
   const scene::Scene again = scene::LoadScene((dir / "b" / "scene.yaml").string());
   EXPECT_EQ(scene::CanonicalSceneYaml(again), scene::CanonicalSceneYaml(without));

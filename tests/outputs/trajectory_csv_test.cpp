@@ -73,7 +73,7 @@ scene::Scene TwoObstacles() {
 TEST(TrajectoryCsv, ColumnNamesAreUniqueAndNamedOnce) {
   const scene::Scene scene = TwoObstacles();
   const engine::RunResult r = engine::RunScene(scene);
-  const std::string csv = TrajectoryCsv(scene, r.trajectory);
+  const std::string csv = TrajectoryCsv(scene, r);
   const std::vector<std::string> header = Split(csv.substr(0, csv.find('\n')));
   EXPECT_EQ(std::set<std::string>(header.begin(), header.end()).size(), header.size());
   for (const char* column : {"clearance", "obstacle.q.x", "obstacle.q.y", "obstacle.q.clearance",
@@ -86,7 +86,7 @@ TEST(TrajectoryCsv, ColumnNamesAreUniqueAndNamedOnce) {
 TEST(TrajectoryCsv, ClearanceColumnsHoldTheLeastAndEachObstaclesClearance) {
   const scene::Scene scene = TwoObstacles();
   const engine::RunResult r = engine::RunScene(scene);
-  const Table t = Read(TrajectoryCsv(scene, r.trajectory));
+  const Table t = Read(TrajectoryCsv(scene, r));
   ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
     EXPECT_EQ(std::strtod(cells[t.Column("t")].c_str(), nullptr), s.time);
     const double q = std::strtod(cells[t.Column("obstacle.q.clearance")].c_str(), nullptr);
@@ -103,7 +103,7 @@ TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
   scene.name = "bare";
   scene.duration = 0.05;
   const engine::RunResult r = engine::RunScene(scene);
-  std::stringstream in(TrajectoryCsv(scene, r.trajectory));
+  std::stringstream in(TrajectoryCsv(scene, r));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = Split(line);
@@ -115,11 +115,11 @@ TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
 
 TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
   scene::Scene scene = TwoObstacles();
-  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
+  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene));
   EXPECT_EQ(plain.substr(0, plain.find('\n')).find("a_nom"), std::string::npos);
   scene.controller.safety_filter = controllers::CbfFilterConfig{};
   const engine::RunResult r = engine::RunScene(scene);
-  const Table t = Read(TrajectoryCsv(scene, r.trajectory));
+  const Table t = Read(TrajectoryCsv(scene, r));
   ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {
     EXPECT_EQ(std::strtod(cells[t.Column("a_nom")].c_str(), nullptr), s.nominal[0]);
     EXPECT_EQ(std::strtod(cells[t.Column("cbf_min_barrier")].c_str(), nullptr), s.filter.min_barrier);
@@ -132,14 +132,14 @@ TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {
 // (here: out of range, the second one) has empty cells, never NaN.
 TEST(TrajectoryCsv, TheMeasuredColumnsComeOnlyWithSensingAndAreEmptyWhenNothingIsShown) {
   scene::Scene scene = TwoObstacles();
-  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene).trajectory);
+  const std::string plain = TrajectoryCsv(scene, engine::RunScene(scene));
   EXPECT_EQ(plain.find("_meas"), std::string::npos);
   scene.obstacles[1].motion = scene::FixedMotion{{9, -1}};
   scene.sensing.obstacles.range = 5.0;
   scene.sensing.obstacles.position_std = 0.1;
   scene.sensing.state.noise_std.setConstant(0.01);
   const engine::RunResult r = engine::RunScene(scene);
-  const std::string csv = TrajectoryCsv(scene, r.trajectory);
+  const std::string csv = TrajectoryCsv(scene, r);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   const Table t = Read(csv);
   ForEachRow(t, r, [&t](const std::vector<std::string>& cells, const engine::ControlSample& s) {

@@ -179,8 +179,8 @@ TEST(SceneLoader, FullSceneLandsInEveryField) {
   EXPECT_EQ(s.obstacles[5].mass, 0.0);
 
   const controllers::ControllerConfig& c = s.controller;
-  EXPECT_EQ(c.q_base, (Eigen::Matrix<double, 5, 1>() << 40, 41, 2, 3, 20).finished());
-  EXPECT_EQ(c.r_diag, Eigen::Vector2d(10, 6));
+  EXPECT_EQ(WeightsOf(c.law)->q_base, (Eigen::Matrix<double, 5, 1>() << 40, 41, 2, 3, 20).finished());
+  EXPECT_EQ(WeightsOf(c.law)->r_diag, Eigen::Vector2d(10, 6));
   const auto& sdre = std::get<controllers::SdreConfig>(c.law);
   EXPECT_EQ(sdre.alpha, Eigen::Vector3d(0.2, 0.8, 0.4));
   EXPECT_DOUBLE_EQ(sdre.v_floor, 0.02);
@@ -189,10 +189,10 @@ TEST(SceneLoader, FullSceneLandsInEveryField) {
   EXPECT_DOUBLE_EQ(rostami.m, 6);
   EXPECT_DOUBLE_EQ(rostami.z, 3);
   EXPECT_DOUBLE_EQ(rostami.offset, 0.2);
-  EXPECT_DOUBLE_EQ(c.riccati.residual_tolerance, 1e-8);
-  EXPECT_DOUBLE_EQ(c.riccati.stability_margin, 1e-7);
-  EXPECT_EQ(c.riccati.max_newton_iterations, 20);
-  EXPECT_EQ(c.riccati.max_sign_iterations, 80);
+  EXPECT_DOUBLE_EQ(WeightsOf(c.law)->riccati.residual_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(WeightsOf(c.law)->riccati.stability_margin, 1e-7);
+  EXPECT_EQ(WeightsOf(c.law)->riccati.max_newton_iterations, 20);
+  EXPECT_EQ(WeightsOf(c.law)->riccati.max_sign_iterations, 80);
 
   EXPECT_FALSE(s.output.trajectory);
   EXPECT_EQ(s.expect.collision, false);
@@ -241,13 +241,13 @@ TEST(SceneLoader, OmittedKeysTakeTheDefaults) {
   const auto& law = std::get<controllers::SdreConfig>(s.controller.law);
   ASSERT_TRUE(std::holds_alternative<controllers::PpfCost>(law.cost));
   EXPECT_EQ(std::get<controllers::PpfCost>(law.cost).w, 1.0);
-  EXPECT_EQ(s.controller.q_base, c.q_base);
+  EXPECT_EQ(WeightsOf(s.controller.law)->q_base, WeightsOf(c.law)->q_base);
   EXPECT_EQ(law.epsilon, sdre.epsilon);
-  EXPECT_EQ(s.controller.r_diag, c.r_diag);
+  EXPECT_EQ(WeightsOf(s.controller.law)->r_diag, WeightsOf(c.law)->r_diag);
   EXPECT_EQ(law.alpha, sdre.alpha);
   EXPECT_EQ(law.v_floor, sdre.v_floor);
-  EXPECT_EQ(s.controller.riccati.residual_tolerance, c.riccati.residual_tolerance);
-  EXPECT_EQ(s.controller.riccati.max_sign_iterations, c.riccati.max_sign_iterations);
+  EXPECT_EQ(WeightsOf(s.controller.law)->riccati.residual_tolerance, WeightsOf(c.law)->riccati.residual_tolerance);
+  EXPECT_EQ(WeightsOf(s.controller.law)->riccati.max_sign_iterations, WeightsOf(c.law)->riccati.max_sign_iterations);
 
   EXPECT_TRUE(s.output.trajectory);
   EXPECT_TRUE(s.expect.empty());
@@ -797,14 +797,14 @@ TEST(SceneOverrides, SetChangesOneValueAndCreatesMissingMaps) {
 TEST(SceneOverrides, SetReplacesAWholeSubtree) {
   const Scene lqr = WithOverrides(kWithObstacle, {config::Set("controller={type: lqr}")});
   ASSERT_TRUE(std::holds_alternative<controllers::LqrConfig>(lqr.controller.law));
-  EXPECT_EQ(lqr.controller.r_diag, controllers::ControllerConfig{}.r_diag);  // defaults, not the file's
+  EXPECT_EQ(WeightsOf(lqr.controller.law)->r_diag, controllers::RiccatiWeights{}.r_diag);  // defaults, not the file's
   const Scene fixed =
       WithOverrides(kWithObstacle, {config::Set("obstacles[0].motion={type: fixed, start: [1, 2]}")});
   ASSERT_TRUE(std::holds_alternative<FixedMotion>(fixed.obstacles[0].motion));
   EXPECT_EQ(std::get<FixedMotion>(fixed.obstacles[0].motion).start, Eigen::Vector2d(1, 2));
   // An element of a vector the file leaves at its default: the rest keeps the default.
   const Scene element = WithOverrides(kWithObstacle, {config::Set("controller.Q[2]=7")});
-  EXPECT_EQ(element.controller.q_base, (Eigen::Matrix<double, 5, 1>() << 50, 50, 7, 1, 30).finished());
+  EXPECT_EQ(WeightsOf(element.controller.law)->q_base, (Eigen::Matrix<double, 5, 1>() << 50, 50, 7, 1, 30).finished());
   const Scene waypoint = WithOverrides(
       H("obstacles:\n  - motion: {type: waypoints, start: [0, 0], waypoints: [[1, 0], [1, 1]], speed: 1}\n"),
       {config::Set("obstacles[0].motion.waypoints[1][1]=3")});

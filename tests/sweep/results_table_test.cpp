@@ -1,5 +1,7 @@
 #include "sweep/results_table.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace testbed::sweep {
@@ -36,11 +38,29 @@ TEST(Outcome, FollowsItsPrecedence) {
 TEST(MetricCells, OnePerColumnAndEmptyWhereAbsent) {
   engine::RunMetrics m;
   m.min_clearance = INFINITY;  // no obstacles
-  const std::vector<std::string> cells = MetricCells(m);
-  ASSERT_EQ(cells.size(), MetricColumns().size());
+  const std::vector<std::string> cells = MetricCells(m, {});
+  ASSERT_EQ(cells.size(), MetricColumns({}).size());
   EXPECT_EQ(cells[4], "");   // min_clearance
   EXPECT_EQ(cells[6], "");   // reach_time
   EXPECT_EQ(cells[0], "false");
+}
+
+TEST(MetricCells, TheLawsRunValuesStandAfterInadmissibleStepsEmptyWhereALawHasNone) {
+  engine::RunMetrics m;
+  m.law_columns = {{"riccati_failures", controllers::DiagnosticColumn::Kind::kCount, {}}};
+  m.law_values = {3.0};
+  const std::vector<std::string> law = {"riccati_failures", "plugin.braking_steps"};
+  const std::vector<std::string> names = MetricColumns(law);
+  const std::vector<std::string> cells = MetricCells(m, law);
+  ASSERT_EQ(cells.size(), names.size());
+  const auto at = std::find(names.begin(), names.end(), "inadmissible_control_steps") - names.begin();
+  EXPECT_EQ(names[static_cast<size_t>(at) + 1], "riccati_failures");
+  EXPECT_EQ(names[static_cast<size_t>(at) + 2], "plugin.braking_steps");
+  EXPECT_EQ(names[static_cast<size_t>(at) + 3], "control_steps");
+  EXPECT_EQ(cells[static_cast<size_t>(at) + 1], "3");
+  EXPECT_EQ(cells[static_cast<size_t>(at) + 2], "");
+  EXPECT_EQ(LawColumnsOf(HeaderColumns({"method"}, law)), law);
+  EXPECT_EQ(LawColumnsOf({"index", "method"}), std::nullopt);
 }
 
 }  // namespace

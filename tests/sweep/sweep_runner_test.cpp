@@ -195,7 +195,7 @@ TEST(SweepRunner, ARunThatThrowsIsAnErrorRowWithItsReason) {
   const RunRow row = RunOne(s, 10, nullptr);  // grid point 1, sample 0, method lqr
   EXPECT_EQ(row.outcome, Outcome::kError);
   const std::vector<std::string> cells = *ParseCsvLine(std::string_view(row.line).substr(0, row.line.size() - 1));
-  EXPECT_EQ(cells.size(), HeaderColumns(s.columns).size());
+  EXPECT_EQ(cells.size(), HeaderColumns(s.columns, s.law_columns).size());
   EXPECT_EQ(cells[0], "10");
   EXPECT_EQ(cells[1], "lqr");
   EXPECT_EQ(cells[cells.size() - 2], "error");

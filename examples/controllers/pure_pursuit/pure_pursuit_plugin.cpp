@@ -203,16 +203,10 @@ void Destroy(void* instance) { delete static_cast<Instance*>(instance); }
 
 }  // namespace
 
-// The one exported symbol. The header's typedef testbed_controller_plugin (the table's type)
-// and this function share a name, which C++ forbids in one scope: declared in a namespace,
-// the extern "C" function still has the C symbol testbed_controller_plugin, and the type is
-// named as ::testbed_controller_plugin.
-namespace pure_pursuit_example {
-extern "C" TESTBED_PLUGIN_EXPORT const ::testbed_controller_plugin* testbed_controller_plugin();
-extern "C" TESTBED_PLUGIN_EXPORT const ::testbed_controller_plugin* testbed_controller_plugin() {
-  static const ::testbed_controller_plugin table = {
-      sizeof(::testbed_controller_plugin), TESTBED_PLUGIN_ABI_MAJOR, TESTBED_PLUGIN_ABI_MINOR, "pure_pursuit",
+// The one exported symbol: the table of entry points.
+extern "C" TESTBED_PLUGIN_EXPORT const testbed_controller_plugin_api* testbed_controller_plugin() {
+  static const testbed_controller_plugin_api table = {
+      sizeof(testbed_controller_plugin_api), TESTBED_PLUGIN_ABI_MAJOR, TESTBED_PLUGIN_ABI_MINOR, "pure_pursuit",
       Create, ComputeStep, Destroy};
   return &table;
 }
-}  // namespace pure_pursuit_example
