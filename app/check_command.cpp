@@ -30,18 +30,24 @@ config::Source NamePlace(const std::string& text, const std::string& label, cons
 
 // Every scene, loaded and checked before any runs: a bad one is exit 2 with nothing
 // written. With --out, each writes to DIR/<name>, so names must differ.
-std::vector<scene::ValidScene> LoadAll(const CheckArgs& a) {
-  std::vector<scene::ValidScene> loaded;
+struct Loaded {
+  scene::ValidScene scene;
+  std::shared_ptr<const controllers::Controller> law;  // built once: a bad plug-in is exit 2 here
+};
+
+std::vector<Loaded> LoadAll(const CheckArgs& a) {
+  std::vector<Loaded> loaded;
   for (size_t i = 0; i < a.scenes.size(); ++i) {
     const std::string& path = a.scenes[i];
     const std::string text = config::ReadDocumentFile(path, "scene");  // kept: standard input is read once
-    loaded.push_back(scene::LoadSceneFromString(text, config::DocumentLabel(path), a.overrides));
-    scene::LoadLaw(loaded.back());  // a plug-in that cannot load: exit 2, nothing run
+    scene::ValidScene valid = scene::LoadSceneFromString(text, config::DocumentLabel(path), a.overrides);
+    std::shared_ptr<const controllers::Controller> law = scene::LoadLaw(valid);
+    loaded.push_back({std::move(valid), std::move(law)});
     if (a.out.empty()) continue;
     for (size_t k = 0; k < i; ++k) {
-      if (loaded[k]->name != loaded[i]->name) continue;
-      throw config::SceneError(NamePlace(text, loaded[i]->source_path, a.overrides), "name",
-                               "scene name '" + loaded[i]->name + "' is also the name of " + a.scenes[k] +
+      if (loaded[k].scene->name != loaded[i].scene->name) continue;
+      throw config::SceneError(NamePlace(text, loaded[i].scene->source_path, a.overrides), "name",
+                               "scene name '" + loaded[i].scene->name + "' is also the name of " + a.scenes[k] +
                                    "; with --out each scene writes to DIR/<name>");
     }
   }
@@ -50,14 +56,14 @@ std::vector<scene::ValidScene> LoadAll(const CheckArgs& a) {
 
 // Runs one scene against its expectations (writing its outputs into `dir` when given);
 // returns whether they all held.
-bool Check(const std::string& path, const scene::ValidScene& valid, outputs::OutputDirectory* dir,
-           ProgressBar::Mode progress) {
+bool Check(const std::string& path, const Loaded& loaded, outputs::OutputDirectory* dir, ProgressBar::Mode progress) {
+  const scene::ValidScene& valid = loaded.scene;
   const scene::Scene& scene = valid;
   if (scene.expect.empty()) {
     std::printf("SKIP %s: no expect: block\n", path.c_str());
     return true;
   }
-  const TimedRun run = RunTimed(valid, progress, scene.name);
+  const TimedRun run = RunTimed(valid, loaded.law, progress, scene.name);
   if (dir != nullptr) {  // no plots: check never draws
     Writing(*dir, [&] { return outputs::WriteOutputs({{{dir->staging(), &scene, &run.result, ""}}}); });
     Commit(*dir);
@@ -83,10 +89,11 @@ CLI::App* AddCheckCommand(CLI::App* app, CheckArgs* a) {
 }
 
 int RunCheckCommand(const CheckArgs& a) {
-  const std::vector<scene::ValidScene> loaded = LoadAll(a);
+  const std::vector<Loaded> loaded = LoadAll(a);
   std::vector<outputs::OutputDirectory> dirs;  // claimed before any run: a refusal is exit 2
   if (!a.out.empty()) {
-    for (const scene::Scene& scene : loaded) {
+    for (const Loaded& l : loaded) {
+      const scene::Scene& scene = l.scene;
       dirs.push_back(outputs::OutputDirectory::Claim(std::filesystem::path(a.out) / scene.name, RunNames(false)));
     }
   }

@@ -50,7 +50,8 @@ CLI::App* AddCompareCommand(CLI::App* app, CompareArgs* a) {
 
 int RunCompareCommand(const CompareArgs& a) {
   const scene::ValidScene given = scene::LoadScene(a.scene, a.overrides);
-  scene::LoadLaw(given);  // a plug-in that cannot load: exit 2, nothing run
+  // Built once: the two plants' scenes differ only in their plant. A bad plug-in: exit 2, nothing run.
+  const std::shared_ptr<const controllers::Controller> law = scene::LoadLaw(given);
   const scene::Scene& scene = given;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / (scene.name + "-compare")
                                                   : std::filesystem::path(a.out);
@@ -68,9 +69,9 @@ int RunCompareCommand(const CompareArgs& a) {
       out, {"kinematic", "dynamic", outputs::kComparisonFile, outputs::kPlotsDir});  // refused: exit 2, nothing run
   const std::filesystem::path& staging = dir.staging();
   if (!a.quiet) std::printf("compare %s: running on the kinematic plant...\n", scene.name.c_str());
-  const TimedRun k = RunTimed(kin, progress, "kinematic", kin_rec.get());
+  const TimedRun k = RunTimed(kin, law, progress, "kinematic", kin_rec.get());
   if (!a.quiet) std::printf("compare %s: running on the dynamic plant...\n", scene.name.c_str());
-  const TimedRun d = RunTimed(dyn, progress, "dynamic", dyn_rec.get());
+  const TimedRun d = RunTimed(dyn, law, progress, "dynamic", dyn_rec.get());
   outputs::OutputRequest request;
   request.runs = {{staging / "kinematic", &kin.get(), &k.result, "kinematic"},
                   {staging / "dynamic", &dyn.get(), &d.result, "dynamic"}};

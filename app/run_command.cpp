@@ -38,7 +38,7 @@ CLI::App* AddRunCommand(CLI::App* app, RunArgs* a) {
 
 int RunRunCommand(const RunArgs& a) {
   const scene::ValidScene valid = scene::LoadScene(a.scene, a.overrides);
-  scene::LoadLaw(valid);  // a plug-in that cannot load: exit 2, nothing run
+  const std::shared_ptr<const controllers::Controller> law = scene::LoadLaw(valid);  // a bad plug-in: exit 2, nothing run
   const scene::Scene& scene = valid;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / scene.name
                                                   : std::filesystem::path(a.out);
@@ -50,7 +50,7 @@ int RunRunCommand(const RunArgs& a) {
     recorder = session->MakeRecorder(scene);
   }
   outputs::OutputDirectory dir = outputs::OutputDirectory::Claim(out, RunNames(true));  // refused: exit 2, nothing run
-  const TimedRun run = RunTimed(valid, progress, "simulating", recorder.get());
+  const TimedRun run = RunTimed(valid, law, progress, "simulating", recorder.get());
   outputs::OutputRequest request;
   request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
   request.plots_dir = dir.staging() / outputs::kPlotsDir;

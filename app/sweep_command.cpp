@@ -102,7 +102,7 @@ int Run(const SweepArgs& args) {
 }
 
 int Export(const SweepArgs& args) {
-  const SweepDefinition s = sweep::LoadSweep(args.sweep);
+  const SweepDefinition s = sweep::LoadSweep(args.sweep, sweep::Laws::kLeave);  // runs no plug-in
   if (args.index < 0 || args.index >= s.RunCount()) {
     throw config::InputError("sweep export: run " + std::to_string(args.index) + " does not exist (the sweep has " +
                              Counted(s.RunCount(), "run") + ", 0 to " + std::to_string(s.RunCount() - 1) + ")");

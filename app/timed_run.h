@@ -2,6 +2,7 @@
 // simulated time, and the wall time it took (printed, never written to a file).
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "app/progress_bar.h"
@@ -14,9 +15,9 @@ struct TimedRun {
   double wall_s;
 };
 
-// Runs `scene` (checked once, when it was loaded), its events forwarded to `observer` (if
-// any); `what` labels the bar.
-TimedRun RunTimed(const scene::ValidScene& scene, ProgressBar::Mode progress, const std::string& what,
-                  engine::RunObserver* observer = nullptr);
+// Runs `scene` (checked once, when it was loaded) with its law (scene::LoadLaw's), its
+// events forwarded to `observer` (if any); `what` labels the bar.
+TimedRun RunTimed(const scene::ValidScene& scene, std::shared_ptr<const controllers::Controller> law,
+                  ProgressBar::Mode progress, const std::string& what, engine::RunObserver* observer = nullptr);
 
 }  // namespace testbed::app

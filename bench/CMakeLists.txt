@@ -59,3 +59,11 @@ target_link_libraries(cbf_bench PRIVATE testbed_engine testbed_warnings)
 # --- qp_bench: the safety filter's dense QP solver on filter-shaped problems -------------
 add_executable(qp_bench qp_bench.cpp)
 target_link_libraries(qp_bench PRIVATE testbed_math testbed_warnings)
+
+# --- plugin_bench: the plug-in crossing, the example plug-in against the same law in-tree --
+add_executable(plugin_bench plugin_bench.cpp)
+target_link_libraries(plugin_bench PRIVATE testbed_engine testbed_warnings)
+if(TARGET testbed_example_pure_pursuit)  # built with the tests
+  target_compile_definitions(plugin_bench PRIVATE TESTBED_EXAMPLE_PLUGIN="$<TARGET_FILE:testbed_example_pure_pursuit>")
+  add_dependencies(plugin_bench testbed_example_pure_pursuit)
+endif()

@@ -15,7 +15,7 @@ struct StackState final : ControllerState {
 
 }  // namespace
 
-ControlStack::ControlStack(std::unique_ptr<Controller> nominal,
+ControlStack::ControlStack(std::shared_ptr<const Controller> nominal,
                            std::vector<std::unique_ptr<InputFilter>> filters)
     : nominal_(std::move(nominal)), filters_(std::move(filters)) {
   if (!nominal_) throw std::invalid_argument("ControlStack: no nominal controller");
@@ -50,13 +50,14 @@ ControlOutput ControlStack::DoCompute(const Observation& obs, ControllerState* s
 }
 
 ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting,
-                              std::optional<config::ValidationProof> proof) {
+                              std::optional<config::ValidationProof> proof, std::shared_ptr<const Controller> nominal) {
   std::vector<std::unique_ptr<InputFilter>> filters;
   if (const auto* cbf = std::get_if<CbfFilterConfig>(&config.safety_filter)) {
     filters.push_back(
         std::make_unique<CbfFilter>(*cbf, setting.limits, setting.wheelbase, setting.control_period, proof));
   }
-  return ControlStack(MakeController(config, setting.wheelbase, proof), std::move(filters));
+  if (!nominal) nominal = MakeController(config, setting.wheelbase, proof);
+  return ControlStack(std::move(nominal), std::move(filters));
 }
 
 }  // namespace testbed::controllers

@@ -24,7 +24,7 @@ class InputFilter {
 
 class ControlStack final : public Controller {
  public:
-  explicit ControlStack(std::unique_ptr<Controller> nominal,
+  explicit ControlStack(std::shared_ptr<const Controller> nominal,
                         std::vector<std::unique_ptr<InputFilter>> filters = {});
 
   const Controller& nominal() const { return *nominal_; }
@@ -39,7 +39,7 @@ class ControlStack final : public Controller {
   ControlOutput NonFinite(const Observation& obs, ControllerState* state) const override;
 
  private:
-  std::unique_ptr<Controller> nominal_;
+  std::shared_ptr<const Controller> nominal_;  // constant: may serve other runs at once
   std::vector<std::unique_ptr<InputFilter>> filters_;
 };
 
@@ -50,10 +50,12 @@ struct StackSetting {
   double control_period = 0.01;  // s
 };
 
-// The scene's controller block as a stack: its nominal law (MakeController) and its
-// safety filter, if any. Throws config::ConfigError like MakeController (not with the
-// proof that the block was checked as part of its scene).
+// The scene's controller block as a stack: its nominal law (`nominal`, or MakeController's
+// when null) and its safety filter, if any. Throws config::ConfigError like
+// MakeController (not with the proof that the block was checked as part of its scene, but
+// a plug-in's loading whatever the proof).
 ControlStack MakeControlStack(const ControllerConfig& config, const StackSetting& setting,
-                              std::optional<config::ValidationProof> proof = std::nullopt);
+                              std::optional<config::ValidationProof> proof = std::nullopt,
+                              std::shared_ptr<const Controller> nominal = nullptr);
 
 }  // namespace testbed::controllers

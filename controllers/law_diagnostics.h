@@ -22,8 +22,4 @@ struct LawDiagnostics {
   std::vector<DiagnosticColumn> run;   // Controller::RunValues, in this order
 };
 
-// Why a plug-in cannot declare this name ("" when it can): 1 to 64 of a-z, 0-9 and '_', and
-// none of `taken`. The testbed writes it as "plugin.NAME", so it meets none of its own.
-std::string PluginNameProblem(const std::string& name, const std::vector<std::string>& taken);
-
 }  // namespace testbed::controllers

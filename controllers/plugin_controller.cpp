@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <charconv>
+#include <cstddef>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -18,6 +19,8 @@ namespace testbed::controllers {
 namespace {
 
 constexpr uint32_t kErrorCapacity = 1024;  // bytes of a plug-in's message, NUL included
+// The table as ABI 1.0 has it: later minors append fields, which older plug-ins lack.
+constexpr size_t kTableSize10 = offsetof(testbed_controller_plugin_api, destroy) + sizeof(void (*)(void*));
 constexpr uint32_t kMostNames = 1024;      // declared columns of each kind
 
 [[noreturn]] void Refuse(const char* key, const std::string& message) {
@@ -79,6 +82,14 @@ std::vector<DiagnosticColumn> DeclaredColumns(const char* const* names, uint32_t
 
 std::string Number(double v) { return config::MessageNumber(v); }
 
+// Every name a declaration gives (step columns, then run values), as given.
+std::vector<std::string> Declared(const testbed_declaration& d) {
+  std::vector<std::string> names;
+  for (uint32_t i = 0; i < d.step_column_count && d.step_columns; ++i) names.emplace_back(d.step_columns[i] ? d.step_columns[i] : "");
+  for (uint32_t i = 0; i < d.run_value_count && d.run_values; ++i) names.emplace_back(d.run_values[i] ? d.run_values[i] : "");
+  return names;
+}
+
 }  // namespace
 
 std::string PluginNameProblem(const std::string& name, const std::vector<std::string>& taken) {
@@ -94,7 +105,7 @@ std::string PluginNameProblem(const std::string& name, const std::vector<std::st
 
 std::string ParamsJson(const config::Node& params) { return JsonOf(params).dump(); }
 
-// One run's instance and the buffers its calls fill (no allocation per step).
+// One run's instance and the buffers its calls fill.
 class PluginController::InstanceState final : public ControllerState {
  public:
   InstanceState(std::shared_ptr<const common::SharedLibrary> library, const testbed_controller_plugin_api* api,
@@ -142,9 +153,11 @@ PluginController::PluginController(const ControllerConfig& config, double wheelb
     Refuse("library", "built for plug-in ABI " + std::to_string(api_->abi_major) + "." + std::to_string(api_->abi_minor) +
                           "; this testbed loads ABI " + std::to_string(TESTBED_PLUGIN_ABI_MAJOR) + ".x");
   }
-  if (api_->size < sizeof(testbed_controller_plugin_api) || !api_->create || !api_->compute || !api_->destroy) {
+  if (api_->size < kTableSize10 || !api_->create || !api_->compute || !api_->destroy) {
     Refuse("library", "its entry points are incomplete (create, compute and destroy are all needed)");
   }
+  label_ = "plug-in " + std::string(api_->name ? std::string(api_->name, strnlen(api_->name, 64)) : "(unnamed)") +
+           " (" + library_path_ + ")";
   params_json_ = ParamsJson(plugin->params);
   // The probe: checks the params and learns the declared columns.
   testbed_declaration declaration{};
@@ -156,6 +169,7 @@ PluginController::PluginController(const ControllerConfig& config, double wheelb
     std::vector<std::string> taken;
     diagnostics_.step = DeclaredColumns(declaration.step_columns, declaration.step_column_count, "step column", &taken);
     diagnostics_.run = DeclaredColumns(declaration.run_values, declaration.run_value_count, "run value", &taken);
+    declared_ = Declared(declaration);
   } catch (...) {
     api_->destroy(probe);
     throw;
@@ -172,9 +186,7 @@ std::unique_ptr<ControllerState> PluginController::MakeState() const {
   void* instance = api_->create(params_json_.c_str(), &declaration, error, kErrorCapacity);
   if (!instance) throw LawError("plug-in '" + library_path_ + "': create failed: " + Message(error, kErrorCapacity));
   auto state = std::make_unique<InstanceState>(library_, api_, instance, diagnostics_.step.size(), diagnostics_.run.size());
-  if (declaration.step_column_count != diagnostics_.step.size() || declaration.run_value_count != diagnostics_.run.size()) {
-    throw LawError("plug-in '" + library_path_ + "': an instance declared other columns than the first");
-  }
+  if (Declared(declaration) != declared_) throw LawError(label_ + ": an instance declared other columns than the first");
   return state;
 }
 
@@ -235,10 +247,10 @@ ControlOutput PluginController::DoCompute(const Observation& obs, ControllerStat
   r.error = s.error;
   r.error_capacity = kErrorCapacity;
   if (api_->compute(s.instance, &o, &r) != 0) {
-    throw LawError("plug-in '" + library_path_ + "' failed at t = " + Number(obs.time) + " s: " + Message(s.error, kErrorCapacity));
+    throw LawError(label_ + " failed at t = " + Number(obs.time) + " s: " + Message(s.error, kErrorCapacity));
   }
   if (!std::isfinite(r.a) || !std::isfinite(r.omega)) {
-    throw LawError("plug-in '" + library_path_ + "' returned a non-finite input at t = " + Number(obs.time) +
+    throw LawError(label_ + " returned a non-finite input at t = " + Number(obs.time) +
                    " s (a = " + Number(r.a) + ", omega = " + Number(r.omega) + ")");
   }
   ControlOutput out;

@@ -19,6 +19,10 @@ class SharedLibrary;
 
 namespace testbed::controllers {
 
+// Why a plug-in cannot declare this name ("" when it can): 1 to 64 of a-z, 0-9 and '_', and
+// none of `taken`. The testbed writes it as "plugin.NAME", so it meets none of its own.
+std::string PluginNameProblem(const std::string& name, const std::vector<std::string>& taken);
+
 // The params map as the JSON text create() receives: plain scalars that read as integers,
 // numbers or booleans become those, null stays null, everything else a string.
 std::string ParamsJson(const config::Node& params);
@@ -51,9 +55,11 @@ class PluginController final : public Controller {
   std::shared_ptr<const common::SharedLibrary> library_;
   const testbed_controller_plugin_api* api_ = nullptr;
   std::string library_path_;
+  std::string label_;  // "plug-in NAME (PATH)", for messages
   std::string sha256_;
   std::string params_json_;
   LawDiagnostics diagnostics_;
+  std::vector<std::string> declared_;  // the names as the probe declared them (step, then run)
 };
 
 }  // namespace testbed::controllers

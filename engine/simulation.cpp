@@ -71,6 +71,19 @@ controllers::Observation ObservationTemplate(const scene::Scene& scene) {
   return obs;
 }
 
+// The scene's controller stack around `law` (or the scene's own law, built now: a plug-in
+// that no longer loads fails the run, as a compute error does).
+controllers::ControlStack Stack(const scene::ValidScene& valid, std::shared_ptr<const controllers::Controller> law) {
+  const scene::Scene& scene = valid;
+  const controllers::StackSetting setting{scene.robot.wheelbase, scene::InputLimitsOf(scene.robot),
+                                          scene.control_period};
+  try {
+    return controllers::MakeControlStack(scene.controller, setting, valid.proof(), std::move(law));
+  } catch (const config::ConfigError& e) {
+    throw controllers::LawError(std::string("cannot build the controller: ") + e.what());
+  }
+}
+
 // Everything that changes during a run, kept together so the loop stays small.
 struct RunState {
   std::unique_ptr<Plant> plant;
@@ -88,13 +101,12 @@ struct RunState {
   RunResult result;
   double min_clearance;
 
-  explicit RunState(const scene::ValidScene& valid) : RunState(valid, *valid) {}
+  RunState(const scene::ValidScene& valid, std::shared_ptr<const controllers::Controller> law)
+      : RunState(valid, *valid, std::move(law)) {}
   // What a run builds from its scene; nothing checks its part again (valid.proof()).
-  RunState(const scene::ValidScene& valid, const scene::Scene& scene)
+  RunState(const scene::ValidScene& valid, const scene::Scene& scene, std::shared_ptr<const controllers::Controller> law)
       : plant(MakePlant(valid)),
-        controller(controllers::MakeControlStack(
-            scene.controller, {scene.robot.wheelbase, scene::InputLimitsOf(scene.robot), scene.control_period},
-            valid.proof())),
+        controller(Stack(valid, std::move(law))),
         controller_state(controller.MakeState()),
         observation(ObservationTemplate(scene)),
         world(scene.robot, scene.obstacles, valid.proof()),
@@ -232,11 +244,12 @@ RunResult RunScene(const scene::Scene& scene, RunObserver* observer) {
   return RunScene(scene::ValidScene(scene, "RunScene"), observer);
 }
 
-RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer) {
+RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer,
+                   std::shared_ptr<const controllers::Controller> law) {
   const scene::Scene& scene = *valid;
   const long per_control = StepsPerControl(scene);
   const long total_steps = std::lround(scene.duration / scene.dt);
-  RunState rs(valid);
+  RunState rs(valid, std::move(law));
   rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
 
   if (auto why = UpdatePoses(scene, 0.0, &rs)) {  // an obstacle's motion, at once

@@ -25,8 +25,12 @@ struct RunResult {
 std::unique_ptr<Plant> MakePlant(const scene::ValidScene& scene);
 
 // Runs the scene to its end (or first collision when stop_on_collision); nothing checks
-// the scene again. Numerical trouble is reported in the metrics.
-RunResult RunScene(const scene::ValidScene& scene, RunObserver* observer = nullptr);
+// the scene again. Numerical trouble is reported in the metrics. The nominal law is `law`
+// when given (the scene's, built once by scene::LoadLaw, so a plug-in is not loaded again
+// per run), else built from the scene now. A law that cannot be built or cannot compute a
+// step (a plug-in's error) throws controllers::LawError: the run failed.
+RunResult RunScene(const scene::ValidScene& scene, RunObserver* observer = nullptr,
+                   std::shared_ptr<const controllers::Controller> law = nullptr);
 
 // A scene built in code: checked once (scene::ValidScene; throws config::ConfigError
 // naming its first problem), then run.

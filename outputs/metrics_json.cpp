@@ -70,6 +70,7 @@ nlohmann::ordered_json SensingJson(const engine::SensingMetrics& m) {
 // finite), a label as its text.
 nlohmann::ordered_json LawValueJson(const controllers::DiagnosticColumn& c, double v) {
   using K = controllers::DiagnosticColumn::Kind;
+  if (!std::isfinite(v)) return nullptr;
   switch (c.kind) {
     case K::kCount: return static_cast<long>(v);
     case K::kFlag: return v != 0.0;
@@ -79,7 +80,9 @@ nlohmann::ordered_json LawValueJson(const controllers::DiagnosticColumn& c, doub
     }
     case K::kNumber: break;
   }
-  return Finite(v);
+  // A whole number reads as one (a plug-in's counts are doubles): 428, not 428.0.
+  if (std::abs(v) < 9007199254740992.0 && v == std::floor(v)) return static_cast<long long>(v);
+  return v;
 }
 
 }  // namespace

@@ -84,6 +84,10 @@ void AppendRow(std::string* out, const ControlSample& s, const std::vector<contr
 
 void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value) {
   using K = controllers::DiagnosticColumn::Kind;
+  if (!std::isfinite(value)) {  // a non-finite state's step: no count, flag or label to speak of
+    AppendNumber(out, value);
+    return;
+  }
   switch (column.kind) {
     case K::kNumber: AppendNumber(out, value); return;
     case K::kCount: out->append(std::to_string(static_cast<long>(value))); return;

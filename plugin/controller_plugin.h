@@ -98,16 +98,17 @@ typedef struct testbed_controller_plugin_api {
   void (*destroy)(void* instance);
 } testbed_controller_plugin_api;
 
-/* The one symbol a plug-in exports:
- *   TESTBED_PLUGIN_EXPORT const testbed_controller_plugin_api* testbed_controller_plugin(void); */
-#define TESTBED_PLUGIN_ENTRY "testbed_controller_plugin"
-typedef const testbed_controller_plugin_api* (*testbed_controller_plugin_fn)(void);
-
 #if defined(__GNUC__)
 #define TESTBED_PLUGIN_EXPORT __attribute__((visibility("default")))
 #else
 #define TESTBED_PLUGIN_EXPORT
 #endif
+
+/* The one symbol a plug-in exports (and defines): its table of entry points, which must
+ * live as long as the library is loaded. */
+TESTBED_PLUGIN_EXPORT const testbed_controller_plugin_api* testbed_controller_plugin(void);
+#define TESTBED_PLUGIN_ENTRY "testbed_controller_plugin"
+typedef const testbed_controller_plugin_api* (*testbed_controller_plugin_fn)(void);
 
 #ifdef __cplusplus
 }

@@ -88,6 +88,7 @@ std::string LawCell(const engine::RunMetrics& m, const std::string& name) {
   for (size_t i = 0; i < m.law_columns.size() && i < m.law_values.size(); ++i) {
     if (m.law_columns[i].name != name) continue;
     const double v = m.law_values[i];
+    if (!std::isfinite(v)) return Number(v);
     using K = controllers::DiagnosticColumn::Kind;
     switch (m.law_columns[i].kind) {
       case K::kCount: return std::to_string(static_cast<long>(v));

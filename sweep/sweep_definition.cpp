@@ -223,8 +223,8 @@ MaterializedRun Placed(const SweepDefinition& sweep, std::int64_t run, size_t pi
 
 MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run) { return Placed(sweep, run, 0, nullptr, ""); }
 
-void CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin) {
-  Placed(sweep, 0, key, &pin, " with this distribution at " + sweep.random[key].value.PinText(pin));
+MaterializedRun CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin) {
+  return Placed(sweep, 0, key, &pin, " with this distribution at " + sweep.random[key].value.PinText(pin));
 }
 
 std::string ExportRun(const SweepDefinition& sweep, std::int64_t run) {

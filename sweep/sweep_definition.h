@@ -124,8 +124,8 @@ MaterializedRun Materialize(const SweepDefinition& sweep, std::int64_t run);
 // Run 0's scene with distribution `pin` of random key `key` held at a point of its
 // support (RandomValue::Pin) and the rejection rules left out: the loader's check that
 // every value a distribution can give makes a valid scene. Throws config::SceneError
-// placed at the distribution.
-void CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin);
+// placed at the distribution. Returns that run.
+MaterializedRun CheckSupport(const SweepDefinition& sweep, size_t key, const RandomValue::Pin& pin);
 
 // The canonical YAML of run i's scene, with a comment naming the sweep and the run.
 std::string ExportRun(const SweepDefinition& sweep, std::int64_t run);

@@ -230,10 +230,12 @@ std::string ResolveScene(const Node& n, const std::string& given, const std::str
 
 std::string DefaultRead(const std::string& path) { return config::ReadDocumentFile(path, "scene"); }
 
-// One run materialised: rejected draws are the rejection rules' fault.
-void CheckRun(const SweepDefinition& s, std::int64_t run) {
+// One run materialised (rejected draws are the rejection rules' fault) and, with kLoad,
+// its law built.
+void CheckRun(const SweepDefinition& s, std::int64_t run, Laws laws) {
   try {
-    Materialize(s, run);
+    const MaterializedRun m = Materialize(s, run);
+    if (laws == Laws::kLoad) scene::LoadLaw(m.scene);
   } catch (const RejectedDraws& e) {
     throw config::SceneError(s.reject_place, "reject", e.what());
   }
@@ -248,21 +250,24 @@ std::int64_t AxisRun(const std::vector<Axis>& axes, size_t k, size_t value, std:
 
 }  // namespace
 
-void CheckRuns(const SweepDefinition& s) {
+void CheckRuns(const SweepDefinition& s, Laws laws) {
   const auto methods = static_cast<std::int64_t>(s.methods.size());
-  CheckRun(s, 0);  // the base point: first of everything, sample 0 with the rejection rules
-  for (std::int64_t m = 1; m < methods; ++m) CheckRun(s, m);
+  CheckRun(s, 0, laws);  // the base point: first of everything, sample 0 with the rejection rules
+  for (std::int64_t m = 1; m < methods; ++m) CheckRun(s, m, laws);
   for (size_t k = 0; k < s.groups.size(); ++k) {
-    for (size_t v = 1; v < s.groups[k].values.size(); ++v) CheckRun(s, AxisRun(s.groups, k, v, methods));
+    for (size_t v = 1; v < s.groups[k].values.size(); ++v) CheckRun(s, AxisRun(s.groups, k, v, methods), laws);
   }
   const std::int64_t per_point = s.samples * s.GroupCombos() * methods;
   for (size_t k = 0; k < s.grid.size(); ++k) {
-    for (size_t v = 1; v < s.grid[k].values.size(); ++v) CheckRun(s, AxisRun(s.grid, k, v, per_point));
+    for (size_t v = 1; v < s.grid[k].values.size(); ++v) CheckRun(s, AxisRun(s.grid, k, v, per_point), laws);
   }
   for (size_t key = 0; key < s.random.size(); ++key) {
     const std::vector<int> variants = s.random[key].value.PinVariants();
     for (size_t d = 0; d < variants.size(); ++d) {
-      for (int v = 0; v < variants[d]; ++v) CheckSupport(s, key, {static_cast<int>(d), v});
+      for (int v = 0; v < variants[d]; ++v) {
+        const MaterializedRun m = CheckSupport(s, key, {static_cast<int>(d), v});
+        if (laws == Laws::kLoad) scene::LoadLaw(m.scene);
+      }
     }
   }
 }
@@ -270,7 +275,7 @@ void CheckRuns(const SweepDefinition& s) {
 void CheckEveryRun(const SweepDefinition& s, const std::function<void(std::int64_t done, std::int64_t total)>& progress) {
   const std::int64_t total = s.RunCount();
   for (std::int64_t run = 0; run < total; ++run) {
-    CheckRun(s, run);
+    CheckRun(s, run, Laws::kLoad);
     if (progress) progress(run + 1, total);
   }
 }
@@ -367,16 +372,17 @@ std::vector<std::string> MethodLawColumns(const SweepDefinition& s) {
   return columns;
 }
 
-SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read) {
+SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read,
+                                    Laws laws) {
   SweepDefinition s = ParseSweep(text, file_label, read);
-  CheckRuns(s);
-  s.law_columns = MethodLawColumns(s);
+  CheckRuns(s, laws);
+  if (laws == Laws::kLoad) s.law_columns = MethodLawColumns(s);
   return s;
 }
 
-SweepDefinition LoadSweep(const std::string& path) {
+SweepDefinition LoadSweep(const std::string& path, Laws laws) {
   const std::string text = config::ReadDocumentFile(path, "sweep");
-  return LoadSweepFromString(text, config::DocumentLabel(path));
+  return LoadSweepFromString(text, config::DocumentLabel(path), {}, laws);
 }
 
 }  // namespace testbed::sweep

@@ -2,6 +2,10 @@
 # prefix, builds tests/install/consumer against it with find_package(testbed), and checks
 # that the consumer's metrics of SCENE equal, byte for byte, the metrics.json of the
 # installed `testbed run` (which must find its libraries and assets in the prefix alone).
+# Then the example plug-in (examples/controllers/pure_pursuit/) is built against the
+# prefix as a user builds it and run by the installed testbed: its scene's expectations,
+# and its methods sweep (cut to 30 samples) as three shards merged, byte for byte the
+# sweep run whole.
 #   cmake -DBUILD=<build dir> -DSOURCE=<repository> -DWORK=<scratch dir> -DSCENE=<yaml>
 #         -DGENERATOR=<cmake generator> -P check_install.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -16,7 +20,8 @@ endfunction()
 file(REMOVE_RECURSE "${WORK}")
 set(prefix "${WORK}/prefix")
 run_step("cmake --install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
-foreach(path bin/testbed include/testbed/scene/scene.h share/testbed/assets/chassis.obj)
+foreach(path bin/testbed include/testbed/scene/scene.h include/testbed/plugin/controller_plugin.h
+             share/testbed/assets/chassis.obj)
   if(NOT EXISTS "${prefix}/${path}")
     message(FATAL_ERROR "the installation has no ${path}")
   endif()
@@ -46,4 +51,39 @@ run_step("the installed testbed rendering" ${CMAKE_COMMAND} -E env --unset=TESTB
 if(NOT EXISTS "${WORK}/render/video.mp4")
   message(FATAL_ERROR "the installed testbed rendered no video")
 endif()
-message(STATUS "installed to ${prefix}; the consumer and the installed testbed agree on ${SCENE}")
+
+# A copy of examples/ and scenes/, so the example's relative paths hold as in a clone.
+set(repo "${WORK}/repo")
+file(COPY "${SOURCE}/examples" "${SOURCE}/scenes" DESTINATION "${repo}")
+set(example "${repo}/examples/controllers/pure_pursuit")
+file(REMOVE_RECURSE "${example}/build")
+run_step("configuring the example plug-in" ${CMAKE_COMMAND} -S "${example}" -B "${example}/build" -G "${GENERATOR}"
+         "-DCMAKE_PREFIX_PATH=${prefix}")
+run_step("building the example plug-in" ${CMAKE_COMMAND} --build "${example}/build")
+set(testbed "${prefix}/bin/testbed")
+run_step("the example plug-in's scene" ${testbed} check "${example}/crossing.yaml")
+file(READ "${example}/methods.yaml" methods)
+string(REPLACE "samples: 1000" "samples: 30" methods "${methods}")
+file(WRITE "${example}/methods.yaml" "${methods}")
+run_step("the methods sweep whole" ${testbed} sweep run -q --no-plots -j 2 "${example}/methods.yaml"
+         --out "${WORK}/sweep-whole")
+set(shards "")
+foreach(k 0 1 2)
+  run_step("the methods sweep's shard ${k}/3" ${testbed} sweep run -q --no-plots -j 2 --shard ${k}/3
+           "${example}/methods.yaml" --out "${WORK}/sweep-${k}")
+  list(APPEND shards "${WORK}/sweep-${k}")
+endforeach()
+run_step("merging the shards" ${testbed} sweep merge -q --no-plots ${shards} --out "${WORK}/sweep-merged")
+foreach(file results.csv summary.json)
+  file(READ "${WORK}/sweep-whole/${file}" whole)
+  file(READ "${WORK}/sweep-merged/${file}" merged)
+  if(NOT whole STREQUAL merged)
+    message(FATAL_ERROR "the merged shards' ${file} differs from the whole sweep's")
+  endif()
+endforeach()
+file(READ "${WORK}/sweep-whole/results.csv" results)
+if(NOT results MATCHES ",pure-pursuit,.*,success," OR NOT results MATCHES "plugin\\.braking_steps")
+  message(FATAL_ERROR "the methods sweep has no successful run of the plug-in, or not its column:\n${results}")
+endif()
+message(STATUS "installed to ${prefix}; the consumer and the installed testbed agree on ${SCENE}; "
+               "the example plug-in built against it passes its scene, and 3 merged shards equal the whole sweep")
