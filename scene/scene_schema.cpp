@@ -257,7 +257,7 @@ const MapSchema<ExpectConfig>& SchemaOf(Tag<ExpectConfig>) {
       .Field("final_error_below", &E::final_error_below,
              {.unit = "m", .range = kNonNegative, .doc = "passes when `final_error` ≤ this"})
       .Field("max_riccati_failures", &E::max_riccati_failures,
-             {.range = {0.0, false}, .doc = "passes when `riccati_failures` ≤ this"})
+             {.range = {0.0, false}, .doc = "passes when `riccati_failures` ≤ this (sdre and lqr only)"})
       .Field("admissible", &E::admissible, {.doc = "passes when `admissible` equals this"})
       .Field("filter_slack", &E::filter_slack,
              {.doc = "passes when the safety filter needed its slack (`true`) / never did (`false`); "

@@ -79,6 +79,13 @@ foreach(scene ${TESTBED_SCENES})
   endif()
 endforeach()
 
+# The example plug-in's scene, with the plug-in built in this tree (its build against the
+# installed package is the install test's).
+add_test(NAME "scene:examples/controllers/pure_pursuit/crossing.yaml (the example plug-in)"
+         COMMAND testbed check ${example}/crossing.yaml
+                 --set controller.library=$<TARGET_FILE:testbed_example_pure_pursuit>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Configuration headers are plain structs: scene/scene.h, included by every engine and
 # render file, pulls in neither the Riccati solver, Eigen/Dense, the schema machinery,
 # yaml-cpp nor Bullet.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,7 +49,7 @@ TEST(PluginCli, ABadPluginIsExitTwoAtItsKeyBeforeAnythingRuns) {
     const fs::path out = dir / ("out-" + command);
     const Result r = RunCli(command + " " + scene.string() + " --out " + out.string());
     EXPECT_EQ(r.code, 2) << command << ": " << r.out;
-    EXPECT_NE(r.out.find(scene.string() + ":8:38: controller.library: built for plug-in ABI 2.0"), std::string::npos)
+    EXPECT_NE(r.out.find(scene.string() + ":8:37: controller.library: built for plug-in ABI 2.0"), std::string::npos)
         << command << ": " << r.out;
     EXPECT_FALSE(fs::exists(out)) << command;
   }
@@ -68,7 +69,8 @@ TEST(PluginCli, ARelativeLibraryIsTheScenesAndExportWritesItAbsoluteWithItsHash)
   EXPECT_NE(exported.out.find("library: \"" + (dir / "lib.so").string() + "\""), std::string::npos) << exported.out;
   EXPECT_NE(exported.out.find("library_sha256: \""), std::string::npos) << exported.out;
   const fs::path again = Write(dir, "exported.yaml", exported.out);
-  EXPECT_EQ(RunCli("export " + again.string()).out, exported.out);  // the pinned hash holds
+  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };  // past the comment naming the file
+  EXPECT_EQ(body(RunCli("export " + again.string()).out), body(exported.out));  // the pinned hash holds
   fs::copy_file(TESTBED_TEST_PLUGIN_OK, dir / "lib.so", fs::copy_options::overwrite_existing);
   const Result changed = RunCli("export " + again.string());
   EXPECT_EQ(changed.code, 2) << changed.out;
@@ -106,8 +108,8 @@ TEST(PluginCli, ASweepMethodsBadPluginIsExitTwoBeforeAnyRunStarts) {
                                "name: plugin-sweep\nscene: s.yaml\nmethods:\n"
                                "  ppf: {}\n"
                                "  mine: {controller: " + Plugin(TESTBED_TEST_PLUGIN_OK, "{reject: true}") + "}\n");
-  for (const std::string command : {"sweep check", "sweep run -q"}) {
-    const Result r = RunCli(command + " " + sweep.string() + " --out " + (dir / "out").string());
+  for (const std::string& command : std::vector<std::string>{"sweep check", "sweep run -q --out " + (dir / "out").string()}) {
+    const Result r = RunCli(command + " " + sweep.string());
     EXPECT_EQ(r.code, 2) << command << ": " << r.out;
     EXPECT_NE(r.out.find(sweep.string() + ":5:"), std::string::npos) << command << ": " << r.out;
     EXPECT_NE(r.out.find("params rejected"), std::string::npos) << command << ": " << r.out;

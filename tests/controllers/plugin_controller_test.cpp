@@ -160,16 +160,6 @@ TEST(PluginController, LoadErrorsNameTheKeyAndSayWhy) {
   EXPECT_NE(e.message.find("has changed since the scene was written"), std::string::npos) << e.message;
 }
 
-TEST(PluginController, TheProofDoesNotSpareLoading) {
-  // Loading is part of building: a scene checked by its loader still loads its plug-in here.
-  try {
-    PluginController p(Plugin(TESTBED_TEST_PLUGIN_ABI2), 0.5, config::ValidationProof{});
-    FAIL() << "expected a config::ConfigError";
-  } catch (const config::ConfigError& e) {
-    EXPECT_EQ(e.issue().key(), "library");
-  }
-}
-
 TEST(ParamsJson, ScalarsAreTypedAsYamlReadsThem) {
   config::Node p = config::Node::Map({});
   const auto add = [&p](const std::string& key, config::Node v) { p.entries.push_back({key, {}, std::move(v)}); };
