@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "config/validation_proof.h"
@@ -74,6 +76,19 @@ class LawError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The configuration's law L, checked by ValidateController unless given the proof that it
+// was checked as part of its scene; throws config::ConfigError (its what() starts with
+// `context`) for a rejected configuration or another law. What every law's constructor
+// calls first.
+template <class L>
+const L& CheckedLaw(const ControllerConfig& config, double wheelbase, const std::optional<config::ValidationProof>& proof,
+                    std::string_view context) {
+  if (!proof) config::ThrowIfIssue(context, ValidateController(config, wheelbase));
+  if (const L* law = std::get_if<L>(&config.law)) return *law;
+  throw config::ConfigError(context, config::Issue("type", "is '" + std::string(LawName(config.law)) + "', expected '" +
+                                                               std::string(L::kName) + "'"));
+}
 
 // The nominal law the configuration names, for a robot of this wheelbase (m). Throws
 // config::ConfigError for a configuration that ValidateController rejects, unless given

@@ -6,18 +6,6 @@
 #include "math/care_solver.h"
 
 namespace testbed::controllers {
-namespace {
-
-const LqrConfig& Validated(const ControllerConfig& config, double wheelbase,
-                           const std::optional<config::ValidationProof>& proof) {
-  if (!proof) config::ThrowIfIssue("LqrController", ValidateController(config, wheelbase));
-  if (const auto* lqr = std::get_if<LqrConfig>(&config.law)) return *lqr;
-  throw config::ConfigError("LqrController",
-                            config::Issue("type", "is '" + std::string(LawName(config.law)) +
-                                                      "', expected 'lqr'"));
-}
-
-}  // namespace
 
 Eigen::Matrix<double, 5, 5> LinearizedA(const WorkingPoint& wp, double wheelbase) {
   Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
@@ -48,7 +36,7 @@ LqrSolution SolveLqr(const WorkingPoint& wp, double wheelbase,
 
 LqrController::LqrController(const ControllerConfig& config, double wheelbase,
                              std::optional<config::ValidationProof> proof)
-    : LqrController(Validated(config, wheelbase, proof), wheelbase) {}
+    : LqrController(CheckedLaw<LqrConfig>(config, wheelbase, proof, "LqrController"), wheelbase) {}
 
 LqrController::LqrController(const LqrConfig& lqr, double wheelbase)
     : q_base_(lqr.weights.q_base),

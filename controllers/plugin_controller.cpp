@@ -127,11 +127,7 @@ class PluginController::InstanceState final : public ControllerState {
 
 PluginController::PluginController(const ControllerConfig& config, double wheelbase,
                                    std::optional<config::ValidationProof> proof) {
-  if (!proof) config::ThrowIfIssue("PluginController", ValidateController(config, wheelbase));
-  const auto* plugin = std::get_if<PluginConfig>(&config.law);
-  if (!plugin) {
-    throw config::ConfigError("PluginController", config::Issue("type", "is '" + std::string(LawName(config.law)) + "', expected 'plugin'"));
-  }
+  const PluginConfig* plugin = &CheckedLaw<PluginConfig>(config, wheelbase, proof, "PluginController");
   library_path_ = plugin->library;
   const std::optional<std::string> sha = common::FileSha256(library_path_);
   if (!sha) Refuse("library", "cannot read '" + library_path_ + "'");

@@ -8,14 +8,6 @@
 namespace testbed::controllers {
 namespace {
 
-const PurePursuitConfig& Validated(const ControllerConfig& config, double wheelbase,
-                                   const std::optional<config::ValidationProof>& proof) {
-  if (!proof) config::ThrowIfIssue("PurePursuitController", ValidateController(config, wheelbase));
-  if (const auto* law = std::get_if<PurePursuitConfig>(&config.law)) return *law;
-  throw config::ConfigError("PurePursuitController",
-                            config::Issue("type", "is '" + std::string(LawName(config.law)) + "', expected 'pure_pursuit'"));
-}
-
 // When a disc at p (relative, m) moving at w (relative, m/s) first comes within R (m).
 double ContactTime(const Eigen::Vector2d& p, const Eigen::Vector2d& w, double R) {
   const double c = p.squaredNorm() - R * R;
@@ -46,7 +38,7 @@ double TimeToCollision(const Observation& obs, double margin) {
 
 PurePursuitController::PurePursuitController(const ControllerConfig& config, double wheelbase,
                                              std::optional<config::ValidationProof> proof)
-    : config_(Validated(config, wheelbase, proof)) {}
+    : config_(CheckedLaw<PurePursuitConfig>(config, wheelbase, proof, "PurePursuitController")) {}
 
 std::unique_ptr<ControllerState> PurePursuitController::MakeState() const {
   return std::make_unique<PurePursuitState>();

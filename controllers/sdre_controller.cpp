@@ -5,14 +5,10 @@
 namespace testbed::controllers {
 namespace {
 
-const ControllerConfig& Validated(const ControllerConfig& config, double wheelbase,
-                                  const std::optional<config::ValidationProof>& proof) {
-  if (!proof) config::ThrowIfIssue("SdreController", ValidateController(config, wheelbase));
-  if (!std::holds_alternative<SdreConfig>(config.law)) {
-    throw config::ConfigError("SdreController",
-                              config::Issue("type", "is '" + std::string(LawName(config.law)) +
-                                                        "', expected 'sdre'"));
-  }
+// The configuration, once CheckedLaw has found its SDRE law valid.
+const ControllerConfig& Checked(const ControllerConfig& config, double wheelbase,
+                                const std::optional<config::ValidationProof>& proof) {
+  CheckedLaw<SdreConfig>(config, wheelbase, proof, "SdreController");
   return config;
 }
 
@@ -20,7 +16,7 @@ const ControllerConfig& Validated(const ControllerConfig& config, double wheelba
 
 SdreController::SdreController(const ControllerConfig& config, double wheelbase,
                                std::optional<config::ValidationProof> proof)
-    : config_(Validated(config, wheelbase, proof)),
+    : config_(Checked(config, wheelbase, proof)),
       sdc_{wheelbase, sdre().alpha, sdre().v_floor} {}
 
 std::unique_ptr<ControllerState> SdreController::MakeState() const {

@@ -148,7 +148,8 @@ std::string ClearanceBody(const Scene& scene, const std::vector<PlotRun>& runs, 
     << "  set title " << GnuplotQuoted(GnuplotPlain(scene.name) + ": clearance (planar; negative = penetration depth)") << "\n"
     << "  set xlabel 't (s)'\n  set ylabel 'least clearance over the obstacles (m)'\n";
   if (scene.obstacles.empty()) {
-    p << "  set label 1 'no obstacles' at graph 0.5, 0.5 center\n  plot NaN notitle\n  unset label 1\n";
+    // gnuplot refuses `plot NaN` ("all points y value undefined"): a line outside the frame.
+    p << "  set label 1 'no obstacles' at graph 0.5, 0.5 center\n  plot [][0:1] -1 notitle\n  unset label 1\n";
     return p.str();
   }
   for (size_t k = 0; k < runs.size(); ++k) {

@@ -285,6 +285,10 @@ TEST(Cli, NoObstacleClearanceIsNoneOnTheConsoleAndNullInJson) {
   EXPECT_NE(r.out.find("min clearance   none (no obstacles"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
   EXPECT_NE(Slurp(dir / "out" / "metrics.json").find("\"min_clearance\": null"), std::string::npos);
+  // With plots: the clearance figure says so on an empty frame (gnuplot refused `plot NaN`).
+  const Result plotted = RunCli("run -q " + scene.string() + " --out " + (dir / "plotted").string());
+  ASSERT_EQ(plotted.code, 0) << plotted.out;
+  EXPECT_TRUE(fs::exists(dir / "plotted" / "plots" / "clearance.png"));
   fs::remove_all(dir);
 }
 
