@@ -117,6 +117,28 @@ TEST(PluginCli, ASweepMethodsBadPluginIsExitTwoBeforeAnyRunStarts) {
   }
 }
 
+// A plug-in is a nominal law like any other: the CBF filter wraps it, the sensing model
+// shapes what it sees, and both write their columns and metrics beside its own.
+TEST(PluginCli, TheSafetyFilterWrapsAPluginAndSensingShapesItsObservation) {
+  const fs::path dir = TempDir("stack");
+  const std::string controller = "{type: plugin, library: " + std::string(TESTBED_TEST_PLUGIN_OK) +
+                                 ", safety_filter: {type: cbf}}\nseed: 3\nsensing:\n  obstacles: {position_std: 0.05}\n"
+                                 "  actuation: {input_delay: 0.02}";
+  const fs::path scene = Write(dir, "s.yaml", Scene(controller));
+  const Result r = RunCli("run -q --no-plots " + scene.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string csv = Slurp(dir / "out" / "trajectory.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* column : {",plugin.time,", ",plugin.first_x,", ",a_nom,omega_nom,cbf_rows,", ",x_meas,",
+                             ",obstacle.crossing.x_meas,"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  }
+  const std::string metrics = Slurp(dir / "out" / "metrics.json");
+  EXPECT_NE(metrics.find("\"safety_filter\": {\n    \"type\": \"cbf\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"sensing\": {"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"plugin.calls\": 200"), std::string::npos) << metrics;  // 2 s at 10 ms
+}
+
 // The example plug-in and the in-tree law: the same numbers in every trajectory column and
 // every metric, only the law's column names differ ("plugin.ttc" and "ttc").
 TEST(PluginCli, TheExamplePluginGivesTheInTreeLawsNumbers) {
