@@ -82,11 +82,17 @@ std::vector<DiagnosticColumn> DeclaredColumns(const char* const* names, uint32_t
 
 std::string Number(double v) { return config::MessageNumber(v); }
 
-// Every name a declaration gives (step columns, then run values), as given.
+// Every name a declaration gives (step columns, then run values), each read up to 65
+// characters (a valid one has at most 64), the counts bounded as the probe's were.
 std::vector<std::string> Declared(const testbed_declaration& d) {
   std::vector<std::string> names;
-  for (uint32_t i = 0; i < d.step_column_count && d.step_columns; ++i) names.emplace_back(d.step_columns[i] ? d.step_columns[i] : "");
-  for (uint32_t i = 0; i < d.run_value_count && d.run_values; ++i) names.emplace_back(d.run_values[i] ? d.run_values[i] : "");
+  const auto add = [&names](const char* const* list, uint32_t count) {
+    for (uint32_t i = 0; list && i < count && i <= kMostNames; ++i) {
+      names.emplace_back(list[i] ? std::string(list[i], strnlen(list[i], 65)) : std::string());
+    }
+  };
+  add(d.step_columns, d.step_column_count);
+  add(d.run_values, d.run_value_count);
   return names;
 }
 
@@ -103,7 +109,13 @@ std::string PluginNameProblem(const std::string& name, const std::vector<std::st
   return {};
 }
 
-std::string ParamsJson(const config::Node& params) { return JsonOf(params).dump(); }
+std::string ParamsJson(const config::Node& params) {
+  try {
+    return JsonOf(params).dump();
+  } catch (const nlohmann::json::exception&) {  // JSON text is UTF-8; YAML passed the bytes through
+    throw config::ConfigError("plug-in", config::Issue("params", "holds text that is not valid UTF-8"));
+  }
+}
 
 // One run's instance and the buffers its calls fill.
 class PluginController::InstanceState final : public ControllerState {

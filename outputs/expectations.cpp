@@ -54,7 +54,8 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
   const double riccati_failures = m.LawValue(controllers::kRiccatiFailures).value_or(0.0);
   if (e.max_riccati_failures && riccati_failures > static_cast<double>(*e.max_riccati_failures)) {
     std::ostringstream s;
-    s << "expected max_riccati_failures: " << *e.max_riccati_failures << ", got " << riccati_failures;
+    s << "expected max_riccati_failures: " << *e.max_riccati_failures << ", got "
+      << static_cast<long>(riccati_failures);
     fail(s);
   }
   if (e.admissible && *e.admissible != m.admissible) {

@@ -72,12 +72,13 @@ nlohmann::ordered_json LawValueJson(const controllers::DiagnosticColumn& c, doub
   using K = controllers::DiagnosticColumn::Kind;
   if (!std::isfinite(v)) return nullptr;
   switch (c.kind) {
-    case K::kCount: return static_cast<long>(v);
+    case K::kCount:
+      if (std::abs(v) < 9.2e18) return static_cast<long>(v);  // within long
+      return v;
     case K::kFlag: return v != 0.0;
-    case K::kLabel: {
-      const auto i = static_cast<size_t>(v);
-      return v >= 0 && i < c.labels.size() ? nlohmann::ordered_json(c.labels[i]) : nlohmann::ordered_json(nullptr);
-    }
+    case K::kLabel:
+      if (v >= 0 && v < static_cast<double>(c.labels.size())) return c.labels[static_cast<size_t>(v)];
+      return nullptr;
     case K::kNumber: break;
   }
   // A whole number reads as one (a plug-in's counts are doubles): 428, not 428.0.

@@ -90,13 +90,19 @@ void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& colum
   }
   switch (column.kind) {
     case K::kNumber: AppendNumber(out, value); return;
-    case K::kCount: out->append(std::to_string(static_cast<long>(value))); return;
-    case K::kFlag: out->append(value != 0.0 ? "1" : "0"); return;
-    case K::kLabel: {
-      const auto i = static_cast<size_t>(value);
-      out->append(value >= 0 && i < column.labels.size() ? column.labels[i] : "");
+    case K::kCount:
+      if (std::abs(value) < 9.2e18) {  // within long
+        out->append(std::to_string(static_cast<long>(value)));
+      } else {
+        AppendNumber(out, value);
+      }
       return;
-    }
+    case K::kFlag: out->append(value != 0.0 ? "1" : "0"); return;
+    case K::kLabel:
+      if (value >= 0 && value < static_cast<double>(column.labels.size())) {
+        out->append(column.labels[static_cast<size_t>(value)]);
+      }
+      return;
   }
 }
 

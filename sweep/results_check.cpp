@@ -80,7 +80,7 @@ ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::str
     const bool named = !name.empty() && name.size() <= 80 && std::all_of(name.begin(), name.end(), [](char c) {
       return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
     });
-    if (!named || std::count(law.begin(), law.end(), name) > 1) {
+    if (!named || std::count(t.header.begin(), t.header.end(), name) > 1) {
       Refuse(label, 1, "the law column " + Cell(name) + " is not a run value's name, or repeats");
     }
   }

@@ -9,6 +9,7 @@
 #include "common/plural.h"
 #include "config/config_issue.h"
 
+#include "controllers/riccati_diagnostics.h"
 #include "outputs/number_text.h"
 
 namespace testbed::sweep {
@@ -91,7 +92,7 @@ std::string LawCell(const engine::RunMetrics& m, const std::string& name) {
     if (!std::isfinite(v)) return Number(v);
     using K = controllers::DiagnosticColumn::Kind;
     switch (m.law_columns[i].kind) {
-      case K::kCount: return std::to_string(static_cast<long>(v));
+      case K::kCount: return std::abs(v) < 9.2e18 ? std::to_string(static_cast<long>(v)) : Number(v);
       case K::kFlag: return v != 0.0 ? "1" : "0";
       case K::kNumber:
       case K::kLabel: return Number(v);  // a label's index: run values have no labels in practice
@@ -104,7 +105,10 @@ std::string LawCell(const engine::RunMetrics& m, const std::string& name) {
 
 std::vector<MetricColumn> MetricColumnKinds(const std::vector<std::string>& law) {
   std::vector<MetricColumn> columns = FixedBefore();
-  for (const std::string& name : law) columns.push_back({name, CellKind::kNumber, false});
+  // The laws' values are numbers; SDRE's and LQR's count read back as one, as ever.
+  for (const std::string& name : law) {
+    columns.push_back({name, name == controllers::kRiccatiFailures ? CellKind::kCount : CellKind::kNumber, false});
+  }
   columns.insert(columns.end(), FixedAfter().begin(), FixedAfter().end());
   return columns;
 }

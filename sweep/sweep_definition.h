@@ -8,9 +8,12 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <map>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
+#include "controllers/controller.h"
 #include "config/key_path.h"
 #include "config/node.h"
 #include "scene/valid_scene.h"
@@ -72,9 +75,15 @@ struct SweepDefinition {
   // key, sample (with `samples` or `random`), then every random column (ListColumns).
   std::vector<std::string> columns;
   std::unordered_map<std::string, size_t> column_index;
-  // The run values of the methods' laws, the union in method order (results.csv's law
-  // columns); filled when the sweep is loaded, which builds every method's law.
+  // The run values of the laws of the runs loading checks (each method, group and grid
+  // value, distribution end), their union in that order: results.csv's law columns.
+  // Filled when the sweep is loaded with its laws (sweep_loader.h), as are the two below.
   std::vector<std::string> law_columns;
+  // The laws built then, held so that a plug-in's library stays loaded for the sweep's
+  // life (not opened and closed run by run, whatever the thread count), and each
+  // plug-in library's SHA-256 then, by path: a run whose library has changed since fails.
+  std::vector<std::shared_ptr<const controllers::Controller>> loaded_laws;
+  std::map<std::string, std::string> library_sha256;
 
   std::int64_t RunCount() const;
   std::int64_t GridPoints() const;   // product of the grid's lengths (1 without a grid)

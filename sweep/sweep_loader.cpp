@@ -230,14 +230,29 @@ std::string ResolveScene(const Node& n, const std::string& given, const std::str
 
 std::string DefaultRead(const std::string& path) { return config::ReadDocumentFile(path, "scene"); }
 
+// With kLoad, the law of a run's scene built and kept in *s, its run values added to
+// law_columns (the first time each name appears), a plug-in's library hash recorded.
+void AddLaw(const scene::ValidScene& scene, Laws laws, SweepDefinition* s) {
+  if (laws != Laws::kLoad) return;
+  std::shared_ptr<const controllers::Controller> law = scene::LoadLaw(scene);
+  for (const controllers::DiagnosticColumn& c : law->Diagnostics().run) {
+    if (std::find(s->law_columns.begin(), s->law_columns.end(), c.name) == s->law_columns.end()) {
+      s->law_columns.push_back(c.name);
+    }
+  }
+  if (const auto* plugin = std::get_if<controllers::PluginConfig>(&scene->controller.law)) {
+    // One law per library is enough to keep it loaded.
+    if (s->library_sha256.emplace(plugin->library, plugin->library_sha256).second) s->loaded_laws.push_back(std::move(law));
+  }
+}
+
 // One run materialised (rejected draws are the rejection rules' fault) and, with kLoad,
 // its law built.
-void CheckRun(const SweepDefinition& s, std::int64_t run, Laws laws) {
+void CheckRun(SweepDefinition* s, std::int64_t run, Laws laws) {
   try {
-    const MaterializedRun m = Materialize(s, run);
-    if (laws == Laws::kLoad) scene::LoadLaw(m.scene);
+    AddLaw(Materialize(*s, run).scene, laws, s);
   } catch (const RejectedDraws& e) {
-    throw config::SceneError(s.reject_place, "reject", e.what());
+    throw config::SceneError(s->reject_place, "reject", e.what());
   }
 }
 
@@ -250,32 +265,31 @@ std::int64_t AxisRun(const std::vector<Axis>& axes, size_t k, size_t value, std:
 
 }  // namespace
 
-void CheckRuns(const SweepDefinition& s, Laws laws) {
+void CheckRuns(SweepDefinition* sweep, Laws laws) {
+  const SweepDefinition& s = *sweep;
   const auto methods = static_cast<std::int64_t>(s.methods.size());
-  CheckRun(s, 0, laws);  // the base point: first of everything, sample 0 with the rejection rules
-  for (std::int64_t m = 1; m < methods; ++m) CheckRun(s, m, laws);
+  CheckRun(sweep, 0, laws);  // the base point: first of everything, sample 0 with the rejection rules
+  for (std::int64_t m = 1; m < methods; ++m) CheckRun(sweep, m, laws);
   for (size_t k = 0; k < s.groups.size(); ++k) {
-    for (size_t v = 1; v < s.groups[k].values.size(); ++v) CheckRun(s, AxisRun(s.groups, k, v, methods), laws);
+    for (size_t v = 1; v < s.groups[k].values.size(); ++v) CheckRun(sweep, AxisRun(s.groups, k, v, methods), laws);
   }
   const std::int64_t per_point = s.samples * s.GroupCombos() * methods;
   for (size_t k = 0; k < s.grid.size(); ++k) {
-    for (size_t v = 1; v < s.grid[k].values.size(); ++v) CheckRun(s, AxisRun(s.grid, k, v, per_point), laws);
+    for (size_t v = 1; v < s.grid[k].values.size(); ++v) CheckRun(sweep, AxisRun(s.grid, k, v, per_point), laws);
   }
   for (size_t key = 0; key < s.random.size(); ++key) {
     const std::vector<int> variants = s.random[key].value.PinVariants();
     for (size_t d = 0; d < variants.size(); ++d) {
-      for (int v = 0; v < variants[d]; ++v) {
-        const MaterializedRun m = CheckSupport(s, key, {static_cast<int>(d), v});
-        if (laws == Laws::kLoad) scene::LoadLaw(m.scene);
-      }
+      for (int v = 0; v < variants[d]; ++v) AddLaw(CheckSupport(s, key, {static_cast<int>(d), v}).scene, laws, sweep);
     }
   }
 }
 
 void CheckEveryRun(const SweepDefinition& s, const std::function<void(std::int64_t done, std::int64_t total)>& progress) {
+  SweepDefinition built = s;  // what building every run's law records stays with this check
   const std::int64_t total = s.RunCount();
   for (std::int64_t run = 0; run < total; ++run) {
-    CheckRun(s, run, Laws::kLoad);
+    CheckRun(&built, run, Laws::kLoad);
     if (progress) progress(run + 1, total);
   }
 }
@@ -360,23 +374,10 @@ SweepDefinition ParseSweep(const std::string& text, const std::string& file_labe
   return s;
 }
 
-std::vector<std::string> MethodLawColumns(const SweepDefinition& s) {
-  std::vector<std::string> columns;
-  for (size_t m = 0; m < s.methods.size(); ++m) {
-    const MaterializedRun run = Materialize(s, static_cast<std::int64_t>(m));
-    const std::unique_ptr<controllers::Controller> law = scene::LoadLaw(run.scene);
-    for (const controllers::DiagnosticColumn& c : law->Diagnostics().run) {
-      if (std::find(columns.begin(), columns.end(), c.name) == columns.end()) columns.push_back(c.name);
-    }
-  }
-  return columns;
-}
-
 SweepDefinition LoadSweepFromString(const std::string& text, const std::string& file_label, const ReadFile& read,
                                     Laws laws) {
   SweepDefinition s = ParseSweep(text, file_label, read);
-  CheckRuns(s, laws);
-  if (laws == Laws::kLoad) s.law_columns = MethodLawColumns(s);
+  CheckRuns(&s, laws);
   return s;
 }
 

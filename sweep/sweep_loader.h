@@ -33,14 +33,11 @@ SweepDefinition LoadSweepFromString(const std::string& text, const std::string& 
 // of a choice) at the base point. Throws config::SceneError at the sweep entry that made
 // a run invalid. Every other run is checked as it runs: an invalid one is its results row
 // with outcome `error` and the reason. With Laws::kLoad each of those runs' law is built
-// (scene::LoadLaw: a plug-in is loaded and its params probed). LoadSweep* call it;
-// exposed for the fuzz target (which loads no law).
-void CheckRuns(const SweepDefinition& sweep, Laws laws = Laws::kLeave);
-
-// The union of the methods' law run values (SweepDefinition::law_columns): builds each
-// method's law at the base point, so a plug-in is loaded and probed now; its problems are
-// SceneErrors at the key that names it (a method's, or the base scene's).
-std::vector<std::string> MethodLawColumns(const SweepDefinition& sweep);
+// (scene::LoadLaw: a plug-in is loaded and its params probed; its problems are SceneErrors
+// at the key that names it) and recorded in *sweep: the union of their run values in the
+// order they appear (law_columns), the plug-ins kept loaded and their libraries' hashes.
+// LoadSweep* call it; exposed for the fuzz target (which loads no law).
+void CheckRuns(SweepDefinition* sweep, Laws laws = Laws::kLeave);
 
 // Materialises every run in order and builds its law (`sweep check --every-run`), calling
 // `progress` after each.

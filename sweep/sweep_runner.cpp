@@ -1,5 +1,7 @@
 #include "sweep/sweep_runner.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -73,6 +75,14 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   unfinished.complete = false;  // rows may be missing: they are what --resume runs
   const std::int64_t done = static_cast<std::int64_t>(
       CheckResults(ParseResults(text, results.string()), unfinished, results.string()).rows.size());
+  // The methods' laws may declare other run values than when the rows were written (a
+  // rebuilt plug-in): then the rows to come would not fit the header.
+  if (text.substr(0, text.find('\n') + 1) != header) {
+    throw config::InputError(results.string() + ": other columns than this sweep's now (" +
+                             header.substr(0, std::min<size_t>(header.size(), 60)) +
+                             "...): a method's law declares other run values (was a plug-in rebuilt?); "
+                             "run the sweep into a new directory");
+  }
   const size_t kept = text.rfind('\n') + 1;  // the complete lines (npos + 1 = 0: none)
   if (kept != text.size()) fs::resize_file(results, kept);  // a row cut off by a kill
 
@@ -185,6 +195,17 @@ class OrderedRows {
   const std::function<void(std::int64_t, std::int64_t)>& progress_;
 };
 
+// A run's plug-in library is the one the sweep loaded: a library rebuilt since fails the
+// run (its rows would mix two laws under one method's name).
+void CheckLibrary(const SweepDefinition& sweep, const scene::Scene& scene) {
+  const auto* plugin = std::get_if<controllers::PluginConfig>(&scene.controller.law);
+  if (!plugin) return;
+  const auto loaded = sweep.library_sha256.find(plugin->library);
+  if (loaded == sweep.library_sha256.end() || loaded->second == plugin->library_sha256) return;
+  throw controllers::LawError("'" + plugin->library + "' has changed since the sweep was loaded: its SHA-256 is " +
+                              plugin->library_sha256 + ", then " + loaded->second);
+}
+
 }  // namespace
 
 common::DirectoryLock LockResultsDirectory(const fs::path& dir) {
@@ -204,6 +225,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
   std::optional<KeptRun> keep;
   try {
     const MaterializedRun m = Materialize(sweep, run);
+    CheckLibrary(sweep, m.scene);
     engine::RunResult result = engine::RunScene(m.scene);
     row.outcome = OutcomeOf(result.metrics);
     cells.insert(cells.end(), m.cells.begin(), m.cells.end());

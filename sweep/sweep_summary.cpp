@@ -103,8 +103,10 @@ Json TallyJson(const Tally& t) {
   j["collision_rate"] = Rate(t.outcomes[static_cast<size_t>(Outcome::kCollision)], t.runs);
   j["claim_rate"] = Rate(t.claim, t.runs);
   j["inadmissible_rate"] = Rate(t.inadmissible, t.with_metrics);
-  // Null where no run's law solves Riccati equations (pure pursuit, a plug-in).
-  j["riccati_failure_rate"] = t.with_riccati > 0 ? Json(Rate(t.riccati, t.with_riccati)) : Json(nullptr);
+  // Null where runs ran and none of their laws solves Riccati equations (pure pursuit, a
+  // plug-in); 0 where nothing ran, as ever.
+  j["riccati_failure_rate"] =
+      t.with_metrics > 0 && t.with_riccati == 0 ? Json(nullptr) : Json(Rate(t.riccati, t.with_riccati));
   j["numerical_failures"] = t.outcomes[static_cast<size_t>(Outcome::kNumericalFailure)];
   j["reach_time_s"] = Quantiles(t.reach, {0.1, 0.5, 0.9}, "p");
   j["min_clearance_m"] = Quantiles(t.clearance, {0.05, 0.5, 0.95}, "p");

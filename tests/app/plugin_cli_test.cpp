@@ -117,6 +117,21 @@ TEST(PluginCli, ASweepMethodsBadPluginIsExitTwoBeforeAnyRunStarts) {
   }
 }
 
+// results.csv's law columns are the union over the laws loading builds: a grid value
+// that makes another law adds its run values, empty in the other runs' rows.
+TEST(PluginCli, TheLawColumnsAreTheUnionOverTheLawsLoadingBuilds) {
+  const fs::path dir = TempDir("union");
+  Write(dir, "s.yaml", Scene("{type: pure_pursuit}"));
+  const fs::path sweep = Write(dir, "sweep.yaml", "name: union\nscene: s.yaml\ngrid:\n  controller.type: [pure_pursuit, sdre]\n");
+  const Result r = RunCli("sweep run -q --no-plots " + sweep.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string results = Slurp(dir / "out" / "results.csv");
+  EXPECT_NE(results.find(",inadmissible_control_steps,braking_steps,riccati_failures,control_steps,"), std::string::npos)
+      << results;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"riccati_failure_rate\": 0.0"), std::string::npos) << summary;  // over the sdre run
+}
+
 // A plug-in is a nominal law like any other: the CBF filter wraps it, the sensing model
 // shapes what it sees, and both write their columns and metrics beside its own.
 TEST(PluginCli, TheSafetyFilterWrapsAPluginAndSensingShapesItsObservation) {

@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     sweep = testbed::sweep::ParseSweep(text, "fuzz-sweep.yaml", [](const std::string&) { return BaseScene(); });
     if (sweep.RunCount() > 20) return 0;  // a bounded cost per input
-    testbed::sweep::CheckRuns(sweep);
+    testbed::sweep::CheckRuns(&sweep);
   } catch (const testbed::config::SceneError&) {
     return 0;  // rejected with a place: what bad input must get
   }

@@ -140,6 +140,24 @@ TEST(SweepRunner, ResumeRefusesARowItWouldKeepWrongly) {
   }
 }
 
+// Rows written when a method's law declared other run values (a rebuilt plug-in) are not
+// resumed under today's columns: refused, the file left as it was.
+TEST(SweepRunner, ResumeRefusesRowsWrittenUnderOtherLawColumns) {
+  SweepDefinition s = Small();
+  const fs::path dir = Dir("resume_law_columns");
+  RunInto(s, dir, 1);
+  CutResults(dir, 5);
+  const std::string before = Slurp(dir / kResultsName);
+  s.law_columns.push_back("plugin.new_value");
+  try {
+    RunInto(s, dir, 1, {}, true);
+    ADD_FAILURE() << "resumed under other law columns";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a method's law declares other run values"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Slurp(dir / kResultsName), before);
+}
+
 TEST(SweepRunner, ResumeStartsOverWhenTheResultsFileIsGone) {
   const SweepDefinition s = Small();
   const fs::path whole = Dir("gone_whole"), gone = Dir("gone");
