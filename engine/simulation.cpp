@@ -80,6 +80,8 @@ controllers::ControlStack Stack(const scene::ValidScene& valid, std::shared_ptr<
   try {
     return controllers::MakeControlStack(scene.controller, setting, valid.proof(), std::move(law));
   } catch (const config::ConfigError& e) {
+    // Only a plug-in's loading can fail a checked scene's law; anything else is a bug.
+    if (!std::holds_alternative<controllers::PluginConfig>(scene.controller.law)) throw;
     throw controllers::LawError(std::string("cannot build the controller: ") + e.what());
   }
 }

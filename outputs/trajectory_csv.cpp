@@ -50,6 +50,31 @@ void AppendSensingCells(std::string* out, const engine::SensingSample& m) {
   }
 }
 
+// One law value: a count, a flag (0 or 1), a label, a number; "nan" when not finite.
+void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value) {
+  using K = controllers::DiagnosticColumn::Kind;
+  if (!std::isfinite(value)) {  // a non-finite state's step: no count, flag or label to speak of
+    AppendNumber(out, value);
+    return;
+  }
+  switch (column.kind) {
+    case K::kNumber: AppendNumber(out, value); return;
+    case K::kCount:
+      if (std::abs(value) < 9.2e18) {  // within long
+        out->append(std::to_string(static_cast<long>(value)));
+      } else {
+        AppendNumber(out, value);
+      }
+      return;
+    case K::kFlag: out->append(value != 0.0 ? "1" : "0"); return;
+    case K::kLabel:
+      if (value >= 0 && value < static_cast<double>(column.labels.size())) {
+        out->append(column.labels[static_cast<size_t>(value)]);
+      }
+      return;
+  }
+}
+
 void AppendRow(std::string* out, const ControlSample& s, const std::vector<controllers::DiagnosticColumn>& law,
                bool filter) {
   auto field = [out](double v) {
@@ -81,30 +106,6 @@ void AppendRow(std::string* out, const ControlSample& s, const std::vector<contr
 }
 
 }  // namespace
-
-void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value) {
-  using K = controllers::DiagnosticColumn::Kind;
-  if (!std::isfinite(value)) {  // a non-finite state's step: no count, flag or label to speak of
-    AppendNumber(out, value);
-    return;
-  }
-  switch (column.kind) {
-    case K::kNumber: AppendNumber(out, value); return;
-    case K::kCount:
-      if (std::abs(value) < 9.2e18) {  // within long
-        out->append(std::to_string(static_cast<long>(value)));
-      } else {
-        AppendNumber(out, value);
-      }
-      return;
-    case K::kFlag: out->append(value != 0.0 ? "1" : "0"); return;
-    case K::kLabel:
-      if (value >= 0 && value < static_cast<double>(column.labels.size())) {
-        out->append(column.labels[static_cast<size_t>(value)]);
-      }
-      return;
-  }
-}
 
 std::optional<double> LeastClearance(const ControlSample& s) {
   if (s.clearances.empty()) return std::nullopt;

@@ -24,7 +24,4 @@ std::optional<double> LeastClearance(const engine::ControlSample& sample);
 // the clearance cell is empty in a scene without obstacles.
 std::string TrajectoryCsv(const scene::Scene& scene, const engine::RunResult& run);
 
-// One law value as trajectory.csv writes it (appended to *out).
-void AppendLawValue(std::string* out, const controllers::DiagnosticColumn& column, double value);
-
 }  // namespace testbed::outputs

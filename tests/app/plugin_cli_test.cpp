@@ -117,6 +117,17 @@ TEST(PluginCli, ASweepMethodsBadPluginIsExitTwoBeforeAnyRunStarts) {
   }
 }
 
+// compare runs one law on both plants: the plug-in's columns and values in both runs.
+TEST(PluginCli, CompareRunsThePluginOnBothPlants) {
+  const fs::path dir = TempDir("compare");
+  const fs::path scene = Write(dir, "s.yaml", Scene(Plugin(TESTBED_TEST_PLUGIN_OK)));
+  const Result r = RunCli("compare -q --no-plots " + scene.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* plant : {"kinematic", "dynamic"}) {
+    EXPECT_NE(Slurp(dir / "out" / plant / "metrics.json").find("\"plugin.calls\": 200"), std::string::npos) << plant;
+  }
+}
+
 // results.csv's law columns are the union over the laws loading builds: a grid value
 // that makes another law adds its run values, empty in the other runs' rows.
 TEST(PluginCli, TheLawColumnsAreTheUnionOverTheLawsLoadingBuilds) {
