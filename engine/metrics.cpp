@@ -36,11 +36,16 @@ MetricsAccumulator::MetricsAccumulator(const scene::Scene& scene)
   if (scene::HasSensing(scene.sensing)) m_.sensing.emplace();
 }
 
-std::optional<double> RunMetrics::LawValue(std::string_view name) const {
+std::optional<size_t> RunMetrics::LawIndex(std::string_view name) const {
   for (size_t i = 0; i < law_columns.size() && i < law_values.size(); ++i) {
-    if (law_columns[i].name == name) return law_values[i];
+    if (law_columns[i].name == name) return i;
   }
   return std::nullopt;
+}
+
+std::optional<double> RunMetrics::LawValue(std::string_view name) const {
+  const std::optional<size_t> i = LawIndex(name);
+  return i ? std::optional<double>(law_values[*i]) : std::nullopt;
 }
 
 void MetricsAccumulator::OnControl(const InputVector& u, bool saturated, bool warm_solve) {

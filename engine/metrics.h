@@ -98,7 +98,9 @@ struct RunMetrics {
   // The nominal law's run values (e.g. SDRE's riccati_failures), as it declares them.
   std::vector<controllers::DiagnosticColumn> law_columns;
   std::vector<double> law_values;
-  // The value of the law's run value `name`, if it declares one.
+  // The index in law_columns/law_values of the law's run value `name`, and its value, if
+  // the law declares one.
+  std::optional<size_t> LawIndex(std::string_view name) const;
   std::optional<double> LawValue(std::string_view name) const;
 };
 

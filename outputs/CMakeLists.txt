@@ -3,6 +3,7 @@
 testbed_add_library(outputs
   metrics_json.cpp
   number_text.cpp
+  law_value_text.cpp
   trajectory_csv.cpp
   plot_data.cpp
   run_directory_reader.cpp

@@ -10,6 +10,7 @@
 #include "config/config_issue.h"
 
 #include "controllers/riccati_diagnostics.h"
+#include "outputs/law_value_text.h"
 #include "outputs/number_text.h"
 
 namespace testbed::sweep {
@@ -84,21 +85,11 @@ const std::vector<MetricColumn>& FixedAfter() {
   return columns;
 }
 
-// A law value as results.csv writes it.
+// A law value as results.csv writes it: as trajectory.csv does; empty where the run's law
+// has no such value.
 std::string LawCell(const engine::RunMetrics& m, const std::string& name) {
-  for (size_t i = 0; i < m.law_columns.size() && i < m.law_values.size(); ++i) {
-    if (m.law_columns[i].name != name) continue;
-    const double v = m.law_values[i];
-    if (!std::isfinite(v)) return Number(v);
-    using K = controllers::DiagnosticColumn::Kind;
-    switch (m.law_columns[i].kind) {
-      case K::kCount: return std::abs(v) < 9.2e18 ? std::to_string(static_cast<long>(v)) : Number(v);
-      case K::kFlag: return v != 0.0 ? "1" : "0";
-      case K::kNumber:
-      case K::kLabel: return Number(v);  // a label's index: run values have no labels in practice
-    }
-  }
-  return "";
+  const std::optional<size_t> i = m.LawIndex(name);
+  return i ? outputs::LawValueText(m.law_columns[*i], m.law_values[*i]) : "";
 }
 
 }  // namespace
