@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TESTBED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TESTBED_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(TESTBED_BUILD_PYTHON "Build the Python module (python3-dev, python3-numpy, python3-pybind11)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Bullet REQUIRED)
@@ -117,6 +118,9 @@ add_subdirectory(outputs)
 add_subdirectory(render)
 add_subdirectory(sweep)
 add_subdirectory(app)
+if(TESTBED_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # --- installation: libraries, public headers, the command line, assets, CMake package ---
 # A header that needs a private dependency (Bullet, yaml-cpp) is not installed.

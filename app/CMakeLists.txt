@@ -16,6 +16,7 @@ testbed_add_library(app
   render_loader.cpp
   render_run.cpp
   run_command.cpp
+  run_directory.cpp
   run_outputs.cpp
   run_summary.cpp
   scene_options.cpp

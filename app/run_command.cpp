@@ -8,9 +8,7 @@
 #include "app/assets_option.h"
 #include "app/exit_code.h"
 #include "app/progress_option.h"
-#include "app/render_loader.h"
-#include "app/render_run.h"
-#include "app/run_outputs.h"
+#include "app/run_directory.h"
 #include "app/run_summary.h"
 #include "app/timed_run.h"
 #include "outputs/output_stage.h"
@@ -43,28 +41,14 @@ int RunRunCommand(const RunArgs& a) {
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / scene.name
                                                   : std::filesystem::path(a.out);
   const ProgressBar::Mode progress = ProgressMode(a.quiet, a.progress);
-  std::unique_ptr<render::RenderSession> session;
-  std::unique_ptr<engine::RunObserver> recorder;
-  if (scene.output.render.enabled) {
-    session = OpenRenderSession(scene, a.assets);  // a bad mesh: exit 2, nothing run
-    recorder = session->MakeRecorder(scene);
-  }
-  outputs::OutputDirectory dir = outputs::OutputDirectory::Claim(out, RunNames(true));  // refused: exit 2, nothing run
-  const TimedRun run = RunTimed(valid, law, progress, "simulating", recorder.get());
-  outputs::OutputRequest request;
-  request.runs.push_back({dir.staging(), &scene, &run.result, std::string(ToString(scene.plant))});
-  request.plots_dir = dir.staging() / outputs::kPlotsDir;
-  request.written = [&](const outputs::OutputReport&) {
+  RunDirectory dir(valid, out, a.assets);  // a bad mesh, a refused directory: exit 2, nothing run
+  const TimedRun run = RunTimed(valid, law, progress, "simulating", dir.recorder());
+  const outputs::OutputReport report = dir.Write(run.result, progress, [&](const outputs::OutputReport&) {
     if (a.quiet) return;
     PrintSummary(scene, run.result.metrics, run.wall_s);
     PrintFilterSummary(run.result);
     PrintSensingSummary(run.result.metrics);
-  };
-  if (recorder) {
-    request.render = [&](const outputs::RunArtefacts& r) { return RenderRun(r, dir, *session, *recorder, progress); };
-  }
-  const outputs::OutputReport report = Writing(dir, [&] { return outputs::WriteOutputs(request); });
-  Commit(dir);
+  });
   if (!a.quiet) {
     std::printf("  outputs         %s/{metrics.json%s}\n%s%s", out.string().c_str(),
                 scene.output.trajectory ? ",trajectory.csv" : "", PlotsLine(scene, report, out / outputs::kPlotsDir).c_str(),

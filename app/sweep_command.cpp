@@ -17,6 +17,7 @@
 #include "sweep/results_check.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_merge.h"
+#include "sweep/summary_files.h"
 #include "sweep/sweep_plots.h"
 #include "sweep/sweep_runner.h"
 #include "sweep/sweep_settings.h"
@@ -33,10 +34,7 @@ using sweep::SweepDefinition;
 // directory `dir`, named `shown` in what is printed (a merge writes into its staging).
 int Summarize(const sweep::SweepManifest& manifest, const fs::path& dir, const SweepArgs& args,
               const fs::path& shown) {
-  const sweep::ResultsTable table = sweep::ReadCheckedResults(dir, manifest);
-  const nlohmann::ordered_json summary = sweep::Summarize(manifest, table);
-  common::WriteFileAtomically(dir / sweep::kSummaryName, summary.dump(2) + "\n");
-  if (!args.no_plots) sweep::WriteSweepPlots(manifest, table, dir / sweep::kPlotsDirName);
+  const nlohmann::ordered_json summary = sweep::WriteSummaryFiles(manifest, dir, !args.no_plots);
   if (!args.quiet) {
     std::printf("%s", sweep::SummaryText(summary).c_str());
     std::printf("  results         %s/{%s,%s,%s,%s}%s\n", shown.string().c_str(), sweep::kResultsName,

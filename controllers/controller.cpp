@@ -48,6 +48,11 @@ std::unique_ptr<Controller> MakeController(const ControllerConfig& config, doubl
     std::unique_ptr<Controller> operator()(const PluginConfig&) const {
       return std::make_unique<PluginController>(config, wheelbase, proof);
     }
+    // The Python module gives its law to the run (RunScene's `law`); nothing can build it here.
+    std::unique_ptr<Controller> operator()(const PythonConfig&) const {
+      throw config::ConfigError("controller", config::Issue("type", "is 'python': the law is a Python callable, which "
+                                                                   "only the Python module can run (docs/python.md)"));
+    }
   };
   return std::visit(Factory{config, wheelbase, proof}, config.law);
 }

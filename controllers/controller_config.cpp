@@ -188,13 +188,22 @@ const MapSchema<PluginConfig>& SchemaOf(Tag<PluginConfig>) {
   return schema;
 }
 
+const MapSchema<PythonConfig>& SchemaOf(Tag<PythonConfig>) {
+  static const MapSchema<PythonConfig> schema = MapSchema<PythonConfig>().Field(
+      "name", &PythonConfig::name,
+      {.doc = "the Python callable's module and qualified name (written by the Python module, which gives "
+              "the law; the command line cannot run such a scene)",
+       .required = true});
+  return schema;
+}
+
 const MapSchema<ControllerConfig>& SchemaOf(Tag<ControllerConfig>) {
   using C = ControllerConfig;
   static const MapSchema<C> schema = MapSchema<C>()
       .Variant("type", &C::law,
                {.what = "controller type",
                 .doc = "SDRE with a shaped cost, the paper's LQR baseline linearised at `working_point`, "
-                       "pure pursuit with time-to-collision braking, or a plug-in (docs/controllers.md)"})
+                       "pure pursuit with time-to-collision braking, a plug-in, or a Python callable (docs/controllers.md)"})
       .Field("safety_filter", &C::safety_filter,
              {.doc = "changes the nominal input as little as possible to keep barrier conditions "
                      "(docs/cbf.md), e.g. {type: cbf}"});

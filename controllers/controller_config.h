@@ -100,7 +100,14 @@ struct PluginConfig {
   config::Node params = config::Node::Map({});  // handed to the plug-in as JSON
 };
 
-using LawConfig = std::variant<SdreConfig, LqrConfig, PurePursuitConfig, PluginConfig>;
+// A Python callable, given by the Python module when it runs the scene (docs/python.md);
+// the command line cannot run it.
+struct PythonConfig {
+  static constexpr std::string_view kName = "python";
+  std::string name;  // the callable's module and qualified name, as outputs name the law
+};
+
+using LawConfig = std::variant<SdreConfig, LqrConfig, PurePursuitConfig, PluginConfig, PythonConfig>;
 
 struct ControllerConfig {
   LawConfig law;  // `type`
@@ -120,6 +127,7 @@ const config::MapSchema<SdreConfig>& SchemaOf(config::Tag<SdreConfig>);
 const config::MapSchema<LqrConfig>& SchemaOf(config::Tag<LqrConfig>);
 const config::MapSchema<PurePursuitConfig>& SchemaOf(config::Tag<PurePursuitConfig>);
 const config::MapSchema<PluginConfig>& SchemaOf(config::Tag<PluginConfig>);
+const config::MapSchema<PythonConfig>& SchemaOf(config::Tag<PythonConfig>);
 const config::MapSchema<WorkingPoint>& SchemaOf(config::Tag<WorkingPoint>);
 const config::MapSchema<PpfCost>& SchemaOf(config::Tag<PpfCost>);
 const config::MapSchema<Mohammadi2016Cost>& SchemaOf(config::Tag<Mohammadi2016Cost>);

@@ -130,6 +130,8 @@ class MetricsAccumulator {
     }
   }
 
+  // The metrics so far: those Finish derives (final_error, settle_time, ...) not yet set.
+  const RunMetrics& SoFar() const { return m_; }
   // The run's metrics, with the law's run values after its last control step.
   RunMetrics Finish(std::vector<controllers::DiagnosticColumn> law_columns = {}, std::vector<double> law_values = {});
 

@@ -86,6 +86,8 @@ controllers::ControlStack Stack(const scene::ValidScene& valid, std::shared_ptr<
   }
 }
 
+}  // namespace
+
 // Everything that changes during a run, kept together so the loop stays small.
 struct RunState {
   std::unique_ptr<Plant> plant;
@@ -122,6 +124,8 @@ struct RunState {
     }
   }
 };
+
+namespace {
 
 // The robot's state and the obstacles' centres at time t (after a physics step, or the
 // start); why the run has diverged, if it has (then nothing else may see them).
@@ -182,16 +186,23 @@ const controllers::Observation& Observe(const scene::Scene& scene, long j, doubl
   return obs;
 }
 
-void ControlStep(const scene::Scene& scene, long j, double t, RunState* rs, RunObserver* observer) {
+// Control step j at time t up to the law: what the trajectory records of the poses, and
+// the observation (rs->observation) the law is about to be given.
+ControlSample BeginControl(const scene::Scene& scene, long j, double t, RunState* rs) {
   ControlSample sample;
   sample.time = t;
   sample.state = rs->plant->Measured();
   sample.obstacles = rs->obstacles;
   sample.clearances.resize(rs->obstacles.size());
   for (size_t i = 0; i < rs->obstacles.size(); ++i) sample.clearances[i] = rs->world.Clearance(static_cast<int>(i));
-  const controllers::Observation& obs = Observe(scene, j, t, rs, &sample);
-  if (observer) observer->OnObservation(obs);
-  controllers::ControlOutput out = rs->controller.Compute(obs, rs->controller_state.get());
+  Observe(scene, j, t, rs, &sample);
+  return sample;
+}
+
+// The rest of the control step: the law (and filters) on the observation, saturation,
+// delay, the metrics and the trajectory's row.
+void EndControl(const scene::Scene& scene, double t, RunState* rs, ControlSample sample, RunObserver* observer) {
+  controllers::ControlOutput out = rs->controller.Compute(rs->observation, rs->controller_state.get());
   sample.commanded = out.u;
   sample.applied = out.u;
   const bool saturated = scene.robot.saturate_inputs && Saturate(scene.robot, &sample.applied);
@@ -219,7 +230,7 @@ void Show(RunObserver* observer, double t, const StateVector& s, const RunState&
 }
 
 // The metrics, with the law's run values, and the trajectory's law columns.
-void Finish(RunState* rs) {
+void FinishRun(RunState* rs) {
   rs->result.law_columns = rs->controller.Diagnostics().step;
   rs->result.metrics =
       rs->metrics.Finish(rs->controller.Diagnostics().run, rs->controller.RunValues(*rs->controller_state));
@@ -246,46 +257,101 @@ RunResult RunScene(const scene::Scene& scene, RunObserver* observer) {
   return RunScene(scene::ValidScene(scene, "RunScene"), observer);
 }
 
+Simulation::Simulation(const scene::ValidScene& valid, RunObserver* observer,
+                       std::shared_ptr<const controllers::Controller> law)
+    : valid_(valid),
+      observer_(observer),
+      rs_(std::make_unique<RunState>(valid, std::move(law))),
+      per_control_(StepsPerControl(*valid)),
+      total_steps_(std::lround(valid->duration / valid->dt)) {
+  rs_->result.trajectory.reserve(static_cast<size_t>(total_steps_ / per_control_ + 1));
+  if (auto why = UpdatePoses(*valid_, 0.0, rs_.get())) {  // an obstacle's motion, at once
+    rs_->metrics.OnNumericalFailure(0.0, *why);
+    ended_ = true;
+    return;
+  }
+  hit_ = SenseContacts(0.0, 0.0, rs_.get());
+  rs_->metrics.OnState(0.0, rs_->plant->Measured(), rs_->applied);
+  Show(observer_, 0.0, rs_->plant->Measured(), *rs_);
+  Advance();
+}
+
+Simulation::~Simulation() = default;
+
+const controllers::Observation* Simulation::Pending() const { return ended_ ? nullptr : &rs_->observation; }
+
+const controllers::Observation& Simulation::LastObservation() const { return rs_->observation; }
+
+double Simulation::time() const { return StepTime(k_, valid_->dt); }
+
+controllers::StateVector Simulation::State() const { return rs_->plant->Measured(); }
+
+const RunMetrics& Simulation::MetricsSoFar() const { return rs_->metrics.SoFar(); }
+
+// One physics step k from the applied input; false when the run has diverged (reported).
+bool Simulation::PhysicsStep() {
+  const scene::Scene& scene = *valid_;
+  RunState& rs = *rs_;
+  const double t = StepTime(k_, scene.dt);
+  if (rs.sensing) rs.plant->SetDisturbance(rs.sensing->Disturbance(k_));
+  ObstacleVelocities(scene, t, &rs.obstacle_velocities);
+  rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
+  rs.plant->Step(rs.applied);
+  ++k_;
+  const double t_next = StepTime(k_, scene.dt);
+  if (auto why = UpdatePoses(scene, t_next, &rs)) {
+    rs.metrics.OnNumericalFailure(t_next, *why);
+    return false;
+  }
+  const StateVector s = rs.plant->Measured();
+  hit_ = SenseContacts(t_next, t, &rs);
+  rs.metrics.OnState(t_next, s, rs.applied);
+  rs.metrics.OnTilt(t_next, rs.plant->tilt());
+  Show(observer_, t_next, s, rs);
+  return true;
+}
+
+void Simulation::Advance() {
+  const scene::Scene& scene = *valid_;
+  while (true) {
+    if (k_ >= total_steps_) break;
+    if (hit_ && scene.stop_on_collision) {
+      rs_->metrics.OnCollisionStop();
+      break;
+    }
+    if (k_ % per_control_ == 0) {
+      pending_ = BeginControl(scene, k_ / per_control_, StepTime(k_, scene.dt), rs_.get());
+      if (observer_) observer_->OnObservation(rs_->observation);
+      return;
+    }
+    if (!PhysicsStep()) break;
+  }
+  ended_ = true;
+}
+
+void Simulation::Control() {
+  if (ended_) throw std::logic_error("Simulation::Control: the run has ended");
+  EndControl(*valid_, StepTime(k_, valid_->dt), rs_.get(), std::move(pending_), observer_);
+  if (!PhysicsStep()) {
+    ended_ = true;
+    return;
+  }
+  Advance();
+}
+
+RunResult Simulation::Finish() {
+  if (finished_) throw std::logic_error("Simulation::Finish: called twice");
+  finished_ = true;
+  ended_ = true;
+  FinishRun(rs_.get());
+  return std::move(rs_->result);
+}
+
 RunResult RunScene(const scene::ValidScene& valid, RunObserver* observer,
                    std::shared_ptr<const controllers::Controller> law) {
-  const scene::Scene& scene = *valid;
-  const long per_control = StepsPerControl(scene);
-  const long total_steps = std::lround(scene.duration / scene.dt);
-  RunState rs(valid, std::move(law));
-  rs.result.trajectory.reserve(static_cast<size_t>(total_steps / per_control + 1));
-
-  if (auto why = UpdatePoses(scene, 0.0, &rs)) {  // an obstacle's motion, at once
-    rs.metrics.OnNumericalFailure(0.0, *why);
-    Finish(&rs);
-    return std::move(rs.result);
-  }
-  bool hit = SenseContacts(0.0, 0.0, &rs);
-  rs.metrics.OnState(0.0, rs.plant->Measured(), rs.applied);
-  Show(observer, 0.0, rs.plant->Measured(), rs);
-  for (long k = 0; k < total_steps; ++k) {
-    if (hit && scene.stop_on_collision) {
-      rs.metrics.OnCollisionStop();
-      break;
-    }
-    const double t = StepTime(k, scene.dt);
-    if (k % per_control == 0) ControlStep(scene, k / per_control, t, &rs, observer);
-    if (rs.sensing) rs.plant->SetDisturbance(rs.sensing->Disturbance(k));
-    ObstacleVelocities(scene, t, &rs.obstacle_velocities);
-    rs.plant->SetObstacles(rs.obstacles, rs.obstacle_velocities);
-    rs.plant->Step(rs.applied);
-    const double t_next = StepTime(k + 1, scene.dt);
-    if (auto why = UpdatePoses(scene, t_next, &rs)) {
-      rs.metrics.OnNumericalFailure(t_next, *why);
-      break;
-    }
-    const StateVector s = rs.plant->Measured();
-    hit = SenseContacts(t_next, t, &rs);
-    rs.metrics.OnState(t_next, s, rs.applied);
-    rs.metrics.OnTilt(t_next, rs.plant->tilt());
-    Show(observer, t_next, s, rs);
-  }
-  Finish(&rs);
-  return std::move(rs.result);
+  Simulation simulation(valid, observer, std::move(law));
+  while (simulation.Pending()) simulation.Control();
+  return simulation.Finish();
 }
 
 }  // namespace testbed::engine

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/metrics.h"
@@ -18,6 +19,54 @@ struct RunResult {
   std::vector<ControlSample> trajectory;
   // The columns of ControlSample::law_values (the nominal law's step diagnostics).
   std::vector<controllers::DiagnosticColumn> law_columns;
+};
+
+struct RunState;
+
+// A run stepped one control step at a time: built at t = 0, it stops at each control step
+// with the observation the law is about to be given (Pending), and Control() computes the
+// input with the law (and the scene's filters, delay and saturation) and simulates up to
+// the next control step or the run's end. RunScene is a loop over it, so a run driven from
+// outside (testbed.Env) is the same run, byte for byte. Not copyable; one thread at a time.
+class Simulation {
+ public:
+  // As RunScene: `law` is the nominal law, or the scene's own built now when null.
+  Simulation(const scene::ValidScene& scene, RunObserver* observer = nullptr,
+             std::shared_ptr<const controllers::Controller> law = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // The observation of the control step about to be computed; null once the run has
+  // ended (its duration, a collision stop, a numerical failure).
+  const controllers::Observation* Pending() const;
+  // The observation last given to the law (or pending): after the run's end, its last.
+  const controllers::Observation& LastObservation() const;
+  // Computes the pending control step and simulates to the next one (or the end). Throws
+  // controllers::LawError as RunScene does; std::logic_error once the run has ended.
+  void Control();
+  // Time simulated so far (s), the plant's state now (before any sensing noise), and the metrics so far (the
+  // derived ones, e.g. final_error and settle_time, are set only by Finish).
+  double time() const;
+  controllers::StateVector State() const;
+  const RunMetrics& MetricsSoFar() const;
+  // Ends the run now (if it has not ended) and gives its result; call once.
+  RunResult Finish();
+
+ private:
+  void Advance();      // physics steps until a control step or the end
+  bool PhysicsStep();  // one; false when the run diverged (reported)
+
+  const scene::ValidScene& valid_;
+  RunObserver* observer_;
+  std::unique_ptr<RunState> rs_;
+  long per_control_;
+  long total_steps_;
+  long k_ = 0;          // the next physics step
+  bool hit_ = false;    // contact at the current poses
+  bool ended_ = false;
+  bool finished_ = false;
+  ControlSample pending_;  // the pending control step's row, up to the law's part
 };
 
 // Builds the scene's plant (kinematic or Bullet dynamic), which does not check its part

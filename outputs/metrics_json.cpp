@@ -101,6 +101,7 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
     j["library_sha256"] = plugin->library_sha256.empty() ? nlohmann::ordered_json(nullptr)
                                                          : nlohmann::ordered_json(plugin->library_sha256);
   }
+  if (const auto* python = std::get_if<controllers::PythonConfig>(&scene.controller.law)) j["callable"] = python->name;
   j["collision"] = m.collision;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const CollisionEvent& c : m.collisions) {

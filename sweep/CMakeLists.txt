@@ -11,6 +11,7 @@ testbed_add_library(sweep
   results_check.cpp
   sweep_runner.cpp
   sweep_summary.cpp
+  summary_files.cpp
   sweep_plots.cpp
   sweep_merge.cpp)
 target_link_libraries(testbed_sweep PUBLIC testbed_outputs testbed_engine testbed_common

@@ -43,6 +43,9 @@ struct Method {
   std::string name;
   config::Source place;
   std::vector<Assignment> sets;  // the subtrees it replaces, in the file's order
+  // The nominal law of its runs, given by the caller (a Python method: sets is empty);
+  // null: the law its scene names.
+  std::shared_ptr<const controllers::Controller> law;
 };
 
 struct RandomKey {

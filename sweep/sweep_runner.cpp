@@ -226,7 +226,7 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
   try {
     const MaterializedRun m = Materialize(sweep, run);
     CheckLibrary(sweep, m.scene);
-    engine::RunResult result = engine::RunScene(m.scene);
+    engine::RunResult result = engine::RunScene(m.scene, nullptr, sweep.methods[CoordinatesOf(sweep, run).method].law);
     row.outcome = OutcomeOf(result.metrics);
     cells.insert(cells.end(), m.cells.begin(), m.cells.end());
     const std::vector<std::string> metrics = MetricCells(result.metrics, sweep.law_columns);

@@ -148,3 +148,18 @@ add_test(NAME "outputs:a full disk fails the run and leaves nothing"
                  -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/full-disk
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/check_full_disk.cmake)
 set_tests_properties("outputs:a full disk fails the run and leaves nothing" PROPERTIES SKIP_RETURN_CODE 77)
+
+# The Python module's tests (tests/python/test_*.py, python3 -m pytest), one CTest test per
+# file, labelled `python`. The sanitizer build leaves the module out (tools/sanitize.sh):
+# an ASan-instrumented extension in an uninstrumented python3 needs the runtime preloaded
+# and reports the interpreter's own allocations.
+if(TESTBED_PYTHON_BUILT)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${python_tests})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME "python:${name}" COMMAND ${TESTBED_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("python:${name}" PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;TESTBED_BUILD=${CMAKE_BINARY_DIR};TESTBED_SOURCE=${PROJECT_SOURCE_DIR};TESTBED_EXAMPLE_PLUGIN=$<TARGET_FILE:testbed_example_pure_pursuit>")
+  endforeach()
+endif()

@@ -13,7 +13,8 @@ set(layers
   "outputs: engine"
   "render: engine"                   # a sibling of outputs
   "sweep: outputs"                   # runs scenes, writes tables and figures
-  "app: sweep render")
+  "app: sweep render"
+  "python: app")                     # the Python module: the commands' run directory, sweeps
 # app reaches render only through render/render_module.h, the boundary it dlopen()s, so
 # commands that draw nothing never load OpenGL. Tests may include what the layer they
 # test may, plus tests/; bench/ and tools/ anything. Run with

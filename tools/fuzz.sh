@@ -37,7 +37,8 @@ command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (Debian: apt-ge
 
 build=$root/build-fuzz
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DTESTBED_FUZZ=ON -DTESTBED_SANITIZE=address,undefined -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF >/dev/null
+  -DTESTBED_FUZZ=ON -DTESTBED_SANITIZE=address,undefined -DTESTBED_BUILD_TESTS=OFF -DTESTBED_BUILD_BENCH=OFF \
+  -DTESTBED_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target scene_loader_fuzz sweep_loader_fuzz results_summary_fuzz results_seeds
 
 mkdir -p "$build/findings"

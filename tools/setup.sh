@@ -9,6 +9,8 @@ packages=(build-essential cmake pkg-config libeigen3-dev libbullet-dev libyaml-c
           libslicot-dev liblapack-dev libblas-dev gnuplot-nox
           parallel  # GNU parallel: sharded sweeps (tools/cluster/parallel.sh)
           libosmesa6-dev libassimp-dev libpng-dev ffmpeg libfreetype-dev fonts-dejavu-core
+          python3-dev python3-numpy python3-pybind11  # the Python module (docs/python.md)
+          python3-pytest python3-matplotlib           # its tests; examples/python/compare.py
           clang libclang-rt-14-dev)  # clang and its runtimes: the fuzzing stage (tools/fuzz.sh)
 
 missing=()
@@ -31,3 +33,4 @@ mkdir -p build
   cmake --build build -j"$(nproc)"
 } 2>&1 | tee build/setup.log
 echo "setup: built ./build/testbed (log: build/setup.log)"
+echo "setup: the Python module: PYTHONPATH=$PWD/build/python /usr/bin/python3 -c 'import testbed'"

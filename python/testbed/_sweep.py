@@ -1,0 +1,75 @@
+"""testbed.sweep: a sweep file's runs with Python methods beside its own, in one process
+or several (spawned: the engine has threads, so workers are never forked), writing what
+`testbed sweep run` writes."""
+import multiprocessing
+import os
+import shutil
+from pathlib import Path
+
+from . import _testbed
+
+
+def _methods_list(methods):
+    out = []
+    for name, law in (methods or {}).items():
+        if not isinstance(name, str):
+            raise TypeError("sweep(methods=...): method names are strings, not %r" % (name,))
+        out.append((name, law))
+    return out
+
+
+def _shard_worker(args):
+    path, methods, out, shard, resume = args
+    return _testbed._sweep_run(path, methods, out, 1, shard, resume, False)
+
+
+def sweep(path, methods=None, out=None, jobs=1, shard=None, resume=False, plots=True):
+    """Runs the sweep file `path` with `methods` ({name: callable or class}) added to its
+    own, into `out` (default out/sweep-<name>): results.csv, timings.csv, sweep.json,
+    summary.json and plots/ as `testbed sweep run` writes them (the same bytes without
+    Python methods). `jobs` processes (each method's callable must then be importable by
+    its module path: defined at a module's top level, and under `if __name__ ==
+    "__main__":` in a script); `shard` "K/N" runs only the runs with index mod N = K (with
+    jobs=1); `resume` finishes a stopped sweep in its own directory. Returns a dict: name,
+    runs, resumed, ran, wall_s."""
+    path = os.fspath(path)
+    listed = _methods_list(methods)
+    if out is None:
+        out = str(Path("out") / ("sweep-" + _sweep_name(path)))
+    out = os.fspath(out)
+    if jobs < 1:
+        raise ValueError("sweep(jobs=%r): at least 1" % (jobs,))
+    if jobs == 1:
+        return _testbed._sweep_run(path, listed, out, 1, shard or "0/1", resume, plots)
+    if shard is not None:
+        raise ValueError("sweep(jobs=%d, shard=%r): run a shard in one process, or the whole sweep in several" %
+                         (jobs, shard))
+    return _run_in_processes(path, listed, out, jobs, resume, plots)
+
+
+def _sweep_name(path):
+    return _testbed._sweep_name(path)
+
+
+def _run_in_processes(path, listed, out, jobs, resume, plots):
+    # The shards go into a hidden sibling of `out` that this call makes and removes; the
+    # merge then writes `out` as the unsharded sweep does (new or empty).
+    target = Path(out)
+    parts = target.parent / (".%s.testbed-jobs" % target.name)
+    if parts.exists() and not resume:
+        raise _testbed.InputError("%s holds the shards of an unfinished sweep into %s: resume=True finishes it, "
+                                  "or remove it" % (parts, out))
+    parts.mkdir(parents=True, exist_ok=True)
+    shard_dirs = [str(parts / ("%d-of-%d" % (k, jobs))) for k in range(jobs)]
+    tasks = [(path, listed, shard_dirs[k], "%d/%d" % (k, jobs), resume and Path(shard_dirs[k]).exists())
+             for k in range(jobs)]
+    context = multiprocessing.get_context("spawn")
+    with context.Pool(jobs) as pool:
+        reports = pool.map(_shard_worker, tasks)
+    _testbed._sweep_merge(shard_dirs, out, plots)
+    for d in shard_dirs:  # only what this call made
+        shutil.rmtree(d)
+    parts.rmdir()
+    return {"name": reports[0]["name"], "runs": sum(r["runs"] for r in reports),
+            "resumed": sum(r["resumed"] for r in reports), "ran": sum(r["ran"] for r in reports),
+            "wall_s": max(r["wall_s"] for r in reports)}

@@ -1,0 +1,93 @@
+"""testbed.sweep: without Python methods the command line's bytes; Python methods beside
+the file's own, the same bytes in one process or two, shards that merge to the whole,
+--resume, and a raising method's runs as error rows."""
+import csv
+import io
+import json
+from pathlib import Path
+
+import pytest
+
+import testbed
+from paths import SCENES, cli
+from pure_pursuit_law import PurePursuit
+
+TABLES = ["results.csv", "summary.json", "sweep.json"]
+
+
+def raising(obs):
+    raise ArithmeticError("deliberately")
+
+
+@pytest.fixture
+def sweep_file(tmp_path):
+    text = (SCENES / "sweeps" / "random-methods.yaml").read_text()
+    text = text.replace("scene: bases/random.yaml", "scene: %s" % (SCENES / "sweeps" / "bases" / "random.yaml"))
+    text = text.replace("samples: 1000", "samples: 12")
+    path = tmp_path / "small.yaml"
+    path.write_text(text)
+    return path
+
+
+def tables(d):
+    return {name: (Path(d) / name).read_bytes() for name in TABLES}
+
+
+def test_without_python_methods_the_bytes_are_the_command_lines(tmp_path, sweep_file):
+    ran = cli("sweep", "run", sweep_file, "--quiet", "-j", "2", "--out", tmp_path / "cli")
+    assert ran.returncode == 0, ran.stderr
+    report = testbed.sweep(sweep_file, out=tmp_path / "py")
+    assert report["runs"] == 60 and report["ran"] == 60
+    assert tables(tmp_path / "cli") == tables(tmp_path / "py")
+    assert sorted(p.name for p in (tmp_path / "py" / "plots").iterdir()) == \
+        sorted(p.name for p in (tmp_path / "cli" / "plots").iterdir())
+
+
+def test_python_methods_join_in_one_process_or_two(tmp_path, sweep_file):
+    one = testbed.sweep(sweep_file, methods={"pure-pursuit-py": PurePursuit}, out=tmp_path / "one", plots=False)
+    two = testbed.sweep(sweep_file, methods={"pure-pursuit-py": PurePursuit}, out=tmp_path / "two", jobs=2,
+                        plots=False)
+    assert one["runs"] == two["runs"] == 72
+    assert tables(tmp_path / "one") == tables(tmp_path / "two")
+    assert not any(p.name.startswith(".") for p in tmp_path.iterdir())  # the shards were removed
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "one" / "results.csv").read_text())))
+    mine = [r for r in rows if r["method"] == "pure-pursuit-py"]
+    assert len(mine) == 12 and all(r["outcome"] != "error" for r in mine)
+    summary = json.loads((tmp_path / "one" / "summary.json").read_text())
+    assert "pure-pursuit-py" in [e["method"] for e in summary["methods"]]
+    manifest = json.loads((tmp_path / "one" / "sweep.json").read_text())
+    assert manifest["methods"][-1] == "pure-pursuit-py"
+
+
+def test_shards_merge_to_the_whole_and_resume_finishes(tmp_path, sweep_file):
+    methods = {"pure-pursuit-py": PurePursuit}
+    whole = testbed.sweep(sweep_file, methods=methods, out=tmp_path / "whole", plots=False)
+    for k in range(2):
+        testbed.sweep(sweep_file, methods=methods, out=tmp_path / ("s%d" % k), shard="%d/2" % k, plots=False)
+    merged = cli("sweep", "merge", tmp_path / "s0", tmp_path / "s1", "--out", tmp_path / "merged", "--no-plots",
+                 "--quiet")
+    assert merged.returncode == 0, merged.stderr
+    assert tables(tmp_path / "whole") == tables(tmp_path / "merged")
+    again = testbed.sweep(sweep_file, methods=methods, out=tmp_path / "whole", resume=True, plots=False)
+    assert again["resumed"] == whole["runs"] and again["ran"] == 0
+    with pytest.raises(testbed.InputError, match="already holds"):
+        testbed.sweep(sweep_file, methods=methods, out=tmp_path / "whole")
+    with pytest.raises(testbed.InputError, match="another sweep"):
+        testbed.sweep(sweep_file, methods={"other": PurePursuit}, out=tmp_path / "whole", resume=True)
+
+
+def test_a_raising_method_gives_error_rows_with_its_traceback(tmp_path, sweep_file):
+    testbed.sweep(sweep_file, methods={"raising": raising}, out=tmp_path / "out", plots=False)
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "out" / "results.csv").read_text())))
+    bad = [r for r in rows if r["method"] == "raising"]
+    assert len(bad) == 12 and all(r["outcome"] == "error" and "deliberately" in r["reason"] for r in bad)
+
+
+def test_bad_methods_are_input_errors(tmp_path, sweep_file):
+    with pytest.raises(testbed.InputError, match="already one of"):
+        testbed.sweep(sweep_file, methods={"ppf": PurePursuit}, out=tmp_path / "a")
+    with pytest.raises(testbed.InputError, match="not callable"):
+        testbed.sweep(sweep_file, methods={"x": 3}, out=tmp_path / "b")
+    with pytest.raises(ValueError, match="shard"):
+        testbed.sweep(sweep_file, methods={"x": PurePursuit}, out=tmp_path / "c", jobs=2, shard="0/2")
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
