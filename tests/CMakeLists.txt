@@ -131,7 +131,8 @@ if(NOT TESTBED_SANITIZE)
 add_test(NAME "install:find_package(testbed) builds and runs a scene"
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -DSCENE=${TESTBED_SHORT_SCENE}
-                 "-DGENERATOR=${CMAKE_GENERATOR}"
+                 "-DGENERATOR=${CMAKE_GENERATOR}" "-DPYTHON=$<IF:$<BOOL:${TESTBED_PYTHON_BUILT}>,${TESTBED_PYTHON_EXECUTABLE},>"
+                 "-DPYTHON_DIR=${TESTBED_PYTHON_INSTALL_DIR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 endif()
 

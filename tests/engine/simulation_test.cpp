@@ -350,3 +350,53 @@ TEST(Simulation, ObservationCarriesObstacleVelocityAndShape) {
 
 }  // namespace
 }  // namespace testbed::engine
+
+namespace testbed::engine {
+namespace {
+
+// Simulation is RunScene stepped from outside: the same run, and the observation pending
+// at each control step is the one the law is given.
+TEST(SimulationStepping, StepsToTheSameRunAsRunScene) {
+  scene::Scene scene = StraightRun(0.1, controllers::PpfCost{});
+  scene.duration = 2.0;
+  const scene::ValidScene valid(scene);
+  const RunResult whole = RunScene(valid);
+  Simulation stepped(valid);
+  long steps = 0;
+  while (const controllers::Observation* pending = stepped.Pending()) {
+    EXPECT_DOUBLE_EQ(pending->time, whole.trajectory[static_cast<size_t>(steps)].time);
+    EXPECT_EQ(stepped.MetricsSoFar().control_steps, steps);
+    stepped.Control();
+    ++steps;
+  }
+  EXPECT_EQ(steps, 200);
+  EXPECT_DOUBLE_EQ(stepped.time(), 2.0);
+  EXPECT_THROW(stepped.Control(), std::logic_error);
+  const RunResult r = stepped.Finish();
+  ASSERT_EQ(r.trajectory.size(), whole.trajectory.size());
+  for (size_t i = 0; i < r.trajectory.size(); ++i) {
+    EXPECT_EQ(r.trajectory[i].state, whole.trajectory[i].state) << i;
+    EXPECT_EQ(r.trajectory[i].commanded, whole.trajectory[i].commanded) << i;
+  }
+  EXPECT_EQ(r.metrics.final_error, whole.metrics.final_error);
+  EXPECT_EQ(r.metrics.min_clearance, whole.metrics.min_clearance);
+  EXPECT_THROW(stepped.Finish(), std::logic_error);
+}
+
+// A collision stop ends the stepping at the step after the contact, as it ends RunScene.
+TEST(SimulationStepping, ACollisionStopEndsIt) {
+  scene::Scene scene = StraightRun(0.0, controllers::NoCost{});
+  scene.stop_on_collision = true;
+  const scene::ValidScene valid(scene);
+  const RunResult whole = RunScene(valid);
+  ASSERT_TRUE(whole.metrics.stopped_early);
+  Simulation stepped(valid);
+  while (stepped.Pending()) stepped.Control();
+  const RunResult r = stepped.Finish();
+  EXPECT_TRUE(r.metrics.stopped_early);
+  EXPECT_EQ(r.trajectory.size(), whole.trajectory.size());
+  EXPECT_EQ(r.metrics.simulated_time, whole.metrics.simulated_time);
+}
+
+}  // namespace
+}  // namespace testbed::engine

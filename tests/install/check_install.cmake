@@ -85,5 +85,23 @@ file(READ "${WORK}/sweep-whole/results.csv" results)
 if(NOT results MATCHES ",pure-pursuit,.*,success," OR NOT results MATCHES "plugin\\.braking_steps")
   message(FATAL_ERROR "the methods sweep has no successful run of the plug-in, or not its column:\n${results}")
 endif()
+# The Python package from the prefix alone (the build tree's is not on the path): it loads
+# the prefix's libraries and gives the installed testbed's metrics for the scene.
+if(PYTHON)
+  set(site "${prefix}/${PYTHON_DIR}")
+  run_step("the installed Python package" ${CMAKE_COMMAND} -E env "PYTHONPATH=${site}" --unset=TESTBED_ASSETS
+           ${PYTHON} -c "import json, sys, testbed
+assert testbed.__file__.startswith(sys.argv[1]), testbed.__file__
+r = testbed.run(sys.argv[2])
+print(json.dumps(r.metrics, indent=2))" "${site}" "${SCENE}")
+  string(JSON python_steps GET "${step_output}" control_steps)
+  string(JSON cli_steps GET "${cli_json}" control_steps)
+  string(JSON python_hash GET "${step_output}" scene_hash)
+  string(JSON cli_hash GET "${cli_json}" scene_hash)
+  if(NOT python_steps STREQUAL cli_steps OR NOT python_hash STREQUAL cli_hash)
+    message(FATAL_ERROR "the installed Python package's run differs from the installed testbed's:
+${step_output}")
+  endif()
+endif()
 message(STATUS "installed to ${prefix}; the consumer and the installed testbed agree on ${SCENE}; "
                "the example plug-in built against it passes its scene, and 3 merged shards equal the whole sweep")
