@@ -119,7 +119,8 @@ py::dict Env::Info() const {
   info["time"] = sim_->time();
   info["distance_to_goal"] = std::hypot(s[0] - scene.goal.position.x(), s[1] - scene.goal.position.y());
   info["collision"] = m.collision;
-  info["min_clearance"] = m.min_clearance;
+  info["min_clearance"] = std::isfinite(m.min_clearance) ? py::object(py::float_(m.min_clearance))
+                                                         : py::object(py::none());  // no obstacles: null, as metrics.json
   info["reach_time"] = m.reach_time ? py::object(py::float_(*m.reach_time)) : py::object(py::none());
   info["control_steps"] = m.control_steps;
   info["numerical_failure"] = m.numerical_failure ? py::object(py::str(*m.numerical_failure)) : py::object(py::none());

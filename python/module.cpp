@@ -136,6 +136,16 @@ py::dict SweepRun(const std::string& path, const std::vector<std::pair<std::stri
   return r;
 }
 
+// Loads the sweep and adds the methods as SweepRun would, running nothing.
+void SweepCheck(const std::string& path, const std::vector<std::pair<std::string, py::object>>& methods) {
+  sweep::SweepDefinition s;
+  {
+    py::gil_scoped_release unlocked;
+    s = sweep::LoadSweep(path);
+  }
+  AddPythonMethods(&s, methods);
+}
+
 std::string SweepName(const std::string& path) {
   py::gil_scoped_release unlocked;
   return sweep::LoadSweep(path, sweep::Laws::kLeave).name;
@@ -186,5 +196,6 @@ PYBIND11_MODULE(_testbed, m) {
       .def("result", &Env::Result);
   m.def("_sweep_run", &SweepRun);
   m.def("_sweep_name", &SweepName);
+  m.def("_sweep_check", &SweepCheck);
   m.def("_sweep_merge", &SweepMerge);
 }

@@ -70,7 +70,7 @@ py::dict ObservationDict(const controllers::Observation& obs) {
     r->velocity[0] = o.velocity.x();
     r->velocity[1] = o.velocity.y();
     r->footprint.kind = o.footprint.kind == controllers::ObstacleFootprint::Kind::kBox ? 1 : 0;
-    r->footprint.radius = o.footprint.radius;
+    r->footprint.radius = controllers::FootprintDiscRadius(o.footprint);  // a box's: its bounding disc's
     r->footprint.half_extents[0] = o.footprint.half_extents.x();
     r->footprint.half_extents[1] = o.footprint.half_extents.y();
     r->footprint.yaw = o.footprint.yaw;

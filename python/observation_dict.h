@@ -14,7 +14,8 @@ namespace testbed::python {
 void RegisterObservationDtypes();
 
 // The numpy dtype of one shown obstacle: centre (2,) m, velocity (2,) m/s, footprint
-// {kind 0 disc / 1 box, radius m, half_extents (2,) m, yaw rad}, seen, age s.
+// {kind 0 disc / 1 box, radius m (a box's bounding disc), half_extents (2,) m (a box's),
+// yaw rad}, seen, age s.
 pybind11::dtype ObstacleDtype();
 
 // The observation as a new dict: time (s), state (5,) (x m, y m, θ rad, v m/s, φ rad),

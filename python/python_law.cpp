@@ -74,9 +74,12 @@ std::string CallableName(const py::handle& law) {
   const py::object target = py::isinstance<py::function>(law) || py::isinstance(law, py::module_::import("builtins").attr("type"))
                                 ? py::reinterpret_borrow<py::object>(law)
                                 : py::reinterpret_borrow<py::object>(law.attr("__class__"));
-  const std::string module = py::hasattr(target, "__module__") && !target.attr("__module__").is_none()
-                                 ? target.attr("__module__").cast<std::string>()
-                                 : "";
+  std::string module = py::hasattr(target, "__module__") && !target.attr("__module__").is_none()
+                           ? target.attr("__module__").cast<std::string>()
+                           : "";
+  // A script's callables, imported again by a spawned worker, live in __mp_main__ there:
+  // the same law, named as in the script's own process.
+  if (module == "__mp_main__") module = "__main__";
   const std::string qualname = py::hasattr(target, "__qualname__") ? target.attr("__qualname__").cast<std::string>()
                                                                    : py::repr(target).cast<std::string>();
   return module.empty() ? qualname : module + "." + qualname;
@@ -120,11 +123,11 @@ controllers::ControlOutput PythonLaw::DoCompute(const controllers::Observation& 
     throw controllers::LawError("the Python controller " + name_ + " raised at t=" + std::to_string(obs.time) +
                                 " s:\n" + TracebackText(e));
   }
-  const bool sequence = py::isinstance<py::tuple>(r) || py::isinstance<py::list>(r);
+  const bool sequence = py::isinstance<py::sequence>(r) && !py::isinstance<py::str>(r) && !py::isinstance<py::bytes>(r);
   const size_t n = sequence ? py::len(r) : 0;
   if (!sequence || n < 2 || n > 3) {
     throw controllers::LawError("the Python controller " + name_ + " returned " + py::repr(r).cast<std::string>() +
-                                ": expected (a, omega) or (a, omega, {diagnostics})");
+                                ": expected (a, omega) or (a, omega, {diagnostics}), a tuple, list or array");
   }
   controllers::ControlOutput out;
   out.u[0] = FiniteNumber(r[py::int_(0)], "a", name_);

@@ -3,6 +3,7 @@ or several (spawned: the engine has threads, so workers are never forked), writi
 `testbed sweep run` writes."""
 import multiprocessing
 import os
+import pickle
 import shutil
 from pathlib import Path
 
@@ -55,6 +56,18 @@ def _run_in_processes(path, listed, out, jobs, resume, plots):
     # The shards go into a hidden sibling of `out` that this call makes and removes; the
     # merge then writes `out` as the unsharded sweep does (new or empty).
     target = Path(out)
+    if resume and (target / "sweep.json").exists():  # merged already, or run in one process
+        return _testbed._sweep_run(path, listed, out, 1, "0/1", True, plots)
+    # Everything that can be refused is refused before a worker starts: the methods (loaded
+    # with the sweep, and sent to the workers), and a results directory in the way.
+    _testbed._sweep_check(path, listed)
+    try:
+        pickle.dumps(listed)
+    except Exception as e:
+        raise _testbed.InputError("sweep(jobs=%d): the methods cannot be sent to worker processes (%s): define them "
+                                  "at the top level of a module, or use jobs=1" % (jobs, e)) from None
+    if target.exists() and (not target.is_dir() or any(target.iterdir())):
+        raise _testbed.InputError("%s is not a new or empty directory: a sweep writes only into one" % out)
     parts = target.parent / (".%s.testbed-jobs" % target.name)
     if parts.exists() and not resume:
         raise _testbed.InputError("%s holds the shards of an unfinished sweep into %s: resume=True finishes it, "

@@ -90,4 +90,13 @@ def test_bad_methods_are_input_errors(tmp_path, sweep_file):
         testbed.sweep(sweep_file, methods={"x": 3}, out=tmp_path / "b")
     with pytest.raises(ValueError, match="shard"):
         testbed.sweep(sweep_file, methods={"x": PurePursuit}, out=tmp_path / "c", jobs=2, shard="0/2")
-    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+    # With workers, everything is refused before any starts, and nothing is left behind.
+    with pytest.raises(testbed.InputError, match="cannot be sent"):
+        testbed.sweep(sweep_file, methods={"x": lambda obs: (0.0, 0.0)}, out=tmp_path / "d", jobs=2)
+    with pytest.raises(testbed.InputError, match="already one of"):
+        testbed.sweep(sweep_file, methods={"ppf": PurePursuit}, out=tmp_path / "e", jobs=2)
+    (tmp_path / "f").mkdir()
+    (tmp_path / "f" / "mine.txt").write_text("not the testbed's")
+    with pytest.raises(testbed.InputError, match="not a new or empty"):
+        testbed.sweep(sweep_file, methods={"x": PurePursuit}, out=tmp_path / "f", jobs=2)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f", "small.yaml"]
