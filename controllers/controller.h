@@ -77,6 +77,13 @@ class LawError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The user interrupted a law as it computed (Ctrl-C in a Python law): not the run's
+// failure but the end of what runs it; a sweep stops at once, without an error row.
+class LawInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The configuration's law L, checked by ValidateController unless given the proof that it
 // was checked as part of its scene; throws config::ConfigError (its what() starts with
 // `context`) for a rejected configuration or another law. What every law's constructor

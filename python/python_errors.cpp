@@ -5,6 +5,7 @@
 
 #include "config/config_issue.h"
 #include "config/scene_error.h"
+#include "controllers/controller.h"
 
 namespace testbed::python {
 namespace py = pybind11;
@@ -61,6 +62,8 @@ void RegisterErrors(py::module_& m) {
       RaiseSceneError(e);
     } catch (const config::InputError& e) {
       PyErr_SetString(input_error, e.what());
+    } catch (const controllers::LawInterrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());  // Ctrl-C stays Ctrl-C
     } catch (const RunErrorException& e) {
       PyErr_SetString(run_error, e.what());
     } catch (const std::logic_error& e) {

@@ -120,6 +120,10 @@ controllers::ControlOutput PythonLaw::DoCompute(const controllers::Observation& 
   try {
     r = static_cast<PythonState*>(state)->callable()(ObservationDict(obs));
   } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_KeyboardInterrupt)) {
+      throw controllers::LawInterrupted("interrupted in the Python controller " + name_ + " at t=" +
+                                        std::to_string(obs.time) + " s");
+    }
     throw controllers::LawError("the Python controller " + name_ + " raised at t=" + std::to_string(obs.time) +
                                 " s:\n" + TracebackText(e));
   }

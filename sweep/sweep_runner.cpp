@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -234,6 +235,8 @@ RunRow RunOne(const SweepDefinition& sweep, std::int64_t run, const fs::path* ke
     cells.push_back(OutcomeName(row.outcome));
     cells.push_back(result.metrics.numerical_failure.value_or(""));
     if (keep_dir && Kept(sweep.keep, row.outcome)) keep = KeptRun{m.scene, std::move(result)};
+  } catch (const controllers::LawInterrupted&) {
+    throw;  // not this run's outcome: the sweep stops
   } catch (const std::exception& e) {
     row.outcome = Outcome::kError;
     cells = {std::to_string(run)};
@@ -268,16 +271,16 @@ RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   OrderedRows rows(o.out, report.resumed, report.shard_runs, o.progress);
   std::atomic<std::int64_t> next{report.resumed};
   std::atomic<bool> failed{false};
-  std::string failure;
+  std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&] {
     for (std::int64_t p; !failed && (p = next.fetch_add(1)) < report.shard_runs;) {
       const std::int64_t run = o.shard.index + p * o.shard.count;
       try {
         rows.Put(p, run, RunOne(sweep, run, sweep.keep == Keep::kNone ? nullptr : &keep_dir));
-      } catch (const std::exception& e) {  // a row could not be written: stop
+      } catch (const std::exception&) {  // a row could not be written, or an interrupt: stop
         std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failed.exchange(true)) failure = e.what();
+        if (!failed.exchange(true)) failure = std::current_exception();
       }
     }
   };
@@ -285,7 +288,7 @@ RunReport RunSweep(const SweepDefinition& sweep, const RunOptions& o) {
   for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  if (failed) throw std::runtime_error(failure);
+  if (failed) std::rethrow_exception(failure);
 
   report.outcomes = rows.outcomes();
   report.ran = report.shard_runs - report.resumed;

@@ -56,7 +56,8 @@ common::DirectoryLock LockResultsDirectory(const std::filesystem::path& dir);
 
 // One run: its results row (a CSV line) and outcome, its wall time (s), and with
 // `keep_dir` its outputs there when `keep` selects it. Never throws for a failing run;
-// throws std::runtime_error when its kept outputs cannot be written.
+// throws std::runtime_error when its kept outputs cannot be written, and passes on
+// controllers::LawInterrupted (RunSweep then stops and rethrows it).
 struct RunRow {
   std::string line;
   Outcome outcome = Outcome::kError;

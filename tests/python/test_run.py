@@ -133,3 +133,14 @@ def test_the_plug_ins_law_in_python_gives_its_trajectory_byte_for_byte(tmp_path)
     # The columns are named after where the law comes from; everything else is the same.
     assert mine == plug.replace("plugin.ttc,plugin.braking", "python.ttc,python.braking", 1)
     assert "plugin.ttc" in plug.splitlines()[0]
+
+
+def test_ctrl_c_in_a_law_is_a_keyboard_interrupt_not_a_failed_run(tmp_path):
+    def law(obs):
+        if obs["time"] >= 0.5:
+            raise KeyboardInterrupt
+        return 0.0, 0.0
+
+    with pytest.raises(KeyboardInterrupt, match="interrupted in the Python controller"):
+        testbed.run(CROSSING, controller=law, out=tmp_path / "out")
+    assert not (tmp_path / "out").exists()

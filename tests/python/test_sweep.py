@@ -100,3 +100,27 @@ def test_bad_methods_are_input_errors(tmp_path, sweep_file):
     with pytest.raises(testbed.InputError, match="not a new or empty"):
         testbed.sweep(sweep_file, methods={"x": PurePursuit}, out=tmp_path / "f", jobs=2)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f", "small.yaml"]
+
+
+class Interrupting:
+    """Ctrl-C at the third run it is made for."""
+    made = 0
+
+    def __init__(self):
+        Interrupting.made += 1
+        self.interrupt = Interrupting.made == 3
+
+    def __call__(self, obs):
+        if self.interrupt:
+            raise KeyboardInterrupt
+        return 0.0, 0.0
+
+
+def test_ctrl_c_in_a_method_stops_the_sweep_and_resume_finishes_it(tmp_path, sweep_file):
+    with pytest.raises(KeyboardInterrupt):
+        testbed.sweep(sweep_file, methods={"mine": Interrupting}, out=tmp_path / "out", plots=False)
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "out" / "results.csv").read_text())))
+    assert 0 < len(rows) < 72 and all(r["outcome"] != "error" for r in rows)
+    assert not (tmp_path / "out" / "summary.json").exists()
+    done = testbed.sweep(sweep_file, methods={"mine": PurePursuit}, out=tmp_path / "out", resume=True, plots=False)
+    assert done["resumed"] == len(rows) and done["resumed"] + done["ran"] == 72
