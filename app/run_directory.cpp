@@ -30,7 +30,9 @@ outputs::OutputReport RunDirectory::Write(const engine::RunResult& result, Progr
   request.plots_dir = dir_.staging() / outputs::kPlotsDir;
   request.written = written;
   if (recorder_) {
-    request.render = [&](const outputs::RunArtefacts& r) { return RenderRun(r, dir_, *session_, *recorder_, progress); };
+    request.render = [&](const outputs::RunArtefacts& r) {
+      return RenderRun(r, dir_, *session_, *recorder_, progress);
+    };
   }
   const outputs::OutputReport report = Writing(dir_, [&] { return outputs::WriteOutputs(request); });
   Commit(dir_);

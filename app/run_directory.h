@@ -24,6 +24,7 @@ class RunDirectory {
   // Opens the render session when the scene renders (a bad mesh: config::InputError) and
   // claims `out` (OutputDirectory::Claim's refusals), in that order; nothing is written.
   RunDirectory(const scene::ValidScene& scene, const std::filesystem::path& out, const std::string& assets);
+  RunDirectory(scene::ValidScene&&, const std::filesystem::path&, const std::string&) = delete;  // keeps a reference
   ~RunDirectory();
 
   // What the run must be shown to (the frames' recorder); null when the scene does not render.

@@ -92,7 +92,7 @@ struct RunMetrics {
   double max_tilt = 0.0;                    // chassis tilt from vertical (rad); 0 kinematic
   double max_tilt_time = 0.0;               // s
   double simulated_time = 0.0;              // s actually simulated
-  bool stopped_early = false;               // collision stop or numerical failure
+  bool stopped_early = false;               // collision stop, numerical failure, or ended by its driver
   std::optional<FilterMetrics> filter;      // with a safety filter
   std::optional<SensingMetrics> sensing;    // with a sensing block
   // The nominal law's run values (e.g. SDRE's riccati_failures), as it declares them.
@@ -123,6 +123,8 @@ class MetricsAccumulator {
   void OnClearance(double t, double clearance);
   void OnNumericalFailure(double t, const std::string& what);
   void OnCollisionStop() { m_.stopped_early = true; }
+  // The run was ended before its duration by its driver (Simulation::Finish mid-run).
+  void OnEndedEarly() { m_.stopped_early = true; }
   void OnTilt(double t, double tilt) {
     if (tilt > m_.max_tilt) {
       m_.max_tilt = tilt;

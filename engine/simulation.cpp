@@ -331,7 +331,12 @@ void Simulation::Advance() {
 
 void Simulation::Control() {
   if (ended_) throw std::logic_error("Simulation::Control: the run has ended");
-  EndControl(*valid_, StepTime(k_, valid_->dt), rs_.get(), std::move(pending_), observer_);
+  try {
+    EndControl(*valid_, StepTime(k_, valid_->dt), rs_.get(), std::move(pending_), observer_);
+  } catch (...) {
+    ended_ = true;  // the law failed: the run ends here (pending_ is spent)
+    throw;
+  }
   if (!PhysicsStep()) {
     ended_ = true;
     return;
@@ -342,6 +347,7 @@ void Simulation::Control() {
 RunResult Simulation::Finish() {
   if (finished_) throw std::logic_error("Simulation::Finish: called twice");
   finished_ = true;
+  if (!ended_) rs_->metrics.OnEndedEarly();
   ended_ = true;
   FinishRun(rs_.get());
   return std::move(rs_->result);

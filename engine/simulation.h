@@ -4,7 +4,6 @@
 #pragma once
 
 #include <memory>
-#include <stdexcept>
 #include <vector>
 
 #include "engine/metrics.h"
@@ -33,6 +32,8 @@ class Simulation {
   // As RunScene: `law` is the nominal law, or the scene's own built now when null.
   Simulation(const scene::ValidScene& scene, RunObserver* observer = nullptr,
              std::shared_ptr<const controllers::Controller> law = nullptr);
+  Simulation(scene::ValidScene&&, RunObserver* = nullptr, std::shared_ptr<const controllers::Controller> = nullptr) =
+      delete;  // it keeps a reference to the scene
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -43,14 +44,16 @@ class Simulation {
   // The observation last given to the law (or pending): after the run's end, its last.
   const controllers::Observation& LastObservation() const;
   // Computes the pending control step and simulates to the next one (or the end). Throws
-  // controllers::LawError as RunScene does; std::logic_error once the run has ended.
+  // controllers::LawError as RunScene does (the run has then ended); std::logic_error
+  // once the run has ended.
   void Control();
   // Time simulated so far (s), the plant's state now (before any sensing noise), and the metrics so far (the
   // derived ones, e.g. final_error and settle_time, are set only by Finish).
   double time() const;
   controllers::StateVector State() const;
   const RunMetrics& MetricsSoFar() const;
-  // Ends the run now (if it has not ended) and gives its result; call once.
+  // Ends the run now (if it has not: its metrics say stopped_early) and gives its result;
+  // call once.
   RunResult Finish();
 
  private:
@@ -60,8 +63,8 @@ class Simulation {
   const scene::ValidScene& valid_;
   RunObserver* observer_;
   std::unique_ptr<RunState> rs_;
-  long per_control_;
-  long total_steps_;
+  long per_control_;    // physics steps per control step
+  long total_steps_;    // physics steps of the whole duration
   long k_ = 0;          // the next physics step
   bool hit_ = false;    // contact at the current poses
   bool ended_ = false;

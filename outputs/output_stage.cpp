@@ -1,5 +1,7 @@
 #include "outputs/output_stage.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 #include <system_error>
 
@@ -45,7 +47,11 @@ OutputReport WriteOutputs(const OutputRequest& request) {
                                 ComparisonJson(*request.comparison_scene, *report.comparison).dump(2) + "\n");
     report.files.push_back(*request.comparison_file);
   }
-  if (request.plots_dir && request.runs.front().scene->output.plots.enabled) {
+  // A run that ended before its first control step (a collision stop or a diverged
+  // obstacle at t = 0) has no trajectory to draw: then no plots, not an error.
+  const bool drawable = std::all_of(request.runs.begin(), request.runs.end(),
+                                    [](const RunArtefacts& r) { return !r.result->trajectory.empty(); });
+  if (request.plots_dir && request.runs.front().scene->output.plots.enabled && drawable) {
     std::vector<PlotRun> plotted;
     for (const RunArtefacts& run : request.runs) plotted.push_back({run.label, run.result});
     for (const std::filesystem::path& f : WritePlots(*request.runs.front().scene, plotted, *request.plots_dir)) {

@@ -38,18 +38,26 @@ Env::Env(const PythonScene& scene, std::optional<std::string> out, std::string n
 
 Env::~Env() = default;
 
-py::tuple Env::Reset(std::optional<long> seed) {
+py::tuple Env::Reset(const py::object& seed) {
+  // The new run's scene first: a refused seed leaves the run in progress as it was.
+  auto valid = std::make_unique<scene::ValidScene>(base_);
+  if (!seed.is_none()) {
+    const std::string shown = py::repr(seed).cast<std::string>();
+    if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed)) {
+      throw config::InputError("reset(seed=" + shown + "): the seed is a whole number");
+    }
+    try {
+      valid->SetSeed(seed.cast<long>());
+    } catch (const py::cast_error&) {
+      throw config::InputError("reset(seed=" + shown + "): out of range");
+    } catch (const config::ConfigError& e) {
+      throw config::InputError("reset(seed=" + shown + "): " + e.what());
+    }
+  }
   sim_.reset();
   dir_.reset();
   result_.reset();
-  auto valid = std::make_unique<scene::ValidScene>(base_);
-  if (seed) {
-    try {
-      valid->SetSeed(*seed);
-    } catch (const config::ConfigError& e) {
-      throw config::InputError(std::string("reset(seed=") + std::to_string(*seed) + "): " + e.what());
-    }
-  }
+  written_ = false;
   valid_ = std::move(valid);
   if (out_) dir_ = std::make_unique<app::RunDirectory>(*valid_, *out_, assets_);
   sim_ = std::make_unique<engine::Simulation>(*valid_, dir_ ? dir_->recorder() : nullptr, law_);
@@ -64,6 +72,7 @@ py::tuple Env::Observation() const {
   controllers::Observation last = sim_->LastObservation();
   last.time = sim_->time();
   last.state = sim_->State();
+  if (result_->trajectory.empty()) last.obstacles.clear();  // ended before any was observed
   return py::make_tuple(ObservationDict(last));
 }
 
@@ -97,7 +106,8 @@ py::tuple Env::Step(const py::handle& action) {
   const engine::RunMetrics& m = result_ ? result_->metrics : sim_->MetricsSoFar();
   const controllers::StateVector s = sim_->State();
   const scene::Scene& scene = *valid_;
-  const bool at_goal = std::hypot(s[0] - scene.goal.position.x(), s[1] - scene.goal.position.y()) < scene.goal.tolerance;
+  const bool at_goal =
+      std::hypot(s[0] - scene.goal.position.x(), s[1] - scene.goal.position.y()) < scene.goal.tolerance;
   const bool collision_stop = ended && m.stopped_early && !m.numerical_failure;
   const bool terminated = at_goal || collision_stop;
   const bool truncated = ended && !collision_stop;
@@ -108,7 +118,10 @@ py::tuple Env::Step(const py::handle& action) {
 void Env::End() {
   if (result_) return;
   result_ = sim_->Finish();
-  if (dir_) dir_->Write(*result_, app::ProgressBar::Mode::kOff);
+  if (!dir_) return;
+  const std::unique_ptr<app::RunDirectory> dir = std::move(dir_);  // written once, or not at all
+  dir->Write(*result_, app::ProgressBar::Mode::kOff);
+  written_ = true;
 }
 
 py::dict Env::Info() const {
@@ -119,12 +132,14 @@ py::dict Env::Info() const {
   info["time"] = sim_->time();
   info["distance_to_goal"] = std::hypot(s[0] - scene.goal.position.x(), s[1] - scene.goal.position.y());
   info["collision"] = m.collision;
-  info["min_clearance"] = std::isfinite(m.min_clearance) ? py::object(py::float_(m.min_clearance))
-                                                         : py::object(py::none());  // no obstacles: null, as metrics.json
+  info["min_clearance"] = std::isfinite(m.min_clearance)
+                              ? py::object(py::float_(m.min_clearance))
+                              : py::object(py::none());  // no obstacles: null, as metrics.json
   info["reach_time"] = m.reach_time ? py::object(py::float_(*m.reach_time)) : py::object(py::none());
   info["control_steps"] = m.control_steps;
   info["numerical_failure"] = m.numerical_failure ? py::object(py::str(*m.numerical_failure)) : py::object(py::none());
   info["stopped_early"] = m.stopped_early;
+  info["ended"] = sim_->Pending() == nullptr;
   if (result_) info["metrics"] = MetricsDict(scene, result_->metrics);
   return info;
 }
@@ -135,7 +150,7 @@ py::dict Env::Result() {
   py::dict r;
   r["metrics"] = MetricsDict(*valid_, result_->metrics);
   r["trajectory"] = TrajectoryColumns(*valid_, *result_);
-  r["out"] = out_ ? py::object(py::str(*out_)) : py::object(py::none());
+  r["out"] = written_ ? py::object(py::str(*out_)) : py::object(py::none());
   return r;
 }
 

@@ -28,9 +28,10 @@ class Env {
   ~Env();
 
   // Starts a new run (the scene's seed, or `seed` for its sensing): (observation, info).
-  pybind11::tuple Reset(std::optional<long> seed);
+  pybind11::tuple Reset(const pybind11::object& seed);
   // (observation, reward 0.0, terminated, truncated, info); throws testbed.InputError for an
-  // action that is not two finite numbers, RuntimeError before reset() or after the run ended.
+  // action that is not two finite numbers, RuntimeError before reset() or after the run
+  // ended (info["ended"]; reset() itself may give an ended run: a collision stop at t = 0).
   pybind11::tuple Step(const pybind11::handle& action);
   // Ends the run now if it has not ended (and writes its outputs with `out`); its result as
   // {metrics, trajectory, out}.
@@ -49,6 +50,7 @@ class Env {
   std::unique_ptr<app::RunDirectory> dir_;
   std::unique_ptr<engine::Simulation> sim_;
   std::optional<engine::RunResult> result_;
+  bool written_ = false;  // this run's outputs are in out_
 };
 
 }  // namespace testbed::python

@@ -176,22 +176,20 @@ PYBIND11_MODULE(_testbed, m) {
       .def_property_readonly("hash", &PythonScene::Hash, "scene_hash, as metrics.json writes it")
       .def_property_readonly("source", [](const PythonScene& s) { return s.valid()->source_path; })
       .def("get", &PythonScene::Get, py::arg("key"), "The value at a dotted key (defaults included)")
-      .def("export", [](const PythonScene& s) { return py::make_tuple(s.ExportText(), s.Hash()); },
-           "(canonical YAML text, scene_hash), as `testbed export` gives them")
-      .def("_with_changes",
-           [](const PythonScene& s, const py::dict& set, const py::list& unset) {
-             return s.WithChanges(Overrides(set, unset));
-           })
-      .def("__repr__", [](const PythonScene& s) {
-        return "<testbed.Scene '" + s.valid()->name + "' " + s.Hash() + ">";
-      });
+      .def(
+          "export", [](const PythonScene& s) { return py::make_tuple(s.ExportText(), s.Hash()); },
+          "(canonical YAML text, scene_hash), as `testbed export` gives them")
+      .def("_with_changes", [](const PythonScene& s, const py::dict& set,
+                               const py::list& unset) { return s.WithChanges(Overrides(set, unset)); })
+      .def("__repr__",
+           [](const PythonScene& s) { return "<testbed.Scene '" + s.valid()->name + "' " + s.Hash() + ">"; });
   m.def("_load_scene", [](const std::string& source, bool is_text, const py::dict& set, const py::list& unset) {
     return PythonScene(source, is_text, Overrides(set, unset));
   });
   m.def("_run", &Run);
   py::class_<Env>(m, "_Env")
       .def(py::init<const PythonScene&, std::optional<std::string>, std::string, std::string>())
-      .def("reset", &Env::Reset, py::arg("seed") = py::none())
+      .def("reset", &Env::Reset, py::arg("seed") = py::none())  // a Python int, checked
       .def("step", &Env::Step)
       .def("result", &Env::Result);
   m.def("_sweep_run", &SweepRun);

@@ -8,10 +8,10 @@ namespace testbed::python {
 namespace py = pybind11;
 
 struct FootprintRecord {
-  std::uint8_t kind;  // 0 disc, 1 box
-  double radius;      // m
+  std::uint8_t kind;       // 0 disc, 1 box
+  double radius;           // m
   double half_extents[2];  // m
-  double yaw;         // rad
+  double yaw;              // rad
 };
 
 struct ObstacleRecord {

@@ -1,5 +1,6 @@
 #include "python/python_errors.h"
 
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -29,25 +30,18 @@ void RaiseSceneError(const config::SceneError& e) {
 
 }  // namespace
 
-class RunErrorException : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-void ThrowRunError(const std::string& message) { throw RunErrorException(message); }
-
 void RegisterErrors(py::module_& m) {
-  input_error = PyErr_NewExceptionWithDoc(
-      "testbed.InputError", "Bad input (the command line's exit 2): nothing was run or written.", PyExc_ValueError,
-      nullptr);
+  input_error = PyErr_NewExceptionWithDoc("testbed.InputError",
+                                          "Bad input (the command line's exit 2): nothing was run or written.",
+                                          PyExc_ValueError, nullptr);
   scene_error = PyErr_NewExceptionWithDoc(
       "testbed.SceneError",
       "A problem with a scene or sweep where it was written: file, line (None for a set/unset "
       "entry), column, key, message; str() is what the command line prints.",
       input_error, nullptr);
-  run_error = PyErr_NewExceptionWithDoc(
-      "testbed.RunError", "A run that failed (the command line's exit 1), e.g. a controller that raised.",
-      PyExc_RuntimeError, nullptr);
+  run_error = PyErr_NewExceptionWithDoc("testbed.RunError",
+                                        "A run that failed (the command line's exit 1), e.g. a controller that raised.",
+                                        PyExc_RuntimeError, nullptr);
   m.add_object("InputError", py::reinterpret_borrow<py::object>(input_error));
   m.add_object("SceneError", py::reinterpret_borrow<py::object>(scene_error));
   m.add_object("RunError", py::reinterpret_borrow<py::object>(run_error));
@@ -58,14 +52,14 @@ void RegisterErrors(py::module_& m) {
       throw;  // a Python exception: pybind11's own translator restores it
     } catch (const py::builtin_exception&) {
       throw;
+    } catch (const std::bad_alloc&) {
+      throw;  // pybind11's: MemoryError
     } catch (const config::SceneError& e) {
       RaiseSceneError(e);
     } catch (const config::InputError& e) {
       PyErr_SetString(input_error, e.what());
     } catch (const controllers::LawInterrupted& e) {
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());  // Ctrl-C stays Ctrl-C
-    } catch (const RunErrorException& e) {
-      PyErr_SetString(run_error, e.what());
     } catch (const std::logic_error& e) {
       PyErr_SetString(PyExc_RuntimeError,
                       (std::string("internal error (a bug in the testbed; please report it): ") + e.what()).c_str());

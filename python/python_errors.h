@@ -11,7 +11,4 @@ namespace testbed::python {
 // Adds the exception classes to `m` and translates the C++ exceptions into them.
 void RegisterErrors(pybind11::module_& m);
 
-// Raises testbed.RunError with `message` (for failures found in the module itself).
-[[noreturn]] void ThrowRunError(const std::string& message);
-
 }  // namespace testbed::python

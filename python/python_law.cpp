@@ -15,6 +15,10 @@ class PythonState final : public controllers::ControllerState {
  public:
   explicit PythonState(py::object callable) : callable_(std::move(callable)) {}
   ~PythonState() override {
+    if (!Py_IsInitialized()) {
+      callable_.release();
+      return;
+    }
     py::gil_scoped_acquire gil;
     callable_ = py::object();
   }
@@ -62,26 +66,33 @@ double FiniteNumber(const py::handle value, const std::string& what, const std::
 }  // namespace
 
 std::string TracebackText(py::error_already_set& e) {
+  // An exception raised in C (len() of a 0-d array) has no traceback object.
+  const auto or_none = [](const py::object& o) { return o ? o : py::none(); };
   try {
-    const py::object lines = py::module_::import("traceback").attr("format_exception")(e.type(), e.value(), e.trace());
+    const py::object lines = py::module_::import("traceback")
+                                 .attr("format_exception")(or_none(e.type()), or_none(e.value()), or_none(e.trace()));
     return py::str("").attr("join")(lines).cast<std::string>();
-  } catch (const py::error_already_set&) {
+  } catch (const std::exception&) {  // formatting failed: pybind11's own text
     return e.what();
   }
 }
 
 std::string CallableName(const py::handle& law) {
-  const py::object target = py::isinstance<py::function>(law) || py::isinstance(law, py::module_::import("builtins").attr("type"))
-                                ? py::reinterpret_borrow<py::object>(law)
-                                : py::reinterpret_borrow<py::object>(law.attr("__class__"));
+  // A function, method or class is named itself; any other callable (an instance with
+  // __call__, a functools.partial) by its class: never a repr, which holds an address.
+  const bool named = PyFunction_Check(law.ptr()) || PyMethod_Check(law.ptr()) || PyType_Check(law.ptr()) ||
+                     PyCFunction_Check(law.ptr());
+  const py::object target = named ? py::reinterpret_borrow<py::object>(law)
+                                  : py::reinterpret_borrow<py::object>(reinterpret_cast<PyObject*>(Py_TYPE(law.ptr())));
   std::string module = py::hasattr(target, "__module__") && !target.attr("__module__").is_none()
                            ? target.attr("__module__").cast<std::string>()
                            : "";
   // A script's callables, imported again by a spawned worker, live in __mp_main__ there:
   // the same law, named as in the script's own process.
   if (module == "__mp_main__") module = "__main__";
-  const std::string qualname = py::hasattr(target, "__qualname__") ? target.attr("__qualname__").cast<std::string>()
-                                                                   : py::repr(target).cast<std::string>();
+  const std::string qualname = py::hasattr(target, "__qualname__")
+                                   ? py::str(target.attr("__qualname__")).cast<std::string>()
+                                   : std::string(Py_TYPE(target.ptr())->tp_name);
   return module.empty() ? qualname : module + "." + qualname;
 }
 
@@ -98,7 +109,10 @@ PythonLaw::PythonLaw(py::object law) : law_(std::move(law)) {
 }
 
 PythonLaw::~PythonLaw() {
-  if (!Py_IsInitialized()) return;  // the interpreter is gone: nothing may be released
+  if (!Py_IsInitialized()) {  // the interpreter is gone: nothing may be released
+    law_.release();
+    return;
+  }
   py::gil_scoped_acquire gil;
   law_ = py::object();
 }
@@ -109,6 +123,7 @@ std::unique_ptr<controllers::ControllerState> PythonLaw::MakeState() const {
   try {
     return std::make_unique<PythonState>(law_());
   } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_KeyboardInterrupt)) throw controllers::LawInterrupted("interrupted making " + name_);
     throw controllers::LawError("the Python controller " + name_ + " could not be made:\n" + TracebackText(e));
   }
 }
@@ -116,17 +131,19 @@ std::unique_ptr<controllers::ControllerState> PythonLaw::MakeState() const {
 controllers::ControlOutput PythonLaw::DoCompute(const controllers::Observation& obs,
                                                 controllers::ControllerState* state) const {
   py::gil_scoped_acquire gil;
-  py::object r;
   try {
-    r = static_cast<PythonState*>(state)->callable()(ObservationDict(obs));
-  } catch (py::error_already_set& e) {
+    return Output(static_cast<PythonState*>(state)->callable()(ObservationDict(obs)));
+  } catch (py::error_already_set& e) {  // raised by the law, or by what it returned
     if (e.matches(PyExc_KeyboardInterrupt)) {
-      throw controllers::LawInterrupted("interrupted in the Python controller " + name_ + " at t=" +
-                                        std::to_string(obs.time) + " s");
+      throw controllers::LawInterrupted("interrupted in the Python controller " + name_ +
+                                        " at t=" + std::to_string(obs.time) + " s");
     }
     throw controllers::LawError("the Python controller " + name_ + " raised at t=" + std::to_string(obs.time) +
                                 " s:\n" + TracebackText(e));
   }
+}
+
+controllers::ControlOutput PythonLaw::Output(const py::object& r) const {
   const bool sequence = py::isinstance<py::sequence>(r) && !py::isinstance<py::str>(r) && !py::isinstance<py::bytes>(r);
   const size_t n = sequence ? py::len(r) : 0;
   if (!sequence || n < 2 || n > 3) {
@@ -138,12 +155,16 @@ controllers::ControlOutput PythonLaw::DoCompute(const controllers::Observation& 
   out.u[1] = FiniteNumber(r[py::int_(1)], "omega", name_);
   out.u_nominal = out.u;
   const py::object values = n == 3 ? py::object(r[py::int_(2)]) : py::dict();
-  if (!py::isinstance<py::dict>(values) || py::len(values) != declared_.size()) {
-    throw controllers::LawError("the Python controller " + name_ + " returned diagnostics " +
-                                py::repr(values).cast<std::string>() + ": expected a dict of its `diagnostics` (" +
-                                std::to_string(declared_.size()) + ")");
+  if (!py::isinstance<py::dict>(values)) {
+    throw controllers::LawError("the Python controller " + name_ + " returned " + py::repr(values).cast<std::string>() +
+                                " as its third value: expected a dict of its `diagnostics`");
   }
   const py::dict d = values.cast<py::dict>();
+  if (py::len(d) != declared_.size()) {
+    throw controllers::LawError("the Python controller " + name_ + " returned diagnostics " +
+                                py::repr(d).cast<std::string>() + ": expected its `diagnostics` (" +
+                                std::to_string(declared_.size()) + ")");
+  }
   out.step_values.reserve(declared_.size());
   for (const std::string& name : declared_) {
     const py::str key(name);

@@ -37,6 +37,9 @@ class PythonLaw final : public controllers::Controller {
                                        controllers::ControllerState* state) const override;
 
  private:
+  // The input (and step values) of what the callable returned; throws controllers::LawError.
+  controllers::ControlOutput Output(const pybind11::object& returned) const;
+
   pybind11::object law_;  // released with the interpreter's lock held
   bool is_class_ = false;
   std::string name_;

@@ -37,10 +37,8 @@ py::object ScalarValue(const config::Node& n) {
 
 py::object NodeValue(const config::Node& n) {
   switch (n.kind) {
-    case config::Node::Kind::kNull:
-      return py::none();
-    case config::Node::Kind::kScalar:
-      return ScalarValue(n);
+    case config::Node::Kind::kNull: return py::none();
+    case config::Node::Kind::kScalar: return ScalarValue(n);
     case config::Node::Kind::kSequence: {
       py::list l;
       for (const config::Node& item : n.items) l.append(NodeValue(item));
@@ -95,7 +93,8 @@ config::Node PythonController(const config::Node* controller, const std::string&
   c.entries.push_back(Entry("type", config::Node::Scalar("python", false, at), at));
   c.entries.push_back(Entry("name", config::Node::Scalar(name, true, at), at));
   if (controller) {
-    if (const config::Node* filter = controller->Find("safety_filter")) c.entries.push_back(Entry("safety_filter", *filter, at));
+    if (const config::Node* filter = controller->Find("safety_filter"))
+      c.entries.push_back(Entry("safety_filter", *filter, at));
   }
   return c;
 }

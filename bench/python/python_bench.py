@@ -2,10 +2,11 @@
 """The Python module's costs, each as a ratio or difference against a reference measured in
 the same process (docs/performance.md keeps the figures):
 
-  1. Env.step() over the C++ loop: the median time per control step of a stepped run with
-     a constant action, minus that of the same run with the same constant law as a C
-     plug-in (the test plug-in, a = 0.5 m/s², omega = 0.1 rad/s), kinematic plant, five
-     obstacles (five_obstacles.yaml). Target: at most 5 us.
+  1. Env.step() over the C++ loop: the median time per control step of a stepped run that
+     replays the inputs of an in-tree pure pursuit run, minus that of the pure pursuit run
+     itself (the same path, so the same physics and collision work; the law's own ~0.1 us
+     is in the reference; both end by making the Result), kinematic plant, five obstacles (five_obstacles.yaml). Target:
+     at most 5 us.
   2. A trivial Python law against the same law as a plug-in, whole runs of a 10 s paper
      scene (scenes/paper/constant-velocity-ppf.yaml). Target: at most 5x.
   3. A sweep with a Python method on 2 processes against 1 (examples/python/methods.yaml,
@@ -38,12 +39,12 @@ def median_time(fn, repeats):
     return statistics.median(times)
 
 
-def stepped(scene):
+def replayed(scene, actions):
     env = testbed.Env(scene)
     env.reset()
-    truncated = terminated = False
-    while not truncated:
-        _, _, terminated, truncated, _ = env.step((0.5, 0.1))
+    for action in actions:
+        env.step(action)
+    env.result()  # as run() does: the trajectory's arrays and the metrics' dict
 
 
 def main():
@@ -55,14 +56,14 @@ def main():
     plugin = str(Path(args.build) / "lib" / "libtestbed_test_plugin_ok.so")
     as_plugin = {"controller": {"type": "plugin", "library": plugin}}
 
-    bench = ROOT / "bench" / "python" / "five_obstacles.yaml"
-    base = testbed.load_scene(bench)
-    with_plugin = base.with_changes(set=as_plugin)
-    steps = testbed.run(with_plugin).metrics["control_steps"]
-    t_plugin = median_time(lambda: testbed.run(with_plugin), args.repeats) / steps
-    t_env = median_time(lambda: stepped(base), args.repeats) / steps
-    print("1. Env.step: %.2f us per control step; the plug-in's loop %.2f us; overhead %.2f us (target <= 5)" %
-          (1e6 * t_env, 1e6 * t_plugin, 1e6 * (t_env - t_plugin)))
+    bench = testbed.load_scene(ROOT / "bench" / "python" / "five_obstacles.yaml",
+                               set={"controller": {"type": "pure_pursuit"}})
+    reference = testbed.run(bench).trajectory
+    actions = list(zip(reference["a_cmd"].tolist(), reference["omega_cmd"].tolist()))
+    t_loop = median_time(lambda: testbed.run(bench), args.repeats) / len(actions)
+    t_env = median_time(lambda: replayed(bench, actions), args.repeats) / len(actions)
+    print("1. Env.step: %.2f us per control step; the C++ loop (pure pursuit) %.2f us; overhead %.2f us "
+          "(target <= 5)" % (1e6 * t_env, 1e6 * t_loop, 1e6 * (t_env - t_loop)))
 
     paper = testbed.load_scene(ROOT / "scenes" / "paper" / "constant-velocity-ppf.yaml", unset=["expect"])
     paper_plugin = paper.with_changes(set=as_plugin)

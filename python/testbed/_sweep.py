@@ -1,9 +1,11 @@
 """testbed.sweep: a sweep file's runs with Python methods beside its own, in one process
 or several (spawned: the engine has threads, so workers are never forked), writing what
 `testbed sweep run` writes."""
+import concurrent.futures
 import multiprocessing
 import os
 import pickle
+import sys
 import shutil
 from pathlib import Path
 
@@ -52,35 +54,61 @@ def _sweep_name(path):
     return _testbed._sweep_name(path)
 
 
+def _check_importable(listed, jobs):
+    """Refuses what spawned workers could not import, before any starts."""
+    if multiprocessing.parent_process() is not None:
+        raise _testbed.InputError("sweep(jobs=%d) in a worker process: a script that calls it must do so under "
+                                  "`if __name__ == \"__main__\":` (the workers import the script)" % jobs)
+    main = sys.modules.get("__main__")
+    for name, law in listed:
+        module = getattr(law, "__module__", None) or type(law).__module__
+        if module == "__main__" and not getattr(main, "__file__", None):
+            raise _testbed.InputError("sweep(jobs=%d): method %r is defined in a script without a file (python -c, "
+                                      "stdin, a notebook): workers cannot import it; put it in a module, or use "
+                                      "jobs=1" % (jobs, name))
+    try:
+        pickle.dumps(listed)
+    except Exception as e:
+        raise _testbed.InputError("sweep(jobs=%d): the methods cannot be sent to worker processes (%s): define them "
+                                  "at the top level of a module, or use jobs=1" % (jobs, e)) from None
+
+
 def _run_in_processes(path, listed, out, jobs, resume, plots):
-    # The shards go into a hidden sibling of `out` that this call makes and removes; the
-    # merge then writes `out` as the unsharded sweep does (new or empty).
+    # The shards go into a hidden sibling of `out` that this call makes (or, resuming,
+    # finds) and removes once merged; the merge writes `out` as the unsharded sweep does.
     target = Path(out)
     if resume and (target / "sweep.json").exists():  # merged already, or run in one process
         return _testbed._sweep_run(path, listed, out, 1, "0/1", True, plots)
     # Everything that can be refused is refused before a worker starts: the methods (loaded
     # with the sweep, and sent to the workers), and a results directory in the way.
     _testbed._sweep_check(path, listed)
-    try:
-        pickle.dumps(listed)
-    except Exception as e:
-        raise _testbed.InputError("sweep(jobs=%d): the methods cannot be sent to worker processes (%s): define them "
-                                  "at the top level of a module, or use jobs=1" % (jobs, e)) from None
+    _check_importable(listed, jobs)
     if target.exists() and (not target.is_dir() or any(target.iterdir())):
         raise _testbed.InputError("%s is not a new or empty directory: a sweep writes only into one" % out)
     parts = target.parent / (".%s.testbed-jobs" % target.name)
-    if parts.exists() and not resume:
-        raise _testbed.InputError("%s holds the shards of an unfinished sweep into %s: resume=True finishes it, "
-                                  "or remove it" % (parts, out))
-    parts.mkdir(parents=True, exist_ok=True)
+    if parts.exists():
+        if not resume:
+            raise _testbed.InputError("%s holds the shards of an unfinished sweep into %s: resume=True finishes "
+                                      "it, or remove it" % (parts, out))
+        other = sorted(p.name for p in parts.iterdir() if not p.name.endswith("-of-%d" % jobs))
+        if other:
+            raise _testbed.InputError("%s holds shards of another jobs count (%s): resume with the jobs it was "
+                                      "run with" % (parts, ", ".join(other)))
+    parts.mkdir(parents=True, exist_ok=resume)
     shard_dirs = [str(parts / ("%d-of-%d" % (k, jobs))) for k in range(jobs)]
     tasks = [(path, listed, shard_dirs[k], "%d/%d" % (k, jobs), resume and Path(shard_dirs[k]).exists())
              for k in range(jobs)]
+    # concurrent.futures, not multiprocessing.Pool: a worker that dies (cannot import a
+    # method, runs out of memory) is an error here, never a wait without end.
     context = multiprocessing.get_context("spawn")
-    with context.Pool(jobs) as pool:
-        reports = pool.map(_shard_worker, tasks)
+    try:
+        with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            reports = list(pool.map(_shard_worker, tasks))
+    except concurrent.futures.process.BrokenProcessPool as e:
+        raise _testbed.RunError("sweep(jobs=%d): a worker process died (%s); the shards done are kept in %s: "
+                                "resume=True finishes them" % (jobs, e, parts)) from None
     _testbed._sweep_merge(shard_dirs, out, plots)
-    for d in shard_dirs:  # only what this call made
+    for d in shard_dirs:
         shutil.rmtree(d)
     parts.rmdir()
     return {"name": reports[0]["name"], "runs": sum(r["runs"] for r in reports),

@@ -86,3 +86,18 @@ def test_reset_seeds_the_sensing_and_usage_errors_are_clear():
     with pytest.raises(RuntimeError, match="has ended"):
         env.step((0.0, 0.0))
     assert len(env.result().trajectory["t"]) == 50
+
+
+def test_a_refused_seed_keeps_the_run_and_result_mid_run_says_it_stopped_early(tmp_path):
+    env = testbed.Env(testbed.load_scene(CROSSING, set={"duration": 1.0}, unset=["expect"]), out=tmp_path / "out")
+    env.reset()
+    env.step((0.1, 0.0))
+    for bad in (-1, 2 ** 70, 1.5, True):
+        with pytest.raises(testbed.InputError, match="seed"):
+            env.reset(seed=bad)
+    _, _, _, _, info = env.step((0.1, 0.0))
+    assert info["control_steps"] == 2 and not info["ended"]
+    result = env.result()
+    assert result.metrics["stopped_early"] and result.metrics["control_steps"] == 2
+    assert result.out == str(tmp_path / "out") and (tmp_path / "out" / "metrics.json").is_file()
+    assert env.result().out == result.out

@@ -144,3 +144,38 @@ def test_ctrl_c_in_a_law_is_a_keyboard_interrupt_not_a_failed_run(tmp_path):
     with pytest.raises(KeyboardInterrupt, match="interrupted in the Python controller"):
         testbed.run(CROSSING, controller=law, out=tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def test_an_instance_is_named_by_its_class_never_by_its_address():
+    class Law:
+        def __call__(self, obs):
+            return 0.0, 0.0
+
+    result = testbed.run(testbed.load_scene(CROSSING, set={"duration": 0.1}, unset=["expect"]), controller=Law())
+    assert result.metrics["callable"] == "test_run.test_an_instance_is_named_by_its_class_never_by_its_address." \
+                                         "<locals>.Law"
+
+
+def test_what_a_law_returns_that_python_cannot_read_is_a_run_error():
+    import numpy
+    with pytest.raises(testbed.RunError, match="raised at t=0"):
+        testbed.run(CROSSING, controller=lambda obs: numpy.array(1.0))  # 0-d: len() raises
+
+    class Interrupted:
+        def __init__(self):
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        testbed.run(CROSSING, controller=Interrupted)
+
+
+def test_a_run_that_stops_at_its_start_writes_its_outputs_without_plots(tmp_path):
+    scene = testbed.load_scene(CROSSING, set={"stop_on_collision": True,
+                                              "obstacles[0].motion": {"type": "fixed", "start": [0.2, 0.0]}},
+                               unset=["expect", "controller.safety_filter"])
+    result = testbed.run(scene, out=tmp_path / "out")
+    assert result.metrics["collision"] and result.metrics["control_steps"] == 0
+    assert (tmp_path / "out" / "metrics.json").is_file() and not (tmp_path / "out" / "plots").exists()
+    env = testbed.Env(scene)
+    obs, info = env.reset()
+    assert info["ended"] and len(obs["obstacles"]) == 0

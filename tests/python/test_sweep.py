@@ -124,3 +124,13 @@ def test_ctrl_c_in_a_method_stops_the_sweep_and_resume_finishes_it(tmp_path, swe
     assert not (tmp_path / "out" / "summary.json").exists()
     done = testbed.sweep(sweep_file, methods={"mine": PurePursuit}, out=tmp_path / "out", resume=True, plots=False)
     assert done["resumed"] == len(rows) and done["resumed"] + done["ran"] == 72
+
+
+def test_workers_that_could_not_import_a_method_are_refused_before_starting(tmp_path, sweep_file):
+    import subprocess
+    import sys
+    code = ("import testbed\ndef law(obs):\n    return 0.0, 0.0\n"
+            "testbed.sweep(%r, methods={'x': law}, out=%r, jobs=2)\n" % (str(sweep_file), str(tmp_path / "out")))
+    ran = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert ran.returncode == 1 and "without a file" in ran.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["small.yaml"]
