@@ -10,7 +10,7 @@ the same process (docs/performance.md keeps the figures):
   2. A trivial Python law against the same law as a plug-in, whole runs of a 10 s paper
      scene (scenes/paper/constant-velocity-ppf.yaml). Target: at most 5x.
   3. A sweep with a Python method on 2 processes against 1 (examples/python/methods.yaml,
-     80 samples). Target: at least 1.6x.
+     200 samples: 600 runs). Target: at least 1.6x.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python/python_bench.py [--build build] [--repeats 7]
 """
@@ -51,7 +51,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=str(ROOT / "build"), help="the build tree (its test plug-in)")
     parser.add_argument("--repeats", type=int, default=7)
-    parser.add_argument("--samples", type=int, default=80, help="samples of the sweep (3 methods each)")
+    parser.add_argument("--samples", type=int, default=200, help="samples of the sweep (3 methods each)")
     args = parser.parse_args()
     plugin = str(Path(args.build) / "lib" / "libtestbed_test_plugin_ok.so")
     as_plugin = {"controller": {"type": "plugin", "library": plugin}}

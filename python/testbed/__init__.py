@@ -85,12 +85,9 @@ class Env:
             scene = load_scene(scene)
         self.scene = scene
         self._env = _testbed._Env(scene, None if out is None else os.fspath(out), name, _assets())
-
-    def reset(self, seed=None):
-        return self._env.reset(seed)
-
-    def step(self, action):
-        return self._env.step(action)
+        # The native methods themselves: a step is called thousands of times per run.
+        self.reset = self._env.reset
+        self.step = self._env.step
 
     def result(self):
         return Result(self._env.result())
