@@ -53,6 +53,26 @@ TEST(OutputStage, WritesEachRunsFilesAsItsSceneSays) {
   fs::remove_all(dir);
 }
 
+// A run stopped by a contact at t = 0 has no control step: its files are written, and no
+// plots (there is no trajectory to draw), rather than a failure of the plots.
+TEST(OutputStage, ARunWithoutControlStepsHasItsFilesButNoPlots) {
+  const fs::path dir = testing_files::FreshDir("stage", "no-steps", true);
+  scene::Scene scene = ShortScene();
+  scene.obstacles[0].motion = scene::FixedMotion{{0.2, 0}};  // under the robot at the start
+  scene.stop_on_collision = true;
+  const engine::RunResult r = engine::RunScene(scene);
+  ASSERT_TRUE(r.trajectory.empty());
+  ASSERT_TRUE(scene.output.plots.enabled);
+  OutputRequest request;
+  request.runs.push_back({dir / "run", &scene, &r, "kinematic"});
+  request.plots_dir = dir / "run" / "plots";
+  const OutputReport report = WriteOutputs(request);
+  EXPECT_FALSE(report.plots);
+  EXPECT_FALSE(fs::exists(dir / "run" / "plots"));
+  EXPECT_EQ(Slurp(dir / "run" / "metrics.json"), MetricsJson(scene, r.metrics).dump(2) + "\n");
+  fs::remove_all(dir);
+}
+
 TEST(OutputStage, SameRunSameBytes) {
   const fs::path dir = testing_files::FreshDir("stage", "bytes", true);
   const scene::Scene scene = ShortScene();
