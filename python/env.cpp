@@ -62,18 +62,17 @@ py::tuple Env::Reset(const py::object& seed) {
   if (out_) dir_ = std::make_unique<app::RunDirectory>(*valid_, *out_, assets_);
   sim_ = std::make_unique<engine::Simulation>(*valid_, dir_ ? dir_->recorder() : nullptr, law_);
   if (!sim_->Pending()) End();
-  py::tuple obs = Observation();
-  return py::make_tuple(obs[0], Info());
+  return py::make_tuple(Observation(), Info());
 }
 
-py::tuple Env::Observation() const {
-  if (const controllers::Observation* pending = sim_->Pending()) return py::make_tuple(ObservationDict(*pending));
+py::dict Env::Observation() const {
+  if (const controllers::Observation* pending = sim_->Pending()) return ObservationDict(*pending);
   // At the end nothing is pending: the last observation, at the final time and state.
   controllers::Observation last = sim_->LastObservation();
   last.time = sim_->time();
   last.state = sim_->State();
   if (result_->trajectory.empty()) last.obstacles.clear();  // ended before any was observed
-  return py::make_tuple(ObservationDict(last));
+  return ObservationDict(last);
 }
 
 namespace {
@@ -111,8 +110,7 @@ py::tuple Env::Step(const py::handle& action) {
   const bool collision_stop = ended && m.stopped_early && !m.numerical_failure;
   const bool terminated = at_goal || collision_stop;
   const bool truncated = ended && !collision_stop;
-  py::tuple obs = Observation();
-  return py::make_tuple(obs[0], 0.0, terminated, truncated, Info());
+  return py::make_tuple(Observation(), 0.0, terminated, truncated, Info());
 }
 
 void Env::End() {
@@ -147,11 +145,7 @@ py::dict Env::Info() const {
 py::dict Env::Result() {
   if (!sim_) UsageError("Env.result() before reset()");
   End();
-  py::dict r;
-  r["metrics"] = MetricsDict(*valid_, result_->metrics);
-  r["trajectory"] = TrajectoryColumns(*valid_, *result_);
-  r["out"] = written_ ? py::object(py::str(*out_)) : py::object(py::none());
-  return r;
+  return ResultDict(*valid_, *result_, written_ ? out_ : std::nullopt);
 }
 
 }  // namespace testbed::python

@@ -38,7 +38,7 @@ class Env {
   pybind11::dict Result();
 
  private:
-  pybind11::tuple Observation() const;
+  pybind11::dict Observation() const;
   pybind11::dict Info() const;
   void End();
 

@@ -43,14 +43,6 @@ std::vector<config::Override> Overrides(const py::dict& set, const py::list& uns
   return out;
 }
 
-py::dict ResultDict(const scene::Scene& scene, const engine::RunResult& result, const std::optional<std::string>& out) {
-  py::dict r;
-  r["metrics"] = MetricsDict(scene, result.metrics);
-  r["trajectory"] = TrajectoryColumns(scene, result);
-  r["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
-  return r;
-}
-
 // testbed.run: the scene's law (controller None) or the Python callable as its nominal law.
 py::dict Run(const PythonScene& scene, const py::object& controller, const std::optional<std::string>& out,
              const std::optional<std::string>& name, const std::string& assets) {

@@ -73,4 +73,12 @@ py::dict MetricsDict(const scene::Scene& scene, const engine::RunMetrics& metric
   return py::module_::import("json").attr("loads")(text).cast<py::dict>();
 }
 
+py::dict ResultDict(const scene::Scene& scene, const engine::RunResult& result, const std::optional<std::string>& out) {
+  py::dict r;
+  r["metrics"] = MetricsDict(scene, result.metrics);
+  r["trajectory"] = TrajectoryColumns(scene, result);
+  r["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
+  return r;
+}
+
 }  // namespace testbed::python

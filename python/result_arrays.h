@@ -5,6 +5,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <optional>
+#include <string>
+
 #include "engine/simulation.h"
 #include "scene/scene.h"
 
@@ -12,5 +15,9 @@ namespace testbed::python {
 
 pybind11::dict TrajectoryColumns(const scene::Scene& scene, const engine::RunResult& result);
 pybind11::dict MetricsDict(const scene::Scene& scene, const engine::RunMetrics& metrics);
+
+// What testbed.Result is made of: {metrics, trajectory, out} (out: the directory written, or None).
+pybind11::dict ResultDict(const scene::Scene& scene, const engine::RunResult& result,
+                          const std::optional<std::string>& out);
 
 }  // namespace testbed::python
