@@ -150,6 +150,17 @@ add_test(NAME "outputs:a full disk fails the run and leaves nothing"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/check_full_disk.cmake)
 set_tests_properties("outputs:a full disk fails the run and leaves nothing" PROPERTIES SKIP_RETURN_CODE 77)
 
+# The Slurm recipes on a real one-node cluster (tools/cluster/one_node_slurm.sh), labelled
+# `slurm`: skipped without slurm-wlm and munge, a failure with TESTBED_REQUIRE_SLURM=1 (.ci/run
+# installs them and sets it). Not in a sanitizer build: it tests shell recipes, not the code.
+if(NOT TESTBED_SANITIZE)
+  add_test(NAME "cluster:submit.sh on a one-node Slurm: shards, merge, a cancelled task recovered"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cluster/slurm_test.sh $<TARGET_FILE:testbed>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+  set_tests_properties("cluster:submit.sh on a one-node Slurm: shards, merge, a cancelled task recovered"
+                       PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 1200)
+endif()
+
 # The Python module's tests (tests/python/test_*.py, python3 -m pytest), one CTest test per
 # file, labelled `python`. The sanitizer build leaves the module out (tools/sanitize.sh):
 # an ASan-instrumented extension in an uninstrumented python3 needs the runtime preloaded

@@ -1,12 +1,16 @@
 // `testbed sweep` end to end: exit codes and messages for bad input (nothing written),
 // export reproducing a run bit for bit, and the shipped cluster recipes: shards through
-// GNU parallel and the Slurm array script run directly, merged, equal one process.
+// GNU parallel and the Slurm array script run directly, merged, equal one process; submit.sh
+// against stand-ins for sbatch, squeue, scancel and sinfo (the real Slurm: tests/tools/cluster/).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/test_files.h"
 
@@ -268,36 +272,197 @@ TEST(SweepCli, TheSlurmArrayScriptRunsAShardPerTaskAndTheMergeJoinsThem) {
   EXPECT_NE(bare.out.find("submit as a job array"), std::string::npos) << bare.out;
 }
 
-TEST(SweepCli, SubmitSubmitsTheArrayAndAMergeThatWaitsForIt) {
-  // A stand-in sbatch on PATH records its arguments and answers with a job id.
-  const fs::path dir = Dir("submit");
+// Stand-ins for Slurm's commands on PATH: sbatch records its arguments and answers with a
+// job id (4242 for the array, 4243 for the merge), squeue prints DIR/queue (what an earlier
+// submission left), scancel records its arguments, sinfo says the nodes have 2 CPUs.
+fs::path FakeSlurm(const fs::path& dir) {
   const fs::path bin = dir / "bin";
   fs::create_directories(bin);
-  std::ofstream(bin / "sbatch") << "#!/bin/bash\necho \"$*\" >> " << (dir / "sbatch.log").string()
-                                << "\nif [[ \"$*\" == *--array* ]]; then echo 4242; else echo 4243; fi\n";
-  fs::permissions(bin / "sbatch", fs::perms::owner_all);
-  const fs::path sweep = WriteSweep(dir);
-  const Result r = Capture("PATH=" + bin.string() + ":$PATH TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource +
-                           "/tools/cluster/submit.sh " + sweep.string() + " " + (dir / "out").string() +
-                           " 3 --cpus-per-task=2");
-  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string d = dir.string();
+  const std::map<std::string, std::string> scripts = {
+      {"sbatch", "echo \"$*\" >> " + d + "/sbatch.log\nif [[ \"$*\" == *--array* ]]; then echo 4242; else echo 4243; fi"},
+      {"squeue", "echo \"$*\" >> " + d + "/squeue.log\ncat " + d + "/queue 2>/dev/null || true"},
+      {"scancel", "echo \"$*\" >> " + d + "/scancel.log"},
+      {"sinfo", "printf '2\\n2\\n'"}};
+  for (const auto& [name, body] : scripts) {
+    std::ofstream(bin / name) << "#!/bin/bash\n" << body << "\n";
+    fs::permissions(bin / name, fs::perms::owner_all);
+  }
+  return bin;
+}
+
+// submit.sh's command line with the stand-ins first on PATH.
+std::string Submit(const fs::path& dir, const std::string& args) {
+  return "PATH=" + (dir / "bin").string() + ":$PATH TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource +
+         "/tools/cluster/submit.sh " + args;
+}
+
+// The two sbatch command lines of a submission.
+std::pair<std::string, std::string> Submissions(const fs::path& dir) {
   const std::string log = Slurp(dir / "sbatch.log");
   const size_t nl = log.find('\n');
-  const std::string array = log.substr(0, nl), merge = log.substr(nl + 1);
+  return {log.substr(0, nl), log.substr(nl + 1)};
+}
+
+TEST(SweepCli, TheClusterScriptsSayHowToUseThem) {
+  for (const std::string script : {"submit.sh", "parallel.sh", "one_node_slurm.sh"}) {
+    const std::string path = kSource + "/tools/cluster/" + script;
+    const Result help = Capture("bash " + path + " --help");
+    EXPECT_EQ(help.code, 0) << script;
+    EXPECT_NE(help.out.find("tools/cluster/" + script + " "), std::string::npos) << help.out;
+    const Result bare = Capture("bash " + path);
+    EXPECT_EQ(bare.code, 2) << script;
+    EXPECT_EQ(bare.out, help.out) << script;
+  }
+}
+
+TEST(SweepCli, SubmitSubmitsTheArrayAndAMergeThatWaitsForIt) {
+  const fs::path dir = Dir("submit");
+  FakeSlurm(dir);
+  const fs::path sweep = WriteSweep(dir), out = dir / "out";
+  const Result r = Capture(Submit(dir, sweep.string() + " " + out.string() + " 3 -c 2 -p debug --time=10"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("submit.sh: using " + fs::canonical(TESTBED_CLI).string() + " (testbed "), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("submitted array job 4242 (3 shards, 2 CPU(s) each) and merge job 4243"), std::string::npos)
+      << r.out;
+  const auto [array, merge] = Submissions(dir);
   EXPECT_NE(array.find("--array=0-2"), std::string::npos) << array;
   EXPECT_NE(array.find("--cpus-per-task=2"), std::string::npos) << array;
+  EXPECT_NE(array.find("--job-name=testbed-sweep.out."), std::string::npos) << array;
+  EXPECT_EQ(array.find("--dependency"), std::string::npos) << array;  // nothing earlier in the queue
   EXPECT_NE(array.find("SWEEP=" + sweep.string()), std::string::npos) << array;
   EXPECT_NE(array.find("tools/cluster/sweep.sbatch"), std::string::npos) << array;
   EXPECT_NE(merge.find("--dependency=afterok:4242"), std::string::npos) << merge;
+  EXPECT_NE(merge.find("--job-name=testbed-merge.out."), std::string::npos) << merge;
   EXPECT_NE(merge.find("SHARDS=3"), std::string::npos) << merge;
   EXPECT_NE(merge.find("tools/cluster/merge.sbatch"), std::string::npos) << merge;
-  // A bad sweep file fails before anything is submitted.
+  EXPECT_EQ(merge.find("--cpus-per-task"), std::string::npos) << merge;  // the merge takes one CPU
+  for (const std::string& job : {array, merge}) {
+    EXPECT_NE(job.find("-p debug --time=10 "), std::string::npos) << job;  // the options reach both
+  }
+  // Without -c a task has one CPU.
   fs::remove(dir / "sbatch.log");
+  ASSERT_EQ(Capture(Submit(dir, sweep.string() + " " + out.string() + " 3")).code, 0);
+  EXPECT_NE(Submissions(dir).first.find("--cpus-per-task=1 "), std::string::npos) << Submissions(dir).first;
+}
+
+TEST(SweepCli, SubmitRefusesWhatWouldNeverRunAndSubmitsNothing) {
+  const fs::path dir = Dir("submit-refused");
+  FakeSlurm(dir);
+  const fs::path sweep = WriteSweep(dir), out = dir / "out";
   std::ofstream(dir / "bad.yaml") << "name: b\n";
-  const Result bad = Capture("PATH=" + bin.string() + ":$PATH TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource +
-                             "/tools/cluster/submit.sh " + (dir / "bad.yaml").string() + " " + (dir / "out2").string() + " 3");
-  EXPECT_NE(bad.code, 0);
-  EXPECT_FALSE(fs::exists(dir / "sbatch.log"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(dir / "bad.yaml").string() + " " + out.string() + " 3", "bad.yaml"},
+      {sweep.string() + " " + out.string() + " 0", "SHARDS must be a whole number >= 1, not '0'"},
+      {sweep.string() + " " + out.string() + " 3 -c 4",
+       "--cpus-per-task 4: no node has more than 2 CPUs; the tasks would never start"},
+      {sweep.string() + " " + out.string() + " 3 --cpus-per-task=0", "--cpus-per-task must be a whole number >= 1, not '0'"},
+      {sweep.string() + " " + out.string() + " 3 --array=0-9", "--array=0-9 is set by submit.sh itself; leave it out"},
+      {sweep.string() + " " + out.string() + " 3 -J mine", "-J is set by submit.sh itself"}};
+  for (const auto& [args, message] : cases) {
+    const Result r = Capture(Submit(dir, args));
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << ": " << r.out;
+    EXPECT_FALSE(fs::exists(dir / "sbatch.log")) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(SweepCli, SubmitAgainCancelsThePendingMergeAndWaitsForWhatIsStillQueued) {
+  // An earlier submission: its array 4100 has a task still running, its merge 4101 pends
+  // for ever after a cancelled task.
+  const fs::path dir = Dir("submit-again");
+  FakeSlurm(dir);
+  const fs::path sweep = WriteSweep(dir), out = dir / "out";
+  ASSERT_EQ(Capture(Submit(dir, sweep.string() + " " + out.string() + " 3")).code, 0);
+  const std::string name = Submissions(dir).first.substr(Submissions(dir).first.find("--job-name=") + 11);
+  const std::string tag = name.substr(std::string("testbed-sweep.").size(), name.find(' ') - 14);
+  std::ofstream(dir / "queue") << "4100 4100_2 testbed-sweep." << tag << " RUNNING None\n"
+                               << "4101 4101 testbed-merge." << tag << " PENDING DependencyNeverSatisfied\n";
+  fs::remove(dir / "sbatch.log");
+  const Result r = Capture(Submit(dir, sweep.string() + " " + out.string() + " 3"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("cancelled the pending merge job 4101 of an earlier submission (DependencyNeverSatisfied)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the array starts after job(s) 4100 of an earlier submission end"), std::string::npos) << r.out;
+  EXPECT_EQ(Slurp(dir / "scancel.log"), "4101\n");
+  EXPECT_NE(Slurp(dir / "squeue.log").find("-n testbed-sweep." + tag + ",testbed-merge." + tag), std::string::npos);
+  const auto [array, merge] = Submissions(dir);
+  EXPECT_NE(array.find("--dependency=afterany:4100 "), std::string::npos) << array;
+  EXPECT_NE(merge.find("--dependency=afterok:4242"), std::string::npos) << merge;
+  // Another results directory's jobs have another tag: not touched (squeue filters by name).
+  fs::remove(dir / "sbatch.log");
+  fs::remove(dir / "queue");
+  fs::remove(dir / "scancel.log");
+  ASSERT_EQ(Capture(Submit(dir, sweep.string() + " " + (dir / "other").string() + " 3")).code, 0);
+  EXPECT_EQ(Submissions(dir).first.find("testbed-sweep." + tag), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "scancel.log"));
+}
+
+TEST(SweepCli, TheClusterScriptsRunTheBuildBesideThemThenTheOneOnPath) {
+  // The scripts copied into a tree of their own, with a stand-in testbed (a wrapper of the
+  // real one) beside them in build/, or on PATH, or nowhere.
+  const fs::path dir = fs::canonical(Dir("find-testbed"));  // the scripts print resolved paths
+  fs::create_directories(dir / "repo" / "tools" / "cluster");
+  for (const std::string f : {"parallel.sh", "find_testbed.sh"}) {
+    fs::copy_file(kSource + "/tools/cluster/" + f, dir / "repo" / "tools" / "cluster" / f);
+  }
+  const auto wrapper = [&](const fs::path& at) {
+    fs::create_directories(at.parent_path());
+    std::ofstream(at) << "#!/bin/sh\nexec " << TESTBED_CLI << " \"$@\"\n";
+    fs::permissions(at, fs::perms::owner_all);
+  };
+  const fs::path sweep = WriteSweep(dir);
+  const std::string script = "bash " + (dir / "repo" / "tools" / "cluster" / "parallel.sh").string() + " " +
+                             sweep.string() + " " + (dir / "out").string() + " 2";
+  // PATH without any testbed (the build directory of this test is not on it).
+  const std::string path = "env -u TESTBED PATH=" + (dir / "bin").string() + ":/usr/bin:/bin ";
+  Result r = Capture(path + script);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("parallel.sh: no testbed executable: not at " + (dir / "repo" / "build" / "testbed").string() +
+                       " (tools/setup.sh builds it), not on PATH; set TESTBED to its path"),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  wrapper(dir / "bin" / "testbed");
+  r = Capture(path + script);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("parallel.sh: using " + (dir / "bin" / "testbed").string() + " (testbed "), std::string::npos)
+      << r.out;
+  wrapper(dir / "repo" / "build" / "testbed");
+  r = Capture(path + script);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("parallel.sh: using " + (dir / "repo" / "build" / "testbed").string()), std::string::npos)
+      << r.out;
+  r = Capture("TESTBED=" + (dir / "nothing").string() + " " + script);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("TESTBED=" + (dir / "nothing").string() + " is not an executable"), std::string::npos) << r.out;
+}
+
+TEST(SweepCli, AFailedShardStopsGnuParallelWithItsStatusAndARerunResumes) {
+  const fs::path dir = Dir("parallel-fails");
+  const fs::path sweep = WriteSweep(dir);
+  ASSERT_EQ(Cli("sweep run -q -j 2 " + sweep.string() + " --out " + (dir / "single").string()).code, 0);
+  // Shard 1's directory holds a file of the user's: that shard refuses it (exit 2).
+  fs::create_directories(dir / "sharded" / "shard-1-of-3");
+  std::ofstream(dir / "sharded" / "shard-1-of-3" / "notes.txt") << "mine\n";
+  const std::string command = "TESTBED=" + std::string(TESTBED_CLI) + " bash " + kSource + "/tools/cluster/parallel.sh " +
+                              sweep.string() + " " + (dir / "sharded").string() + " 3";
+  Result r = Capture(command);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is not empty and holds no sweep"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parallel.sh: a shard failed (exit 2; its message is above); the others were stopped. "
+                       "Run the same command again to resume."),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "sharded" / "merged"));
+  EXPECT_EQ(Slurp(dir / "sharded" / "shard-1-of-3" / "notes.txt"), "mine\n");
+  fs::rename(dir / "sharded" / "shard-1-of-3" / "notes.txt", dir / "notes.txt");
+  r = Capture(command);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(Slurp(dir / "sharded" / "merged" / "results.csv"), Slurp(dir / "single" / "results.csv"));
+  r = Capture(command);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("already holds the merged results"), std::string::npos) << r.out;
 }
 
 }  // namespace

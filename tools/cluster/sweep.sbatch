@@ -2,9 +2,9 @@
 # One shard of a sweep per Slurm array task (task K of N runs the runs with index mod N = K
 # into $OUT/shard-K-of-N). Submit the array and its merge with tools/cluster/submit.sh; a
 # requeued or resubmitted task resumes its shard without redoing runs. Threads: the
-# task's --cpus-per-task (testbed reads SLURM_CPUS_PER_TASK).
+# task's --cpus-per-task (submit.sh passes it, default 1; testbed reads SLURM_CPUS_PER_TASK).
 #SBATCH --job-name=testbed-sweep
-#SBATCH --cpus-per-task=4
+#SBATCH --cpus-per-task=1
 #SBATCH --output=%x-%A_%a.out
 set -euo pipefail
 : "${SWEEP:?set SWEEP to the sweep file}" "${OUT:?set OUT to the results directory}"
