@@ -158,7 +158,8 @@ if(NOT TESTBED_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cluster/slurm_test.sh $<TARGET_FILE:testbed>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
   set_tests_properties("cluster:submit.sh on a one-node Slurm: shards, merge, a cancelled task recovered"
-                       PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 1200)
+                       PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 1200
+                       COST 1000)  # first: it runs about 2 minutes beside the others
 endif()
 
 # The Python module's tests (tests/python/test_*.py, python3 -m pytest), one CTest test per

@@ -273,14 +273,17 @@ TEST(SweepCli, TheSlurmArrayScriptRunsAShardPerTaskAndTheMergeJoinsThem) {
 }
 
 // Stand-ins for Slurm's commands on PATH: sbatch records its arguments and answers with a
-// job id (4242 for the array, 4243 for the merge), squeue prints DIR/queue (what an earlier
+// job id (4242 for the array, 4243 for the merge; it fails for a partition `nosuch`) and the
+// variables the jobs read, squeue prints DIR/queue (what an earlier
 // submission left), scancel records its arguments, sinfo says the nodes have 2 CPUs.
 fs::path FakeSlurm(const fs::path& dir) {
   const fs::path bin = dir / "bin";
   fs::create_directories(bin);
   const std::string d = dir.string();
   const std::map<std::string, std::string> scripts = {
-      {"sbatch", "echo \"$*\" >> " + d + "/sbatch.log\nif [[ \"$*\" == *--array* ]]; then echo 4242; else echo 4243; fi"},
+      {"sbatch", "echo \"SWEEP=${SWEEP:-} OUT=${OUT:-} SHARDS=${SHARDS:-} $*\" >> " + d +
+                     "/sbatch.log\n[[ \"$*\" != *nosuch* ]] || { echo 'sbatch: error: invalid partition' >&2; exit 1; }\n"
+                     "if [[ \"$*\" == *--array* ]]; then echo 4242; else echo 4243; fi"},
       {"squeue", "echo \"$*\" >> " + d + "/squeue.log\ncat " + d + "/queue 2>/dev/null || true"},
       {"scancel", "echo \"$*\" >> " + d + "/scancel.log"},
       {"sinfo", "printf '2\\n2\\n'"}};
@@ -331,11 +334,11 @@ TEST(SweepCli, SubmitSubmitsTheArrayAndAMergeThatWaitsForIt) {
   EXPECT_NE(array.find("--cpus-per-task=2"), std::string::npos) << array;
   EXPECT_NE(array.find("--job-name=testbed-sweep.out."), std::string::npos) << array;
   EXPECT_EQ(array.find("--dependency"), std::string::npos) << array;  // nothing earlier in the queue
-  EXPECT_NE(array.find("SWEEP=" + sweep.string()), std::string::npos) << array;
+  EXPECT_EQ(array.rfind("SWEEP=" + sweep.string() + " OUT=" + out.string() + " SHARDS= ", 0), 0) << array;
   EXPECT_NE(array.find("tools/cluster/sweep.sbatch"), std::string::npos) << array;
   EXPECT_NE(merge.find("--dependency=afterok:4242"), std::string::npos) << merge;
   EXPECT_NE(merge.find("--job-name=testbed-merge.out."), std::string::npos) << merge;
-  EXPECT_NE(merge.find("SHARDS=3"), std::string::npos) << merge;
+  EXPECT_EQ(merge.rfind("SWEEP= OUT=" + out.string() + " SHARDS=3 ", 0), 0) << merge;
   EXPECT_NE(merge.find("tools/cluster/merge.sbatch"), std::string::npos) << merge;
   EXPECT_EQ(merge.find("--cpus-per-task"), std::string::npos) << merge;  // the merge takes one CPU
   for (const std::string& job : {array, merge}) {
@@ -345,6 +348,21 @@ TEST(SweepCli, SubmitSubmitsTheArrayAndAMergeThatWaitsForIt) {
   fs::remove(dir / "sbatch.log");
   ASSERT_EQ(Capture(Submit(dir, sweep.string() + " " + out.string() + " 3")).code, 0);
   EXPECT_NE(Submissions(dir).first.find("--cpus-per-task=1 "), std::string::npos) << Submissions(dir).first;
+  // A comma in a path reaches the jobs whole (--export's list would split it there).
+  fs::remove(dir / "sbatch.log");
+  const fs::path comma = dir / "a,b";
+  ASSERT_EQ(Capture(Submit(dir, sweep.string() + " '" + comma.string() + "' 2")).code, 0);
+  EXPECT_EQ(Submissions(dir).first.rfind("SWEEP=" + sweep.string() + " OUT=" + comma.string() + " ", 0), 0)
+      << Submissions(dir).first;
+  EXPECT_NE(Submissions(dir).first.find("--export=ALL "), std::string::npos) << Submissions(dir).first;
+  // sbatch refusing the array: nothing submitted, and the OUT it made is gone again.
+  fs::remove(dir / "sbatch.log");
+  const Result refused = Capture(Submit(dir, sweep.string() + " " + (dir / "new").string() + " 2 -p nosuch"));
+  EXPECT_EQ(refused.code, 1) << refused.out;
+  EXPECT_NE(refused.out.find("sbatch: error: invalid partition"), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("submit.sh: nothing was submitted"), std::string::npos) << refused.out;
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  EXPECT_EQ(Slurp(dir / "sbatch.log").find("--dependency=afterok"), std::string::npos);  // no merge tried
 }
 
 TEST(SweepCli, SubmitRefusesWhatWouldNeverRunAndSubmitsNothing) {
@@ -354,12 +372,20 @@ TEST(SweepCli, SubmitRefusesWhatWouldNeverRunAndSubmitsNothing) {
   std::ofstream(dir / "bad.yaml") << "name: b\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {(dir / "bad.yaml").string() + " " + out.string() + " 3", "bad.yaml"},
-      {sweep.string() + " " + out.string() + " 0", "SHARDS must be a whole number >= 1, not '0'"},
+      {sweep.string() + " " + out.string() + " 0", "SHARDS must be a whole number from 1 to 999999, not '0'"},
       {sweep.string() + " " + out.string() + " 3 -c 4",
        "--cpus-per-task 4: no node has more than 2 CPUs; the tasks would never start"},
-      {sweep.string() + " " + out.string() + " 3 --cpus-per-task=0", "--cpus-per-task must be a whole number >= 1, not '0'"},
+      {sweep.string() + " " + out.string() + " 3 --cpus-per-task=0", "--cpus-per-task must be a whole number from 1 to 999999, not '0'"},
       {sweep.string() + " " + out.string() + " 3 --array=0-9", "--array=0-9 is set by submit.sh itself; leave it out"},
-      {sweep.string() + " " + out.string() + " 3 -J mine", "-J is set by submit.sh itself"}};
+      {sweep.string() + " " + out.string() + " 3 -J mine", "-J is set by submit.sh itself"},
+      {sweep.string() + " " + out.string() + " 3 -o my.out", "-o is set by submit.sh itself"},
+      // sbatch takes an unambiguous prefix of a long option as the option.
+      {sweep.string() + " " + out.string() + " 3 --job=mine", "--job=mine: write the option out in full (--job-name?)"},
+      {sweep.string() + " " + out.string() + " 3 --dep=afterok:1", "--dep=afterok:1: write the option out in full"},
+      {sweep.string() + " " + out.string() + " 3 --cpus=2", "--cpus=2: write the option out in full (--cpus-per-task?)"},
+      // Leading zeros: bash would read 09 as a bad octal number and skip the CPU check.
+      {sweep.string() + " " + out.string() + " 3 -c 09", "--cpus-per-task must be a whole number from 1 to 999999, not '09'"},
+      {sweep.string() + " " + out.string() + " 08", "SHARDS must be a whole number from 1 to 999999, not '08'"}};
   for (const auto& [args, message] : cases) {
     const Result r = Capture(Submit(dir, args));
     EXPECT_EQ(r.code, 2) << args << ": " << r.out;
@@ -367,6 +393,12 @@ TEST(SweepCli, SubmitRefusesWhatWouldNeverRunAndSubmitsNothing) {
     EXPECT_FALSE(fs::exists(dir / "sbatch.log")) << args;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
+  // --help anywhere is help, not an option for sbatch.
+  const Result help = Capture(Submit(dir, sweep.string() + " " + out.string() + " 3 --help"));
+  EXPECT_EQ(help.code, 0) << help.out;
+  EXPECT_NE(help.out.find("tools/cluster/submit.sh SWEEP OUT SHARDS"), std::string::npos) << help.out;
+  EXPECT_FALSE(fs::exists(dir / "sbatch.log"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(SweepCli, SubmitAgainCancelsThePendingMergeAndWaitsForWhatIsStillQueued) {
@@ -405,7 +437,7 @@ TEST(SweepCli, TheClusterScriptsRunTheBuildBesideThemThenTheOneOnPath) {
   // real one) beside them in build/, or on PATH, or nowhere.
   const fs::path dir = fs::canonical(Dir("find-testbed"));  // the scripts print resolved paths
   fs::create_directories(dir / "repo" / "tools" / "cluster");
-  for (const std::string f : {"parallel.sh", "find_testbed.sh"}) {
+  for (const std::string f : {"parallel.sh", "common.sh"}) {
     fs::copy_file(kSource + "/tools/cluster/" + f, dir / "repo" / "tools" / "cluster" / f);
   }
   const auto wrapper = [&](const fs::path& at) {
@@ -451,8 +483,8 @@ TEST(SweepCli, AFailedShardStopsGnuParallelWithItsStatusAndARerunResumes) {
   Result r = Capture(command);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("is not empty and holds no sweep"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("parallel.sh: a shard failed (exit 2; its message is above); the others were stopped. "
-                       "Run the same command again to resume."),
+  EXPECT_NE(r.out.find("parallel.sh: a shard failed with exit 2 (its command and its message, if it had time to "
+                       "print one, are above); the other shards were stopped. Run the same command again to resume."),
             std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "sharded" / "merged"));
   EXPECT_EQ(Slurp(dir / "sharded" / "shard-1-of-3" / "notes.txt"), "mine\n");
@@ -463,6 +495,13 @@ TEST(SweepCli, AFailedShardStopsGnuParallelWithItsStatusAndARerunResumes) {
   r = Capture(command);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("already holds the merged results"), std::string::npos) << r.out;
+  // Bad counts and extra arguments are refused before anything runs.
+  for (const std::string& args : {std::string(" 3 08"), std::string(" 0"), std::string(" 3 1 extra")}) {
+    r = Capture(command.substr(0, command.size() - 2) + args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+  }
+  EXPECT_NE(Capture(command + " 08").out.find("THREADS_PER_SHARD must be a whole number from 1 to 999999, not '08'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -70,28 +70,44 @@ running() {
   [ "${stat%% *}" != Z ]
 }
 
-# alive PIDFILE: the daemon named by PIDFILE runs.
-alive() { [ -s "$1" ] && running "$(cat "$1")"; }
+# ours NAME PID: PID is this cluster's NAME (munged, slurmctld or slurmd): it runs, under
+# that name, started with a path in DIR. Anything else a PID file names is left alone.
+ours() {
+  [[ $2 =~ ^[0-9]+$ ]] && running "$2" && [ "$(cat "/proc/$2/comm" 2>/dev/null)" = "$1" ] &&
+    tr '\0' '\n' <"/proc/$2/cmdline" 2>/dev/null | grep -qF "$dir/"
+}
+
+# alive NAME: this cluster's NAME runs (its PID file names it).
+alive() { [ -s "$dir/run/$1.pid" ] && ours "$1" "$(cat "$dir/run/$1.pid")"; }
+
+# made_here: DIR holds a configuration this script wrote.
+made_here() { [ -e "$dir/slurm.conf" ] && head -n 1 "$dir/slurm.conf" | grep -qxF "$marker"; }
 
 stop() {
-  local name pidfile pid
+  local name pid
+  made_here || { echo "one_node_slurm.sh: $dir holds no cluster this script started; nothing stopped" >&2; exit 2; }
   # Jobs still in the queue first: their processes would outlive slurmd.
-  if alive "$dir/run/slurmctld.pid" && SLURM_CONF=$dir/slurm.conf scancel --me 2>/dev/null; then
+  if alive slurmctld && SLURM_CONF=$dir/slurm.conf scancel --me 2>/dev/null; then
     for _ in $(seq 50); do
       [ -z "$(SLURM_CONF=$dir/slurm.conf squeue --me -h 2>/dev/null)" ] && break
       sleep 0.1
     done
   fi
+  local stopped=0
   for name in slurmd slurmctld munged; do
-    pidfile=$dir/run/$name.pid
-    alive "$pidfile" || continue
-    pid=$(cat "$pidfile")
+    alive "$name" || continue
+    stopped=$((stopped + 1))
+    pid=$(cat "$dir/run/$name.pid")
     kill "$pid"
-    for _ in $(seq 100); do running "$pid" || break; sleep 0.1; done
-    if running "$pid"; then kill -9 "$pid"; fi
+    for _ in $(seq 100); do ours "$name" "$pid" || break; sleep 0.1; done
+    if ours "$name" "$pid"; then kill -9 "$pid"; fi
     echo "one_node_slurm.sh: stopped $name (pid $pid)" >&2
   done
+  ((stopped > 0)) || echo "one_node_slurm.sh: no daemon of $dir was running" >&2
 }
+
+# listening PORT: something accepts connections on 127.0.0.1:PORT.
+listening() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
 
 # fail MESSAGE: say why start failed, with the daemons' last log lines, and stop what started.
 fail() {
@@ -106,14 +122,21 @@ start() {
   for tool in munged mungekey slurmctld slurmd sinfo; do
     command -v "$tool" >/dev/null || { echo "one_node_slurm.sh: $tool is not installed (apt-get install slurm-wlm munge)" >&2; exit 2; }
   done
-  if [ -e "$dir/slurm.conf" ] && ! head -n 1 "$dir/slurm.conf" | grep -qxF "$marker"; then
+  if [ -e "$dir/slurm.conf" ] && ! made_here; then
     echo "one_node_slurm.sh: $dir/slurm.conf was not written by this script; choose another DIR" >&2
     exit 2
   elif [ ! -e "$dir/slurm.conf" ] && [ -n "$(ls -A "$dir" 2>/dev/null)" ]; then
     echo "one_node_slurm.sh: $dir is not empty; choose a new or empty DIR" >&2
     exit 2
   fi
-  alive "$dir/run/slurmctld.pid" && { echo "one_node_slurm.sh: a cluster already runs in $dir" >&2; exit 2; }
+  alive slurmctld && { echo "one_node_slurm.sh: a cluster already runs in $dir" >&2; exit 2; }
+  local p
+  for p in "$port" $((port + 1)); do
+    if listening "$p"; then
+      echo "one_node_slurm.sh: port $p is in use on 127.0.0.1; choose others with --port" >&2
+      exit 2
+    fi
+  done
   # munged wants its socket's directories open to all and its key's closed to others.
   mkdir -p "$dir"/{run,munge,state,spool,log}
   chmod 755 "$dir" "$dir/run"

@@ -10,26 +10,44 @@
 # one resumes) and a new merge, after whatever of OUT's jobs is still in the queue.
 # The executable: $TESTBED, else <this repository>/build/testbed, else testbed on PATH.
 set -euo pipefail
-case ${1:-} in -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+here=$(dirname "$(realpath "$0")")
+# shellcheck source-path=SCRIPTDIR source=common.sh
+. "$here/common.sh"
+for arg; do case $arg in -h | --help) usage; exit 0 ;; esac; done
 if [ $# -lt 3 ]; then
-  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2
+  usage >&2
   exit 2
 fi
 sweep=$(realpath "$1") out=$(realpath -m "$2") shards=$3
 shift 3
-case $shards in '' | *[!0-9]* | 0) echo "submit.sh: SHARDS must be a whole number >= 1, not '$shards'" >&2; exit 2 ;; esac
-here=$(dirname "$(realpath "$0")")
+count submit.sh SHARDS "$shards"
+[ ! -e "$out" ] || [ -d "$out" ] || { echo "submit.sh: OUT $out exists and is not a directory" >&2; exit 2; }
 
-# The options: --cpus-per-task is the array's; the ones this script sets are refused.
+# The options. --cpus-per-task is the array's; the ones this script sets (and the logs'
+# names, which the recovery reads) are refused, also abbreviated, as sbatch would take
+# any unambiguous prefix of a long option.
+refused=(array chdir dependency error export job-name output wrap)
 cpus=1 partition='' both=()
 while (($#)); do
+  if [[ $1 == --?* ]]; then
+    name=${1#--} name=${name%%=*}
+    for full in "${refused[@]}" cpus-per-task partition; do
+      if [[ $full == "$name"?* ]]; then
+        echo "submit.sh: $1: write the option out in full (--$full?)" >&2
+        exit 2
+      fi
+    done
+  fi
   case $1 in
     -c | --cpus-per-task) [ $# -ge 2 ] || { echo "submit.sh: $1 needs a value" >&2; exit 2; }; cpus=$2; shift ;;
     --cpus-per-task=*) cpus=${1#*=} ;;
     -c*) cpus=${1#-c} ;;
-    -a | -a* | --array | --array=* | -d | -d* | --dependency | --dependency=* | -J | -J* | --job-name | --job-name=* | \
-      -D | -D* | --chdir | --chdir=* | --export | --export=* | --wrap | --wrap=*)
-      echo "submit.sh: $1 is set by submit.sh itself; leave it out" >&2; exit 2 ;;
+    -a | -a* | -D | -D* | -d | -d* | -e | -e* | -J | -J* | -o | -o* | --array | --array=* | --chdir | --chdir=* | \
+      --dependency | --dependency=* | --error | --error=* | --export | --export=* | --job-name | --job-name=* | \
+      --output | --output=* | --wrap | --wrap=*)
+      echo "submit.sh: $1 is set by submit.sh itself; leave it out" >&2
+      exit 2 ;;
     -p | --partition) [ $# -ge 2 ] || { echo "submit.sh: $1 needs a value" >&2; exit 2; }; partition=$2; both+=("$1" "$2"); shift ;;
     --partition=*) partition=${1#*=}; both+=("$1") ;;
     -p*) partition=${1#-p}; both+=("$1") ;;
@@ -37,19 +55,17 @@ while (($#)); do
   esac
   shift
 done
-case $cpus in '' | *[!0-9]* | 0) echo "submit.sh: --cpus-per-task must be a whole number >= 1, not '$cpus'" >&2; exit 2 ;; esac
+count submit.sh --cpus-per-task "$cpus"
 
-# A task asking for more CPUs than any node has pends forever without a word from Slurm.
+# A task asking for more CPUs than any node has pends for ever without a word from Slurm.
 # (Skipped when sinfo cannot answer.)
-if largest=$(sinfo -h -N ${partition:+-p "$partition"} -o %c 2>/dev/null | sort -n | tail -n 1) && [ -n "$largest" ] &&
-  ((cpus > largest)); then
+if largest=$(sinfo -h -N ${partition:+-p "$partition"} -o %c 2>/dev/null | sort -n | tail -n 1) &&
+  [[ $largest =~ ^[0-9]+$ ]] && ((cpus > largest)); then
   echo "submit.sh: --cpus-per-task $cpus: no node${partition:+ of partition $partition} has more than $largest CPUs;" \
     "the tasks would never start" >&2
   exit 2
 fi
 
-# shellcheck source-path=SCRIPTDIR source=find_testbed.sh
-. "$here/find_testbed.sh"
 find_testbed submit.sh
 "$testbed" sweep check "$sweep" >/dev/null  # a bad sweep file fails here, not on the cluster
 
@@ -77,13 +93,21 @@ if [ -n "$after" ]; then
   echo "submit.sh: the array starts after job(s) ${after//:/, } of an earlier submission end" >&2
 fi
 
-mkdir -p "$out"
-array=$(sbatch --parsable --array=0-$((shards - 1)) --job-name="$array_name" --cpus-per-task="$cpus" \
-  ${after:+--dependency=afterany:"$after"} --chdir="$out" \
-  --export=ALL,SWEEP="$sweep",OUT="$out",TESTBED="$testbed" "${both[@]}" "$here/sweep.sbatch")
+# The jobs read their paths from the environment (--export=ALL), not from --export's list,
+# which a comma in a path would split.
+made_out=''
+[ -e "$out" ] || { mkdir -p "$out"; made_out=1; }
+array=$(SWEEP=$sweep OUT=$out TESTBED=$testbed sbatch --parsable --array=0-$((shards - 1)) --job-name="$array_name" \
+  --cpus-per-task="$cpus" ${after:+--dependency=afterany:"$after"} --chdir="$out" --export=ALL "${both[@]}" \
+  "$here/sweep.sbatch") || {
+  [ -z "$made_out" ] || rmdir "$out"
+  echo "submit.sh: nothing was submitted (sbatch said why above)" >&2
+  exit 1
+}
 array=${array%%;*}
-merge=$(sbatch --parsable --dependency=afterok:"$array" --job-name="$merge_name" --chdir="$out" \
-  --export=ALL,OUT="$out",SHARDS="$shards",TESTBED="$testbed" "${both[@]}" "$here/merge.sbatch") || {
+[[ $array =~ ^[0-9]+$ ]] || { echo "submit.sh: sbatch answered '$array', not a job id: was the array submitted?" >&2; exit 1; }
+merge=$(OUT=$out SHARDS=$shards TESTBED=$testbed sbatch --parsable --dependency=afterok:"$array" \
+  --job-name="$merge_name" --chdir="$out" --export=ALL "${both[@]}" "$here/merge.sbatch") || {
   echo "submit.sh: the array job $array is queued but its merge could not be submitted (sbatch said why above);" \
     "run submit.sh again with the same arguments once that is fixed" >&2
   exit 1

@@ -20,7 +20,7 @@ unavailable() {
 }
 fail() { echo "FAIL: $1" >&2; exit 1; }
 
-for tool in munged mungekey slurmctld slurmd sbatch squeue scancel sinfo; do
+for tool in munged mungekey slurmctld slurmd sbatch squeue scancel sinfo scontrol; do
   command -v "$tool" >/dev/null || unavailable "$tool is not installed (apt-get install slurm-wlm munge)"
 done
 rm -rf "$work"
@@ -41,16 +41,15 @@ written=$(grep -v '^NodeName=' "$SLURM_CONF" | sed -e "s|$work/cluster|/tmp/slur
 [ "$shown" = "$written" ] || fail "docs/cluster.md's slurm.conf is not what one_node_slurm.sh writes:
 $(diff <(echo "$shown") <(echo "$written"))"
 
-# wait_for OUT: until no job of OUT is in the queue (at most 5 minutes).
+# wait_for: until the array and merge jobs last submitted have left the queue (at most 5
+# minutes).
 wait_for() {
-  local name
-  name=$(basename "$1")
   for _ in $(seq 1500); do
-    squeue --me -h -o %j | grep -q "\.$name\." || return 0
+    squeue --me -h -o %F | grep -qx -e "$array" -e "$merge" || return 0
     sleep 0.2
   done
   squeue --me >&2
-  fail "the jobs of $1 did not end within 5 minutes"
+  fail "jobs $array and $merge did not end within 5 minutes"
 }
 
 # same_as_one_process OUT: the merge's results are the unsharded sweep's, byte for byte.
@@ -94,7 +93,7 @@ recovered() {
     grep -qF "the array starts after job(s) $old_array of an earlier submission end" "$1.err" ||
       fail "the new array does not wait for the old one: $(cat "$1.err")"
   fi
-  wait_for "$work/$1"
+  wait_for
   same_as_one_process "$1"
   if compgen -G "$1/testbed-merge.*-$old_merge.out" >/dev/null; then fail "the cancelled merge $old_merge ran"; fi
   cat "$1"/testbed-sweep.*-"${array}"_0.out | tr '\r' '\n' | grep -qF "60 runs ($done_rows resumed)" ||
@@ -120,19 +119,25 @@ EOF
 "$testbed" sweep run sweep.yaml --out one -j 2 --no-plots -q
 
 # More CPUs than the node has: refused before anything is submitted.
-if "$submit" sweep.yaml big 3 -c 64 2>big.err; then fail "-c 64 was submitted"; fi
-grep -q "no node has more than" big.err || fail "-c 64: $(cat big.err)"
-[ -z "$(squeue --me -h)" ] || fail "-c 64 left jobs in the queue"
+too_many=$(($(sinfo -h -N -o %c) + 1))
+if "$submit" sweep.yaml big 3 -c "$too_many" 2>big.err; then fail "-c $too_many was submitted"; fi
+grep -q "no node has more than" big.err || fail "-c $too_many: $(cat big.err)"
+[ -z "$(squeue --me -h)" ] || fail "-c $too_many left jobs in the queue"
+[ ! -e big ] || fail "-c $too_many made its OUT"
 
-# 1. The array and its merge; the options reach both jobs.
-submit plain -p debug --time=00:10:00
+# 1. The array and its merge; the options reach both jobs (a partition that is not the
+# default one, a time limit).
+scontrol create PartitionName=second Nodes=ALL Default=NO State=UP
+# A comma in OUT: the jobs must not read it as the end of a path.
+submit with,comma -p second --time=00:10:00
 for job in "$array" "$merge"; do
   limits=$(squeue -h -j "$job" -o '%P %l' | sort -u)
-  [ "$limits" = "debug 10:00" ] || fail "job $job runs with '$limits', not the partition and time given"
+  [ "$limits" = "second 10:00" ] || fail "job $job runs with '$limits', not the partition and time given"
 done
-wait_for "$work/plain"
-same_as_one_process plain
-echo "ok: 3 tasks and the merge = one process; -p and --time reached both jobs"
+wait_for
+same_as_one_process with,comma
+[ ! -e with ] || fail "the jobs wrote into 'with', the part of OUT before its comma"
+echo "ok: 3 tasks and the merge = one process in 'with,comma'; -p and --time reached both jobs"
 
 # 2. Task 0 cancelled mid-way, the other tasks finish: the merge pends for ever.
 submit never
