@@ -471,6 +471,30 @@ TEST(SweepCli, TheClusterScriptsRunTheBuildBesideThemThenTheOneOnPath) {
   EXPECT_NE(r.out.find("TESTBED=" + (dir / "nothing").string() + " is not an executable"), std::string::npos) << r.out;
 }
 
+TEST(SweepCli, TheOneNodeClusterStopsOnlyItsOwnDaemons) {
+  // A PID file naming a process that is not this cluster's daemon (a stale one, after a
+  // reboot, say): stop leaves that process alone, in a DIR it made or not.
+  const fs::path dir = Dir("one-node-stop");
+  fs::create_directories(dir / "run");
+  FILE* sleeper = popen("sleep 30 & echo $!", "r");
+  char buf[32] = {};
+  ASSERT_NE(fgets(buf, sizeof buf, sleeper), nullptr);
+  const std::string pid = std::string(buf).substr(0, std::string(buf).find('\n'));
+  pclose(sleeper);
+  for (const std::string daemon : {"slurmd", "slurmctld", "munged"}) std::ofstream(dir / "run" / (daemon + ".pid")) << pid;
+  const std::string stop = "bash " + kSource + "/tools/cluster/one_node_slurm.sh stop " + dir.string();
+  Result r = Capture(stop);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(dir.string() + " holds no cluster this script started; nothing stopped"), std::string::npos)
+      << r.out;
+  std::ofstream(dir / "slurm.conf") << "# Written by tools/cluster/one_node_slurm.sh for a one-node test cluster.\n";
+  r = Capture(stop);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("no daemon of " + dir.string() + " was running"), std::string::npos) << r.out;
+  EXPECT_EQ(Capture("kill -0 " + pid).code, 0) << "stop killed a process that was not its daemon";
+  Capture("kill " + pid);
+}
+
 TEST(SweepCli, AFailedShardStopsGnuParallelWithItsStatusAndARerunResumes) {
   const fs::path dir = Dir("parallel-fails");
   const fs::path sweep = WriteSweep(dir);
