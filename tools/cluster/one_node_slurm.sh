@@ -23,6 +23,9 @@ done
 case $port in '' | *[!0-9]*) echo "one_node_slurm.sh: --port must be a port number, not '$port'" >&2; exit 2 ;; esac
 ((port >= 1024 && port < 65535)) || { echo "one_node_slurm.sh: --port must be in 1024..65534, not $port" >&2; exit 2; }
 marker="# Written by tools/cluster/one_node_slurm.sh for a one-node test cluster."
+# DIR's path goes into slurm.conf, where a space or a comma would end it.
+[[ $dir =~ ^[A-Za-z0-9._/+-]+$ ]] ||
+  { echo "one_node_slurm.sh: DIR '$dir' may hold only letters, digits and . _ + - / (it goes into slurm.conf)" >&2; exit 2; }
 
 # The node as slurmd sees it (CPUs, sockets, cores, memory), bound to 127.0.0.1.
 conf() {
@@ -149,7 +152,7 @@ start() {
   slurmctld -f "$dir/slurm.conf" || fail "slurmctld did not start"
   slurmd -f "$dir/slurm.conf" || fail "slurmd did not start"
   for _ in $(seq 150); do
-    [ "$(sinfo -h -o %T 2>/dev/null)" = idle ] && {
+    [[ $(sinfo -h -o %T 2>/dev/null) =~ ^(idle|mixed|allocated)$ ]] && {
       echo "one_node_slurm.sh: a one-node cluster runs in $dir (slurmctld on 127.0.0.1:$port);" \
         "export SLURM_CONF=$dir/slurm.conf" >&2
       return 0
