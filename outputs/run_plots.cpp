@@ -71,8 +71,10 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
       << "for [j=0:" << scene.obstacles.size() - 1 << "] 'obstacle_paths.dat' index j u 1:2 w l dt 2 "
       << "lc rgb '#888888' title (j == 0 ? 'obstacle paths' : ''), "
       << "'obstacle_marks.dat' u 1:2 w p pt 1 ps 0.8 lc rgb '#888888' notitle, "
-      << "'obstacle_marks.dat' u 1:2:3 w labels noenhanced offset 0,0.8 font ',8' tc rgb '#666666' notitle, "
-      << "'obstacle_names.dat' u 1:2:3 w labels noenhanced offset 0,-1 tc rgb '#333333' notitle, ";
+      // `noenhanced` after the offset: before it gnuplot ignores it, and `walker_a` prints
+      // with a subscript a.
+      << "'obstacle_marks.dat' u 1:2:3 w labels offset 0,0.8 font ',8' tc rgb '#666666' noenhanced notitle, "
+      << "'obstacle_names.dat' u 1:2:3 w labels offset 0,-1 tc rgb '#333333' noenhanced notitle, ";
     if (data.contact.front()) {
       p << "'obstacles_contact.dat' u 1:2 w l lw 2 lc rgb '#CC0000' title "
         << GnuplotQuoted("obstacles at the first contact (t = " + Num(data.contact.front()->time) + " s)") << ", ";

@@ -107,6 +107,21 @@ TEST(RunPlots, ScriptsDrawRouteMarksLimitsAndEveryRun) {
   EXPECT_EQ(gp.find("'/"), std::string::npos);
 }
 
+// Names print as written: gnuplot's enhanced text would make `_a` a subscript (an SVG
+// <tspan>) in the obstacle's label and in the first-contact label.
+TEST(RunPlots, ObstacleNamesPrintLiterally) {
+  Scene scene = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/parked-on-line-none.yaml");
+  scene.obstacles.at(0).name = "walker_a";
+  scene.output.plots.formats = {scene::PlotFormat::kSvg};
+  const RunResult r = RunScene(scene);
+  ASSERT_TRUE(r.metrics.collision);
+  const fs::path dir = TempDir("literal_names");
+  WritePlots(scene, {{"kinematic", &r}}, dir);
+  EXPECT_NE(Slurp(dir / "route.svg").find(">walker_a</text>"), std::string::npos);
+  EXPECT_NE(Slurp(dir / "clearance.svg").find("first contact: walker_a (kinematic)</text>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 // Same run, same figures: PDFs too (cairo's creation date is overwritten), and the scripts
 // left beside them redraw the same PNG.
 TEST(RunPlots, FiguresAreTheSameBytesAndTheirScriptsRedrawThem) {
