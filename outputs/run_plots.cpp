@@ -102,6 +102,9 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
   return p.str();
 }
 
+// How far past a ±limit line a panel's range reaches at least (a factor of the limit).
+constexpr double kLimitMargin = 1.1;
+
 // One panel of a time figure: run_K.dat's `column` for every run (and `dashed` as the
 // commanded value beside it), with ±`limit` as grey lines.
 struct Panel {
@@ -113,7 +116,15 @@ struct Panel {
 
 std::string PanelPlot(const std::vector<PlotRun>& runs, const Panel& panel) {
   std::ostringstream p;
-  p << "  set ylabel " << GnuplotQuoted(panel.label) << "\n  set xlabel 't (s)'\n  plot ";
+  p << "  set ylabel " << GnuplotQuoted(panel.label) << "\n  set xlabel 't (s)'\n";
+  // The range reaches at least 10% past ±limit, so that a signal held at its end-stop does
+  // not hide the limit line under it; wider when the signal goes further.
+  if (panel.limit) {
+    p << "  set yrange [*<" << Num(-kLimitMargin * *panel.limit) << ":" << Num(kLimitMargin * *panel.limit) << "<*]\n";
+  } else {
+    p << "  set yrange [*:*]\n";
+  }
+  p << "  plot ";
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string colour = kRunColours[k % 5];
     const std::string label = GnuplotPlain(runs[k].label);

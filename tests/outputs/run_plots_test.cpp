@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "outputs/number_text.h"
 #include "scene/scene_loader.h"
 #include "tests/test_files.h"
 
@@ -102,6 +103,14 @@ TEST(RunPlots, ScriptsDrawRouteMarksLimitsAndEveryRun) {
                             "first contact: ", "pdfcairo"}) {
     EXPECT_NE(gp.find(piece), std::string::npos) << piece;
   }
+  // Every panel with a ±limit line reaches at least 10% past it (a, ω, v, φ); the others
+  // autoscale.
+  for (const double limit : {scene.robot.max_accel, scene.robot.max_steer_rate, scene.robot.max_speed,
+                             scene.robot.max_steer}) {
+    const std::string range = "set yrange [*<" + NumberText(-1.1 * limit) + ":" + NumberText(1.1 * limit) + "<*]";
+    EXPECT_NE(gp.find(range), std::string::npos) << range;
+  }
+  EXPECT_NE(gp.find("set ylabel 'x (m)'\n  set xlabel 't (s)'\n  set yrange [*:*]\n"), std::string::npos);
   // Restylable where they lie: no absolute path, no change of directory.
   EXPECT_EQ(gp.find("cd '"), std::string::npos);
   EXPECT_EQ(gp.find("'/"), std::string::npos);
