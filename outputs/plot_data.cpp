@@ -95,14 +95,33 @@ void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points
   }
 }
 
-std::string RunSeries(const RunResult& r) {
+// θ wrapped to (−π, π].
+double WrappedHeading(double theta) {
+  const double w = std::remainder(theta, 2 * std::numbers::pi);
+  return w <= -std::numbers::pi ? w + 2 * std::numbers::pi : w;
+}
+
+void AppendSample(std::string* out, const ControlSample& s, double theta) {
+  const double clearance = LeastClearance(s).value_or(std::numeric_limits<double>::quiet_NaN());
+  AppendRow(out, {s.time, s.state[controllers::kX], s.state[controllers::kY], theta, s.state[controllers::kV],
+                  s.state[controllers::kPhi], s.commanded[controllers::kAccel], s.commanded[controllers::kSteerRate],
+                  s.applied[controllers::kAccel], s.applied[controllers::kSteerRate], clearance});
+}
+
+// A wrapped θ jumps by about 2π where it crosses ±π: a row with θ = NaN before the sample
+// after the jump breaks θ's line there (gnuplot draws no segment to an undefined point);
+// the row repeats that sample, so the other columns' lines are unchanged.
+std::string RunSeries(const RunResult& r, bool unwrap_heading) {
   std::string out;
+  std::optional<double> previous;
   for (const ControlSample& s : r.trajectory) {
-    const double clearance = LeastClearance(s).value_or(std::numeric_limits<double>::quiet_NaN());
-    AppendRow(&out, {s.time, s.state[controllers::kX], s.state[controllers::kY], s.state[controllers::kTheta],
-                     s.state[controllers::kV], s.state[controllers::kPhi], s.commanded[controllers::kAccel],
-                     s.commanded[controllers::kSteerRate], s.applied[controllers::kAccel],
-                     s.applied[controllers::kSteerRate], clearance});
+    const double raw = s.state[controllers::kTheta];
+    const double theta = unwrap_heading ? raw : WrappedHeading(raw);
+    if (previous && std::abs(theta - *previous) > std::numbers::pi) {
+      AppendSample(&out, s, std::numeric_limits<double>::quiet_NaN());
+    }
+    AppendSample(&out, s, theta);
+    previous = theta;
   }
   return out;
 }
@@ -119,7 +138,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   for (size_t k = 0; k < runs.size(); ++k) {
     const RunResult& r = *runs[k].result;
     const std::string suffix = std::to_string(k) + ".dat";
-    data.files.emplace_back("run_" + suffix, RunSeries(r));
+    data.files.emplace_back("run_" + suffix, RunSeries(r, scene.output.plots.unwrap_heading));
     std::optional<FirstContact> contact;
     if (!r.metrics.collisions.empty()) {
       contact = FirstContact{r.metrics.collisions.front().time, r.metrics.collisions.front().name};

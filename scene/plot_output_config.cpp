@@ -23,7 +23,10 @@ const MapSchema<PlotOutputConfig>& SchemaOf(Tag<PlotOutputConfig>) {
       .Field("font_size", &P::font_size, {.unit = "pt", .range = {4, false, 72, false}})
       .Field("formats", &P::formats,
              {.doc = "at least one, none twice; PDF pages are width/100 × height/100 inches",
-              .items = "plot formats"});
+              .items = "plot formats"})
+      .Field("unwrap_heading", &P::unwrap_heading,
+             {.doc = "θ in the `state` figure as simulated (continuous across ±π) instead of wrapped to (−π, π]",
+              .omit_default = true});
   return schema;
 }
 

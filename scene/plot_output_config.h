@@ -24,6 +24,7 @@ struct PlotOutputConfig {
   int height = 800;
   double font_size = 10;
   std::vector<PlotFormat> formats = {PlotFormat::kPng, PlotFormat::kSvg, PlotFormat::kPdf};
+  bool unwrap_heading = false;  // θ as simulated (continuous) instead of wrapped to (−π, π]
 };
 
 const config::MapSchema<PlotOutputConfig>& SchemaOf(config::Tag<PlotOutputConfig>);
