@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "controllers/bicycle_model.h"
 #include "controllers/robot_geometry.h"
 #include "outputs/number_text.h"
 #include "outputs/trajectory_csv.h"
@@ -95,12 +96,6 @@ void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points
   }
 }
 
-// θ wrapped to (−π, π].
-double WrappedHeading(double theta) {
-  const double w = std::remainder(theta, 2 * std::numbers::pi);
-  return w <= -std::numbers::pi ? w + 2 * std::numbers::pi : w;
-}
-
 void AppendSample(std::string* out, const ControlSample& s, double theta) {
   const double clearance = LeastClearance(s).value_or(std::numeric_limits<double>::quiet_NaN());
   AppendRow(out, {s.time, s.state[controllers::kX], s.state[controllers::kY], theta, s.state[controllers::kV],
@@ -116,7 +111,7 @@ std::string RunSeries(const RunResult& r, bool unwrap_heading) {
   std::optional<double> previous;
   for (const ControlSample& s : r.trajectory) {
     const double raw = s.state[controllers::kTheta];
-    const double theta = unwrap_heading ? raw : WrappedHeading(raw);
+    const double theta = unwrap_heading ? raw : controllers::WrapAngle(raw);
     if (previous && std::abs(theta - *previous) > std::numbers::pi) {
       AppendSample(&out, s, std::numeric_limits<double>::quiet_NaN());
     }

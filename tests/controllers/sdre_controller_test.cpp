@@ -116,6 +116,37 @@ TEST(SdreController, NonFiniteStateIsSurvived) {
   EXPECT_EQ(out.u, InputVector::Zero());
 }
 
+// On the start–goal line, headed at the goal with straight wheels (θ = φ = e_y = 0), and
+// the obstacle on that line too, every cost steers not at all: the cost sees the obstacle
+// only through a scalar distance, so it cannot tell on which side to pass, and A(x) there
+// splits into an x chain (e_x, v) and a y chain (e_y, θ, φ) that Q(e), diagonal, does not
+// couple; the y chain's state is zero, so ω = 0 (docs/paper.md, "Why the costs do not
+// steer"). Off the line the same costs do steer: the test could fail.
+TEST(SdreController, OnTheStartGoalLineNoCostSteers) {
+  const std::vector<CostConfig> costs = {PpfCost{}, Mohammadi2016Cost{}, Rostami2018Cost{}, NoCost{}};
+  for (const CostConfig& cost : costs) {
+    ControllerConfig config;
+    std::get<SdreConfig>(config.law).cost = cost;
+    const SdreController controller(config, kWheelbase);
+    for (const double x : {-3.0, 0.0, 2.5}) {
+      for (const double v : {0.0, 0.5, 2.0}) {
+        for (const double obstacle_x : {-4.0, 0.4, 1.5, 2.9}) {
+          const Observation obs = At(StateVector(x, 1, 0, v, 0), {Eigen::Vector2d(obstacle_x, 1)});  // goal (3, 1)
+          const std::unique_ptr<ControllerState> state = controller.MakeState();
+          const ControlOutput out = controller.Compute(obs, state.get());
+          ASSERT_EQ(RiccatiStepOf(out).status, math::CareStatus::kOk) << CostName(cost);
+          EXPECT_LE(std::abs(out.u[1]), 1e-12) << CostName(cost) << " x " << x << " v " << v << " obstacle " << obstacle_x;
+          EXPECT_GT(std::abs(out.u[0]), 0.0) << CostName(cost);  // it does drive towards the goal
+        }
+      }
+    }
+    // Beside the line (e_y = 0.3) the same law steers.
+    const std::unique_ptr<ControllerState> state = controller.MakeState();
+    const ControlOutput off = controller.Compute(At(StateVector(-3, 1.3, 0, 0.5, 0), {Eigen::Vector2d(0.4, 1)}), state.get());
+    EXPECT_GT(std::abs(off.u[1]), 1e-3) << CostName(cost);
+  }
+}
+
 TEST(SdreController, RejectsWhatValidateControllerRejects) {
   ControllerConfig bad_r;
   WeightsOf(&bad_r.law)->r_diag = {5.0, -1.0};
