@@ -100,7 +100,8 @@ void AppendSample(std::string* out, const ControlSample& s, double theta) {
   const double clearance = LeastClearance(s).value_or(std::numeric_limits<double>::quiet_NaN());
   AppendRow(out, {s.time, s.state[controllers::kX], s.state[controllers::kY], theta, s.state[controllers::kV],
                   s.state[controllers::kPhi], s.commanded[controllers::kAccel], s.commanded[controllers::kSteerRate],
-                  s.applied[controllers::kAccel], s.applied[controllers::kSteerRate], clearance});
+                  s.applied[controllers::kAccel], s.applied[controllers::kSteerRate], clearance,
+                  s.nominal[controllers::kAccel], s.nominal[controllers::kSteerRate]});
 }
 
 // A wrapped θ jumps by about 2π where it crosses ±π: a row with θ = NaN before the sample

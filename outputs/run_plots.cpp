@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/subprocess.h"
+#include "controllers/safety_filter_config.h"
 #include "engine/obstacle_motion.h"
 #include "outputs/gnuplot_figures.h"
 #include "outputs/number_text.h"
@@ -105,13 +106,14 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
 // How far past a ±limit line a panel's range reaches at least (a factor of the limit).
 constexpr double kLimitMargin = 1.1;
 
-// One panel of a time figure: run_K.dat's `column` for every run (and `dashed` as the
-// commanded value beside it), with ±`limit` as grey lines.
+// One panel of a time figure: run_K.dat's `column` for every run (and the commanded value
+// dashed and the nominal law's dotted beside it), with ±`limit` as grey lines.
 struct Panel {
   int column;
   std::string label;
   std::optional<double> limit;
   std::optional<int> commanded_column;
+  std::optional<int> nominal_column = {};  // with a safety filter: what the law asked for
 };
 
 std::string PanelPlot(const std::vector<PlotRun>& runs, const Panel& panel) {
@@ -134,6 +136,10 @@ std::string PanelPlot(const std::vector<PlotRun>& runs, const Panel& panel) {
     if (panel.commanded_column) {
       p << ", 'run_" << k << ".dat' u 1:" << *panel.commanded_column << " w l lw 1 dt 2 lc rgb '" << colour
         << "' title " << GnuplotQuoted("commanded (" + label + ")");
+    }
+    if (panel.nominal_column) {
+      p << ", 'run_" << k << ".dat' u 1:" << *panel.nominal_column << " w l lw 1 dt 3 lc rgb '" << colour
+        << "' title " << GnuplotQuoted("nominal, before the filter (" + label + ")");
     }
   }
   if (panel.limit) {
@@ -204,11 +210,15 @@ std::vector<std::pair<std::string, std::string>> Scripts(const Scene& scene, con
                                                   {{4, "θ (rad)", {}, {}},
                                                    {5, "v (m/s)", robot.max_speed, {}},
                                                    {6, "φ (rad)", robot.max_steer, {}}})));
+  // With a safety filter the law's own input (dotted) shows what the filter changed.
+  const bool filtered = controllers::HasFilter(scene.controller.safety_filter);
+  const std::string inputs = filtered ? ": inputs (applied; commanded dashed; nominal, before the filter, dotted)"
+                                      : ": inputs (applied, and commanded dashed)";
   out.emplace_back("input", FigureScript(scene, "input", p.width, p.height,
-                                         TimeBody(name + ": inputs (applied, and commanded dashed)", scene.duration,
-                                                  runs,
-                                                  {{9, "a (m/s²)", robot.max_accel, 7},
-                                                   {10, "ω (rad/s)", robot.max_steer_rate, 8}})));
+                                         TimeBody(name + inputs, scene.duration, runs,
+                                                  {{9, "a (m/s²)", robot.max_accel, 7, filtered ? std::optional(12) : std::nullopt},
+                                                   {10, "ω (rad/s)", robot.max_steer_rate, 8,
+                                                    filtered ? std::optional(13) : std::nullopt}})));
   out.emplace_back("clearance", FigureScript(scene, "clearance", p.width, p.height, ClearanceBody(scene, runs, data)));
   return out;
 }

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "outputs/number_text.h"
@@ -114,6 +116,39 @@ TEST(RunPlots, ScriptsDrawRouteMarksLimitsAndEveryRun) {
   // Restylable where they lie: no absolute path, no change of directory.
   EXPECT_EQ(gp.find("cd '"), std::string::npos);
   EXPECT_EQ(gp.find("'/"), std::string::npos);
+}
+
+// With a safety filter the input figure also draws the nominal law's input (run_K.dat's
+// columns 12 and 13, what the filter was given); without one it does not.
+TEST(RunPlots, TheInputFigureShowsTheNominalInputWithAFilter) {
+  const Scene filtered = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-cbf.yaml");
+  const RunResult r = RunScene(filtered);
+  const auto scripts = PlotScripts(filtered, {{"kinematic", &r}});
+  const std::string input = std::find_if(scripts.begin(), scripts.end(), [](const auto& s) { return s.first == "input"; })->second;
+  for (const char* piece : {"'run_0.dat' u 1:12 w l lw 1 dt 3", "'run_0.dat' u 1:13 w l lw 1 dt 3",
+                            "nominal, before the filter (kinematic)", "nominal, before the filter, dotted"}) {
+    EXPECT_NE(input.find(piece), std::string::npos) << piece;
+  }
+  // The filter did change the input somewhere, and the columns hold the law's own.
+  bool changed = false;
+  for (const engine::ControlSample& s : r.trajectory) changed = changed || s.nominal != s.commanded;
+  EXPECT_TRUE(changed);
+  const fs::path dir = TempDir("nominal");
+  WritePlots(filtered, {{"kinematic", &r}}, dir);
+  std::istringstream rows(Slurp(dir / "run_0.dat"));
+  std::string line;
+  std::getline(rows, line);
+  std::istringstream fields(line);
+  std::vector<std::string> columns;
+  for (std::string f; fields >> f;) columns.push_back(f);
+  ASSERT_EQ(columns.size(), 13u) << line;
+  EXPECT_EQ(columns[11], NumberText(r.trajectory.front().nominal[0])) << line;
+  EXPECT_EQ(columns[12], NumberText(r.trajectory.front().nominal[1])) << line;
+  fs::remove_all(dir);
+
+  const Scene bare = LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-none.yaml");
+  const RunResult b = RunScene(bare);
+  EXPECT_EQ(AllScripts(bare, {{"kinematic", &b}}).find("nominal"), std::string::npos);
 }
 
 // Names print as written: gnuplot's enhanced text would make `_a` a subscript (an SVG
