@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -23,8 +24,8 @@ using scene::ShapeType;
 
 namespace {
 
-// Marks along a moving obstacle's path: at these fractions of the simulated time.
-constexpr std::array<double, 4> kMarkFractions = {0.25, 0.5, 0.75, 1.0};
+// Time marks: a body gets none where it moved less than this since its last one (m).
+constexpr double kMarkMinMove = 0.01;
 
 void AppendRow(std::string* out, std::initializer_list<double> values) {
   bool first = true;
@@ -49,6 +50,44 @@ const ControlSample& SampleAt(const RunResult& r, double t) {
   const auto after = std::upper_bound(r.trajectory.begin(), r.trajectory.end(), t,
                                       [](double time, const ControlSample& s) { return time < s.time; });
   return after == r.trajectory.begin() ? r.trajectory.front() : *(after - 1);
+}
+
+// The instants of the time marks on every path: the multiples of the largest step m·10ⁿ
+// (m = 1, 2, 5) that puts at least 4 of them in (0, end] (s).
+std::vector<double> MarkTimes(double end) {
+  std::vector<double> times;
+  if (!(end > 0) || !std::isfinite(end)) return times;
+  for (int n = static_cast<int>(std::ceil(std::log10(end))); times.empty(); --n) {
+    for (const int m : {5, 2, 1}) {
+      const double step = m * std::pow(10.0, n);
+      const auto count = static_cast<long>(std::floor(end / step * (1 + 1e-12)));
+      if (count < 4) continue;
+      for (long k = 1; k <= count; ++k) times.push_back(static_cast<double>(k) * step);
+      break;
+    }
+  }
+  return times;
+}
+
+// A mark's label: its instant in at most 12 significant digits (3 · 0.2 prints as 0.6).
+std::string MarkLabel(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g s", t);
+  return text;
+}
+
+// Marks at `times` (up to the run's end) along the path `position(sample)` of run `r`,
+// skipping those less than kMarkMinMove from the last mark (or from the start).
+template <typename Position>
+void AppendMarks(std::string* out, const RunResult& r, const std::vector<double>& times, Position position) {
+  Eigen::Vector2d last = position(r.trajectory.front());
+  for (const double t : times) {
+    if (t > r.trajectory.back().time * (1 + 1e-12)) break;
+    const Eigen::Vector2d at = position(SampleAt(r, t * (1 + 1e-12)));
+    if ((at - last).norm() < kMarkMinMove) continue;
+    AppendLabelRow(out, at, MarkLabel(t));
+    last = at;
+  }
 }
 
 // A footprint as a closed polyline: a circle for cylinders and spheres, the box's rectangle.
@@ -131,6 +170,9 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   Include(&e, scene.start.head<2>(), 0.0);
   Include(&e, scene.goal.position, scene.goal.tolerance);
   const controllers::RobotGeometry g = scene::GeometryOf(scene.robot);
+  double end = 0;
+  for (const PlotRun& run : runs) end = std::max(end, run.result->trajectory.back().time);
+  const std::vector<double> mark_times = MarkTimes(end);
   for (size_t k = 0; k < runs.size(); ++k) {
     const RunResult& r = *runs[k].result;
     const std::string suffix = std::to_string(k) + ".dat";
@@ -152,6 +194,9 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
     std::string hits;
     for (const CollisionEvent& c : r.metrics.collisions) AppendRow(&hits, {c.contact.point.x(), c.contact.point.y()});
     data.files.emplace_back("collisions_" + suffix, hits);
+    std::string robot_marks;
+    AppendMarks(&robot_marks, r, mark_times, [](const ControlSample& s) { return Eigen::Vector2d(s.state.head<2>()); });
+    data.files.emplace_back("robot_marks_" + suffix, robot_marks);
     for (const ControlSample& s : r.trajectory) Include(&e, s.state.head<2>(), 0.0);
   }
 
@@ -174,14 +219,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
       AppendPolyline(&at_contact, Footprint(shape, SampleAt(r0, data.contact.front()->time).obstacles[j]), &e);
       at_contact += "\n";
     }
-    const bool moves = std::any_of(r0.trajectory.begin(), r0.trajectory.end(), [&](const ControlSample& s) {
-      return (s.obstacles[j] - first).norm() > 1e-9;
-    });
-    if (!moves) continue;
-    for (const double f : kMarkFractions) {
-      const ControlSample& s = SampleAt(r0, f * r0.trajectory.back().time);
-      AppendLabelRow(&marks, s.obstacles[j], NumberText(s.time) + " s");
-    }
+    AppendMarks(&marks, r0, mark_times, [j](const ControlSample& s) { return s.obstacles[j]; });
   }
   data.files.emplace_back("obstacle_paths.dat", paths);
   data.files.emplace_back("obstacles_start.dat", start);

@@ -30,7 +30,10 @@ struct PlotData {
   // the end and, when there was one, the first contact: index 0, 1, 2), collisions_K.dat
   // (first contact points of run K), obstacle_paths.dat (one block per obstacle),
   // obstacles_start.dat and obstacles_contact.dat (footprints at t = 0 and at run 0's
-  // first contact), obstacle_marks.dat (x y "time" along moving obstacles' paths),
+  // first contact), obstacle_marks.dat and robot_marks_K.dat (x y "time": the time marks
+  // along the obstacles' paths, as run 0 saw them, and run K's path, at the same instants:
+  // multiples of the largest step m·10ⁿ, m = 1, 2, 5, with at least 4 in the longest run;
+  // none where a body moved less than 1 cm since its last mark),
   // obstacle_names.dat (x y "name" at t = 0).
   std::vector<std::pair<std::string, std::string>> files;
   Extent route;                                      // everything the route shows, with a margin

@@ -84,6 +84,10 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string colour = kRunColours[k % 5];
     const std::string label = GnuplotPlain(runs[k].label);
+    // The robot's time marks, at the obstacles' instants: who was where when.
+    p << "'robot_marks_" << k << ".dat' u 1:2 w p pt 7 ps 0.6 lc rgb '" << colour << "' notitle, "
+      << "'robot_marks_" << k << ".dat' u 1:2:3 w labels offset 0,-0.8 font ',8' tc rgb '" << colour
+      << "' noenhanced notitle, ";
     p << "'run_" << k << ".dat' u 2:3 w l lw 2 lc rgb '" << colour << "' title " << GnuplotQuoted("robot (" + label + ")")
       << ", 'robot_" << k << ".dat' index 0 u 1:2 w l lw 1 lc rgb '" << colour << "' title "
       << GnuplotQuoted("outline at start and end (" + label + ")") << ", 'robot_" << k << ".dat' index 1 u 1:2 w l lw 1 lc rgb '"

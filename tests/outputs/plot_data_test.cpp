@@ -1,5 +1,6 @@
 // The figures' data: θ in run_K.dat is wrapped to (−π, π] with its line broken where it
-// wraps, or kept as simulated with output.plots.unwrap_heading.
+// wraps, or kept as simulated with output.plots.unwrap_heading; time marks at the same
+// instants on the robot's path as on the obstacles'.
 #include "outputs/plot_data.h"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,8 @@ const std::string& File(const PlotData& data, const std::string& name) {
   }
   throw std::runtime_error("no " + name);
 }
+
+using engine::ControlSample;
 
 // A run whose heading turns steadily through 0.3 rad per sample: past ±π several times.
 engine::RunResult Turning(const scene::Scene& scene) {
@@ -75,6 +78,52 @@ TEST(PlotData, HeadingIsWrappedWithItsLineBrokenAtEachWrap) {
   const std::vector<double> unwrapped = Column(File(raw, "run_0.dat"), 4);
   ASSERT_EQ(unwrapped.size(), r.trajectory.size());
   for (size_t i = 0; i < unwrapped.size(); ++i) EXPECT_EQ(unwrapped[i], r.trajectory[i].state[controllers::kTheta]);
+}
+
+// The quoted labels of a marks file, in order.
+std::vector<std::string> Labels(const std::string& text) {
+  std::vector<std::string> labels;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    const size_t open = line.find('"');
+    labels.push_back(line.substr(open + 1, line.rfind('"') - open - 1));
+  }
+  return labels;
+}
+
+TEST(PlotData, TimeMarksFallAtTheSameInstantsOnTheRobotAndTheObstacles) {
+  const scene::Scene scene =
+      scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml");
+  engine::RunResult r = engine::RunScene(scene);
+  const double period = scene.control_period;
+  ASSERT_NEAR(r.trajectory.back().time, scene.duration - period, 1e-9);
+  ASSERT_GT(scene.duration - period, 8.0);
+  ASSERT_LT(scene.duration - period, 10.0);
+  // The robot creeps along at 2 cm/s: a mark at every instant.
+  for (ControlSample& s : r.trajectory) s.state.head<2>() = Eigen::Vector2d(0.02 * s.time, 0);
+  PlotData data = MakePlotData(scene, {{"kinematic", &r}});
+  // Between 8 and 10 s: steps of 5 s give 1 mark, of 2 s 4 marks.
+  const std::vector<std::string> every_2s = {"2 s", "4 s", "6 s", "8 s"};
+  EXPECT_EQ(Labels(File(data, "obstacle_marks.dat")), every_2s);
+  EXPECT_EQ(Labels(File(data, "robot_marks_0.dat")), every_2s);
+  // Each mark where the body was at that instant.
+  std::istringstream first(File(data, "robot_marks_0.dat"));
+  double x = 0, y = 0;
+  first >> x >> y;
+  EXPECT_NEAR(x, 0.04, 1e-9);  // at t = 2 s
+  EXPECT_EQ(y, 0.0);
+
+  // Standing still (less than 1 cm between marks): no mark.
+  for (auto& s : r.trajectory) s.state.head<2>() = Eigen::Vector2d(1, 1) + 1e-4 * s.state.head<2>();
+  data = MakePlotData(scene, {{"kinematic", &r}});
+  EXPECT_EQ(File(data, "robot_marks_0.dat"), "");
+
+  // A run of 1.95 s: steps of 0.2 s (0.5 s would give 3), labels as written.
+  r.trajectory.resize(static_cast<size_t>(std::lround(1.95 / period)) + 1);
+  ASSERT_NEAR(r.trajectory.back().time, 1.95, 1e-9);
+  data = MakePlotData(scene, {{"kinematic", &r}});
+  EXPECT_EQ(Labels(File(data, "obstacle_marks.dat")),
+            (std::vector<std::string>{"0.2 s", "0.4 s", "0.6 s", "0.8 s", "1 s", "1.2 s", "1.4 s", "1.6 s", "1.8 s"}));
 }
 
 }  // namespace

@@ -101,7 +101,8 @@ TEST(RunPlots, ScriptsDrawRouteMarksLimitsAndEveryRun) {
                             "title 'start'", "title 'goal'", "contact point (kinematic)", "contact point (dynamic)",
                             "'obstacle paths'", "run_0.dat", "run_1.dat", "robot (kinematic)", "robot (dynamic)",
                             "set size ratio -1", "obstacles at the first contact", "outline at the first contact",
-                            "obstacle_names.dat", "title 'limit'", "commanded (kinematic)", "contact (0 m)",
+                            "obstacle_names.dat", "robot_marks_0.dat", "robot_marks_1.dat", "title 'limit'",
+                            "commanded (kinematic)", "contact (0 m)",
                             "first contact: ", "pdfcairo"}) {
     EXPECT_NE(gp.find(piece), std::string::npos) << piece;
   }
