@@ -1,7 +1,6 @@
 #include "outputs/plot_data.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>

@@ -26,8 +26,9 @@ struct PlotData {
   // (file name, text): run_K.dat (t x y θ v φ a_cmd ω_cmd a ω clearance a_nom ω_nom per
   // control step of run K: a_nom, ω_nom the nominal law's input before a safety filter,
   // = commanded without one; clearance NaN without obstacles; θ wrapped to (−π, π] unless
-  // output.plots.unwrap_heading, with a θ = NaN row where it wraps), robot_K.dat (the body's outline at the start,
-  // the end and, when there was one, the first contact: index 0, 1, 2), collisions_K.dat
+  // output.plots.unwrap_heading, with a θ = NaN row where it wraps), robot_K.dat (the
+  // body's outline at the start, the end and, when there was one, the first contact:
+  // index 0, 1, 2), collisions_K.dat
   // (first contact points of run K), obstacle_paths.dat (one block per obstacle),
   // obstacles_start.dat and obstacles_contact.dat (footprints at t = 0 and at run 0's
   // first contact), obstacle_marks.dat and robot_marks_K.dat (x y "time": the time marks
