@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "controllers/bicycle_model.h"
 #include "controllers/robot_geometry.h"
@@ -161,6 +162,13 @@ std::string RunSeries(const RunResult& r, bool unwrap_heading) {
 }
 
 }  // namespace
+
+const std::string& PlotData::File(const std::string& name) const {
+  for (const auto& [file, text] : files) {
+    if (file == name) return text;
+  }
+  throw std::logic_error("PlotData: no data file " + name);
+}
 
 PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   PlotData data;

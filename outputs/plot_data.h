@@ -37,6 +37,8 @@ struct PlotData {
   // none where a body moved less than 1 cm since its last mark),
   // obstacle_names.dat (x y "name" at t = 0).
   std::vector<std::pair<std::string, std::string>> files;
+  // The text of the file `name` of `files`; std::logic_error when there is none.
+  const std::string& File(const std::string& name) const;
   Extent route;                                      // everything the route shows, with a margin
   std::vector<std::optional<FirstContact>> contact;  // per run
 };

@@ -54,14 +54,6 @@ int RouteHeight(const Extent& e, int width) {
   return std::clamp(static_cast<int>(std::lround(0.8 * width * aspect)) + 220, 300, 8000);
 }
 
-// The text of one of the data files.
-const std::string& FileText(const PlotData& data, const std::string& name) {
-  for (const auto& [file, text] : data.files) {
-    if (file == name) return text;
-  }
-  throw std::logic_error("run_plots: no data file " + name);
-}
-
 std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, const PlotData& data) {
   const Eigen::Vector2d start = scene.start.head<2>();
   const Eigen::Vector2d goal = scene.goal.position;
@@ -95,7 +87,7 @@ std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, cons
     // The robot's time marks, at the obstacles' instants: who was where when (none for a
     // robot that stood still, whose empty file gnuplot would warn about).
     const std::string marks = "robot_marks_" + std::to_string(k) + ".dat";
-    if (!FileText(data, marks).empty()) {
+    if (!data.File(marks).empty()) {
       p << "'" << marks << "' u 1:2 w p pt 7 ps 0.6 lc rgb '" << colour << "' notitle, '" << marks
         << "' u 1:2:3 w labels offset 0,-0.8 font ',8' tc rgb '" << colour << "' noenhanced notitle, ";
     }

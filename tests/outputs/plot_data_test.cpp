@@ -31,13 +31,6 @@ std::vector<double> Column(const std::string& text, int column) {
   return values;
 }
 
-const std::string& File(const PlotData& data, const std::string& name) {
-  for (const auto& [file, text] : data.files) {
-    if (file == name) return text;
-  }
-  throw std::runtime_error("no " + name);
-}
-
 using engine::ControlSample;
 
 // A run whose heading turns steadily through 0.3 rad per sample: past ±π several times.
@@ -53,7 +46,7 @@ TEST(PlotData, HeadingIsWrappedWithItsLineBrokenAtEachWrap) {
   scene::Scene scene = scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/regression/head-on-none.yaml");
   const engine::RunResult r = Turning(scene);
   const PlotData data = MakePlotData(scene, {{"kinematic", &r}});
-  const std::vector<double> t = Column(File(data, "run_0.dat"), 1), theta = Column(File(data, "run_0.dat"), 4);
+  const std::vector<double> t = Column(data.File("run_0.dat"), 1), theta = Column(data.File("run_0.dat"), 4);
   size_t breaks = 0, k = 0;
   for (size_t row = 0; row < theta.size(); ++row) {
     if (std::isnan(theta[row])) {
@@ -75,7 +68,7 @@ TEST(PlotData, HeadingIsWrappedWithItsLineBrokenAtEachWrap) {
 
   scene.output.plots.unwrap_heading = true;
   const PlotData raw = MakePlotData(scene, {{"kinematic", &r}});
-  const std::vector<double> unwrapped = Column(File(raw, "run_0.dat"), 4);
+  const std::vector<double> unwrapped = Column(raw.File("run_0.dat"), 4);
   ASSERT_EQ(unwrapped.size(), r.trajectory.size());
   for (size_t i = 0; i < unwrapped.size(); ++i) EXPECT_EQ(unwrapped[i], r.trajectory[i].state[controllers::kTheta]);
 }
@@ -104,10 +97,10 @@ TEST(PlotData, TimeMarksFallAtTheSameInstantsOnTheRobotAndTheObstacles) {
   PlotData data = MakePlotData(scene, {{"kinematic", &r}});
   // Between 8 and 10 s: steps of 5 s give 1 mark, of 2 s 4 marks.
   const std::vector<std::string> every_2s = {"2 s", "4 s", "6 s", "8 s"};
-  EXPECT_EQ(Labels(File(data, "obstacle_marks.dat")), every_2s);
-  EXPECT_EQ(Labels(File(data, "robot_marks_0.dat")), every_2s);
+  EXPECT_EQ(Labels(data.File("obstacle_marks.dat")), every_2s);
+  EXPECT_EQ(Labels(data.File("robot_marks_0.dat")), every_2s);
   // Each mark where the body was at that instant.
-  std::istringstream first(File(data, "robot_marks_0.dat"));
+  std::istringstream first(data.File("robot_marks_0.dat"));
   double x = 0, y = 0;
   first >> x >> y;
   EXPECT_NEAR(x, 0.04, 1e-9);  // at t = 2 s
@@ -116,13 +109,13 @@ TEST(PlotData, TimeMarksFallAtTheSameInstantsOnTheRobotAndTheObstacles) {
   // Standing still (less than 1 cm between marks): no mark.
   for (auto& s : r.trajectory) s.state.head<2>() = Eigen::Vector2d(1, 1) + 1e-4 * s.state.head<2>();
   data = MakePlotData(scene, {{"kinematic", &r}});
-  EXPECT_EQ(File(data, "robot_marks_0.dat"), "");
+  EXPECT_EQ(data.File("robot_marks_0.dat"), "");
 
   // A run of 1.95 s: steps of 0.2 s (0.5 s would give 3), labels as written.
   r.trajectory.resize(static_cast<size_t>(std::lround(1.95 / period)) + 1);
   ASSERT_NEAR(r.trajectory.back().time, 1.95, 1e-9);
   data = MakePlotData(scene, {{"kinematic", &r}});
-  EXPECT_EQ(Labels(File(data, "obstacle_marks.dat")),
+  EXPECT_EQ(Labels(data.File("obstacle_marks.dat")),
             (std::vector<std::string>{"0.2 s", "0.4 s", "0.6 s", "0.8 s", "1 s", "1.2 s", "1.4 s", "1.6 s", "1.8 s"}));
 }
 
