@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Runs every scene under scenes/paper/ (no plots) and prints one of the README's tables of
-# the paper scenes as Markdown, from the runs' metrics.json (and comparison.json): by
-# default the kinematic plant's table; with --compare, both plants side by side
-# (`testbed compare`). Outputs go to a scratch directory that is removed afterwards.
+# Runs every scene under scenes/paper/ (no plots) and prints a table of the paper scenes
+# as Markdown, from the runs' metrics.json (and comparison.json): by default the kinematic
+# plant's table (docs/paper.md); with --compare, both plants side by side
+# (docs/dynamic-plant.md, `testbed compare`). Outputs go to a scratch directory that is
+# removed afterwards.
 #
 # usage: tools/paper_table.sh [--compare] [TESTBED]   (default: ./build/testbed)
 set -euo pipefail

@@ -11,7 +11,7 @@
 #   random-noise            the 1,000 against obstacle-position noise (5 values of sigma)
 #   random-latency          the 1,000 against obstacle-measurement latency (5 values)
 #   random-blind            the 1,000 with no obstacle ever shown (the control experiment)
-# Needs ./build/testbed (tools/setup.sh). Timings on this 2-core machine: README. After a
+# Needs ./build/testbed (tools/setup.sh). Timings on this 2-core machine: docs/studies.md. After a
 # sweep file changes, remove its out/studies/<name>: --resume refuses another sweep's results.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

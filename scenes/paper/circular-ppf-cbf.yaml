@@ -1,5 +1,5 @@
 # §4.3, Table 4 of Asgari & Nokhbe Foghahayee (2020), method ppf with the CBF safety filter (not in the paper).
-# Reported, not asserted: the README's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
+# Reported, not asserted: docs/paper.md's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
 name: circular-ppf-cbf
 description: "Paper §4.3, Table 4: ppf plus the cbf safety filter (docs/cbf.md, its defaults) on the circular scenario. Paper values; choices the paper leaves open (robot size, alpha, w/s/r_ob, theta0=0) are the spec's defaults. The paper gives neither centre nor radius: this scene circles centre (-3, 1.5) with radius 0.5 m (start (-3, 2) is the top of the circle), at a constant 2 rad/s."
 duration: 10

@@ -1,5 +1,5 @@
 # §4.2, Table 3 of Asgari & Nokhbe Foghahayee (2020), method lqr.
-# Reported, not asserted: the README's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
+# Reported, not asserted: docs/paper.md's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
 name: constant-acceleration-lqr
 description: "Paper §4.2, Table 3: lqr on the constant-acceleration scenario. Paper values; choices the paper leaves open (robot size, alpha, w/s/r_ob, theta0=0) are the spec's defaults."
 duration: 10

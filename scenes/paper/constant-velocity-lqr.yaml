@@ -1,5 +1,5 @@
 # §4.1, Table 2 of Asgari & Nokhbe Foghahayee (2020), method lqr.
-# Reported, not asserted: the README's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
+# Reported, not asserted: docs/paper.md's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
 name: constant-velocity-lqr
 description: "Paper §4.1, Table 2: lqr on the constant-velocity scenario. Paper values; choices the paper leaves open (robot size, alpha, w/s/r_ob, theta0=0) are the spec's defaults."
 duration: 10

@@ -1,5 +1,5 @@
 # Appendix 1 case 4 of Asgari & Nokhbe Foghahayee (2020), method ppf.
-# Reported, not asserted: the README's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
+# Reported, not asserted: docs/paper.md's "The paper's scenarios on this testbed" sets the testbed's numbers beside the paper's.
 name: fixed-near-start-ppf
 description: "Paper Appendix 1 case 4: ppf on the fixed-near-start scenario. Paper values; choices the paper leaves open (robot size, alpha, w/s/r_ob, theta0=0) are the spec's defaults."
 duration: 15
