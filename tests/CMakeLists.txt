@@ -176,3 +176,16 @@ if(TESTBED_PYTHON_BUILT)
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;TESTBED_BUILD=${CMAKE_BINARY_DIR};TESTBED_SOURCE=${PROJECT_SOURCE_DIR};TESTBED_EXAMPLE_PLUGIN=$<TARGET_FILE:testbed_example_pure_pursuit>")
   endforeach()
 endif()
+
+# docs/tutorial.md runs as written: its blocks in order, in a scratch directory whose build/
+# is this build (tests/docs/tutorial_test.sh says which blocks run and how), labelled `docs`.
+# The page runs the Python module, so only when it is built; not in a sanitizer build (the
+# page installs the build and builds the example plug-in against it, as the install test does).
+if(NOT TESTBED_SANITIZE AND TESTBED_PYTHON_BUILT)
+  add_test(NAME "docs:docs/tutorial.md runs as written"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.sh $<TARGET_FILE:testbed>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs-tutorial)
+  set_tests_properties("docs:docs/tutorial.md runs as written"
+                       PROPERTIES LABELS docs TIMEOUT 600
+                       COST 100)  # started early: 10-21 s, a third of it the plug-in's build
+endif()
