@@ -39,7 +39,7 @@ std::string RenderRun(const outputs::RunArtefacts& run, const outputs::OutputDir
   const scene::Scene& scene = *run.scene;
   std::optional<ProgressBar> bar;  // made at the first frame, when the total is known
   const render::RenderReport r = session.Render(
-      scene, recorder, run.dir,
+      scene, recorder, run.result->metrics.reach_time, run.dir,
       [progress, &scene, &bar](int done, int total) {
         if (!bar) bar.emplace("rendering", total, "frames", progress);
         bar->Update(done);

@@ -54,7 +54,7 @@ void BM_Render(benchmark::State& state) {
   render::RenderConfig config;
   config.width = w;
   config.height = h;
-  config.bounds = render::RunBounds(r.scene, r.recorder->frames());
+  config.bounds = render::RunBounds(r.scene, r.recorder->frames(), std::nullopt);
   config.assets = fs::path(TESTBED_SOURCE_DIR) / "assets";
   config.camera = kCameras[state.range(3)];
   render::Renderer renderer(config, r.scene, context.get());
@@ -89,7 +89,7 @@ void BM_LongRun(benchmark::State& state) {
   render::RenderConfig config;
   config.width = 1280;
   config.height = 720;
-  config.bounds = render::RunBounds(r.scene, r.recorder->frames());
+  config.bounds = render::RunBounds(r.scene, r.recorder->frames(), std::nullopt);
   config.assets = fs::path(TESTBED_SOURCE_DIR) / "assets";
   const auto& frames = r.recorder->frames();
   constexpr size_t kWindow = 300;

@@ -9,6 +9,7 @@ testbed_add_library(config
   overrides.cpp
   range.cpp
   render_output_config.cpp
+  view_region_config.cpp
   scalars.cpp
   scene_error.cpp
   schema.cpp

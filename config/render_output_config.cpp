@@ -1,6 +1,7 @@
 #include "config/render_output_config.h"
 
 #include "config/schema.h"
+#include "config/view_region_config.h"
 
 namespace testbed::config {
 namespace {
@@ -33,7 +34,12 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
               .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}})
       .Field("target", &R::target,
              {.unit = "m", .doc = "the point looked at; with `eye`, both or neither, `eye ≠ target`",
-              .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}});
+              .shape = "[x, y, z]", .when_key = "camera", .when = {"perspective"}})
+      .Field("region", &R::region,
+             {.unit = "m",
+              .doc = "the area the top-down camera shows, and the perspective camera's default view over "
+                     "(default: as `output.plots.region`'s)",
+              .shape = "[x_min, x_max, y_min, y_max]", .when_key = "camera", .when = {"top_down", "perspective"}});
   return schema;
 }
 
@@ -54,6 +60,7 @@ MaybeIssue ValidateRenderOutput(const RenderOutputConfig& r) {
       return Issue(key, "must be even (H.264 with yuv420p), found " + std::to_string(value));
     }
   }
+  if (MaybeIssue issue = ValidateRegion(r.region, "region")) return issue;
   if (r.eye.has_value() != r.target.has_value()) {
     return Issue(r.eye ? "eye" : "target", "eye and target go together");
   }

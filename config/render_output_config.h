@@ -46,6 +46,7 @@ struct RenderOutputConfig {
   bool overlay = true;
   bool names = false;
   std::optional<Eigen::Vector3d> eye, target;
+  std::optional<Eigen::Vector4d> region;  // [x_min, x_max, y_min, y_max] (m); none: the run's
 };
 
 const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>);

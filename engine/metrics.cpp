@@ -29,6 +29,9 @@ MetricsAccumulator::MetricsAccumulator(const scene::Scene& scene)
   m_.limits[static_cast<int>(Limit::kSteerRate)].limit = r.max_steer_rate;
   m_.limits[static_cast<int>(Limit::kSpeed)].limit = r.max_speed;
   m_.limits[static_cast<int>(Limit::kSteer)].limit = r.max_steer;
+  if (scene.plant == scene::PlantType::kDynamic) {
+    m_.limits[static_cast<int>(Limit::kSteer)].tolerance = kDynamicSteerTolerance;
+  }
   if (controllers::HasFilter(scene.controller.safety_filter)) {
     m_.filter.emplace();
     m_.filter->min_barrier = std::numeric_limits<double>::infinity();
@@ -97,12 +100,12 @@ void MetricsAccumulator::OnState(double t, const StateVector& s, const InputVect
   const std::array<double, kLimitCount> values = {
       std::abs(applied[controllers::kAccel]), std::abs(applied[controllers::kSteerRate]),
       std::abs(s[controllers::kV]), std::abs(s[controllers::kPhi])};
-  // A hair of slack: the plant clamps φ to exactly φ_max.
+  // A hair of slack besides the tolerance: rounding in the limit's own arithmetic.
   constexpr double kSlack = 1e-12;
   bool within = true;
   for (int i = 0; i < kLimitCount; ++i) {
     LimitRecord& record = m_.limits[i];
-    if (values[i] <= record.limit + kSlack) continue;
+    if (values[i] <= record.limit + record.tolerance + kSlack) continue;
     within = false;
     record.worst = std::max(record.worst, values[i]);
     if (!record.first_time) record.first_time = t;

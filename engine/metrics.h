@@ -24,13 +24,20 @@ struct CollisionEvent {
 };
 
 // One limit of admissibility over a run. A control step breaks it when any physics step
-// in it does (the applied input, or the state after the step, beyond the limit).
+// in it does (the applied input, or the state after the step, beyond limit + tolerance).
 struct LimitRecord {
   double limit = 0.0;                // the bound on |value| (unit of the quantity)
+  double tolerance = 0.0;            // how far past it still counts as within (same unit)
   long control_steps = 0;            // control steps that broke it
   double worst = 0.0;                // largest |value| while broken; 0 when never broken
   std::optional<double> first_time;  // when it was first broken (s)
 };
+
+// The measured steering angle's tolerance on the dynamic plant (rad): Bullet's joint limit
+// is soft, so the angle passes the end-stop by about 1e-6 rad under load, which says
+// nothing about the controller. Every other limit, and φ on the kinematic plant (which
+// clamps φ to exactly φ_max), has tolerance 0.
+inline constexpr double kDynamicSteerTolerance = 1e-3;
 
 // The limits in a fixed order: a (m/s²), ω (rad/s), v (m/s), φ (rad).
 enum class Limit { kAccel, kSteerRate, kSpeed, kSteer };

@@ -220,6 +220,19 @@ void EndControl(const scene::Scene& scene, double t, RunState* rs, ControlSample
   rs->result.trajectory.push_back(std::move(sample));
 }
 
+// The run's end at time t = duration: the poses, as a control step would record them.
+ControlSample EndSample(double t, const RunState& rs) {
+  ControlSample s;
+  s.time = t;
+  s.state = rs.plant->Measured();
+  s.obstacles = rs.obstacles;
+  s.clearances.resize(rs.obstacles.size());
+  for (size_t i = 0; i < rs.obstacles.size(); ++i) s.clearances[i] = rs.world.Clearance(static_cast<int>(i));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.commanded = s.applied = s.nominal = controllers::InputVector(nan, nan);
+  return s;
+}
+
 // The state at time t (after a physics step, or the start) to the observer.
 void Show(RunObserver* observer, double t, const StateVector& s, const RunState& rs) {
   if (!observer) return;
@@ -314,7 +327,10 @@ bool Simulation::PhysicsStep() {
 void Simulation::Advance() {
   const scene::Scene& scene = *valid_;
   while (true) {
-    if (k_ >= total_steps_) break;
+    if (k_ >= total_steps_) {
+      rs_->result.end = EndSample(StepTime(k_, scene.dt), *rs_);
+      break;
+    }
     if (hit_ && scene.stop_on_collision) {
       rs_->metrics.OnCollisionStop();
       break;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/metrics.h"
@@ -15,7 +16,11 @@ namespace testbed::engine {
 
 struct RunResult {
   RunMetrics metrics;
-  std::vector<ControlSample> trajectory;
+  std::vector<ControlSample> trajectory;  // one per control step
+  // The state at t = duration when the run got there (absent when it stopped early): its
+  // time, state, obstacle centres and clearances. No control is computed there, so its
+  // inputs are NaN and it has no law values, filter step or sensing sample.
+  std::optional<ControlSample> end;
   // The columns of ControlSample::law_values (the nominal law's step diagnostics).
   std::vector<controllers::DiagnosticColumn> law_columns;
 };

@@ -130,6 +130,7 @@ nlohmann::ordered_json MetricsJson(const Scene& scene, const RunMetrics& m) {
   for (int i = 0; i < engine::kLimitCount; ++i) {
     const engine::LimitRecord& r = m.limits[i];
     limits[engine::LimitName(static_cast<engine::Limit>(i))] = {{"limit", r.limit},
+                                                                {"tolerance", r.tolerance},
                                                                 {"control_steps", r.control_steps},
                                                                 {"worst", r.worst},
                                                                 {"first_time", Optional(r.first_time)}};

@@ -12,6 +12,7 @@
 #include "outputs/number_text.h"
 #include "outputs/trajectory_csv.h"
 #include "scene/robot_config.h"
+#include "scene/view_region.h"
 
 namespace testbed::outputs {
 
@@ -121,18 +122,31 @@ std::vector<Eigen::Vector2d> BodyOutline(const controllers::RobotGeometry& g, co
   return points;
 }
 
-void Include(Extent* e, const Eigen::Vector2d& p, double radius) {
-  e->x0 = std::min(e->x0, p.x() - radius);
-  e->x1 = std::max(e->x1, p.x() + radius);
-  e->y0 = std::min(e->y0, p.y() - radius);
-  e->y1 = std::max(e->y1, p.y() + radius);
+void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points) {
+  for (const Eigen::Vector2d& p : points) AppendRow(out, {p.x(), p.y()});
 }
 
-void AppendPolyline(std::string* out, const std::vector<Eigen::Vector2d>& points, Extent* extent) {
-  for (const Eigen::Vector2d& p : points) {
-    AppendRow(out, {p.x(), p.y()});
-    Include(extent, p, 0.0);
+// The route's area: output.plots.region, else every run's path with the obstacles as run 0
+// saw them until the last of the runs first reached the goal (scene::ViewRegion).
+Extent RouteRegion(const Scene& scene, const std::vector<RunResult>& runs) {
+  Eigen::Vector4d r;
+  if (scene.output.plots.region) {
+    r = *scene.output.plots.region;
+  } else {
+    std::optional<double> reached = 0.0;
+    for (const RunResult& run : runs) {
+      reached = run.metrics.reach_time && reached ? std::optional(std::max(*reached, *run.metrics.reach_time))
+                                                  : std::nullopt;
+    }
+    scene::ViewRegion view(scene, reached);
+    for (size_t k = 0; k < runs.size(); ++k) {
+      for (const ControlSample& s : runs[k].trajectory) {
+        view.Add(s.time, s.state.head<2>(), k == 0 ? s.obstacles : std::vector<Eigen::Vector2d>{});
+      }
+    }
+    r = view.Region();
   }
+  return {r[0], r[1], r[2], r[3]};
 }
 
 void AppendSample(std::string* out, const ControlSample& s, double theta) {
@@ -172,16 +186,20 @@ const std::string& PlotData::File(const std::string& name) const {
 
 PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   PlotData data;
-  const double inf = std::numeric_limits<double>::infinity();
-  Extent e{inf, -inf, inf, -inf};
-  Include(&e, scene.start.head<2>(), 0.0);
-  Include(&e, scene.goal.position, scene.goal.tolerance);
   const controllers::RobotGeometry g = scene::GeometryOf(scene.robot);
+  // Each run drawn to its end (RunResult::end, the state at t = duration; inputs NaN there,
+  // which gnuplot leaves undrawn).
+  std::vector<RunResult> ended;
+  ended.reserve(runs.size());
+  for (const PlotRun& run : runs) {
+    ended.push_back(*run.result);
+    if (run.result->end) ended.back().trajectory.push_back(*run.result->end);
+  }
   double end = 0;
-  for (const PlotRun& run : runs) end = std::max(end, run.result->trajectory.back().time);
+  for (const RunResult& r : ended) end = std::max(end, r.trajectory.back().time);
   const std::vector<double> mark_times = MarkTimes(end);
-  for (size_t k = 0; k < runs.size(); ++k) {
-    const RunResult& r = *runs[k].result;
+  for (size_t k = 0; k < ended.size(); ++k) {
+    const RunResult& r = ended[k];
     const std::string suffix = std::to_string(k) + ".dat";
     data.files.emplace_back("run_" + suffix, RunSeries(r, scene.output.plots.unwrap_heading));
     std::optional<FirstContact> contact;
@@ -190,12 +208,12 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
     }
     data.contact.push_back(contact);
     std::string outlines;
-    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.front().state), &e);
+    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.front().state));
     outlines += "\n\n";
-    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.back().state), &e);
+    AppendPolyline(&outlines, BodyOutline(g, r.trajectory.back().state));
     if (contact) {
       outlines += "\n\n";
-      AppendPolyline(&outlines, BodyOutline(g, SampleAt(r, contact->time).state), &e);
+      AppendPolyline(&outlines, BodyOutline(g, SampleAt(r, contact->time).state));
     }
     data.files.emplace_back("robot_" + suffix, outlines);
     std::string hits;
@@ -204,26 +222,21 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
     std::string robot_marks;
     AppendMarks(&robot_marks, r, mark_times, [](const ControlSample& s) { return Eigen::Vector2d(s.state.head<2>()); });
     data.files.emplace_back("robot_marks_" + suffix, robot_marks);
-    for (const ControlSample& s : r.trajectory) Include(&e, s.state.head<2>(), 0.0);
   }
 
   // Obstacles as run 0 saw them.
-  const RunResult& r0 = *runs.front().result;
+  const RunResult& r0 = ended.front();
   std::string paths, start, at_contact, marks, names;
   for (size_t j = 0; j < scene.obstacles.size(); ++j) {
     const ShapeConfig& shape = scene.obstacles[j].shape;
-    const double reach = scene::FootprintRadius(shape);
-    for (const ControlSample& s : r0.trajectory) {
-      AppendRow(&paths, {s.obstacles[j].x(), s.obstacles[j].y()});
-      Include(&e, s.obstacles[j], reach);
-    }
+    for (const ControlSample& s : r0.trajectory) AppendRow(&paths, {s.obstacles[j].x(), s.obstacles[j].y()});
     paths += "\n\n";
     const Eigen::Vector2d first = r0.trajectory.front().obstacles[j];
-    AppendPolyline(&start, Footprint(shape, first), &e);
+    AppendPolyline(&start, Footprint(shape, first));
     start += "\n";
     AppendLabelRow(&names, first, scene.obstacles[j].name);
     if (data.contact.front()) {
-      AppendPolyline(&at_contact, Footprint(shape, SampleAt(r0, data.contact.front()->time).obstacles[j]), &e);
+      AppendPolyline(&at_contact, Footprint(shape, SampleAt(r0, data.contact.front()->time).obstacles[j]));
       at_contact += "\n";
     }
     AppendMarks(&marks, r0, mark_times, [j](const ControlSample& s) { return s.obstacles[j]; });
@@ -234,9 +247,7 @@ PlotData MakePlotData(const Scene& scene, const std::vector<PlotRun>& runs) {
   data.files.emplace_back("obstacle_marks.dat", marks);
   data.files.emplace_back("obstacle_names.dat", names);
 
-  // A margin of 5% of the larger side (at least 0.5 m) all round.
-  const double margin = std::max(0.05 * std::max(e.x1 - e.x0, e.y1 - e.y0), 0.5);
-  data.route = {e.x0 - margin, e.x1 + margin, e.y0 - margin, e.y1 + margin};
+  data.route = RouteRegion(scene, ended);
   return data;
 }
 

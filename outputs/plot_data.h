@@ -39,7 +39,7 @@ struct PlotData {
   std::vector<std::pair<std::string, std::string>> files;
   // The text of the file `name` of `files`; std::logic_error when there is none.
   const std::string& File(const std::string& name) const;
-  Extent route;                                      // everything the route shows, with a margin
+  Extent route;  // the area the route shows: output.plots.region, else scene::ViewRegion's
   std::vector<std::optional<FirstContact>> contact;  // per run
 };
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -49,8 +50,9 @@ double Number(std::string_view cell, const fs::path& file, size_t row) {
   return v;
 }
 
-// The series of trajectory.csv, its columns found by name.
-std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const scene::Scene& scene) {
+// The series of trajectory.csv, its columns found by name, into run->trajectory; a last
+// row whose input cells are empty is the run's end (RunResult::end).
+void ReadTrajectory(const fs::path& file, const scene::Scene& scene, engine::RunResult* run) {
   std::istringstream in(ReadAll(file));
   std::string line;
   std::getline(in, line);
@@ -70,10 +72,14 @@ std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const sc
     obstacles.push_back({at(ObstacleColumn(o.name, "x")), at(ObstacleColumn(o.name, "y")),
                          at(ObstacleColumn(o.name, "clearance"))});
   }
-  std::vector<engine::ControlSample> samples;
+  std::vector<engine::ControlSample>& samples = run->trajectory;
   size_t row = 1;
   while (std::getline(in, line)) {
     ++row;
+    if (run->end) {
+      throw InputError(file.string() + ": row " + std::to_string(row - 1) +
+                       ": empty input cells, which only the last row (the run's end) may have");
+    }
     const std::vector<std::string_view> cells = Cells(line);
     if (cells.size() != header.size()) {
       throw InputError(file.string() + ": row " + std::to_string(row) + " has " + std::to_string(cells.size()) +
@@ -82,16 +88,21 @@ std::vector<engine::ControlSample> ReadTrajectory(const fs::path& file, const sc
     engine::ControlSample s;
     s.time = Number(cells[t], file, row);
     for (int i = 0; i < 5; ++i) s.state[i] = Number(cells[state[static_cast<size_t>(i)]], file, row);
-    s.commanded = {Number(cells[a_cmd], file, row), Number(cells[w_cmd], file, row)};
-    s.applied = {Number(cells[a], file, row), Number(cells[w], file, row)};
     for (const auto& [x, y, c] : obstacles) {
       s.obstacles.emplace_back(Number(cells[x], file, row), Number(cells[y], file, row));
       s.clearances.push_back(Number(cells[c], file, row));
     }
+    if (cells[a_cmd].empty() && cells[w_cmd].empty() && cells[a].empty() && cells[w].empty()) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      s.commanded = s.applied = s.nominal = {nan, nan};
+      run->end = std::move(s);
+      continue;
+    }
+    s.commanded = {Number(cells[a_cmd], file, row), Number(cells[w_cmd], file, row)};
+    s.applied = {Number(cells[a], file, row), Number(cells[w], file, row)};
     samples.push_back(std::move(s));
   }
   if (samples.empty()) throw InputError(file.string() + ": no rows");
-  return samples;
 }
 
 // The first contacts of metrics.json.
@@ -126,7 +137,7 @@ RunOnDisk ReadRunDirectory(const fs::path& dir) {
   if (!fs::exists(dir / kTrajectoryFile)) {
     throw InputError((dir / kTrajectoryFile).string() + ": missing (the run was made with output.trajectory: false)");
   }
-  run.result.trajectory = ReadTrajectory(dir / kTrajectoryFile, run.scene);
+  ReadTrajectory(dir / kTrajectoryFile, run.scene, &run.result);
   ReadCollisions(dir / kMetricsFile, run.scene, &run.result.metrics);
   return run;
 }

@@ -51,16 +51,21 @@ void AppendSensingCells(std::string* out, const engine::SensingSample& m) {
   }
 }
 
-void AppendRow(std::string* out, const ControlSample& s, const std::vector<controllers::DiagnosticColumn>& law,
-               bool filter) {
+// The cells every row has: time, state, inputs (empty when `inputs` is false), clearances
+// and obstacle centres, each followed by a comma.
+void AppendPoseCells(std::string* out, const ControlSample& s, bool inputs) {
   auto field = [out](double v) {
     AppendNumber(out, v);
     out->push_back(',');
   };
   field(s.time);
   for (int i = 0; i < 5; ++i) field(s.state[i]);
-  for (int i = 0; i < 2; ++i) field(s.commanded[i]);
-  for (int i = 0; i < 2; ++i) field(s.applied[i]);
+  if (inputs) {
+    for (int i = 0; i < 2; ++i) field(s.commanded[i]);
+    for (int i = 0; i < 2; ++i) field(s.applied[i]);
+  } else {
+    out->append(",,,,");
+  }
   if (const std::optional<double> least = LeastClearance(s)) {
     field(*least);
   } else {
@@ -71,6 +76,19 @@ void AppendRow(std::string* out, const ControlSample& s, const std::vector<contr
     field(s.obstacles[i].y());
     field(s.clearances[i]);
   }
+}
+
+// The run's end (RunResult::end): no control there, so every cell after the obstacles'
+// (`columns` of them) is empty.
+void AppendEndRow(std::string* out, const ControlSample& s, size_t columns) {
+  AppendPoseCells(out, s, false);
+  out->append(columns, ',');
+  out->back() = '\n';  // the last cell's comma
+}
+
+void AppendRow(std::string* out, const ControlSample& s, const std::vector<controllers::DiagnosticColumn>& law,
+               bool filter) {
+  AppendPoseCells(out, s, true);
   for (size_t i = 0; i < law.size(); ++i) {
     if (i > 0) out->push_back(',');
     AppendLawValue(out, law[i], i < s.law_values.size() ? s.law_values[i] : std::nan(""));
@@ -115,6 +133,11 @@ std::string TrajectoryCsv(const Scene& scene, const engine::RunResult& run) {
   out += "\n";
   out.reserve(out.size() + trajectory.size() * (220 + 60 * scene.obstacles.size() + (filter ? 80 : 0) + (sensing ? 60 + 90 * scene.obstacles.size() : 0)));
   for (const ControlSample& s : trajectory) AppendRow(&out, s, run.law_columns, filter);
+  if (run.end) {
+    const auto header_end = out.begin() + static_cast<std::ptrdiff_t>(out.find('\n'));
+    const auto columns = static_cast<size_t>(std::count(out.begin(), header_end, ',')) + 1;
+    AppendEndRow(&out, *run.end, columns - (11 + 3 * scene.obstacles.size()));
+  }
   return out;
 }
 

@@ -19,13 +19,13 @@ class Session final : public RenderSession {
   }
 
   RenderReport Render(const scene::Scene& scene, const engine::RunObserver& recorder,
-                      const std::filesystem::path& out_dir,
+                      std::optional<double> reach_time, const std::filesystem::path& out_dir,
                       const RenderProgress& progress) const override {
     const auto* frames = dynamic_cast<const RunRecorder*>(&recorder);
     if (frames == nullptr) {
       throw std::logic_error("RenderSession::Render: the recorder was not made by MakeRecorder");
     }
-    return RenderRun(scene, *frames, meshes_, out_dir, progress);
+    return RenderRun(scene, *frames, meshes_, reach_time, out_dir, progress);
   }
 
  private:

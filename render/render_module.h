@@ -38,10 +38,11 @@ class RenderSession {
   // Throws config::ConfigError for a render configuration ValidateRenderOutput rejects.
   virtual std::unique_ptr<engine::RunObserver> MakeRecorder(const scene::Scene& scene) const = 0;
   // Renders the run `recorder` (made by this session) recorded into out_dir, as the
-  // scene's output.render says. Throws std::runtime_error when the context, a file or
+  // scene's output.render says; reach_time (s, RunMetrics::reach_time) bounds the default
+  // view region (scene::ViewRegion). Throws std::runtime_error when the context, a file or
   // ffmpeg fails.
   virtual RenderReport Render(const scene::Scene& scene, const engine::RunObserver& recorder,
-                              const std::filesystem::path& out_dir,
+                              std::optional<double> reach_time, const std::filesystem::path& out_dir,
                               const RenderProgress& progress) const = 0;
 };
 

@@ -12,6 +12,7 @@
 #include "render/renderer.h"
 #include "render/text_overlay.h"
 #include "render/video_encoder.h"
+#include "scene/view_region.h"
 
 namespace testbed::render {
 namespace {
@@ -112,33 +113,17 @@ WorldSnapshot NextSnapshot(const scene::Scene& scene, const std::vector<RunRecor
   return w;
 }
 
-Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
-  const double goal_ring = std::max(scene.goal.tolerance, 0.1);
-  Eigen::Vector2d lo = scene.goal.position.array() - goal_ring;
-  Eigen::Vector2d hi = scene.goal.position.array() + goal_ring;
-  lo = lo.cwiseMin(scene.start.head<2>());
-  hi = hi.cwiseMax(scene.start.head<2>());
-  double obstacle_reach = 0;  // largest footprint radius (m)
-  for (const scene::ObstacleConfig& o : scene.obstacles) {
-    obstacle_reach = std::max(obstacle_reach, scene::FootprintRadius(o.shape));
+Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+                          std::optional<double> reach_time) {
+  Eigen::Vector4d r;  // [x_min, x_max, y_min, y_max]
+  if (scene.output.render.region) {
+    r = *scene.output.render.region;
+  } else {
+    scene::ViewRegion view(scene, reach_time);
+    for (const RunRecorder::Frame& f : frames) view.Add(f.time, f.state.head<2>(), f.obstacles);
+    r = view.Region();
   }
-  // A diverged run could reach astronomic (or non-finite) positions: such samples are
-  // left out, and the rectangle is capped, so that the frame stays drawable.
-  constexpr double kLimit = 1e4;  // m
-  const auto usable = [](const Eigen::Vector2d& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() < kLimit; };
-  for (const RunRecorder::Frame& f : frames) {
-    if (usable(f.state.head<2>())) {
-      lo = lo.cwiseMin(f.state.head<2>());
-      hi = hi.cwiseMax(f.state.head<2>());
-    }
-    for (const Eigen::Vector2d& o : f.obstacles) {
-      if (!usable(o)) continue;
-      lo = lo.cwiseMin((o.array() - obstacle_reach).matrix());
-      hi = hi.cwiseMax((o.array() + obstacle_reach).matrix());
-    }
-  }
-  const double margin = 0.5 + scene.robot.body.length;
-  return {lo.x() - margin, lo.y() - margin, hi.x() + margin, hi.y() + margin};
+  return {r[0], r[2], r[1], r[3]};
 }
 
 namespace {
@@ -155,12 +140,13 @@ void PrepareOutputDir(const config::RenderOutputConfig& rc, const fs::path& out_
   }
 }
 
-RenderConfig RenderConfigFor(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames) {
+RenderConfig RenderConfigFor(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+                             std::optional<double> reach_time) {
   const config::RenderOutputConfig& rc = scene.output.render;
   RenderConfig config;
   config.width = rc.width;
   config.height = rc.height;
-  config.bounds = RunBounds(scene, frames);
+  config.bounds = RunBounds(scene, frames, reach_time);
   config.camera = rc.camera;
   if (rc.eye && rc.target) {
     config.eye = *rc.eye;
@@ -252,12 +238,12 @@ std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& 
 }
 
 RenderReport RenderRun(const scene::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
-                       const fs::path& out_dir, const RenderProgress& progress) {
+                       std::optional<double> reach_time, const fs::path& out_dir, const RenderProgress& progress) {
   const config::RenderOutputConfig& rc = scene.output.render;
   const std::vector<RunRecorder::Frame>& frames = recorder.frames();
   PrepareOutputDir(rc, out_dir);
   const std::unique_ptr<GlContext> context = CreateOsMesaContext();
-  Renderer renderer(RenderConfigFor(scene, frames), scene, meshes, context.get());
+  Renderer renderer(RenderConfigFor(scene, frames, reach_time), scene, meshes, context.get());
   std::optional<TextOverlay> overlay;
   std::optional<OverlayLayout> layout;
   RenderReport report;

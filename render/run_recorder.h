@@ -65,9 +65,11 @@ WorldSnapshot NextSnapshot(const scene::Scene& scene, const std::vector<RunRecor
 // Appends frame f's robot and obstacle positions to w's trails.
 void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w);
 
-// World rectangle (xmin, ymin, xmax, ymax, m) holding the start, goal, every recorded
-// robot and obstacle position, with a margin for the bodies.
-Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames);
+// World rectangle (xmin, ymin, xmax, ymax, m) the cameras frame: output.render.region,
+// else scene::ViewRegion of the frames, with obstacles until reach_time (s: when the robot
+// first reached the goal, RunMetrics::reach_time; none: the whole run).
+Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
+                          std::optional<double> reach_time);
 
 // Where the overlay (t, v, a, ω) goes: one line at 18 px when it fits, else two lines at
 // the largest size (≤ 18 px) that fits the width; none below kMinOverlayWidth.
@@ -82,11 +84,12 @@ struct OverlayLayout {
 std::optional<OverlayLayout> FitOverlay(int width, const std::filesystem::path& font = DefaultOverlayFont());
 
 // Renders every recorded frame with the scene's output.render settings into out_dir:
-// frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4. `progress`
+// frames/frame_NNNNNN.png (all, every n-th, or the last) and video.mp4; reach_time as for
+// RunBounds. `progress`
 // (optional) is called after each frame with (done, total). Throws std::runtime_error
 // when the context, a mesh, a file or ffmpeg fails.
 RenderReport RenderRun(const scene::Scene& scene, const RunRecorder& recorder, const MeshLibrary& meshes,
-                       const std::filesystem::path& out_dir,
+                       std::optional<double> reach_time, const std::filesystem::path& out_dir,
                        const RenderProgress& progress = nullptr);
 
 }  // namespace testbed::render

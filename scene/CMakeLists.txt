@@ -10,5 +10,6 @@ testbed_add_library(scene
   scene_loader.cpp
   canonical_scene.cpp
   valid_scene.cpp
-  law_loader.cpp)
+  law_loader.cpp
+  view_region.cpp)
 target_link_libraries(testbed_scene PUBLIC testbed_controllers testbed_config testbed_common)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "config/schema.h"
+#include "config/view_region_config.h"
 
 namespace testbed::scene {
 
@@ -26,12 +27,18 @@ const MapSchema<PlotOutputConfig>& SchemaOf(Tag<PlotOutputConfig>) {
               .items = "plot formats"})
       .Field("unwrap_heading", &P::unwrap_heading,
              {.doc = "θ in the `state` figure as simulated (continuous across ±π) instead of wrapped to (−π, π]",
-              .omit_default = true});
+              .omit_default = true})
+      .Field("region", &P::region,
+             {.unit = "m",
+              .doc = "the area the `route` figure shows (default: the robot's path, start and goal, and every "
+                     "obstacle until the robot first reaches the goal, plus 10% all round)",
+              .shape = "[x_min, x_max, y_min, y_max]"});
   return schema;
 }
 
 MaybeIssue ValidatePlotOutput(const PlotOutputConfig& p) {
   if (MaybeIssue issue = SchemaOf(Tag<PlotOutputConfig>{}).Check(p)) return issue;
+  if (MaybeIssue issue = config::ValidateRegion(p.region, "region")) return issue;
   if (p.formats.empty()) return config::Issue("formats", "name at least one plot format (png, svg, pdf)");
   for (size_t i = 0; i < p.formats.size(); ++i) {
     if (std::find(p.formats.begin(), p.formats.begin() + static_cast<long>(i), p.formats[i]) !=

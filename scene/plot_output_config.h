@@ -5,6 +5,8 @@
 // printed by `testbed schema` and in docs/scene-format.md.
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "config/config_issue.h"
@@ -25,6 +27,7 @@ struct PlotOutputConfig {
   double font_size = 10;
   std::vector<PlotFormat> formats = {PlotFormat::kPng, PlotFormat::kSvg, PlotFormat::kPdf};
   bool unwrap_heading = false;  // θ as simulated (continuous) instead of wrapped to (−π, π]
+  std::optional<Eigen::Vector4d> region;  // the route's [x_min, x_max, y_min, y_max] (m); none: ViewRegion
 };
 
 const config::MapSchema<PlotOutputConfig>& SchemaOf(config::Tag<PlotOutputConfig>);

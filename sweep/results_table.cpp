@@ -25,6 +25,9 @@ std::string Bool(bool b) { return b ? "true" : "false"; }
 
 }  // namespace
 
+std::string LimitStepsColumn(const std::string& limit) { return "limit_" + limit + "_steps"; }
+std::string LimitWorstColumn(const std::string& limit) { return "limit_" + limit + "_worst"; }
+
 const char* OutcomeName(Outcome outcome) { return kOutcomeNames[static_cast<int>(outcome)]; }
 
 std::optional<Outcome> OutcomeFromName(std::string_view name) {
@@ -68,20 +71,29 @@ const std::vector<MetricColumn>& FixedBefore() {
 
 const std::vector<MetricColumn>& FixedAfter() {
   using K = CellKind;
-  static const std::vector<MetricColumn> columns = {
-      {"control_steps", K::kCount, true},
-      {"saturated_steps", K::kCount, true},
-      {"max_tilt", K::kNumber, true},
-      {"simulated_time", K::kNumber, true},
-      {"stopped_early", K::kBool, true},
-      // The safety filter's (empty cells without one).
-      {"filter_barrier_active_steps", K::kCount, false},
-      {"filter_input_bound_active_steps", K::kCount, false},
-      {"filter_limit_active_steps", K::kCount, false},
-      {"filter_slack_steps", K::kCount, false},
-      {"filter_max_slack", K::kNumber, false},
-      {"filter_min_barrier", K::kNumber, false},
-      {"filter_failures", K::kCount, false}};
+  static const std::vector<MetricColumn> columns = [] {
+    std::vector<MetricColumn> c = {{"control_steps", K::kCount, true},
+                                   {"saturated_steps", K::kCount, true},
+                                   {"max_tilt", K::kNumber, true},
+                                   {"simulated_time", K::kNumber, true},
+                                   {"stopped_early", K::kBool, true}};
+    // Per limit (metrics.json's `limits`): the control steps that broke it and the worst
+    // |value| while broken (0 if never).
+    for (int i = 0; i < engine::kLimitCount; ++i) {
+      const std::string name = engine::LimitName(static_cast<engine::Limit>(i));
+      c.push_back({LimitStepsColumn(name), K::kCount, true});
+      c.push_back({LimitWorstColumn(name), K::kNumber, true});
+    }
+    // The safety filter's (empty cells without one).
+    for (const char* name : {"filter_barrier_active_steps", "filter_input_bound_active_steps",
+                             "filter_limit_active_steps", "filter_slack_steps"}) {
+      c.push_back({name, K::kCount, false});
+    }
+    c.push_back({"filter_max_slack", K::kNumber, false});
+    c.push_back({"filter_min_barrier", K::kNumber, false});
+    c.push_back({"filter_failures", K::kCount, false});
+    return c;
+  }();
   return columns;
 }
 
@@ -133,6 +145,10 @@ std::vector<std::string> MetricCells(const engine::RunMetrics& m, const std::vec
   for (const std::string& c : {std::to_string(m.control_steps), std::to_string(m.saturated_steps),
                                Number(m.max_tilt), Number(m.simulated_time), Bool(m.stopped_early)}) {
     cells.push_back(c);
+  }
+  for (const engine::LimitRecord& limit : m.limits) {
+    cells.push_back(std::to_string(limit.control_steps));
+    cells.push_back(Number(limit.worst));
   }
   const std::optional<engine::FilterMetrics>& f = m.filter;
   if (!f) {

@@ -43,6 +43,11 @@ struct MetricColumn {
 std::vector<MetricColumn> MetricColumnKinds(const std::vector<std::string>& law);
 std::vector<std::string> MetricColumns(const std::vector<std::string>& law);  // their names
 
+// The columns of one limit of admissibility (engine::LimitName: a, omega, v, phi): the
+// control steps that broke it, and the worst |value| while broken (its unit).
+std::string LimitStepsColumn(const std::string& limit);  // "limit_<limit>_steps"
+std::string LimitWorstColumn(const std::string& limit);  // "limit_<limit>_worst"
+
 // The cells of MetricColumns(law) for a run's metrics.
 std::vector<std::string> MetricCells(const engine::RunMetrics& metrics, const std::vector<std::string>& law);
 

@@ -3,12 +3,15 @@
 #include "controllers/riccati_diagnostics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "common/plural.h"
+#include "engine/metrics.h"
 #include "math/quantile.h"
+#include "sweep/results_table.h"
 
 namespace testbed::sweep {
 namespace {
@@ -28,6 +31,9 @@ struct Tally {
   std::int64_t riccati = 0;       // runs with a Riccati failure
   std::int64_t claim = 0;         // success with admissible inputs
   std::vector<double> reach, clearance;
+  // Per limit (engine::Limit order): the runs that broke it and their worst |value|s.
+  std::array<std::int64_t, engine::kLimitCount> broken{};
+  std::array<std::vector<double>, engine::kLimitCount> worst;
   // Runs with a safety filter: those that needed the slack or had an unsolved QP, and
   // their barrier-active steps and smallest barrier values.
   std::int64_t filtered = 0, slack = 0, filter_failed = 0;
@@ -40,6 +46,7 @@ struct Columns {
   std::optional<size_t> riccati;  // a method's law solves Riccati equations
   size_t barrier_active, slack, min_barrier, filter_failures;
   std::vector<size_t> groups, grid;
+  std::array<size_t, engine::kLimitCount> limit_steps{}, limit_worst{};
 };
 
 Columns ColumnsOf(const SweepManifest& m, const ResultsTable& t) {
@@ -48,6 +55,11 @@ Columns ColumnsOf(const SweepManifest& m, const ResultsTable& t) {
             t.Column("filter_slack_steps"), t.Column("filter_min_barrier"), t.Column("filter_failures"), {}, {}};
   for (const std::string& g : m.groups) c.groups.push_back(t.Column(g));
   for (const std::string& g : m.grid) c.grid.push_back(t.Column(g));
+  for (int i = 0; i < engine::kLimitCount; ++i) {
+    const std::string name = engine::LimitName(static_cast<engine::Limit>(i));
+    c.limit_steps[static_cast<size_t>(i)] = t.Column(LimitStepsColumn(name));
+    c.limit_worst[static_cast<size_t>(i)] = t.Column(LimitWorstColumn(name));
+  }
   return c;
 }
 
@@ -64,6 +76,11 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
     t->riccati += row[*c.riccati] != "0";
   }
   t->claim += outcome == Outcome::kSuccess && admissible;
+  for (size_t i = 0; i < c.limit_steps.size(); ++i) {
+    if (row[c.limit_steps[i]] == "0") continue;
+    ++t->broken[i];
+    if (const auto v = FiniteCell(row[c.limit_worst[i]])) t->worst[i].push_back(*v);
+  }
   if (const auto v = FiniteCell(row[c.reach])) t->reach.push_back(*v);
   if (const auto v = FiniteCell(row[c.clearance])) t->clearance.push_back(*v);
   if (row[c.slack].empty()) return;  // no safety filter
@@ -103,6 +120,18 @@ Json TallyJson(const Tally& t) {
   j["collision_rate"] = Rate(t.outcomes[static_cast<size_t>(Outcome::kCollision)], t.runs);
   j["claim_rate"] = Rate(t.claim, t.runs);
   j["inadmissible_rate"] = Rate(t.inadmissible, t.with_metrics);
+  Json limits;
+  for (int i = 0; i < engine::kLimitCount; ++i) {
+    const auto k = static_cast<size_t>(i);
+    std::vector<double> worst = t.worst[k];
+    std::sort(worst.begin(), worst.end());
+    limits[engine::LimitName(static_cast<engine::Limit>(i))] = {
+        {"runs_broken", t.broken[k]},
+        {"rate", Rate(t.broken[k], t.with_metrics)},
+        {"worst_p50", NumberOrNull(math::Quantile(worst, 0.5))},
+        {"worst_max", worst.empty() ? Json(nullptr) : Json(worst.back())}};
+  }
+  j["limits"] = limits;
   // Null where runs ran and none of their laws solves Riccati equations (pure pursuit, a
   // plug-in); 0 where nothing ran, as ever.
   j["riccati_failure_rate"] =
@@ -234,6 +263,34 @@ Json Summarize(const SweepManifest& m, const ResultsTable& t) {
   return j;
 }
 
+namespace {
+
+// "METHOD: limits broken: a in 100.0% of runs (worst p50 18.2 m/s^2, max 145 m/s^2), ..."
+// for a method with an inadmissible run; empty otherwise.
+std::string LimitsLine(const Json& e) {
+  if (!e.contains("limits")) return "";
+  std::string parts;
+  for (int i = 0; i < engine::kLimitCount; ++i) {
+    const auto limit = static_cast<engine::Limit>(i);
+    const Json& l = e["limits"][engine::LimitName(limit)];
+    if (l["runs_broken"].get<long long>() == 0) continue;
+    const auto value = [unit = engine::LimitUnit(limit)](const Json& v) {
+      if (!v.is_number()) return std::string("-");
+      char b[48];
+      std::snprintf(b, sizeof b, "%.3g %s", v.get<double>(), unit);
+      return std::string(b);
+    };
+    char part[192];
+    std::snprintf(part, sizeof part, "%s%s in %.1f%% of runs (worst p50 %s, max %s)", parts.empty() ? "" : ", ",
+                  engine::LimitName(limit), 100.0 * l["rate"].get<double>(), value(l["worst_p50"]).c_str(),
+                  value(l["worst_max"]).c_str());
+    parts += part;
+  }
+  return parts.empty() ? "" : e["method"].get<std::string>() + ": limits broken: " + parts + "\n";
+}
+
+}  // namespace
+
 std::string SummaryText(const Json& s) {
   std::string out;
   char line[512];
@@ -288,6 +345,7 @@ std::string SummaryText(const Json& s) {
     }
     out += "\n";
   }
+  for (const Json& e : s["methods"]) out += LimitsLine(e);
   for (const Json& e : s["methods"]) {
     if (!e.contains("safety_filter")) continue;
     const Json& f = e["safety_filter"];

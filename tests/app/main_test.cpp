@@ -329,6 +329,24 @@ TEST(Cli, OverlayDrawsSeveralRunsFromTheirDirectories) {
   EXPECT_NE(route.find("robot (fixed-near-goal-ppf)"), std::string::npos);
   EXPECT_NE(route.find("contact point (fixed-near-goal-ppf)"), std::string::npos);  // read from metrics.json
   EXPECT_NE(route.find("overlay of 2 runs"), std::string::npos);
+  // trajectory.csv's last row, the run's end (empty input cells), is read back and drawn.
+  const std::string traj = Slurp(out / "fixed-near-goal-ppf" / "trajectory.csv");
+  const std::string last_row = traj.substr(traj.rfind('\n', traj.size() - 2) + 1);
+  ASSERT_NE(last_row.find(",,,,"), std::string::npos) << last_row;
+  const std::string series = Slurp(out / "both" / "run_1.dat");
+  const std::string last_point = series.substr(series.rfind('\n', series.size() - 2) + 1);
+  EXPECT_EQ(last_point.substr(0, last_point.find(' ')), last_row.substr(0, last_row.find(',')));
+  EXPECT_NE(last_point.find(" nan nan nan nan "), std::string::npos) << last_point;
+
+  // An end row that is not the last: bad input naming the row.
+  fs::copy(out / "fixed-near-goal-ppf", out / "two-ends", fs::copy_options::recursive);
+  {
+    std::ofstream(out / "two-ends" / "trajectory.csv", std::ios::app) << last_row;
+  }
+  const Result two = RunCli("overlay " + (out / "two-ends").string() + " --out " + (out / "bad").string());
+  EXPECT_EQ(two.code, 2) << two.out;
+  EXPECT_NE(two.out.find("empty input cells, which only the last row (the run's end) may have"), std::string::npos)
+      << two.out;
 
   // Not a run directory, or one without its trajectory: bad input, nothing written.
   const Result bad = RunCli("overlay " + out.string() + " --out " + (out / "bad").string());

@@ -57,5 +57,27 @@ TEST(MetricsAccumulator, WithinEveryLimitIsAdmissible) {
   EXPECT_STREQ(LimitUnit(Limit::kAccel), "m/s^2");
 }
 
+// The measured φ may pass max_steer by kDynamicSteerTolerance on the dynamic plant (its
+// joint limit is soft) and by nothing on the kinematic one; the speed has no tolerance on
+// either, and the tolerance is reported with its limit.
+TEST(MetricsAccumulator, TheSteeringAngleHasATolerance1e3RadOnTheDynamicPlantOnly) {
+  const auto steer_broken = [](scene::PlantType plant, double past, Limit limit) {
+    scene::Scene scene;
+    scene.plant = plant;
+    MetricsAccumulator acc(scene);
+    StateVector s(0, 0, 0, 0, scene.robot.max_steer + past);
+    if (limit == Limit::kSpeed) s = StateVector(0, 0, 0, scene.robot.max_speed + past, 0);
+    acc.OnState(0.0, s, InputVector::Zero());
+    acc.OnControl(InputVector::Zero(), false, false);
+    const RunMetrics m = acc.Finish();
+    return std::pair{m.limits[static_cast<int>(limit)].control_steps > 0, m.limits[static_cast<int>(limit)].tolerance};
+  };
+  EXPECT_EQ(kDynamicSteerTolerance, 1e-3);
+  EXPECT_EQ(steer_broken(scene::PlantType::kDynamic, 0.9e-3, Limit::kSteer), std::pair(false, 1e-3));
+  EXPECT_EQ(steer_broken(scene::PlantType::kDynamic, 1.1e-3, Limit::kSteer), std::pair(true, 1e-3));
+  EXPECT_EQ(steer_broken(scene::PlantType::kKinematic, 1e-6, Limit::kSteer), std::pair(true, 0.0));
+  EXPECT_EQ(steer_broken(scene::PlantType::kDynamic, 1e-6, Limit::kSpeed), std::pair(true, 0.0));
+}
+
 }  // namespace
 }  // namespace testbed::engine

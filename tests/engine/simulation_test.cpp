@@ -8,6 +8,8 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/kinematic_plant.h"
+
 
 namespace testbed::engine {
 namespace {
@@ -77,6 +79,37 @@ TEST(Simulation, StopOnCollisionEndsTheRun) {
   ASSERT_TRUE(r.metrics.collision);
   EXPECT_TRUE(r.metrics.stopped_early);
   EXPECT_NEAR(r.metrics.simulated_time, r.metrics.collisions.front().time, 1.5e-3);
+}
+
+// The run's end is the state at t = duration: the last control step's state carried by its
+// applied input over that control period's physics steps, exactly (kinematic plant).
+TEST(Simulation, TheEndIsTheStateAtTheDurationAfterTheLastHeldInput) {
+  scene::Scene scene = StraightRun(0.4, controllers::PpfCost{});
+  scene.duration = 2.0;
+  const RunResult r = RunScene(scene);
+  ASSERT_TRUE(r.end.has_value());
+  EXPECT_EQ(r.end->time, 2.0);
+  EXPECT_EQ(r.trajectory.back().time, 1.99);
+  KinematicPlantState state{0, r.trajectory.back().state};
+  const KinematicPlantModel model{scene.robot.wheelbase, scene.robot.max_steer, scene.dt};
+  for (int k = 0; k < 10; ++k) StepKinematic(model, r.trajectory.back().applied, &state);
+  EXPECT_EQ(r.end->state, state.s);
+  EXPECT_TRUE(r.end->commanded.array().isNaN().all());
+  EXPECT_TRUE(r.end->applied.array().isNaN().all());
+  EXPECT_TRUE(r.end->law_values.empty());
+  ASSERT_EQ(r.end->obstacles.size(), 1u);
+  EXPECT_EQ(r.end->obstacles[0], Eigen::Vector2d(3, 0.4));
+  EXPECT_EQ(r.end->clearances.size(), 1u);
+}
+
+// A run that stopped before its duration has no end: its last state is the last control
+// step's (the metrics keep when it stopped).
+TEST(Simulation, ARunStoppedEarlyHasNoEnd) {
+  scene::Scene scene = StraightRun(0.0, controllers::NoCost{});
+  scene.stop_on_collision = true;
+  const RunResult r = RunScene(scene);
+  ASSERT_TRUE(r.metrics.stopped_early);
+  EXPECT_FALSE(r.end.has_value());
 }
 
 TEST(Simulation, InputIsHeldBetweenControlSteps) {

@@ -12,8 +12,11 @@
 #include <vector>
 
 #include "controllers/bicycle_model.h"
+#include "controllers/robot_geometry.h"
 #include "engine/simulation.h"
+#include "scene/robot_config.h"
 #include "scene/scene_loader.h"
+#include "scene/view_region.h"
 
 namespace testbed::outputs {
 namespace {
@@ -33,9 +36,11 @@ std::vector<double> Column(const std::string& text, int column) {
 
 using engine::ControlSample;
 
-// A run whose heading turns steadily through 0.3 rad per sample: past ±π several times.
+// A run whose heading turns steadily through 0.3 rad per sample: past ±π several times
+// (its end, whose heading would not follow, left out).
 engine::RunResult Turning(const scene::Scene& scene) {
   engine::RunResult r = engine::RunScene(scene);
+  r.end.reset();
   for (size_t k = 0; k < r.trajectory.size(); ++k) {
     r.trajectory[k].state[controllers::kTheta] = 0.3 * static_cast<double>(k) - 1.0;
   }
@@ -73,6 +78,57 @@ TEST(PlotData, HeadingIsWrappedWithItsLineBrokenAtEachWrap) {
   for (size_t i = 0; i < unwrapped.size(); ++i) EXPECT_EQ(unwrapped[i], r.trajectory[i].state[controllers::kTheta]);
 }
 
+// The figures draw a run to its end (t = duration): the last row of run_0.dat is the end's
+// state with NaN inputs (undrawn), the last outline is the body there, and the marks reach
+// that instant.
+TEST(PlotData, ARunIsDrawnToItsEnd) {
+  const scene::Scene scene =
+      scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf-cbf.yaml");
+  const engine::RunResult r = engine::RunScene(scene);
+  ASSERT_TRUE(r.end.has_value());
+  const PlotData data = MakePlotData(scene, {{"kinematic", &r}});
+  const std::string series = data.File("run_0.dat");
+  const std::vector<double> t = Column(series, 1), x = Column(series, 2), a_cmd = Column(series, 7);
+  ASSERT_EQ(t.size(), r.trajectory.size() + 1);
+  EXPECT_EQ(t.back(), scene.duration);
+  EXPECT_EQ(x.back(), r.end->state[controllers::kX]);
+  EXPECT_TRUE(std::isnan(a_cmd.back()));
+  EXPECT_FALSE(std::isnan(a_cmd[a_cmd.size() - 2]));
+  // robot_0.dat: the outline at the start, two blank lines, the outline at the end, whose
+  // first corner is the body's front left one at the end's pose.
+  const std::string outlines = data.File("robot_0.dat");
+  std::istringstream corner(outlines.substr(outlines.find("\n\n\n") + 3));
+  double cx = 0, cy = 0;
+  corner >> cx >> cy;
+  const controllers::RobotGeometry g = scene::GeometryOf(scene.robot);
+  const double th = r.end->state[controllers::kTheta];
+  const Eigen::Vector2d centre =
+      r.end->state.head<2>() + controllers::BodyCentreInAxleFrame(g).x() * Eigen::Vector2d(std::cos(th), std::sin(th));
+  const Eigen::Vector2d front_left =
+      centre + Eigen::Vector2d(std::cos(th) * g.body_length / 2 - std::sin(th) * g.body_width / 2,
+                               std::sin(th) * g.body_length / 2 + std::cos(th) * g.body_width / 2);
+  EXPECT_NEAR(cx, front_left.x(), 1e-12);
+  EXPECT_NEAR(cy, front_left.y(), 1e-12);
+}
+
+// The route shows output.plots.region when given, else the run's ViewRegion (its obstacles
+// until the robot first reached the goal).
+TEST(PlotData, TheRouteShowsTheRegionKeyOrTheRunUntilTheGoalWasReached) {
+  scene::Scene scene =
+      scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf-cbf.yaml");
+  const engine::RunResult r = engine::RunScene(scene);
+  ASSERT_TRUE(r.metrics.reach_time.has_value());
+  scene::ViewRegion view(scene, r.metrics.reach_time);
+  for (const ControlSample& s : r.trajectory) view.Add(s.time, s.state.head<2>(), s.obstacles);
+  view.Add(r.end->time, r.end->state.head<2>(), r.end->obstacles);
+  const Eigen::Vector4d expected = view.Region();
+  const Extent route = MakePlotData(scene, {{"kinematic", &r}}).route;
+  EXPECT_EQ(Eigen::Vector4d(route.x0, route.x1, route.y0, route.y1), expected);
+  scene.output.plots.region = Eigen::Vector4d(-1, 2, -3, 4);
+  const Extent fixed = MakePlotData(scene, {{"kinematic", &r}}).route;
+  EXPECT_EQ(Eigen::Vector4d(fixed.x0, fixed.x1, fixed.y0, fixed.y1), Eigen::Vector4d(-1, 2, -3, 4));
+}
+
 // The quoted labels of a marks file, in order.
 std::vector<std::string> Labels(const std::string& text) {
   std::vector<std::string> labels;
@@ -88,6 +144,7 @@ TEST(PlotData, TimeMarksFallAtTheSameInstantsOnTheRobotAndTheObstacles) {
   const scene::Scene scene =
       scene::LoadScene(std::string(TESTBED_SOURCE_DIR) + "/scenes/paper/constant-velocity-ppf.yaml");
   engine::RunResult r = engine::RunScene(scene);
+  r.end.reset();  // the control samples alone, moved below
   const double period = scene.control_period;
   ASSERT_NEAR(r.trajectory.back().time, scene.duration - period, 1e-9);
   ASSERT_GT(scene.duration - period, 8.0);

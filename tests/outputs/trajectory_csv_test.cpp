@@ -46,11 +46,11 @@ Table Read(const std::string& csv) {
   return t;
 }
 
-// check(cells, sample) for every row, with the run's sample of that row.
+// check(cells, sample) for every control step's row, with the run's sample of that row.
 template <class Check>
 void ForEachRow(const Table& t, const engine::RunResult& r, Check check) {
-  ASSERT_EQ(t.rows.size(), r.trajectory.size());
-  for (size_t row = 0; row < t.rows.size(); ++row) {
+  ASSERT_EQ(t.rows.size(), r.trajectory.size() + (r.end ? 1 : 0));
+  for (size_t row = 0; row < r.trajectory.size(); ++row) {
     ASSERT_EQ(t.rows[row].size(), t.header.size());
     check(t.rows[row], r.trajectory[row]);
   }
@@ -111,6 +111,28 @@ TEST(TrajectoryCsv, WithoutObstaclesTheClearanceCellIsEmpty) {
   ASSERT_LT(at, header.size());
   std::getline(in, line);
   EXPECT_EQ(Split(line)[at], "");
+}
+
+// The last row is the run's end, t = duration: the state and the obstacles' cells filled,
+// every input, law, filter and sensing cell empty, as many cells as the header.
+TEST(TrajectoryCsv, TheLastRowIsTheEndAtTheDurationWithEmptyInputCells) {
+  scene::Scene scene = TwoObstacles();
+  scene.controller.safety_filter = controllers::CbfFilterConfig{};
+  scene.sensing.obstacles.position_std = 0.05;
+  const engine::RunResult r = engine::RunScene(scene);
+  ASSERT_TRUE(r.end.has_value());
+  const Table t = Read(TrajectoryCsv(scene, r));
+  ASSERT_EQ(t.rows.size(), r.trajectory.size() + 1);
+  const std::vector<std::string>& last = t.rows.back();
+  ASSERT_EQ(last.size(), t.header.size());
+  EXPECT_EQ(last[t.Column("t")], "0.5");
+  EXPECT_EQ(std::strtod(last[t.Column("x")].c_str(), nullptr), r.end->state[0]);
+  EXPECT_EQ(std::strtod(last[t.Column("obstacle.q_x.clearance")].c_str(), nullptr), r.end->clearances[1]);
+  for (size_t c = t.Column("a_cmd"); c < t.Column("clearance"); ++c) EXPECT_EQ(last[c], "") << t.header[c];
+  for (size_t c = t.Column("obstacle.q_x.clearance") + 1; c < last.size(); ++c) {
+    EXPECT_EQ(last[c], "") << t.header[c];
+  }
+  EXPECT_NE(t.rows[t.rows.size() - 2][t.Column("a_cmd")], "");
 }
 
 TEST(TrajectoryCsv, TheSafetyFiltersColumnsComeOnlyWithAFilter) {

@@ -85,7 +85,8 @@ def test_reset_seeds_the_sensing_and_usage_errors_are_clear():
         *_, truncated, _ = env.step((0.0, 0.0))
     with pytest.raises(RuntimeError, match="has ended"):
         env.step((0.0, 0.0))
-    assert len(env.result().trajectory["t"]) == 50
+    assert len(env.result().trajectory["t"]) == 50 + 1  # the control steps and the end
+    assert env.result().trajectory["t"][-1] == 0.5
 
 
 def test_a_refused_seed_keeps_the_run_and_result_mid_run_says_it_stopped_early(tmp_path):

@@ -3,6 +3,7 @@ observation and gets everything a built-in law gets; its errors fail the run wit
 traceback and leave nothing written; the example plug-in's law in Python gives its
 trajectory.csv byte for byte."""
 import json
+import math
 import os
 from pathlib import Path
 
@@ -26,7 +27,10 @@ def test_the_scenes_own_law_writes_the_command_lines_bytes(tmp_path):
         assert result.metrics == metrics
         header = (tmp_path / "cli" / "trajectory.csv").read_text().splitlines()[0].split(",")
         assert list(result.trajectory) == header
-        assert len(result.trajectory["t"]) == metrics["control_steps"]
+        # One row per control step, then the run's end at t = duration with NaN inputs.
+        assert len(result.trajectory["t"]) == metrics["control_steps"] + 1
+        assert result.trajectory["t"][-1] == metrics["simulated_time"]
+        assert math.isnan(result.trajectory["a_cmd"][-1]) and not math.isnan(result.trajectory["a_cmd"][-2])
 
 
 def test_a_python_law_sees_the_observation_each_control_step():
@@ -49,7 +53,7 @@ def test_a_python_law_sees_the_observation_each_control_step():
     assert seen[-1]["time"] == pytest.approx(0.99)
     # The scene's CBF filter wraps the Python law as it wraps a built-in one.
     assert result.metrics["controller"] == "python" and result.metrics["callable"].endswith("law")
-    assert result.metrics["safety_filter"]["type"] == "cbf" and len(result.trajectory["cbf_rows"]) == 100
+    assert result.metrics["safety_filter"]["type"] == "cbf" and len(result.trajectory["cbf_rows"]) == 101
 
 
 def test_a_class_is_instantiated_per_run_and_diagnostics_are_columns(tmp_path):
@@ -69,7 +73,8 @@ def test_a_class_is_instantiated_per_run_and_diagnostics_are_columns(tmp_path):
     first = testbed.run(scene, controller=Counting, out=tmp_path / "a")
     testbed.run(scene, controller=Counting)
     assert Counting.made == 2
-    assert first.trajectory["python.count"].tolist() == list(range(1, 51))
+    assert first.trajectory["python.count"][:-1].tolist() == list(range(1, 51))
+    assert math.isnan(first.trajectory["python.count"][-1])  # the end: no control there
     header = (tmp_path / "a" / "trajectory.csv").read_text().splitlines()[0]
     assert "python.count" in header.split(",")
 

@@ -45,7 +45,7 @@ TEST(RunRecorder, OneFramePerPeriodIncludingTheStart) {
   EXPECT_EQ(w.trail.size(), 6u);
   EXPECT_EQ(w.obstacle_trails[0].size(), 6u);
   EXPECT_NEAR(w.obstacles[0].position.z(), 0.5, 1e-12);  // a 1 m cylinder stands on the ground
-  const Eigen::Vector4d b = RunBounds(scene, rec.frames());
+  const Eigen::Vector4d b = RunBounds(scene, rec.frames(), std::nullopt);
   for (const RunRecorder::Frame& f : rec.frames()) {
     EXPECT_TRUE(f.state[0] > b[0] && f.state[0] < b[2] && f.state[1] > b[1] && f.state[1] < b[3]);
   }
@@ -62,7 +62,7 @@ TEST(RunRecorder, IncrementalSnapshotsAndTrailsEqualFreshOnes) {
   RenderConfig config;
   config.width = 320;
   config.height = 240;
-  config.bounds = RunBounds(scene, rec.frames());
+  config.bounds = RunBounds(scene, rec.frames(), std::nullopt);
   config.assets = std::filesystem::path(TESTBED_SOURCE_DIR) / "assets";
   Renderer incremental(config, scene, context.get());
   WorldSnapshot w;
@@ -121,10 +121,26 @@ TEST(RunRecorder, BoundsIgnoreDivergedSamplesAndHoldObstacleBodies) {
   frames[0].obstacles = {{10.0, 0.0}};
   frames[1].state << 1e30, std::nan(""), 0, 0, 0;
   frames[1].obstacles = {{10.0, 0.0}};
-  const Eigen::Vector4d b = RunBounds(scene, frames);
+  const Eigen::Vector4d b = RunBounds(scene, frames, std::nullopt);
   EXPECT_TRUE(b.allFinite());
   EXPECT_GT(b[2], 12.0);  // obstacle centre 10 m plus its 2 m radius
   EXPECT_LT(b[2], 20.0);
+}
+
+// output.render.region fixes the cameras' rectangle (xmin, ymin, xmax, ymax); without it
+// the obstacles count until reach_time only.
+TEST(RunRecorder, BoundsAreTheRegionKeyOrTheRunUntilTheGoalWasReached) {
+  scene::Scene scene = ShortScene(scene::PlantType::kKinematic);
+  std::vector<RunRecorder::Frame> frames(2);
+  frames[0].state = controllers::StateVector::Zero();
+  frames[0].obstacles = {{1.0, 0.0}};
+  frames[1].time = 2.0;
+  frames[1].state = controllers::StateVector::Zero();
+  frames[1].obstacles = {{1.0, 40.0}};
+  EXPECT_GT(RunBounds(scene, frames, std::nullopt)[3], 40.0);
+  EXPECT_LT(RunBounds(scene, frames, 1.0)[3], 10.0);
+  scene.output.render.region = Eigen::Vector4d(-1, 2, -3, 4);
+  EXPECT_EQ(RunBounds(scene, frames, 1.0), Eigen::Vector4d(-1, -3, 2, 4));
 }
 
 // The scene's own rules for output.render.
@@ -158,9 +174,9 @@ TEST(RunRecorder, NamesAreDrawnBesideTheirObstacles) {
   engine::RunScene(scene, &rec);
   const MeshLibrary meshes = LoadMeshes(scene, {std::filesystem::path(TESTBED_SOURCE_DIR) / "assets"});
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("names_" + std::to_string(getpid()));
-  RenderRun(scene, rec, meshes, dir / "plain");
+  RenderRun(scene, rec, meshes, std::nullopt, dir / "plain");
   scene.output.render.names = true;
-  RenderRun(scene, rec, meshes, dir / "named");
+  RenderRun(scene, rec, meshes, std::nullopt, dir / "named");
   const auto read = [](const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

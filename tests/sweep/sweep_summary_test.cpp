@@ -3,9 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "engine/metrics.h"
+#include "sweep/results_table.h"
 
 namespace testbed::sweep {
 namespace {
+
+// The per-limit columns, every run within every limit (0 steps, worst 0).
+void WithinEveryLimit(ResultsTable* t) {
+  for (int i = 0; i < engine::kLimitCount; ++i) {
+    const std::string name = engine::LimitName(static_cast<engine::Limit>(i));
+    t->header.push_back(LimitStepsColumn(name));
+    t->header.push_back(LimitWorstColumn(name));
+    for (std::vector<std::string>& row : t->rows) row.insert(row.end(), {"0", "0"});
+  }
+}
 
 TEST(WilsonInterval, MatchesPublishedValues) {
   // Brown, Cai & DasGupta (2001), and the closed form: 0/10 → [0, 0.2775], 5/10 → [0.2366, 0.7634].
@@ -49,6 +63,7 @@ TEST(Summarize, CountsOutcomesPerMethodAndGroup) {
             {"1", "b", "kinematic", "", "-0.1", "true", "0", "40", "3", "-0.2", "0", "collision"},
             {"2", "a", "dynamic", "3", "0.25", "false", "2", "", "", "", "", "success"},
             {"3", "b", "dynamic", "", "", "true", "0", "", "", "", "", "error"}};
+  WithinEveryLimit(&t);
   const nlohmann::ordered_json s = Summarize(m, t);
   EXPECT_EQ(s["methods"][0]["method"], "a");
   EXPECT_EQ(s["methods"][0]["success_rate"], 1.0);
@@ -84,6 +99,7 @@ TEST(SummaryText, CountsAreSingularForOne) {
   t.rows = {{"0", "a", "0", "2", "0.5", "true", "0", "40", "3", "-0.2", "0", "success"},
             {"1", "b", "0", "2", "0.5", "true", "0", "40", "0", "0.1", "0", "success"},
             {"2", "b", "1", "", "-0.1", "true", "0", "40", "3", "-0.2", "0", "collision"}};
+  WithinEveryLimit(&t);
   const std::string text = SummaryText(Summarize(m, t));
   for (const std::string line : {"\na: 1 of 1 grid point meets the claim (success, admissible); best:",
                                  "\nb: 1 of 2 grid points meets the claim (success, admissible); best:",
@@ -91,6 +107,45 @@ TEST(SummaryText, CountsAreSingularForOne) {
                                  "\nb: safety filter needed its slack in 1 of 2 runs (50.0%), unsolved QP in 0;"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line << "\nin:\n" << text;
   }
+  EXPECT_EQ(text.find("limits broken"), std::string::npos) << text;
+}
+
+// Per limit, the runs that broke it, their share of the runs that ran, and the median and
+// largest of their worst values; a line per method that broke any.
+TEST(Summarize, ReportsWhichLimitsWereBrokenAndByHowMuch) {
+  SweepManifest m;
+  m.name = "s";
+  m.methods = {"a", "b"};
+  m.runs = 4;
+  ResultsTable t;
+  t.header = {"index", "method", "reach_time", "min_clearance", "admissible", "filter_barrier_active_steps",
+              "filter_slack_steps", "filter_min_barrier", "filter_failures", "outcome"};
+  t.rows = {{"0", "a", "2", "0.5", "false", "", "", "", "", "success"},
+            {"1", "a", "2", "0.5", "false", "", "", "", "", "success"},
+            {"2", "a", "", "", "", "", "", "", "", "error"},
+            {"3", "b", "2", "0.5", "true", "", "", "", "", "success"}};
+  WithinEveryLimit(&t);
+  t.rows[0][t.Column("limit_a_steps")] = "3";
+  t.rows[0][t.Column("limit_a_worst")] = "7.5";
+  t.rows[1][t.Column("limit_a_steps")] = "1";
+  t.rows[1][t.Column("limit_a_worst")] = "5.5";
+  t.rows[1][t.Column("limit_phi_steps")] = "2";
+  t.rows[1][t.Column("limit_phi_worst")] = "0.61";
+  const nlohmann::ordered_json s = Summarize(m, t);
+  const nlohmann::ordered_json& a = s["methods"][0]["limits"];
+  EXPECT_EQ(a["a"]["runs_broken"], 2);
+  EXPECT_EQ(a["a"]["rate"], 1.0);  // of the 2 runs that ran
+  EXPECT_EQ(a["a"]["worst_p50"], 6.5);
+  EXPECT_EQ(a["a"]["worst_max"], 7.5);
+  EXPECT_EQ(a["omega"]["runs_broken"], 0);
+  EXPECT_TRUE(a["omega"]["worst_p50"].is_null());
+  EXPECT_EQ(a["phi"]["rate"], 0.5);
+  const std::string text = SummaryText(s);
+  EXPECT_NE(text.find("\na: limits broken: a in 100.0% of runs (worst p50 6.5 m/s^2, max 7.5 m/s^2), "
+                      "phi in 50.0% of runs (worst p50 0.61 rad, max 0.61 rad)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("\nb: limits broken"), std::string::npos) << text;
 }
 
 }  // namespace

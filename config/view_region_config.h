@@ -1,0 +1,15 @@
+// A fixed area for a figure or a camera: output.plots.region and output.render.region,
+// [x_min, x_max, y_min, y_max] in m. Absent, each follows the run (scene::ViewRegion).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "config/config_issue.h"
+
+namespace testbed::config {
+
+// Finite, x_min < x_max and y_min < y_max; `key` names it in the issue.
+MaybeIssue ValidateRegion(const std::optional<Eigen::Vector4d>& region, const char* key);
+
+}  // namespace testbed::config
