@@ -4,8 +4,9 @@
 # finished one is only summarised again), and its summary.json, printed summary and PNG
 # figures are copied to docs/studies/<study>/. The raw results.csv stays in out/.
 #
-# usage: tools/studies.sh [paper-grid|random-methods|random-methods-dynamic|random-noise|random-latency|random-blind|all] [-j N]
+# usage: tools/studies.sh [paper-grid|paper-grid-point|random-methods|random-methods-dynamic|random-noise|random-latency|random-blind|all] [-j N]
 #   paper-grid              the ppf cost over the paper's open choices, 5 scenarios
+#   paper-grid-point        the same as a point robot (5 cm body and obstacle), seeing and blind
 #   random-methods          5 methods on 1,000 random scenarios, kinematic plant
 #   random-methods-dynamic  the first 200 of them on the dynamic plant
 #   random-noise            the 1,000 against obstacle-position noise (5 values of sigma)
@@ -20,8 +21,8 @@ study=all jobs=()
 while (($#)); do
   case $1 in
     -j) jobs=(-j "$2"); shift ;;
-    paper-grid | random-methods | random-methods-dynamic | random-noise | random-latency | random-blind | all) study=$1 ;;
-    -h | --help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    paper-grid | paper-grid-point | random-methods | random-methods-dynamic | random-noise | random-latency | random-blind | all) study=$1 ;;
+    -h | --help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "studies: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -47,6 +48,11 @@ run() {
 if [ "$study" = paper-grid ] || [ "$study" = all ]; then
   for scenario in constant-velocity constant-acceleration circular fixed-near-goal fixed-near-start; do
     run "scenes/sweeps/paper-$scenario-ppf-grid.yaml" "docs/studies/paper-grid/$scenario"
+  done
+fi
+if [ "$study" = paper-grid-point ] || [ "$study" = all ]; then
+  for scenario in constant-velocity constant-acceleration circular fixed-near-goal fixed-near-start; do
+    run "scenes/sweeps/paper-$scenario-ppf-point-grid.yaml" "docs/studies/paper-grid-point/$scenario"
   done
 fi
 if [ "$study" = random-methods ] || [ "$study" = all ]; then
