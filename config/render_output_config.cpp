@@ -38,7 +38,7 @@ const MapSchema<RenderOutputConfig>& SchemaOf(Tag<RenderOutputConfig>) {
       .Field("region", &R::region,
              {.unit = "m",
               .doc = "the area the top-down camera shows, and the perspective camera's default view over "
-                     "(default: as `output.plots.region`'s)",
+                     "(default: `output.plots.region`, else the same default); each side 1 mm to 1e5 m",
               .shape = "[x_min, x_max, y_min, y_max]", .when_key = "camera", .when = {"top_down", "perspective"}});
   return schema;
 }

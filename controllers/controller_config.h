@@ -2,7 +2,7 @@
 // of the cost shapings and the paper's LQR baseline, each with its weights Q and R and the
 // Riccati solver's acceptance thresholds; pure pursuit; or a plug-in) and the safety
 // filter. A new cost is one struct here, one evaluation in cost_shaping.cpp and one schema
-// entry in controller_config.cpp; a new law, README "Where a new thing goes".
+// entry in controller_config.cpp; a new law, docs/architecture.md "Where a new thing goes".
 // Units, bounds and meanings of the fields: the schema (controllers/controller_config.cpp),
 // printed by `testbed schema` and in docs/scene-format.md.
 #pragma once

@@ -35,8 +35,10 @@ struct LimitRecord {
 
 // The measured steering angle's tolerance on the dynamic plant (rad): Bullet's joint limit
 // is soft, so the angle passes the end-stop by about 1e-6 rad under load, which says
-// nothing about the controller. Every other limit, and φ on the kinematic plant (which
-// clamps φ to exactly φ_max), has tolerance 0.
+// nothing about the controller. 1e-3 rad (0.06°) leaves room for harder pushes against the
+// stop while staying far below any steering that matters (max_steer is 0.6 rad). Every
+// other limit, and φ on the kinematic plant (which clamps φ to exactly φ_max), has
+// tolerance 0.
 inline constexpr double kDynamicSteerTolerance = 1e-3;
 
 // The limits in a fixed order: a (m/s²), ω (rad/s), v (m/s), φ (rad).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -41,11 +42,12 @@ std::vector<std::string_view> Cells(std::string_view line) {
   }
 }
 
-double Number(std::string_view cell, const fs::path& file, size_t row) {
+double Number(std::string_view cell, std::string_view column, const fs::path& file, size_t row) {
   double v = 0;
   const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (r.ec != std::errc() || r.ptr != cell.data() + cell.size()) {
-    throw InputError(file.string() + ": row " + std::to_string(row) + ": '" + std::string(cell) + "' is not a number");
+    throw InputError(file.string() + ": row " + std::to_string(row) + ", column " + std::string(column) + ": '" +
+                     std::string(cell) + "' is not a number");
   }
   return v;
 }
@@ -76,21 +78,26 @@ void ReadTrajectory(const fs::path& file, const scene::Scene& scene, engine::Run
   size_t row = 1;
   while (std::getline(in, line)) {
     ++row;
-    if (run->end) {
-      throw InputError(file.string() + ": row " + std::to_string(row - 1) +
-                       ": empty input cells, which only the last row (the run's end) may have");
-    }
     const std::vector<std::string_view> cells = Cells(line);
     if (cells.size() != header.size()) {
       throw InputError(file.string() + ": row " + std::to_string(row) + " has " + std::to_string(cells.size()) +
                        " cells, the header " + std::to_string(header.size()));
     }
+    if (run->end) {
+      throw InputError(file.string() + ": row " + std::to_string(row - 1) +
+                       ": empty input cells, which only the last row (the run's end) may have");
+    }
+    const auto number = [&](size_t i) { return Number(cells[i], header[i], file, row); };
     engine::ControlSample s;
-    s.time = Number(cells[t], file, row);
-    for (int i = 0; i < 5; ++i) s.state[i] = Number(cells[state[static_cast<size_t>(i)]], file, row);
+    s.time = number(t);
+    for (int i = 0; i < 5; ++i) s.state[i] = number(state[static_cast<size_t>(i)]);
     for (const auto& [x, y, c] : obstacles) {
-      s.obstacles.emplace_back(Number(cells[x], file, row), Number(cells[y], file, row));
-      s.clearances.push_back(Number(cells[c], file, row));
+      s.obstacles.emplace_back(number(x), number(y));
+      s.clearances.push_back(number(c));
+    }
+    if (!samples.empty() && !(s.time > samples.back().time)) {
+      throw InputError(file.string() + ": row " + std::to_string(row) + ": t = " + std::string(cells[t]) +
+                       " s does not follow the row before");
     }
     if (cells[a_cmd].empty() && cells[w_cmd].empty() && cells[a].empty() && cells[w].empty()) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -98,18 +105,24 @@ void ReadTrajectory(const fs::path& file, const scene::Scene& scene, engine::Run
       run->end = std::move(s);
       continue;
     }
-    s.commanded = {Number(cells[a_cmd], file, row), Number(cells[w_cmd], file, row)};
-    s.applied = {Number(cells[a], file, row), Number(cells[w], file, row)};
+    s.commanded = {number(a_cmd), number(w_cmd)};
+    s.applied = {number(a), number(w)};
     samples.push_back(std::move(s));
   }
-  if (samples.empty()) throw InputError(file.string() + ": no rows");
+  if (samples.empty()) throw InputError(file.string() + ": no control step's row");
 }
 
-// The first contacts of metrics.json.
-void ReadCollisions(const fs::path& file, const scene::Scene& scene, engine::RunMetrics* m) {
+// What the figures need of metrics.json: the first contacts and the reach time.
+void ReadMetrics(const fs::path& file, const scene::Scene& scene, engine::RunMetrics* m) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(ReadAll(file));
+    const nlohmann::json& reach = j.at("reach_time");
+    if (!reach.is_null()) {
+      const double t = reach.get<double>();
+      if (!std::isfinite(t) || t < 0) throw InputError(file.string() + ": reach_time must be a time ≥ 0 s or null");
+      m->reach_time = t;
+    }
     for (const auto& c : j.at("collisions")) {
       engine::CollisionEvent e;
       e.time = c.at("time").get<double>();
@@ -138,7 +151,7 @@ RunOnDisk ReadRunDirectory(const fs::path& dir) {
     throw InputError((dir / kTrajectoryFile).string() + ": missing (the run was made with output.trajectory: false)");
   }
   ReadTrajectory(dir / kTrajectoryFile, run.scene, &run.result);
-  ReadCollisions(dir / kMetricsFile, run.scene, &run.result.metrics);
+  ReadMetrics(dir / kMetricsFile, run.scene, &run.result.metrics);
   return run;
 }
 

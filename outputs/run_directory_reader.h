@@ -13,7 +13,7 @@ namespace testbed::outputs {
 
 struct RunOnDisk {
   scene::Scene scene;
-  engine::RunResult result;  // trajectory (time, state, inputs, obstacles, clearances), collisions
+  engine::RunResult result;  // trajectory (time, state, inputs, obstacles, clearances) and its end, collisions, reach time
 };
 
 // Throws config::InputError naming the file when a file is missing, is not the testbed's

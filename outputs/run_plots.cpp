@@ -51,7 +51,8 @@ std::string FigureScript(const Scene& scene, const std::string& name, int width,
 // the key below (pixels).
 int RouteHeight(const Extent& e, int width) {
   const double aspect = (e.y1 - e.y0) / std::max(e.x1 - e.x0, 1e-9);
-  return std::clamp(static_cast<int>(std::lround(0.8 * width * aspect)) + 220, 300, 8000);
+  // Clamped as a double: a region of extreme aspect would overflow an int.
+  return static_cast<int>(std::lround(std::clamp(0.8 * width * aspect + 220, 300.0, 8000.0)));
 }
 
 std::string RouteBody(const Scene& scene, const std::vector<PlotRun>& runs, const PlotData& data) {

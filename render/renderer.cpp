@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/render_output_config.h"
+#include "config/view_region_config.h"
 #include "render/mesh.h"
 #include "render/mesh_library.h"
 
@@ -337,8 +338,9 @@ Renderer::Renderer(const RenderConfig& config, const scene::Scene& scene, const 
     : impl_(std::make_unique<Impl>()) {
   config::ThrowIfIssue("Renderer", config::ValidateImageSize(config.width, config.height));
   if (!config.bounds.allFinite() || !(config.bounds[2] > config.bounds[0] && config.bounds[3] > config.bounds[1]) ||
-      (config.bounds.tail<2>() - config.bounds.head<2>()).maxCoeff() > 1e5) {
-    throw std::invalid_argument("Renderer: bounds must be finite, at most 1e5 m wide, with xmax > xmin and ymax > ymin");
+      (config.bounds.tail<2>() - config.bounds.head<2>()).maxCoeff() > config::kMaxViewSide) {
+    throw std::invalid_argument("Renderer: bounds must be finite, at most config::kMaxViewSide wide, with xmax > xmin "
+                                "and ymax > ymin");
   }
   Impl& m = *impl_;
   m.config = config;

@@ -118,6 +118,8 @@ Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecord
   Eigen::Vector4d r;  // [x_min, x_max, y_min, y_max]
   if (scene.output.render.region) {
     r = *scene.output.render.region;
+  } else if (scene.output.plots.region) {  // the route figure's, as the docs promise
+    r = *scene.output.plots.region;
   } else {
     scene::ViewRegion view(scene, reach_time);
     for (const RunRecorder::Frame& f : frames) view.Add(f.time, f.state.head<2>(), f.obstacles);

@@ -31,7 +31,7 @@ const MapSchema<PlotOutputConfig>& SchemaOf(Tag<PlotOutputConfig>) {
       .Field("region", &P::region,
              {.unit = "m",
               .doc = "the area the `route` figure shows (default: the robot's path, start and goal, and every "
-                     "obstacle until the robot first reaches the goal, plus 10% all round)",
+                     "obstacle until the robot first reaches the goal, plus 10% all round); each side 1 mm to 1e5 m",
               .shape = "[x_min, x_max, y_min, y_max]"});
   return schema;
 }

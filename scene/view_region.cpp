@@ -3,17 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "config/view_region_config.h"
 #include "scene/obstacle_config.h"
 #include "scene/robot_config.h"
+#include "scene/scene_limits.h"
 
 namespace testbed::scene {
 
 namespace {
 
-constexpr double kFar = 1e4;      // m: beyond it a point is a diverged run's
-constexpr double kMargin = 0.1;   // of the larger side, all round
+constexpr double kMargin = 0.1;  // of the larger side, all round
 
-bool Usable(const Eigen::Vector2d& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() < kFar; }
+// Beyond the scene's coordinate range a point is a diverged run's.
+bool Usable(const Eigen::Vector2d& p) {
+  return p.allFinite() && p.cwiseAbs().maxCoeff() <= kCoordinateRange.hi;
+}
 
 }  // namespace
 
@@ -41,7 +45,14 @@ void ViewRegion::Add(double t, const Eigen::Vector2d& robot, const std::vector<E
 
 Eigen::Vector4d ViewRegion::Region() const {
   const double margin = kMargin * (hi_ - lo_).maxCoeff();
-  return {lo_.x() - margin, hi_.x() + margin, lo_.y() - margin, hi_.y() + margin};
+  Eigen::Vector2d lo = lo_.array() - margin, hi = hi_.array() + margin;
+  // Each side at most config::kMaxViewSide, about its centre: what the renderer can frame.
+  for (int i = 0; i < 2; ++i) {
+    const double half = std::min(hi[i] - lo[i], config::kMaxViewSide) / 2, centre = (lo[i] + hi[i]) / 2;
+    lo[i] = centre - half;
+    hi[i] = centre + half;
+  }
+  return {lo.x(), hi.x(), lo.y(), hi.y()};
 }
 
 }  // namespace testbed::scene

@@ -20,11 +20,12 @@ class ViewRegion {
   ViewRegion(const Scene& scene, std::optional<double> reach_time);
 
   // The poses at time t (s): the robot's rear-axle point and the obstacles' centres (m).
-  // A point that is not finite or lies beyond 1e4 m (a diverged run) is left out, so the
-  // region stays drawable.
+  // A point that is not finite or lies outside the scene's coordinate range (a diverged
+  // run) is left out.
   void Add(double t, const Eigen::Vector2d& robot, const std::vector<Eigen::Vector2d>& obstacles);
 
-  // [x_min, x_max, y_min, y_max] (m), the key's order.
+  // [x_min, x_max, y_min, y_max] (m), the key's order; each side at most
+  // config::kMaxViewSide (about its centre), so the renderer can frame it.
   Eigen::Vector4d Region() const;
 
  private:

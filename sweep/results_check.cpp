@@ -70,6 +70,23 @@ void CheckRow(const std::vector<std::string>& row, std::int64_t index, const Swe
   }
 }
 
+// Why a header is not the expected one: its first column that differs; the per-limit
+// columns came with testbed 0.1's admissibility report, so a file without them is older.
+std::string HeaderMismatch(const std::vector<std::string>& found, const std::vector<std::string>& expected) {
+  if (found.empty()) return "no header";
+  size_t k = 0;
+  while (k < found.size() && k < expected.size() && found[k] == expected[k]) ++k;
+  std::string why = k < expected.size()
+                        ? "column " + std::to_string(k + 1) + " is " + (k < found.size() ? Cell(found[k]) : "missing") +
+                              " where this sweep's results have " + Cell(expected[k])
+                        : "column " + std::to_string(k + 1) + " " + Cell(found[k]) + " is not one of this sweep's";
+  if (std::find(found.begin(), found.end(), "limit_a_steps") == found.end() &&
+      std::find(expected.begin(), expected.end(), "limit_a_steps") != expected.end()) {
+    why += " (no per-limit columns: written by an older testbed; run the sweep again into a new --out)";
+  }
+  return "another header than this sweep's: " + why;
+}
+
 }  // namespace
 
 ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::string& label) {
@@ -85,9 +102,7 @@ ResultsTable CheckResults(ResultsTable t, const SweepManifest& m, const std::str
     }
   }
   const std::vector<std::string> header = HeaderColumns(m.columns, law);
-  if (t.header != header) {
-    Refuse(label, 1, t.header.empty() ? "no header" : "another header than this sweep's (" + CsvLine(header).substr(0, 60) + "...)");
-  }
+  if (t.header != header) Refuse(label, 1, HeaderMismatch(t.header, header));
   const std::vector<MetricColumn> kinds = MetricColumnKinds(law);
   const auto rows = static_cast<std::int64_t>(t.rows.size());
   if (rows > m.shard_runs || (m.complete && rows != m.shard_runs)) {

@@ -73,11 +73,11 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
   t->inadmissible += !admissible;
   if (c.riccati && !row[*c.riccati].empty()) {
     ++t->with_riccati;
-    t->riccati += row[*c.riccati] != "0";
+    t->riccati += CountCell(row[*c.riccati]).value_or(0) > 0;
   }
   t->claim += outcome == Outcome::kSuccess && admissible;
   for (size_t i = 0; i < c.limit_steps.size(); ++i) {
-    if (row[c.limit_steps[i]] == "0") continue;
+    if (CountCell(row[c.limit_steps[i]]).value_or(0) == 0) continue;
     ++t->broken[i];
     if (const auto v = FiniteCell(row[c.limit_worst[i]])) t->worst[i].push_back(*v);
   }
@@ -85,8 +85,8 @@ void Add(const std::vector<std::string>& row, const Columns& c, Tally* t) {
   if (const auto v = FiniteCell(row[c.clearance])) t->clearance.push_back(*v);
   if (row[c.slack].empty()) return;  // no safety filter
   ++t->filtered;
-  t->slack += row[c.slack] != "0";
-  t->filter_failed += row[c.filter_failures] != "0";
+  t->slack += CountCell(row[c.slack]).value_or(0) > 0;
+  t->filter_failed += CountCell(row[c.filter_failures]).value_or(0) > 0;
   if (const auto v = FiniteCell(row[c.barrier_active])) t->barrier_active.push_back(*v);
   if (const auto v = FiniteCell(row[c.min_barrier])) t->min_barrier.push_back(*v);
 }

@@ -338,6 +338,18 @@ TEST(Cli, OverlayDrawsSeveralRunsFromTheirDirectories) {
   EXPECT_EQ(last_point.substr(0, last_point.find(' ')), last_row.substr(0, last_row.find(',')));
   EXPECT_NE(last_point.find(" nan nan nan nan "), std::string::npos) << last_point;
 
+  // One run overlaid alone shows the map of its own route figure: the obstacles until the
+  // robot first reached the goal (reach_time read back from metrics.json).
+  ASSERT_EQ(RunCli("run -q " + paper + "constant-velocity-ppf-cbf.yaml --out " + (out / "cbf").string()).code, 0);
+  ASSERT_EQ(RunCli("overlay -q " + (out / "cbf").string() + " --out " + (out / "cbf-alone").string()).code, 0);
+  const auto ranges = [](const std::string& gp) {
+    const size_t from = gp.find("set xrange");
+    return gp.substr(from, gp.find('\n', gp.find("set yrange")) - from);
+  };
+  const std::string own = Slurp(out / "cbf" / "plots" / "route.gp");
+  ASSERT_NE(own.find("set yrange"), std::string::npos);
+  EXPECT_EQ(ranges(Slurp(out / "cbf-alone" / "route.gp")), ranges(own));
+
   // An end row that is not the last: bad input naming the row.
   fs::copy(out / "fixed-near-goal-ppf", out / "two-ends", fs::copy_options::recursive);
   {
@@ -347,6 +359,14 @@ TEST(Cli, OverlayDrawsSeveralRunsFromTheirDirectories) {
   EXPECT_EQ(two.code, 2) << two.out;
   EXPECT_NE(two.out.find("empty input cells, which only the last row (the run's end) may have"), std::string::npos)
       << two.out;
+  // An end row with some input cells filled: the empty one is named.
+  {
+    std::ofstream(out / "two-ends" / "trajectory.csv", std::ios::trunc)
+        << traj.substr(0, traj.size() - last_row.size()) << std::string(last_row).replace(last_row.find(",,,,"), 4, ",1,,,");
+  }
+  const Result half = RunCli("overlay " + (out / "two-ends").string() + " --out " + (out / "bad").string());
+  EXPECT_EQ(half.code, 2) << half.out;
+  EXPECT_NE(half.out.find("column omega_cmd: '' is not a number"), std::string::npos) << half.out;
 
   // Not a run directory, or one without its trajectory: bad input, nothing written.
   const Result bad = RunCli("overlay " + out.string() + " --out " + (out / "bad").string());

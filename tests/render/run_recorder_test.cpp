@@ -139,6 +139,8 @@ TEST(RunRecorder, BoundsAreTheRegionKeyOrTheRunUntilTheGoalWasReached) {
   frames[1].obstacles = {{1.0, 40.0}};
   EXPECT_GT(RunBounds(scene, frames, std::nullopt)[3], 40.0);
   EXPECT_LT(RunBounds(scene, frames, 1.0)[3], 10.0);
+  scene.output.plots.region = Eigen::Vector4d(-5, 5, -5, 5);  // the route's, when render has none
+  EXPECT_EQ(RunBounds(scene, frames, 1.0), Eigen::Vector4d(-5, -5, 5, 5));
   scene.output.render.region = Eigen::Vector4d(-1, 2, -3, 4);
   EXPECT_EQ(RunBounds(scene, frames, 1.0), Eigen::Vector4d(-1, -3, 2, 4));
 }

@@ -486,6 +486,8 @@ std::vector<BadCase> BadCases() {
        "with x_min < x_max and y_min < y_max, found [0, 1, 3, 3] m"},
       {"RegionWithTheChaseCamera", H("output:\n  render: {camera: chase, region: [0, 1, 0, 1]}\n"), 5, 27,
        "output.render.region", "'region' is not used by camera 'chase'"},
+      {"HugeRenderRegion", H("output:\n  render: {region: [-1e6, 1e6, 0, 1]}\n"), 5, 20, "output.render.region",
+       "each side must be between 0.001 and 100000 m, found [-1e+06, 1e+06, 0, 1] m"},
       {"RegionOfThreeNumbers", H("output:\n  plots: {region: [0, 1, 0]}\n"), 5, 19, "output.plots.region",
        "4"},
       {"MissingChassisMesh", H("robot:\n  chassis_mesh: nope.obj\n"), 5, 17, "robot.chassis_mesh",

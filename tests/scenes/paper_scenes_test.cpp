@@ -1,6 +1,6 @@
 // Every paper scene exists for every method the paper compares there, loads, and runs
 // to its end on the kinematic and on the dynamic plant without numerical failure. Outcomes are reported
-// (README, metrics.json), not asserted: the paper's parameters are partly unknown.
+// (docs/paper.md, metrics.json), not asserted: the paper's parameters are partly unknown.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -466,6 +466,36 @@ TEST_F(MergeInputs, EveryNumberTheCheckAcceptsSummarises) {
   EXPECT_EQ(summary["all"]["min_clearance_m"]["count"].get<int>(), 5);  // 7 rows, nan and inf left out
 }
 
+// A header that differs names its first differing column; one without the per-limit
+// columns is an older testbed's.
+TEST_F(MergeInputs, AnotherHeaderNamesItsFirstDifferingColumn) {
+  // The results as an older testbed wrote them: without the limit_* columns, in every line
+  // (this sweep's cells hold no commas).
+  std::istringstream lines(Slurp(Shard(1) / kResultsName));
+  std::string older, line;
+  std::vector<bool> limit;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::istringstream split(line);
+    for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (limit.empty()) {
+      for (const std::string& c : cells) limit.push_back(c.rfind("limit_", 0) == 0);
+    }
+    std::string kept;
+    for (size_t k = 0; k < cells.size(); ++k) {
+      if (!limit[k]) kept += (kept.empty() && k == 0 ? "" : ",") + cells[k];
+    }
+    older += kept + "\n";
+  }
+  std::ofstream(Shard(1) / kResultsName, std::ios::trunc) << older;
+  EXPECT_NE(Refusal().find("another header than this sweep's: column "), std::string::npos) << Refusal();
+  EXPECT_NE(Refusal().find("where this sweep's results have 'limit_a_steps' (no per-limit columns: written by an "
+                           "older testbed; run the sweep again into a new --out)"),
+            std::string::npos)
+      << Refusal();
+}
+
 TEST_F(MergeInputs, ResultsAndTimingsAreChecked) {
   const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
       {kResultsName, ",collision,\n", ",maybe,\n", "column 'outcome': 'maybe' is not an outcome"},
