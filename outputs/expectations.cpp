@@ -69,9 +69,9 @@ std::vector<std::string> CheckExpectations(const ExpectConfig& e, const RunMetri
       if (r.control_steps == 0) continue;
       const auto limit = static_cast<engine::Limit>(i);
       s << "; " << engine::LimitName(limit) << ": " << r.control_steps << " steps, worst " << r.worst << " "
-         << engine::LimitUnit(limit) << " (limit " << r.limit
-        << (r.tolerance > 0 ? " + tolerance " + NumberText(r.tolerance) : std::string()) << "), first at t=" << r.first_time.value_or(0)
-        << " s";
+        << engine::LimitUnit(limit) << " (limit " << r.limit
+        << (r.tolerance > 0 ? " + tolerance " + NumberText(r.tolerance) : std::string()) << "), first at t="
+        << r.first_time.value_or(0) << " s";
     }
     s << ")";
     fail(s);

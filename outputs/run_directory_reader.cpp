@@ -59,8 +59,10 @@ void ReadTrajectory(const fs::path& file, const scene::Scene& scene, engine::Run
   std::string line;
   std::getline(in, line);
   std::unordered_map<std::string, size_t> column;
-  const std::vector<std::string_view> header = Cells(line);
-  for (size_t i = 0; i < header.size(); ++i) column.emplace(std::string(header[i]), i);
+  // Copies: `line` is reused for the rows, and the header names their cells in errors.
+  std::vector<std::string> header;
+  for (const std::string_view name : Cells(line)) header.emplace_back(name);
+  for (size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
   const auto at = [&](const std::string& name) {
     const auto it = column.find(name);
     if (it == column.end()) throw InputError(file.string() + ": no column '" + name + "' (not this scene's trajectory)");

@@ -13,7 +13,8 @@ namespace testbed::outputs {
 
 struct RunOnDisk {
   scene::Scene scene;
-  engine::RunResult result;  // trajectory (time, state, inputs, obstacles, clearances) and its end, collisions, reach time
+  // trajectory (time, state, inputs, obstacles, clearances) and its end, collisions, reach time
+  engine::RunResult result;
 };
 
 // Throws config::InputError naming the file when a file is missing, is not the testbed's

@@ -66,8 +66,9 @@ WorldSnapshot NextSnapshot(const scene::Scene& scene, const std::vector<RunRecor
 void AppendToTrails(const RunRecorder::Frame& f, WorldSnapshot* w);
 
 // World rectangle (xmin, ymin, xmax, ymax, m) the cameras frame: output.render.region,
-// else output.plots.region, else scene::ViewRegion of the frames, with obstacles until reach_time (s: when the robot
-// first reached the goal, RunMetrics::reach_time; none: the whole run).
+// else output.plots.region, else scene::ViewRegion of the frames, with obstacles until
+// reach_time (s: when the robot first reached the goal, RunMetrics::reach_time; none: the
+// whole run).
 Eigen::Vector4d RunBounds(const scene::Scene& scene, const std::vector<RunRecorder::Frame>& frames,
                           std::optional<double> reach_time);
 

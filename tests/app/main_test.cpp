@@ -362,7 +362,8 @@ TEST(Cli, OverlayDrawsSeveralRunsFromTheirDirectories) {
   // An end row with some input cells filled: the empty one is named.
   {
     std::ofstream(out / "two-ends" / "trajectory.csv", std::ios::trunc)
-        << traj.substr(0, traj.size() - last_row.size()) << std::string(last_row).replace(last_row.find(",,,,"), 4, ",1,,,");
+        << traj.substr(0, traj.size() - last_row.size())
+        << std::string(last_row).replace(last_row.find(",,,,"), 4, ",1,,,");
   }
   const Result half = RunCli("overlay " + (out / "two-ends").string() + " --out " + (out / "bad").string());
   EXPECT_EQ(half.code, 2) << half.out;
