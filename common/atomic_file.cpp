@@ -45,8 +45,10 @@ void WriteFileChecked(const std::filesystem::path& path, std::string_view conten
   if (const int err = Write(path, content, 0, /*sync=*/false)) Fail("cannot write", path, err);
 }
 
+std::filesystem::path PartialPath(const std::filesystem::path& path) { return path.string() + ".partial"; }
+
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path tmp = path.string() + ".partial";
+  const std::filesystem::path tmp = PartialPath(path);
   // Not through a symbolic link: the temporary file is ours alone.
   if (const int err = Write(tmp, content, O_NOFOLLOW, /*sync=*/true)) {
     std::error_code ec;

@@ -13,6 +13,10 @@ namespace testbed::common {
 // the temporary file removed.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+// The temporary file WriteFileAtomically writes beside `path` (path + ".partial"): what a
+// process killed in the middle of that write leaves behind.
+std::filesystem::path PartialPath(const std::filesystem::path& path);
+
 // Writes `content` to `path` (created or truncated) with the same checks, without the
 // rename: for scratch files that a tool reads next. Throws like WriteFileAtomically.
 void WriteFileChecked(const std::filesystem::path& path, std::string_view content);

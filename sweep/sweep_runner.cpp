@@ -101,6 +101,19 @@ std::int64_t ResumePoint(const fs::path& dir, const std::string& header, const S
   return done;
 }
 
+// A sweep killed while writing its first sweep.json (GNU parallel stopping the other shards
+// when one fails does that) leaves only that file's partial copy: the directory is then
+// as empty as before, and the copy, ours by its name, is removed. Anything else stays.
+void RemoveKilledClaim(const fs::path& dir) {
+  const fs::path partial = common::PartialPath(dir / kManifestName);
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec || it == fs::directory_iterator() || it->path() != partial) return;
+  if (it->symlink_status(ec).type() != fs::file_type::regular) return;
+  if (++it != fs::directory_iterator()) return;
+  fs::remove(partial, ec);
+}
+
 // Claims the directory; returns the rows already done.
 std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const SweepManifest& manifest,
                    const std::string& header, std::optional<common::DirectoryLock>* lock) {
@@ -114,6 +127,7 @@ std::int64_t Claim(const SweepDefinition& sweep, const RunOptions& o, const Swee
   lock->emplace(LockResultsDirectory(dir));  // first: what it holds is read under the lock
   const std::optional<SweepManifest> there = ReadManifest(dir);
   if (!there) {
+    RemoveKilledClaim(dir);
     if (!fs::is_empty(dir, ec)) {
       throw config::InputError(dir.string() + " is not empty and holds no sweep (no " + kManifestName +
                                "): a sweep writes only into a new or empty directory");

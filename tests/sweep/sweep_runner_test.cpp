@@ -323,6 +323,27 @@ TEST_F(StagedMerge, AMergeFailingHalfWayLeavesNothingAndTheNextOneWritesAll) {
   EXPECT_EQ(FilesBelow(out), FilesBelow(clean));
 }
 
+// A sweep killed while writing its first sweep.json leaves sweep.json.partial alone in
+// its directory: the next run claims the directory; beside a file of the user's it is
+// refused and both stay.
+TEST(SweepRunner, ADirectoryLeftByAClaimKilledWhileWritingSweepJsonIsClaimedAgain) {
+  const SweepDefinition s = Small();
+  const fs::path dir = Dir("killed_claim");
+  fs::create_directories(dir);
+  std::ofstream(dir / "sweep.json.partial") << "{\"na";
+  RunInto(s, dir, 1, {}, /*resume=*/true);
+  EXPECT_TRUE(fs::exists(dir / kManifestName));
+  EXPECT_FALSE(fs::exists(dir / "sweep.json.partial"));
+
+  const fs::path mine = Dir("killed_claim_mine");
+  fs::create_directories(mine);
+  std::ofstream(mine / "sweep.json.partial") << "{\"na";
+  std::ofstream(mine / "notes.txt") << "mine\n";
+  EXPECT_THROW(RunInto(s, mine, 1, {}, /*resume=*/true), config::InputError);
+  EXPECT_TRUE(fs::exists(mine / "sweep.json.partial"));
+  EXPECT_EQ(Slurp(mine / "notes.txt"), "mine\n");
+}
+
 TEST(SweepRunner, KeepsTheOutputsOfTheRunsKeepSelects) {
   SweepDefinition s = Small();
   s.keep = Keep::kAll;
