@@ -186,15 +186,22 @@ const controllers::Observation& Observe(const scene::Scene& scene, long j, doubl
   return obs;
 }
 
-// Control step j at time t up to the law: what the trajectory records of the poses, and
-// the observation (rs->observation) the law is about to be given.
-ControlSample BeginControl(const scene::Scene& scene, long j, double t, RunState* rs) {
+// What the trajectory records of the poses at time t: the measured state, the obstacle
+// centres and their clearances.
+ControlSample PoseSample(double t, const RunState& rs) {
   ControlSample sample;
   sample.time = t;
-  sample.state = rs->plant->Measured();
-  sample.obstacles = rs->obstacles;
-  sample.clearances.resize(rs->obstacles.size());
-  for (size_t i = 0; i < rs->obstacles.size(); ++i) sample.clearances[i] = rs->world.Clearance(static_cast<int>(i));
+  sample.state = rs.plant->Measured();
+  sample.obstacles = rs.obstacles;
+  sample.clearances.resize(rs.obstacles.size());
+  for (size_t i = 0; i < rs.obstacles.size(); ++i) sample.clearances[i] = rs.world.Clearance(static_cast<int>(i));
+  return sample;
+}
+
+// Control step j at time t up to the law: the poses, and the observation
+// (rs->observation) the law is about to be given.
+ControlSample BeginControl(const scene::Scene& scene, long j, double t, RunState* rs) {
+  ControlSample sample = PoseSample(t, *rs);
   Observe(scene, j, t, rs, &sample);
   return sample;
 }
@@ -220,14 +227,9 @@ void EndControl(const scene::Scene& scene, double t, RunState* rs, ControlSample
   rs->result.trajectory.push_back(std::move(sample));
 }
 
-// The run's end at time t = duration: the poses, as a control step would record them.
+// The run's end at time t = duration: the poses, with no input (none is computed there).
 ControlSample EndSample(double t, const RunState& rs) {
-  ControlSample s;
-  s.time = t;
-  s.state = rs.plant->Measured();
-  s.obstacles = rs.obstacles;
-  s.clearances.resize(rs.obstacles.size());
-  for (size_t i = 0; i < rs.obstacles.size(); ++i) s.clearances[i] = rs.world.Clearance(static_cast<int>(i));
+  ControlSample s = PoseSample(t, rs);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.commanded = s.applied = s.nominal = controllers::InputVector(nan, nan);
   return s;

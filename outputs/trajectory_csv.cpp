@@ -78,11 +78,14 @@ void AppendPoseCells(std::string* out, const ControlSample& s, bool inputs) {
   }
 }
 
-// The run's end (RunResult::end): no control there, so every cell after the obstacles'
-// (`columns` of them) is empty.
+// The run's end (RunResult::end), in a table of `columns` cells: no control there, so
+// every cell after the obstacles' is empty.
 void AppendEndRow(std::string* out, const ControlSample& s, size_t columns) {
+  const size_t start = out->size();
   AppendPoseCells(out, s, false);
-  out->append(columns, ',');
+  const auto from = out->begin() + static_cast<std::ptrdiff_t>(start);
+  const auto written = static_cast<size_t>(std::count(from, out->end(), ','));
+  out->append(columns - written, ',');
   out->back() = '\n';  // the last cell's comma
 }
 
@@ -136,7 +139,7 @@ std::string TrajectoryCsv(const Scene& scene, const engine::RunResult& run) {
   if (run.end) {
     const auto header_end = out.begin() + static_cast<std::ptrdiff_t>(out.find('\n'));
     const auto columns = static_cast<size_t>(std::count(out.begin(), header_end, ',')) + 1;
-    AppendEndRow(&out, *run.end, columns - (11 + 3 * scene.obstacles.size()));
+    AppendEndRow(&out, *run.end, columns);
   }
   return out;
 }

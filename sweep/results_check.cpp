@@ -7,6 +7,8 @@
 #include "common/file_text.h"
 #include "common/plural.h"
 #include "config/config_issue.h"
+#include "engine/metrics.h"
+#include "sweep/results_table.h"
 #include "sweep/sweep_runner.h"
 
 namespace testbed::sweep {
@@ -80,8 +82,9 @@ std::string HeaderMismatch(const std::vector<std::string>& found, const std::vec
                         ? "column " + std::to_string(k + 1) + " is " + (k < found.size() ? Cell(found[k]) : "missing") +
                               " where this sweep's results have " + Cell(expected[k])
                         : "column " + std::to_string(k + 1) + " " + Cell(found[k]) + " is not one of this sweep's";
-  if (std::find(found.begin(), found.end(), "limit_a_steps") == found.end() &&
-      std::find(expected.begin(), expected.end(), "limit_a_steps") != expected.end()) {
+  const std::string limit = LimitStepsColumn(engine::LimitName(engine::Limit::kAccel));
+  if (std::find(found.begin(), found.end(), limit) == found.end() &&
+      std::find(expected.begin(), expected.end(), limit) != expected.end()) {
     why += " (no per-limit columns: written by an older testbed; run the sweep again into a new --out)";
   }
   return "another header than this sweep's: " + why;

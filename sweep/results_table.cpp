@@ -85,13 +85,13 @@ const std::vector<MetricColumn>& FixedAfter() {
       c.push_back({LimitWorstColumn(name), K::kNumber, true});
     }
     // The safety filter's (empty cells without one).
-    for (const char* name : {"filter_barrier_active_steps", "filter_input_bound_active_steps",
-                             "filter_limit_active_steps", "filter_slack_steps"}) {
-      c.push_back({name, K::kCount, false});
-    }
-    c.push_back({"filter_max_slack", K::kNumber, false});
-    c.push_back({"filter_min_barrier", K::kNumber, false});
-    c.push_back({"filter_failures", K::kCount, false});
+    c.insert(c.end(), {{"filter_barrier_active_steps", K::kCount, false},
+                       {"filter_input_bound_active_steps", K::kCount, false},
+                       {"filter_limit_active_steps", K::kCount, false},
+                       {"filter_slack_steps", K::kCount, false},
+                       {"filter_max_slack", K::kNumber, false},
+                       {"filter_min_barrier", K::kNumber, false},
+                       {"filter_failures", K::kCount, false}});
     return c;
   }();
   return columns;
